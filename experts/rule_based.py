@@ -1,0 +1,181 @@
+"""A rule-based expert: pure pursuit on the route centre-line and a speed planner over constraints.
+
+Stateless on purpose: its control is a function of the world view alone, so it can label any state a
+learner drives into (off-centre, wrong heading, too fast), as DAgger needs.
+
+Speed planner: the target speed is the least of the cruise speed, a curvature limit on the route
+ahead, a limit for a large heading or lateral error, and, for every reason to stop (red or yellow
+signal, a vehicle or pedestrian in the path now or predicted there soon), the speed from which the car
+can still stop before it. Pedals come from inverting the ego's longitudinal model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from urbandrive.env import vehicle as ego_model
+from urbandrive.env.world import WorldView
+
+
+@dataclass(frozen=True)
+class ExpertConfig:
+    """Tuning of the rule-based expert (all distances [m], speeds [m/s], accelerations [m/s^2])."""
+
+    cruise_speed: float = 7.0  # ~25 km/h, CARLA-expert-like urban pace
+    lateral_accel: float = 2.0  # max lateral acceleration through turns
+    comfort_decel: float = 3.0  # planned deceleration on dry road (scaled by friction)
+    lookahead_min: float = 2.5  # pure pursuit lookahead at standstill (short: cuts turns less)
+    lookahead_time: float = 0.4  # [s] ... plus speed x this
+    lookahead_max: float = 8.0
+    stop_margin: float = 1.0  # front bumper stops this far before a stop line
+    vehicle_gap: float = 3.0  # bumper-to-bumper gap kept to a vehicle in the path
+    pedestrian_gap: float = 3.5  # gap kept to a pedestrian in the path
+    vehicle_margin: float = 0.4  # lateral clearance to vehicles beyond half widths
+    pedestrian_margin: float = 0.9  # lateral clearance to pedestrians beyond the ego's half width
+    horizon: tuple[float, ...] = (0.0, 0.5, 1.0, 1.5, 2.0, 3.0)  # [s] times agents are predicted at
+    scan: float = 35.0  # how far along the route obstacles are looked for
+    speed_gain: float = 1.5  # [1/s] acceleration per m/s of speed error
+
+
+class RuleBasedExpert:
+    """``act(view) -> [steer, throttle, brake]``."""
+
+    def __init__(self, config: ExpertConfig | None = None):
+        self.config = config or ExpertConfig()
+
+    def act(self, view: WorldView) -> np.ndarray:
+        steer, heading_error = self._steer(view)
+        stop_speed, stop_accel = self._stop_decel(view, self._stops(view))
+        target = min(self._target_speed(view, heading_error), stop_speed)
+        throttle, brake = self._pedals(view, target, stop_accel)
+        return np.array([steer, throttle, brake], dtype=np.float32)
+
+    # ---------------------------------------------------------------------------------- lateral
+    def _steer(self, view: WorldView) -> tuple[float, float]:
+        cfg = self.config
+        look = float(np.clip(cfg.lookahead_min + cfg.lookahead_time * view.ego_speed, cfg.lookahead_min,
+                             cfg.lookahead_max))
+        # aim further ahead when far off the line, so the car rejoins it at a shallow angle
+        target = view.route.point_at(view.route_s + max(look, abs(view.lateral_offset)))
+        d = target - view.ego_position
+        c, s = np.cos(view.ego_heading), np.sin(view.ego_heading)
+        fwd, left = d[0] * c + d[1] * s, -d[0] * s + d[1] * c
+        alpha = float(np.arctan2(left, fwd))
+        dist = max(float(np.hypot(fwd, left)), 1e-3)
+        # highway-env's bicycle moves its centre along heading + beta, beta = atan(tan(delta) / 2), on a
+        # circle of curvature 2 sin(beta) / length. The circle leaving along heading + beta through the
+        # target has curvature 2 sin(alpha - beta) / dist; equal curvatures give beta in closed form.
+        length = view.ego_length
+        beta = np.arctan2(length * np.sin(alpha), dist + length * np.cos(alpha))
+        delta = np.arctan(2.0 * np.tan(beta))
+        return float(np.clip(-delta / view.max_steer, -1.0, 1.0)), alpha
+
+    # ---------------------------------------------------------------------------- longitudinal
+    def _target_speed(self, view: WorldView, heading_error: float) -> float:
+        cfg = self.config
+        decel = cfg.comfort_decel * view.friction
+        target = cfg.cruise_speed
+        # curvature ahead: v^2 * kappa <= lateral_accel, reachable by comfortable braking
+        route = view.route
+        s_ahead = np.arange(view.route_s, min(view.route_s + 30.0, route.s[-1] - 1.0), 1.0)
+        if len(s_ahead) > 3:
+            h = np.unwrap([route.heading_at(x) for x in s_ahead])
+            kappa = np.abs(np.gradient(h, s_ahead)) + 1e-6
+            v_curve = np.sqrt(cfg.lateral_accel / kappa)
+            target = min(target, float(np.min(np.sqrt(v_curve ** 2 + 2 * decel * (s_ahead - view.route_s)))))
+        # off the line or pointing the wrong way: slow down while correcting
+        target = min(target, max(2.0, cfg.cruise_speed * (1.0 - abs(heading_error) / (np.pi / 2))))
+        if abs(view.lateral_offset) > 1.5:
+            target = min(target, 3.0)
+        return target
+
+    def _stop_decel(self, view: WorldView, gaps: list[float]) -> tuple[float, float]:
+        """(target speed, acceleration cap [m/s^2]) that stop the car within the nearest gap."""
+        decel = self.config.comfort_decel * view.friction
+        if not gaps:
+            return np.inf, np.inf
+        gap = min(gaps)
+        v = view.ego_speed
+        target = float(np.sqrt(2.0 * decel * max(gap, 0.0)))
+        if gap <= 0.2:
+            return 0.0, -np.inf
+        need = v * v / (2.0 * gap)  # [m/s^2] to stop exactly at the gap
+        return target, (-need if need > 0.5 * decel else np.inf)
+
+    def _stops(self, view: WorldView) -> list[float]:
+        """Distances [m] from the ego's front bumper to each point it should stop before."""
+        cfg = self.config
+        front = view.ego_length / 2
+        v = view.ego_speed
+        out = []
+        sig = view.signal
+        if sig is not None:
+            to_line = sig.distance - front  # [m] front bumper to stop line
+            hard = v * v / (2.0 * ego_model.MAX_BRAKE * view.friction)
+            # red: stop (the centre has not crossed the line yet); yellow: stop if braking still can
+            if sig.state == "r" or (sig.state == "y" and to_line > 1.5 * hard):
+                out.append(to_line - cfg.stop_margin)
+        path = view.route_ahead(cfg.scan, step=1.0)
+        if len(path) < 2:
+            return out
+        arcs = np.arange(len(path), dtype=np.float64)  # [m] from the ego's centre
+        # inside a junction the car is committed: predictions no longer hold it back, only what is
+        # in its way now (stopping there would block the junction for everyone)
+        committed = any(j.s_enter - front <= view.route_s <= j.s_exit for j in view.route.junctions)
+        horizon = self.config.horizon[:2] if committed else self.config.horizon
+        for agents, margin, gap in ((self._vehicle_points(view, horizon), view.ego_width / 2 + cfg.vehicle_margin,
+                                     cfg.vehicle_gap),
+                                    (self._pedestrian_points(view, horizon), view.ego_width / 2 + cfg.pedestrian_margin,
+                                     cfg.pedestrian_gap)):
+            pts, times, extra = agents
+            if not len(pts):
+                continue
+            d2 = ((pts[:, None, :] - path[None, :, :]) ** 2).sum(-1)  # (P, K)
+            k = np.argmin(d2, axis=1)
+            lat = np.sqrt(d2[np.arange(len(pts)), k])
+            arc = arcs[k]
+            # in the corridor, ahead of the front bumper, and there by the time the ego could be
+            hit = (lat < margin + extra) & (arc > front - 0.5) & (arc <= front + v * times + 6.0)
+            hit &= k < len(path) - 1  # the nearest point is the path's end: the agent is beyond the scan
+            if hit.any():
+                out.append(float(np.min(arc[hit])) - front - gap)
+        return out
+
+    def _vehicle_points(self, view: WorldView, horizon: tuple[float, ...]
+                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Centre and corner points of every vehicle at each prediction time, constant velocity."""
+        veh = view.vehicles
+        if not len(veh):
+            return np.zeros((0, 2)), np.zeros(0), np.zeros(0)
+        t = np.asarray(horizon)
+        c, s = np.cos(veh[:, 2]), np.sin(veh[:, 2])
+        vel = np.stack([c, s], 1) * veh[:, 3:4]
+        centres = veh[None, :, :2] + t[:, None, None] * vel[None]  # (T, N, 2)
+        half_l = (veh[:, 4] / 2)[None, :, None] * np.stack([c, s], 1)[None]
+        pts = np.concatenate([centres, centres + half_l, centres - half_l]).reshape(-1, 2)
+        times = np.tile(np.repeat(t, len(veh)), 3)
+        extra = np.tile(np.repeat(np.zeros_like(t), len(veh)), 3) + (veh[0, 5] / 2)
+        return pts, times, extra
+
+    def _pedestrian_points(self, view: WorldView, horizon: tuple[float, ...]
+                           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        ped = view.pedestrians
+        if not len(ped):
+            return np.zeros((0, 2)), np.zeros(0), np.zeros(0)
+        t = np.asarray(horizon)
+        pts = (ped[None, :, :2] + t[:, None, None] * ped[None, :, 2:4]).reshape(-1, 2)
+        times = np.repeat(t, len(ped))
+        keep = view.on_road(pts)  # people on the sidewalk are no obstacle, people on the road are
+        return pts[keep], times[keep], np.full(int(keep.sum()), 0.3)
+
+    def _pedals(self, view: WorldView, target: float, stop_accel: float) -> tuple[float, float]:
+        v = view.ego_speed
+        if target < 0.3 and v < 0.5:
+            return 0.0, 1.0  # hold the car
+        a = min(self.config.speed_gain * (target - v), stop_accel)
+        if a >= -ego_model.ROLLING:
+            room = ego_model.MAX_ACCEL * max(0.05, 1.0 - v / ego_model.TOP_SPEED)
+            return float(np.clip((a + ego_model.ROLLING) / room, 0.0, 1.0)), 0.0
+        return 0.0, float(np.clip((-a - ego_model.ROLLING) / (ego_model.MAX_BRAKE * view.friction), 0.0, 1.0))

@@ -1,0 +1,208 @@
+"""The ego-centric top-down camera: a cropped, rotated map of the town plus the moving things.
+
+The town's static layer (road, sidewalk, crossing stripes, lane markings) is rasterised once per town
+into a class map; each frame warps the part around the ego (one ``cv2.warpAffine``), colours it with
+the weather's palette, draws vehicles, pedestrians, the ego and the signals' stop bars, and applies the
+weather's effects. The ego sits near the bottom of the frame, looking up.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from urbandrive.env.weather import PALETTE_KEYS, Weather, base_palette
+from urbandrive.sim.town import Town
+
+OFFROAD, ROAD, SIDEWALK, CROSSING, MARKING = 0, 1, 2, 3, 4
+MAP_RES = 0.2  # [m/px] of the static class map
+MARGIN = 40.0  # [m] of off-road around the town's bounding box
+_COLOUR = {k: i for i, k in enumerate(PALETTE_KEYS)}
+_SIGNAL_COLOUR = {"r": _COLOUR["red"], "y": _COLOUR["yellow"], "g": _COLOUR["green"]}
+
+
+def offset_polyline(shape: np.ndarray, d: float) -> np.ndarray:
+    """``shape`` shifted ``d`` [m] to its left (negative: right), with mitre-free averaged normals."""
+    seg = np.diff(shape, axis=0)
+    seg /= np.linalg.norm(seg, axis=1, keepdims=True) + 1e-12
+    normals = np.stack([-seg[:, 1], seg[:, 0]], axis=1)
+    vertex = np.concatenate([normals[:1], normals[:-1] + normals[1:], normals[-1:]])
+    vertex /= np.linalg.norm(vertex, axis=1, keepdims=True) + 1e-12
+    return shape + vertex * d
+
+
+@dataclass(frozen=True)
+class TownMap:
+    """The static class map of one town and how to go from metres to its pixels."""
+
+    classes: np.ndarray  # (H, W) uint8, OFFROAD..MARKING
+    x0: float  # [m] world x of pixel column 0
+    y1: float  # [m] world y of pixel row 0 (rows grow southwards)
+
+    def to_px(self, xy: np.ndarray) -> np.ndarray:
+        return np.stack([(xy[..., 0] - self.x0) / MAP_RES, (self.y1 - xy[..., 1]) / MAP_RES], axis=-1)
+
+    def class_at(self, xy: np.ndarray) -> np.ndarray:
+        """Class of the map under each point of ``xy`` (..., 2) [m]; outside the map is OFFROAD."""
+        px = np.floor(self.to_px(xy)).astype(np.int64)
+        h, w = self.classes.shape
+        inside = (px[..., 0] >= 0) & (px[..., 0] < w) & (px[..., 1] >= 0) & (px[..., 1] < h)
+        out = np.zeros(xy.shape[:-1], np.uint8)
+        out[inside] = self.classes[px[..., 1][inside], px[..., 0][inside]]
+        return out
+
+
+@functools.lru_cache(maxsize=8)
+def town_map(town: Town) -> TownMap:
+    """Rasterise ``town`` once per process."""
+    x0, y0, x1, y1 = town.bbox
+    x0, y0, x1, y1 = x0 - MARGIN, y0 - MARGIN, x1 + MARGIN, y1 + MARGIN
+    w, h = int(np.ceil((x1 - x0) / MAP_RES)), int(np.ceil((y1 - y0) / MAP_RES))
+    classes = np.zeros((h, w), np.uint8)
+    tmap = TownMap(classes, x0, y1)
+
+    def px(pts: np.ndarray) -> np.ndarray:
+        return np.round(tmap.to_px(pts) * 8).astype(np.int32)  # 3 bits of sub-pixel precision
+
+    def fill(poly: np.ndarray, value: int) -> None:
+        cv2.fillPoly(classes, [px(poly)], value, lineType=cv2.LINE_8, shift=3)
+
+    def band(shape: np.ndarray, width: float) -> np.ndarray:
+        return np.concatenate([offset_polyline(shape, width / 2), offset_polyline(shape, -width / 2)[::-1]])
+
+    for poly in town.junctions:
+        fill(poly, ROAD)
+    lanes = town.lanes
+    for ln in lanes:
+        if ln.kind == "walkingarea":
+            fill(ln.shape, SIDEWALK)
+    for ln in lanes:
+        if ln.kind == "sidewalk" and len(ln.shape) >= 2:
+            fill(band(ln.shape, ln.width), SIDEWALK)
+    for ln in lanes:
+        if ln.kind in ("road", "internal") and len(ln.shape) >= 2:
+            fill(band(ln.shape, ln.width), ROAD)
+    for ln in lanes:  # zebra stripes: 0.5 m paint, 0.5 m gap, across the crossing
+        if ln.kind == "crossing" and len(ln.shape) >= 2:
+            a, b = ln.shape[0], ln.shape[-1]
+            length = float(np.linalg.norm(b - a))
+            for t in np.arange(0.25, length - 0.25, 1.0):
+                p, q = a + (b - a) * t / length, a + (b - a) * min(t + 0.5, length) / length
+                fill(band(np.stack([p, q]), ln.width), CROSSING)
+    for ln in lanes:  # centre line between the directions
+        if ln.kind == "road" and ln.leftmost and len(ln.shape) >= 2:
+            line = offset_polyline(ln.shape, ln.width / 2)
+            cv2.polylines(classes, [px(line)], False, MARKING, thickness=1, shift=3)
+    return tmap
+
+
+@dataclass(frozen=True)
+class StopBar:
+    """Where a signal's state is painted: across the end of the incoming lane."""
+
+    tls: str
+    link: int  # index into the light's state string
+    a: np.ndarray  # (2,) one end [m]
+    b: np.ndarray  # (2,) other end [m]
+    lane: str
+
+
+@functools.lru_cache(maxsize=8)
+def stop_bars(town: Town) -> tuple[StopBar, ...]:
+    """One bar per signalised incoming car lane, showing its straight link (else its first)."""
+    best: dict[str, tuple[int, str, int]] = {}
+    for eid in town.road_edges:
+        for conns in town.net.getEdge(eid).getOutgoing().values():
+            for c in conns:
+                lane = c.getFromLane()
+                if not c.getTLSID() or not lane.allows("passenger"):
+                    continue
+                rank = 0 if c.getDirection() == "s" else 1
+                key = lane.getID()
+                if key not in best or rank < best[key][0]:
+                    best[key] = (rank, c.getTLSID(), c.getTLLinkIndex())
+    bars = []
+    for lane_id, (_, tls, link) in sorted(best.items()):
+        lane = town.net.getLane(lane_id)
+        shape = np.asarray(lane.getShape())
+        d = shape[-1] - shape[-2]
+        d /= np.linalg.norm(d) + 1e-12
+        n = np.array([-d[1], d[0]]) * lane.getWidth() / 2
+        end = shape[-1] - d * 0.3
+        bars.append(StopBar(tls, link, end + n, end - n, lane_id))
+    return tuple(bars)
+
+
+def signal_class(ch: str) -> str:
+    """SUMO signal character -> 'r' / 'y' / 'g'."""
+    if ch in "Gg":
+        return "g"
+    if ch in "yY":
+        return "y"
+    return "g" if ch in "oO" else "r"
+
+
+class Camera:
+    """Renders square frames of ``size`` px showing ``ahead`` m in front of the ego, ``behind`` m behind."""
+
+    def __init__(self, town: Town, size: int, ahead: float, behind: float):
+        self.size = size
+        self.ppm = size / (ahead + behind)  # [px/m]
+        self.ego_px = np.array([size / 2, size - behind * self.ppm])
+        self.map = town_map(town)
+        self.bars = stop_bars(town)
+        self.bar_mid = np.array([(b.a + b.b) / 2 for b in self.bars]).reshape(-1, 2)
+        self.radius = float(np.hypot(size / 2, size) / self.ppm)  # [m] farther than anything in view
+        v, u = np.mgrid[0:size, 0:size].astype(np.float64) + 0.5
+        fwd, right = (self.ego_px[1] - v) / self.ppm, (u - self.ego_px[0]) / self.ppm
+        self.dist = np.hypot(fwd, right).astype(np.float32)  # [m] per pixel, for fog and night
+        self.ahead = (fwd / (self.dist + 1e-6)).astype(np.float32)  # cos of the bearing
+
+    def _world_to_px(self, xy: np.ndarray, pos: np.ndarray, heading: float) -> np.ndarray:
+        c, s = np.cos(heading), np.sin(heading)
+        d = xy - pos
+        fwd = d[..., 0] * c + d[..., 1] * s
+        right = d[..., 0] * s - d[..., 1] * c
+        return np.stack([self.ego_px[0] + right * self.ppm, self.ego_px[1] - fwd * self.ppm], axis=-1)
+
+    def render(self, *, pos: np.ndarray, heading: float, corners: dict[str, np.ndarray],
+               pedestrians: np.ndarray, bars: list[tuple[StopBar, str]], weather: Weather,
+               rng: np.random.Generator) -> np.ndarray:
+        """One frame. ``corners``: 'ego' (4, 2) and 'vehicles' (N, 4, 2) [m]; ``pedestrians`` (M, 2)
+        [m]; ``bars``: the stop bars in view (``bars_in_view``) with their state 'r' / 'y' / 'g'."""
+        colours = weather.colours(base_palette())
+        c, s = np.cos(heading), np.sin(heading)
+        # output pixel (u, v) -> world pos + (c, s)(ego_v - v)/ppm + (s, -c)(u - ego_u)/ppm -> map px
+        k = 1.0 / (self.ppm * MAP_RES)
+        m = np.array([[s * k, -c * k, 0.0], [c * k, s * k, 0.0]])
+        m[:, 2] = self.map.to_px(pos) - m[:, :2] @ self.ego_px
+        classes = cv2.warpAffine(self.map.classes, m, (self.size, self.size), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
+                                 borderMode=cv2.BORDER_CONSTANT, borderValue=OFFROAD)
+        img = colours[classes]
+        for bar, state in bars:
+            ends = np.round(self._world_to_px(np.stack([bar.a, bar.b]), pos, heading)).astype(int)
+            cv2.line(img, tuple(ends[0].tolist()), tuple(ends[1].tolist()),
+                     colours[_SIGNAL_COLOUR[state]].tolist(), max(1, round(0.8 * self.ppm)))
+        shift = 3
+        if len(corners["vehicles"]):
+            polys = np.round(self._world_to_px(corners["vehicles"], pos, heading) * 8).astype(np.int32)
+            cv2.fillPoly(img, list(polys), colours[_COLOUR["vehicle"]].tolist(), shift=shift)
+        if len(pedestrians):
+            half = max(1.0, 0.35 * self.ppm)
+            centre = self._world_to_px(pedestrians, pos, heading)
+            square = np.array([[-half, -half], [half, -half], [half, half], [-half, half]])
+            polys = np.round((centre[:, None, :] + square[None]) * 8).astype(np.int32)
+            cv2.fillPoly(img, list(polys), colours[_COLOUR["pedestrian"]].tolist(), shift=shift)
+        ego = np.round(self._world_to_px(corners["ego"], pos, heading) * 8).astype(np.int32)
+        cv2.fillPoly(img, [ego], colours[_COLOUR["ego"]].tolist(), shift=shift)
+        return weather.apply(img, self.dist, self.ahead, rng, colours[_COLOUR["fog"]])
+
+    def bars_in_view(self, pos: np.ndarray) -> list[StopBar]:
+        """The stop bars close enough to the ego to be in its frame."""
+        if not len(self.bars):
+            return []
+        near = np.flatnonzero(np.hypot(*(self.bar_mid - pos).T) < self.radius)
+        return [self.bars[i] for i in near]

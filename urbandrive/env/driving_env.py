@@ -1,0 +1,296 @@
+"""The gymnasium environment: an ego car in a busy SUMO town, seen through a top-down camera.
+
+Action ``Box([-1, 0, 0], [1, 1, 1])``: steer (> 0 right), throttle, brake. Observation
+``{"image": uint8 (H, W, 3), "speed": float32 (1,) [m/s], "command": int}`` (commands in
+``urbandrive.env.route``). 10 Hz control. Episodes end per NoCrash: a collision (vehicle, pedestrian,
+other = off the drivable area) fails, reaching within 2 m of the goal succeeds, and the timeout
+(route length at 5 km/h + 20 s) truncates. Red-light violations are counted, not fatal. The reward is
+route progress [m] per step (imitation learning does not use it). ``world_view()`` is the privileged
+state for experts.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import gymnasium as gym
+import libsumo
+import numpy as np
+from libsumo import constants as tc
+
+from urbandrive.config import from_dict
+from urbandrive.env import infractions
+from urbandrive.env.camera import Camera, signal_class, town_map
+from urbandrive.env.route import Route, build_route, random_route
+from urbandrive.env.vehicle import LENGTH, MAX_STEER, WIDTH, EgoCar, box_corners
+from urbandrive.env.weather import load_weather
+from urbandrive.env.world import Signal, WorldView
+from urbandrive.errors import UrbanDriveError
+from urbandrive.sim import sumo
+from urbandrive.sim.town import load_town
+from urbandrive.sim.traffic import PED_PREFIX, Traffic, density_for
+
+EGO = "ego"
+EGO_TYPE = "ego_car"
+GOAL_RADIUS = 2.0  # [m] NoCrash success
+TIMEOUT_SPEED = 5.0 / 3.6  # [m/s] NoCrash: route length at 5 km/h ...
+TIMEOUT_EXTRA = 20.0  # [s] ... plus 20 s
+NPC_LENGTH, NPC_WIDTH = 4.5, 1.8  # [m] matches urbandrive.sim.traffic's NPC type
+FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout")
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Everything that defines an env; saved with datasets and models so nothing is guessed later."""
+
+    town: str = "town01"  # shipped town name or path to a .net.xml with sidewalks
+    weather: str = "clear_noon"  # default weather (reset(options={"weather": ...}) overrides)
+    density: str = "dense"  # empty / regular / dense
+    image_size: int = 64  # [px] square observation image
+    render_size: int = 384  # [px] frames of render_mode="rgb_array"
+    view_ahead: float = 28.0  # [m] the camera sees this far ahead of the ego's centre
+    view_behind: float = 4.0  # [m] ... and this far behind
+    jaywalk_share: float = 0.1  # share of pedestrians that cross mid-block
+    warmup_s: float = 20.0  # [s] traffic runs before the ego starts
+    sense_radius: float = 40.0  # [m] vehicles / pedestrians within this reach the world view
+    min_route: float = 250.0  # [m] random routes are at least this long ...
+    max_route: float = 600.0  # [m] ... and at most this
+
+
+class UrbanDriveEnv(gym.Env):
+    """See the module docstring. One per process (libsumo)."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(self, config: EnvConfig | None = None, render_mode: str | None = None, **overrides):
+        cfg = config or EnvConfig()
+        if overrides:
+            cfg = from_dict(EnvConfig, {**cfg.__dict__, **overrides}, "env config")
+        if render_mode not in (None, "rgb_array"):
+            raise UrbanDriveError(f"render_mode {render_mode!r} is not supported; use 'rgb_array' or None")
+        if cfg.image_size < 16:
+            raise UrbanDriveError(f"image_size {cfg.image_size} is too small; use 16 px or more")
+        self.config = cfg
+        self.render_mode = render_mode
+        self.town = load_town(cfg.town)
+        self.density = density_for(self.town, cfg.density)
+        self.weather = load_weather(cfg.weather)
+        self.camera = Camera(self.town, cfg.image_size, cfg.view_ahead, cfg.view_behind)
+        self._render_camera = (Camera(self.town, cfg.render_size, cfg.view_ahead, cfg.view_behind)
+                               if render_mode else None)
+        self.map = town_map(self.town)
+        self.observation_space = gym.spaces.Dict({
+            "image": gym.spaces.Box(0, 255, (cfg.image_size, cfg.image_size, 3), np.uint8),
+            "speed": gym.spaces.Box(0.0, 100.0, (1,), np.float32),
+            "command": gym.spaces.Discrete(4),
+        })
+        self.action_space = gym.spaces.Box(np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32))
+        self.dt = sumo.STEP_LENGTH
+        self._live = False
+
+    # ----------------------------------------------------------------------------------- episode start
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """Start an episode. ``options``: ``route`` (a Route, or a dict with ``edges`` and optional
+        ``start_pos`` / ``goal_pos`` [m]), ``weather`` (name), ``start_offset`` ((lateral [m, left
+        positive], heading [rad], speed [m/s]) added to the start pose: a perturbed start)."""
+        super().reset(seed=seed)
+        options = dict(options or {})
+        unknown = set(options) - {"route", "weather", "start_offset"}
+        if unknown:
+            raise UrbanDriveError(f"unknown reset option(s) {sorted(unknown)}; valid: route, weather, start_offset")
+        rng = self.np_random
+        self.weather = load_weather(options.get("weather", self.config.weather))
+        seeds = rng.integers(0, 2**31 - 1, size=3)
+        self._image_rng = np.random.default_rng(int(seeds[1]))
+        self._render_rng = np.random.default_rng(int(seeds[2]))
+        sumo.start(self, self.town.net_file, int(seeds[0]))
+        self._live = True
+        self.traffic = Traffic(self.town, self.density, rng, self.config.jaywalk_share)
+        self.traffic.populate()
+        self.route = self._route(options.get("route"), rng)
+        for _ in range(round(self.config.warmup_s / self.dt)):
+            libsumo.simulationStep()
+            self.traffic.after_step()
+        lat, dh, v0 = options.get("start_offset", (0.0, 0.0, 0.0))
+        s0 = self.route.start_s
+        h0 = self.route.heading_at(s0)
+        p0 = self.route.point_at(s0) + lat * np.array([-np.sin(h0), np.cos(h0)])
+        self.traffic.remove_near(p0, 15.0)
+        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", EGO_TYPE)
+        libsumo.vehicletype.setLength(EGO_TYPE, LENGTH)
+        libsumo.vehicletype.setWidth(EGO_TYPE, WIDTH)
+        libsumo.route.add("ego_route", self.route.edges)
+        libsumo.vehicle.add(EGO, "ego_route", typeID=EGO_TYPE, departPos=str(s0), departSpeed="0")
+        libsumo.vehicle.setSpeedMode(EGO, 0)
+        libsumo.vehicle.setLaneChangeMode(EGO, 0)
+        self.car = EgoCar(p0, h0 + dh, v0, friction=self.weather.friction)
+        self._place_ego()
+        libsumo.simulationStep()
+        self.traffic.after_step()
+        r = self.config.sense_radius
+        libsumo.vehicle.subscribeContext(EGO, tc.CMD_GET_VEHICLE_VARIABLE, r,
+                                         [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED])
+        libsumo.vehicle.subscribeContext(EGO, tc.CMD_GET_PERSON_VARIABLE, r,
+                                         [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED])
+        libsumo.simulationStep()
+        self.traffic.after_step()
+        self.t = 0.0  # [s] since the ego started
+        self.timeout = self.route.length / TIMEOUT_SPEED + TIMEOUT_EXTRA  # [s]
+        self.s, self.lateral = self.route.project(self.car.position, s0)
+        self.max_s = self.s
+        self.distance = 0.0  # [m] driven
+        self.counts = {"collision_vehicle": 0, "collision_pedestrian": 0, "collision_other": 0,
+                       "red_light": 0}
+        self.failure = ""
+        self.success = False
+        self._tls_cache: dict[str, str] = {}
+        self._route_links = {self.town.car_lane(self.route.edges[i]): (j.tls, j.link)
+                             for i, j in enumerate(self.route.junctions) if j.tls}
+        self._sense()
+        return self._observe(), self._info()
+
+    def _route(self, spec, rng: np.random.Generator) -> Route:
+        if spec is None:
+            return random_route(self.town, rng, self.config.min_route, self.config.max_route)
+        if isinstance(spec, Route):
+            return spec
+        if isinstance(spec, dict) and "edges" in spec:
+            return build_route(self.town, spec["edges"], spec.get("start_pos", 5.0), spec.get("goal_pos"))
+        raise UrbanDriveError("reset option 'route' must be a Route or a dict with 'edges'")
+
+    # ------------------------------------------------------------------------------------ stepping
+    def step(self, action):
+        if not self._live:
+            raise UrbanDriveError("step() before reset(): call env.reset() first")
+        steer, throttle, brake = self._check_action(action)
+        self.car.apply(steer, throttle, brake, self.dt)
+        self._place_ego()
+        libsumo.simulationStep()
+        self.traffic.after_step()
+        self._tls_cache = {}
+        self.t += self.dt
+        self.distance += self.car.speed * self.dt
+        prev_s = self.s
+        self.s, self.lateral = self.route.project(self.car.position, self.s)
+        self.max_s = max(self.max_s, self.s)
+        for j in self.route.junctions:  # a red light is counted when the ego's centre crosses its stop line
+            if j.tls and prev_s < j.s_enter <= self.s and self._signal_state(j.tls, j.link) == "r":
+                self.counts["red_light"] += 1
+        self._sense()
+        corners = self.car.corners()
+        hit = ""
+        if infractions.boxes_overlap(corners, self._vehicle_corners).any():
+            hit = "collision_vehicle"
+        elif infractions.pedestrians_hit(self.car.position, self.car.heading, LENGTH, WIDTH,
+                                         self._peds[:, :2]).any():
+            hit = "collision_pedestrian"
+        elif infractions.off_road(self.map, corners):
+            hit = "collision_other"
+        if hit:
+            self.counts[hit] += 1
+            self.failure = hit
+        self.success = not hit and float(np.hypot(*(self.car.position - self.route.goal))) <= GOAL_RADIUS
+        terminated = bool(hit) or self.success
+        truncated = not terminated and self.t >= self.timeout
+        if truncated:
+            self.failure = "timeout"
+        return self._observe(), float(self.s - prev_s), terminated, truncated, self._info()
+
+    def _check_action(self, action) -> tuple[float, float, float]:
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        if a.shape != (3,):
+            raise UrbanDriveError(f"action must be [steer, throttle, brake], got shape {np.shape(action)}")
+        if not np.all(np.isfinite(a)):
+            raise UrbanDriveError(f"action {a.tolist()} contains NaN or inf; the driver produced invalid "
+                                  "controls")
+        low, high = self.action_space.low, self.action_space.high
+        if np.any(a < low - 1e-5) or np.any(a > high + 1e-5):
+            raise UrbanDriveError(f"action {a.tolist()} is out of range: steer in [-1, 1], throttle and "
+                                  "brake in [0, 1]")
+        a = np.clip(a, low, high)
+        return float(a[0]), float(a[1]), float(a[2])
+
+    def _place_ego(self) -> None:
+        # SUMO positions vehicles by the front bumper and measures angles in degrees clockwise from north
+        h = self.car.heading
+        front = self.car.position + LENGTH / 2 * np.array([np.cos(h), np.sin(h)])
+        libsumo.vehicle.moveToXY(EGO, "", -1, float(front[0]), float(front[1]),
+                                 float(90.0 - np.degrees(h)), 3)  # keepRoute 3: on the route, exact place
+
+    def _sense(self) -> None:
+        # one context subscription per domain, but libsumo returns both in the ego's result dict
+        vehicles, walkers = [], []
+        for oid, v in libsumo.vehicle.getContextSubscriptionResults(EGO).items():
+            h = np.radians(90.0 - v[tc.VAR_ANGLE])
+            (x, y), speed = v[tc.VAR_POSITION], v[tc.VAR_SPEED]
+            if oid.startswith(PED_PREFIX):
+                walkers.append((x, y, speed * np.cos(h), speed * np.sin(h)))
+            elif oid != EGO:  # SUMO gives the front bumper: move to the centre
+                vehicles.append((x - NPC_LENGTH / 2 * np.cos(h), y - NPC_LENGTH / 2 * np.sin(h), h, speed,
+                                 NPC_LENGTH, NPC_WIDTH))
+        self._vehicles = np.array(vehicles, dtype=np.float64).reshape(-1, 6)
+        self._vehicle_corners = np.array([box_corners(r[:2], r[2], r[4], r[5]) for r in self._vehicles]
+                                         ).reshape(-1, 4, 2)
+        peds = np.array(walkers, dtype=np.float64).reshape(-1, 4)
+        jay = self.traffic.jaywalkers
+        if jay.count:
+            near = np.hypot(*(jay.pos - self.car.position).T) < self.config.sense_radius
+            peds = np.concatenate([peds, np.hstack([jay.pos, jay.velocities()])[near]])
+        self._peds = peds
+
+    def _signal_state(self, tls: str, link: int) -> str:
+        if tls not in self._tls_cache:
+            self._tls_cache[tls] = libsumo.trafficlight.getRedYellowGreenState(tls)
+        return signal_class(self._tls_cache[tls][link])
+
+    # -------------------------------------------------------------------------------- observations
+    def _next_signal(self) -> Signal | None:
+        for j in self.route.junctions:
+            if j.tls and j.s_enter > self.s:
+                return Signal(self._signal_state(j.tls, j.link), j.s_enter - self.s)
+        return None
+
+    def world_view(self) -> WorldView:
+        """The privileged state of the current step (see ``urbandrive.env.world``)."""
+        return WorldView(
+            ego_position=self.car.position.copy(), ego_heading=self.car.heading, ego_speed=self.car.speed,
+            ego_length=LENGTH, ego_width=WIDTH, max_steer=MAX_STEER, friction=self.weather.friction,
+            route=self.route, route_s=self.s, lateral_offset=self.lateral,
+            vehicles=self._vehicles.copy(), pedestrians=self._peds.copy(), signal=self._next_signal(),
+            dt=self.dt, town_map=self.map)
+
+    def _frame(self, camera: Camera, rng: np.random.Generator) -> np.ndarray:
+        pos = self.car.position
+        bars = []
+        for bar in camera.bars_in_view(pos):
+            tls, link = self._route_links.get(bar.lane, (bar.tls, bar.link))
+            bars.append((bar, self._signal_state(tls, link)))
+        return camera.render(pos=pos, heading=self.car.heading,
+                             corners={"ego": self.car.corners(), "vehicles": self._vehicle_corners},
+                             pedestrians=self._peds[:, :2], bars=bars, weather=self.weather, rng=rng)
+
+    def _observe(self) -> dict:
+        return {"image": self._frame(self.camera, self._image_rng),
+                "speed": np.array([self.car.speed], dtype=np.float32),
+                "command": int(self.route.command_at(self.s))}
+
+    def _info(self) -> dict:
+        return {
+            **self.counts,
+            "t": self.t, "success": self.success, "failure": self.failure,
+            "route_completion": float(np.clip((self.max_s - self.route.start_s) / self.route.length, 0, 1)),
+            "route_length": self.route.length, "distance": self.distance, "timeout": self.timeout,
+            "speed": self.car.speed, "lateral_offset": self.lateral,
+            "x": float(self.car.position[0]), "y": float(self.car.position[1]),
+            "town": self.town.name, "weather": self.weather.name,
+        }
+
+    def render(self):
+        if self.render_mode != "rgb_array" or not self._live:
+            return None
+        return self._frame(self._render_camera, self._render_rng)
+
+    def close(self):
+        if self._live:
+            sumo.close(self)
+            self._live = False

@@ -1,0 +1,46 @@
+"""Geometric infraction checks for the ego (SUMO does not report collisions of moved vehicles,
+SUMO issues 6327 / 10952): vehicle boxes, pedestrian discs, and the drivable area of the town map."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from urbandrive.env.camera import OFFROAD, SIDEWALK, TownMap
+
+PEDESTRIAN_RADIUS = 0.3  # [m]
+CURB_TOLERANCE = 0.25  # [m] the ego's footprint is shrunk by this before the off-road test
+
+
+def boxes_overlap(ego: np.ndarray, others: np.ndarray) -> np.ndarray:
+    """Separating-axis test of one (4, 2) box against (N, 4, 2) boxes -> (N,) bool."""
+    if not len(others):
+        return np.zeros(0, dtype=bool)
+    e_axes = np.stack([ego[1] - ego[0], ego[3] - ego[0]])  # (2, 2)
+    o_axes = np.stack([others[:, 1] - others[:, 0], others[:, 3] - others[:, 0]], axis=1)  # (N, 2, 2)
+    axes = np.concatenate([np.broadcast_to(e_axes, o_axes.shape), o_axes], axis=1)  # (N, 4, 2)
+    pe = np.einsum("nad,kd->nak", axes, ego)  # (N, 4 axes, 4 corners)
+    po = np.einsum("nad,nkd->nak", axes, others)
+    separated = (pe.max(-1) < po.min(-1)) | (po.max(-1) < pe.min(-1))
+    return ~separated.any(axis=1)
+
+
+def pedestrians_hit(ego_pos: np.ndarray, heading: float, length: float, width: float,
+                    pedestrians: np.ndarray) -> np.ndarray:
+    """Which pedestrian discs (centres (M, 2) [m]) touch the ego's box -> (M,) bool."""
+    if not len(pedestrians):
+        return np.zeros(0, dtype=bool)
+    c, s = np.cos(heading), np.sin(heading)
+    d = pedestrians - ego_pos
+    fwd = np.abs(d[:, 0] * c + d[:, 1] * s) - length / 2
+    lat = np.abs(-d[:, 0] * s + d[:, 1] * c) - width / 2
+    gap = np.hypot(np.maximum(fwd, 0), np.maximum(lat, 0))
+    return gap < PEDESTRIAN_RADIUS
+
+
+def off_road(tmap: TownMap, corners: np.ndarray) -> bool:
+    """True when a corner of the (shrunk) ego footprint is on a sidewalk or off the road."""
+    centre = corners.mean(axis=0)
+    d = corners - centre
+    shrunk = corners - d / (np.linalg.norm(d, axis=1, keepdims=True) + 1e-9) * CURB_TOLERANCE
+    cls = tmap.class_at(shrunk)
+    return bool(np.any((cls == OFFROAD) | (cls == SIDEWALK)))

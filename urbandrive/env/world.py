@@ -1,0 +1,59 @@
+"""The privileged, read-only world view an expert reads (never the learner).
+
+Built by the env after every step from SUMO's context subscriptions and the ego's own state. Arrays
+are copies: changing them changes nothing in the simulation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from urbandrive.env.camera import CROSSING, MARKING, ROAD, TownMap
+from urbandrive.env.route import Route
+
+#: Columns of ``WorldView.vehicles``.
+VEHICLE_COLUMNS = ("x", "y", "heading", "speed", "length", "width")  # [m, m, rad, m/s, m, m]
+#: Columns of ``WorldView.pedestrians``.
+PEDESTRIAN_COLUMNS = ("x", "y", "vx", "vy")  # [m, m, m/s, m/s]
+
+
+@dataclass(frozen=True)
+class Signal:
+    """The next traffic light on the ego's route."""
+
+    state: str  # "r", "y" or "g" (SUMO's "G"/"g" both map to "g")
+    distance: float  # [m] along the route from the ego's centre to the stop line
+
+
+@dataclass(frozen=True)
+class WorldView:
+    """Everything an expert may know at one step, in SUMO's x/y frame [m]."""
+
+    ego_position: np.ndarray  # (2,) centre of the ego [m]
+    ego_heading: float  # [rad], counter-clockwise from +x
+    ego_speed: float  # [m/s]
+    ego_length: float  # [m]
+    ego_width: float  # [m]
+    max_steer: float  # [rad] front-wheel angle at steer = 1
+    friction: float  # the weather's road grip (scales braking)
+    route: Route  # the whole start -> goal route
+    route_s: float  # [m] the ego's progress along ``route.s``
+    lateral_offset: float  # [m] from the route's centre-line, left positive
+    vehicles: np.ndarray  # (N, 6) nearby NPC vehicles, VEHICLE_COLUMNS, centre positions
+    pedestrians: np.ndarray  # (M, 4) nearby pedestrians (walkers and jaywalkers), PEDESTRIAN_COLUMNS
+    signal: Signal | None  # next traffic light on the route, None if none ahead
+    dt: float  # [s] control period
+    town_map: TownMap  # the static layout: road, sidewalk, crossings
+
+    def on_road(self, xy: np.ndarray) -> np.ndarray:
+        """(...,) bool: is each point of ``xy`` (..., 2) [m] where cars drive (road or crossing)."""
+        cls = self.town_map.class_at(xy)
+        return (cls == ROAD) | (cls == CROSSING) | (cls == MARKING)
+
+    def route_ahead(self, distance: float, step: float = 1.0) -> np.ndarray:
+        """(k, 2) centre-line points from the ego's progress to ``distance`` [m] ahead."""
+        s = np.arange(self.route_s, min(self.route_s + distance, self.route.s[-1]), step)
+        return np.stack([np.interp(s, self.route.s, self.route.points[:, 0]),
+                         np.interp(s, self.route.s, self.route.points[:, 1])], axis=1)

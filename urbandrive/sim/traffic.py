@@ -1,0 +1,145 @@
+"""NPC traffic: vehicles and pedestrians on random routes, counts held constant by respawning.
+
+All randomness comes from the injected ``np.random.Generator``; SUMO's own randomness from its seed.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass
+
+import libsumo
+import numpy as np
+
+from urbandrive.errors import UrbanDriveError
+from urbandrive.paths import SCENARIOS
+from urbandrive.sim.jaywalkers import Jaywalkers
+from urbandrive.sim.town import Town
+
+DENSITIES = ("empty", "regular", "dense")
+NPC_TYPE = "npc_car"
+VEH_PREFIX, PED_PREFIX = "veh", "ped"  # ids of NPC vehicles and walkers
+MIN_TRIP = 150.0  # [m] shortest NPC trip
+
+
+@dataclass(frozen=True)
+class Density:
+    """How many NPCs a town holds at every moment of an episode."""
+
+    vehicles: int
+    pedestrians: int  # walkers on sidewalks and crossings plus jaywalkers
+
+
+def density_for(town: Town, name: str) -> Density:
+    """The preset ``name`` for ``town`` (``scenarios/traffic.toml``; other towns scale town01's)."""
+    if name not in DENSITIES:
+        raise UrbanDriveError(f"unknown density {name!r}; choose one of {', '.join(DENSITIES)}")
+    table = tomllib.loads((SCENARIOS / "traffic.toml").read_text())
+    if town.name in table:
+        vehicles, walkers = table[town.name][name]
+        return Density(vehicles, walkers)
+    from urbandrive.sim.town import load_town  # a scaled copy of the training town's preset
+
+    scale = town.road_length / load_town("town01").road_length
+    vehicles, walkers = table["town01"][name]
+    return Density(round(vehicles * scale), round(walkers * scale))
+
+
+class Traffic:
+    """Spawns and respawns the NPCs of one episode inside the running libsumo simulation."""
+
+    def __init__(self, town: Town, density: Density, rng: np.random.Generator, jaywalk_share: float):
+        if not 0.0 <= jaywalk_share <= 1.0:
+            raise UrbanDriveError(f"jaywalk_share must be in [0, 1], got {jaywalk_share}")
+        self.town = town
+        self.density = density
+        self.rng = rng
+        n_jay = round(density.pedestrians * jaywalk_share)
+        self.n_walkers = density.pedestrians - n_jay
+        self.jaywalkers = Jaywalkers(town, n_jay, rng)
+        self._next_id = 0
+        self._vehicles: set[str] = set()
+        self._walkers: set[str] = set()
+
+    def _new_id(self, prefix: str) -> str:
+        self._next_id += 1
+        return f"{prefix}{self._next_id}"
+
+    def _spawn_vehicle(self, depart_pos: str) -> None:
+        edges = self.town.road_edges
+        for _ in range(50):
+            a, b = edges[self.rng.integers(len(edges))], edges[self.rng.integers(len(edges))]
+            route = libsumo.simulation.findRoute(a, b)
+            if route.edges and route.length >= MIN_TRIP:
+                break
+        else:
+            raise UrbanDriveError(f"town {self.town.name}: no car route of {MIN_TRIP} m found; "
+                                  "is the road network connected?")
+        vid = self._new_id(VEH_PREFIX)
+        libsumo.route.add(vid, route.edges)
+        libsumo.vehicle.add(vid, vid, typeID=NPC_TYPE, departPos=depart_pos, departLane="best",
+                            departSpeed="0")
+        self._vehicles.add(vid)
+
+    def _spawn_walker(self) -> None:
+        edges = self.town.walk_edges
+        for _ in range(50):
+            a, b = edges[self.rng.integers(len(edges))], edges[self.rng.integers(len(edges))]
+            stages = libsumo.simulation.findIntermodalRoute(a, b, modes="")
+            if stages and sum(s.length for s in stages) >= 50.0:
+                break
+        else:
+            return  # a town whose sidewalks do not connect gets fewer walkers, not an endless loop
+        pid = self._new_id(PED_PREFIX)
+        pos = float(self.rng.uniform(0.0, self.town.net.getEdge(a).getLength()))
+        libsumo.person.add(pid, a, pos)
+        for stage in stages:
+            libsumo.person.appendStage(pid, stage)
+        self._walkers.add(pid)
+
+    def populate(self) -> None:
+        """Add every NPC of the preset at random places (called right after SUMO starts)."""
+        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", NPC_TYPE)
+        libsumo.vehicletype.setLength(NPC_TYPE, 4.5)  # [m]
+        libsumo.vehicletype.setWidth(NPC_TYPE, 1.8)  # [m]
+        libsumo.vehicletype.setImperfection(NPC_TYPE, 0.3)
+        for _ in range(self.density.vehicles):
+            self._spawn_vehicle("random_free")
+        for _ in range(self.n_walkers):
+            self._spawn_walker()
+
+    def after_step(self, vehicles_near: np.ndarray | None = None) -> None:
+        """Respawn the NPCs that arrived during the last SUMO step; move the jaywalkers."""
+        for vid in libsumo.simulation.getArrivedIDList():
+            if vid in self._vehicles:
+                self._vehicles.discard(vid)
+                self._spawn_vehicle("random_free")
+        for pid in libsumo.simulation.getArrivedPersonIDList():
+            if pid in self._walkers:
+                self._walkers.discard(pid)
+                self._spawn_walker()
+        self.jaywalkers.step()
+
+    def remove_near(self, point: np.ndarray, radius: float) -> int:
+        """Take out (and respawn elsewhere) NPC vehicles within ``radius`` [m] of ``point``: clears the ego's start."""
+        removed = 0
+        for vid in sorted(self._vehicles):
+            try:
+                x, y = libsumo.vehicle.getPosition(vid)
+            except libsumo.TraCIException:
+                continue  # not yet inserted
+            if (x - point[0]) ** 2 + (y - point[1]) ** 2 < radius ** 2:
+                libsumo.vehicle.remove(vid)
+                self._vehicles.discard(vid)
+                removed += 1
+        for _ in range(removed):
+            self._spawn_vehicle("random_free")
+        return removed
+
+    def vehicle_count(self) -> int:
+        """NPC vehicles in the episode, inserted or waiting for a free spot."""
+        return len(self._vehicles)
+
+    def walker_count(self) -> int:
+        """Pedestrians in the episode (SUMO walkers plus jaywalkers)."""
+        return len(self._walkers) + self.jaywalkers.count
