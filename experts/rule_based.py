@@ -24,7 +24,7 @@ class ExpertConfig:
     """Tuning of the rule-based expert (all distances [m], speeds [m/s], accelerations [m/s^2])."""
 
     cruise_speed: float = 7.0  # ~25 km/h, CARLA-expert-like urban pace
-    lateral_accel: float = 2.0  # max lateral acceleration through turns
+    lateral_accel: float = 1.5  # max lateral acceleration through turns
     comfort_decel: float = 3.0  # planned deceleration on dry road (scaled by friction)
     lookahead_min: float = 2.5  # pure pursuit lookahead at standstill (short: cuts turns less)
     lookahead_time: float = 0.4  # [s] ... plus speed x this
@@ -34,7 +34,8 @@ class ExpertConfig:
     pedestrian_gap: float = 3.5  # gap kept to a pedestrian in the path
     vehicle_margin: float = 0.4  # lateral clearance to vehicles beyond half widths
     pedestrian_margin: float = 0.9  # lateral clearance to pedestrians beyond the ego's half width
-    horizon: tuple[float, ...] = (0.0, 0.5, 1.0, 1.5, 2.0, 3.0)  # [s] times agents are predicted at
+    horizon: tuple[float, ...] = (0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0)  # [s] times agents are predicted at
+    reach_accel: float = 1.5  # [m/s^2] how fast the ego could close in on a predicted conflict
     scan: float = 35.0  # how far along the route obstacles are looked for
     speed_gain: float = 1.5  # [1/s] acceleration per m/s of speed error
 
@@ -47,9 +48,8 @@ class RuleBasedExpert:
 
     def act(self, view: WorldView) -> np.ndarray:
         steer, heading_error = self._steer(view)
-        stop_speed, stop_accel = self._stop_decel(view, self._stops(view))
-        target = min(self._target_speed(view, heading_error), stop_speed)
-        throttle, brake = self._pedals(view, target, stop_accel)
+        target, accel_cap = self._longitudinal(view, heading_error)
+        throttle, brake = self._pedals(view, target, accel_cap)
         return np.array([steer, throttle, brake], dtype=np.float32)
 
     # ---------------------------------------------------------------------------------- lateral
@@ -73,35 +73,41 @@ class RuleBasedExpert:
         return float(np.clip(-delta / view.max_steer, -1.0, 1.0)), alpha
 
     # ---------------------------------------------------------------------------- longitudinal
-    def _target_speed(self, view: WorldView, heading_error: float) -> float:
+    def _longitudinal(self, view: WorldView, heading_error: float) -> tuple[float, float]:
+        """(target speed [m/s], acceleration cap [m/s^2]) from every speed limit ahead.
+
+        A limit is a speed v_lim to be reached by a distance d ahead (curves: v^2 kappa <=
+        lateral_accel; stops: v_lim = 0). The target is the fastest speed from which all limits can
+        be met with comfortable braking; the cap is the deceleration the tightest limit needs now.
+        """
         cfg = self.config
         decel = cfg.comfort_decel * view.friction
+        v = view.ego_speed
         target = cfg.cruise_speed
-        # curvature ahead: v^2 * kappa <= lateral_accel, reachable by comfortable braking
-        route = view.route
-        s_ahead = np.arange(view.route_s, min(view.route_s + 30.0, route.s[-1] - 1.0), 1.0)
-        if len(s_ahead) > 3:
-            h = np.unwrap([route.heading_at(x) for x in s_ahead])
-            kappa = np.abs(np.gradient(h, s_ahead)) + 1e-6
-            v_curve = np.sqrt(cfg.lateral_accel / kappa)
-            target = min(target, float(np.min(np.sqrt(v_curve ** 2 + 2 * decel * (s_ahead - view.route_s)))))
         # off the line or pointing the wrong way: slow down while correcting
         target = min(target, max(2.0, cfg.cruise_speed * (1.0 - abs(heading_error) / (np.pi / 2))))
         if abs(view.lateral_offset) > 1.5:
             target = min(target, 3.0)
-        return target
-
-    def _stop_decel(self, view: WorldView, gaps: list[float]) -> tuple[float, float]:
-        """(target speed, acceleration cap [m/s^2]) that stop the car within the nearest gap."""
-        decel = self.config.comfort_decel * view.friction
-        if not gaps:
-            return np.inf, np.inf
-        gap = min(gaps)
-        v = view.ego_speed
-        target = float(np.sqrt(2.0 * decel * max(gap, 0.0)))
-        if gap <= 0.2:
+        pts = view.route_ahead(30.0, step=1.0)
+        dists, limits = [], []
+        if len(pts) > 4:
+            seg = np.diff(pts, axis=0)
+            heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+            kappa = np.abs(np.gradient(heading)) + 1e-6  # [1/m], points are 1 m apart
+            dists.append(np.arange(len(kappa), dtype=np.float64) - view.ego_length / 2)
+            limits.append(np.sqrt(cfg.lateral_accel / kappa))
+        stops = self._stops(view)
+        if stops:
+            dists.append(np.asarray(stops))
+            limits.append(np.zeros(len(stops)))
+        if not dists:
+            return target, np.inf
+        d, lim = np.maximum(np.concatenate(dists), 0.0), np.concatenate(limits)
+        target = min(target, float(np.min(np.sqrt(lim ** 2 + 2.0 * decel * d))))
+        if stops and min(stops) <= 0.2:
             return 0.0, -np.inf
-        need = v * v / (2.0 * gap)  # [m/s^2] to stop exactly at the gap
+        need = (v * v - lim ** 2) / (2.0 * np.maximum(d, 0.1))  # [m/s^2] of braking each limit needs
+        need = float(np.max(need))
         return target, (-need if need > 0.5 * decel else np.inf)
 
     def _stops(self, view: WorldView) -> list[float]:
@@ -117,6 +123,9 @@ class RuleBasedExpert:
             # red: stop (the centre has not crossed the line yet); yellow: stop if braking still can
             if sig.state == "r" or (sig.state == "y" and to_line > 1.5 * hard):
                 out.append(to_line - cfg.stop_margin)
+        ahead = [j for j in view.route.junctions if j.s_enter - front > view.route_s - 0.5]
+        if view.must_yield and ahead:  # a minor link with a foe coming: wait at the line (SUMO's own
+            out.append(ahead[0].s_enter - view.route_s - front - cfg.stop_margin)  # foes ignore a moved ego)
         path = view.route_ahead(cfg.scan, step=1.0)
         if len(path) < 2:
             return out
@@ -124,11 +133,15 @@ class RuleBasedExpert:
         # inside a junction the car is committed: predictions no longer hold it back, only what is
         # in its way now (stopping there would block the junction for everyone)
         committed = any(j.s_enter - front <= view.route_s <= j.s_exit for j in view.route.junctions)
-        horizon = self.config.horizon[:2] if committed else self.config.horizon
-        for agents, margin, gap in ((self._vehicle_points(view, horizon), view.ego_width / 2 + cfg.vehicle_margin,
-                                     cfg.vehicle_gap),
-                                    (self._pedestrian_points(view, horizon), view.ego_width / 2 + cfg.pedestrian_margin,
-                                     cfg.pedestrian_gap)):
+        veh_horizon = cfg.horizon[:1] if committed else cfg.horizon
+        # before a junction, its whole span up to the exit crossing must stay clear of people while
+        # the car crosses it: once in, it must not wait there (SUMO's cars do not avoid a moved ego)
+        span = ahead[0].s_exit - view.route_s + 3.0 if ahead and not committed else -np.inf
+        for agents, margin, gap, clear in ((self._vehicle_points(view, veh_horizon),
+                                            view.ego_width / 2 + cfg.vehicle_margin, cfg.vehicle_gap, -np.inf),
+                                           (self._pedestrian_points(view, cfg.horizon),
+                                            view.ego_width / 2 + cfg.pedestrian_margin, cfg.pedestrian_gap,
+                                            span)):
             pts, times, extra = agents
             if not len(pts):
                 continue
@@ -137,10 +150,15 @@ class RuleBasedExpert:
             lat = np.sqrt(d2[np.arange(len(pts)), k])
             arc = arcs[k]
             # in the corridor, ahead of the front bumper, and there by the time the ego could be
-            hit = (lat < margin + extra) & (arc > front - 0.5) & (arc <= front + v * times + 6.0)
+            reach = np.minimum(v * times + 0.5 * cfg.reach_accel * times ** 2, cfg.cruise_speed * times)
+            hit = (lat < margin + extra) & (arc > front - 0.5) & ((arc <= front + reach + 5.0) | (arc <= clear))
             hit &= k < len(path) - 1  # the nearest point is the path's end: the agent is beyond the scan
             if hit.any():
-                out.append(float(np.min(arc[hit])) - front - gap)
+                first = float(np.min(arc[hit]))
+                if first <= clear:  # wait at the stop line, not in the junction
+                    out.append(ahead[0].s_enter - view.route_s - front - cfg.stop_margin)
+                else:
+                    out.append(first - front - gap)
         return out
 
     def _vehicle_points(self, view: WorldView, horizon: tuple[float, ...]
@@ -170,11 +188,11 @@ class RuleBasedExpert:
         keep = view.on_road(pts)  # people on the sidewalk are no obstacle, people on the road are
         return pts[keep], times[keep], np.full(int(keep.sum()), 0.3)
 
-    def _pedals(self, view: WorldView, target: float, stop_accel: float) -> tuple[float, float]:
+    def _pedals(self, view: WorldView, target: float, accel_cap: float) -> tuple[float, float]:
         v = view.ego_speed
         if target < 0.3 and v < 0.5:
             return 0.0, 1.0  # hold the car
-        a = min(self.config.speed_gain * (target - v), stop_accel)
+        a = min(self.config.speed_gain * (target - v), accel_cap)
         if a >= -ego_model.ROLLING:
             room = ego_model.MAX_ACCEL * max(0.05, 1.0 - v / ego_model.TOP_SPEED)
             return float(np.clip((a + ego_model.ROLLING) / room, 0.0, 1.0)), 0.0

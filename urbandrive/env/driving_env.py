@@ -36,6 +36,9 @@ GOAL_RADIUS = 2.0  # [m] NoCrash success
 TIMEOUT_SPEED = 5.0 / 3.6  # [m/s] NoCrash: route length at 5 km/h ...
 TIMEOUT_EXTRA = 20.0  # [s] ... plus 20 s
 NPC_LENGTH, NPC_WIDTH = 4.5, 1.8  # [m] matches urbandrive.sim.traffic's NPC type
+# SUMO's walkers do not see the ego: they walk through a car that stands on a crossing. Such contacts
+# are the simulator's, not the driver's, so a pedestrian collision needs the ego to be moving.
+STANDING = 0.2  # [m/s]
 FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout")
 
 
@@ -178,11 +181,12 @@ class UrbanDriveEnv(gym.Env):
                 self.counts["red_light"] += 1
         self._sense()
         corners = self.car.corners()
+        self.traffic.yield_to_ego(self._vehicle_ids, self._vehicles, corners)
         hit = ""
         if infractions.boxes_overlap(corners, self._vehicle_corners).any():
             hit = "collision_vehicle"
-        elif infractions.pedestrians_hit(self.car.position, self.car.heading, LENGTH, WIDTH,
-                                         self._peds[:, :2]).any():
+        elif self.car.speed > STANDING and infractions.pedestrians_hit(
+                self.car.position, self.car.heading, LENGTH, WIDTH, self._peds[:, :2]).any():
             hit = "collision_pedestrian"
         elif infractions.off_road(self.map, corners):
             hit = "collision_other"
@@ -219,18 +223,20 @@ class UrbanDriveEnv(gym.Env):
 
     def _sense(self) -> None:
         # one context subscription per domain, but libsumo returns both in the ego's result dict
-        vehicles, walkers = [], []
+        vehicles, walkers, ids = [], [], []
         for oid, v in libsumo.vehicle.getContextSubscriptionResults(EGO).items():
             h = np.radians(90.0 - v[tc.VAR_ANGLE])
             (x, y), speed = v[tc.VAR_POSITION], v[tc.VAR_SPEED]
             if oid.startswith(PED_PREFIX):
                 walkers.append((x, y, speed * np.cos(h), speed * np.sin(h)))
             elif oid != EGO:  # SUMO gives the front bumper: move to the centre
+                ids.append(oid)
                 vehicles.append((x - NPC_LENGTH / 2 * np.cos(h), y - NPC_LENGTH / 2 * np.sin(h), h, speed,
                                  NPC_LENGTH, NPC_WIDTH))
         self._vehicles = np.array(vehicles, dtype=np.float64).reshape(-1, 6)
         self._vehicle_corners = np.array([box_corners(r[:2], r[2], r[4], r[5]) for r in self._vehicles]
                                          ).reshape(-1, 4, 2)
+        self._vehicle_ids = ids
         peds = np.array(walkers, dtype=np.float64).reshape(-1, 4)
         jay = self.traffic.jaywalkers
         if jay.count:
@@ -250,6 +256,11 @@ class UrbanDriveEnv(gym.Env):
                 return Signal(self._signal_state(j.tls, j.link), j.s_enter - self.s)
         return None
 
+    def _must_yield(self) -> bool:
+        # (lane, has_priority, is_open, has_foe, via, state, direction, length), libsumo's order
+        links = libsumo.vehicle.getNextLinks(EGO)
+        return bool(links) and not links[0][1] and bool(links[0][3])
+
     def world_view(self) -> WorldView:
         """The privileged state of the current step (see ``urbandrive.env.world``)."""
         return WorldView(
@@ -257,6 +268,7 @@ class UrbanDriveEnv(gym.Env):
             ego_length=LENGTH, ego_width=WIDTH, max_steer=MAX_STEER, friction=self.weather.friction,
             route=self.route, route_s=self.s, lateral_offset=self.lateral,
             vehicles=self._vehicles.copy(), pedestrians=self._peds.copy(), signal=self._next_signal(),
+            must_yield=self._must_yield(),
             dt=self.dt, town_map=self.map)
 
     def _frame(self, camera: Camera, rng: np.random.Generator) -> np.ndarray:

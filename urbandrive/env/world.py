@@ -44,6 +44,7 @@ class WorldView:
     vehicles: np.ndarray  # (N, 6) nearby NPC vehicles, VEHICLE_COLUMNS, centre positions
     pedestrians: np.ndarray  # (M, 4) nearby pedestrians (walkers and jaywalkers), PEDESTRIAN_COLUMNS
     signal: Signal | None  # next traffic light on the route, None if none ahead
+    must_yield: bool  # SUMO: the ego's next link is not a priority one and a foe is approaching it
     dt: float  # [s] control period
     town_map: TownMap  # the static layout: road, sidewalk, crossings
 

@@ -20,6 +20,9 @@ DENSITIES = ("empty", "regular", "dense")
 NPC_TYPE = "npc_car"
 VEH_PREFIX, PED_PREFIX = "veh", "ped"  # ids of NPC vehicles and walkers
 MIN_TRIP = 150.0  # [m] shortest NPC trip
+YIELD_GAP = 2.0  # [m] an NPC keeps this much room in front of the ego ...
+YIELD_TIME = 1.0  # [s] ... plus its speed times this
+YIELD_DECEL = 6.0  # [m/s^2] how hard it brakes for the ego
 
 
 @dataclass(frozen=True)
@@ -60,6 +63,7 @@ class Traffic:
         self._next_id = 0
         self._vehicles: set[str] = set()
         self._walkers: set[str] = set()
+        self._braking: set[str] = set()
 
     def _new_id(self, prefix: str) -> str:
         self._next_id += 1
@@ -119,6 +123,26 @@ class Traffic:
                 self._walkers.discard(pid)
                 self._spawn_walker()
         self.jaywalkers.step()
+
+    def yield_to_ego(self, ids: list[str], vehicles: np.ndarray, ego: np.ndarray) -> None:
+        """Make NPCs about to drive into the ego's box brake (SUMO does not see a moved vehicle as a
+        foe inside junctions). ``vehicles`` (N, 6) rows of urbandrive.env.world.VEHICLE_COLUMNS for
+        ``ids``; ``ego`` its (4, 2) corners [m]. Braking NPCs are released once their way is clear."""
+        braking = set()
+        if len(vehicles):
+            c, s = np.cos(vehicles[:, 2]), np.sin(vehicles[:, 2])
+            rel = ego[None, :, :] - vehicles[:, None, :2]  # (N, 4, 2)
+            fwd = rel[..., 0] * c[:, None] + rel[..., 1] * s[:, None]
+            lat = -rel[..., 0] * s[:, None] + rel[..., 1] * c[:, None]
+            reach = vehicles[:, 4:5] / 2 + YIELD_GAP + vehicles[:, 3:4] * YIELD_TIME  # [m] ahead of centre
+            hit = (fwd > 0) & (fwd < reach) & (np.abs(lat) < vehicles[:, 5:6] / 2 + 0.3)
+            for i in np.flatnonzero(hit.any(axis=1)):
+                braking.add(ids[i])
+                libsumo.vehicle.setSpeed(ids[i], max(0.0, vehicles[i, 3] - YIELD_DECEL * 0.1))
+        for vid in self._braking - braking:
+            if vid in self._vehicles:
+                libsumo.vehicle.setSpeed(vid, -1)  # back to SUMO's own car-following
+        self._braking = braking
 
     def remove_near(self, point: np.ndarray, radius: float) -> int:
         """Take out (and respawn elsewhere) NPC vehicles within ``radius`` [m] of ``point``: clears the ego's start."""

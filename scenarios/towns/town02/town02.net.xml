@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T10:08:49.395582+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T10:33:00.626390+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -42,21 +42,6 @@
 
     <location netOffset="0.00,0.00" convBoundary="0.00,0.00,350.00,260.00" origBoundary="0.00,0.00,350.00,260.00" projParameter="!"/>
 
-    <edge id=":n00_0" function="internal">
-        <lane id=":n00_0_0" index="0" disallow="pedestrian" speed="7.10" length="10.97" shape="-1.60,5.20 -1.17,2.22 0.10,0.10 2.23,-1.17 5.20,-1.60"/>
-    </edge>
-    <edge id=":n00_1" function="internal">
-        <lane id=":n00_1_0" index="0" disallow="pedestrian" speed="5.37" length="5.81" shape="5.20,1.60 3.62,1.82 2.50,2.50 1.82,3.62 1.60,5.20"/>
-    </edge>
-    <edge id=":n00_c0" function="crossing" crossingEdges="n00ton01 n01ton00">
-        <lane id=":n00_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="3.20,3.20 -3.20,3.20" outlineShape="3.20,5.20 -3.20,5.20 -4.64,1.20 -4.91,2.02 -5.20,5.20 -3.20,5.20 -3.20,1.20 3.20,1.20 5.20,3.20 4.59,3.26 4.09,3.42 3.70,3.70 3.42,4.09 3.26,4.59"/>
-    </edge>
-    <edge id=":n00_w0" function="walkingarea">
-        <lane id=":n00_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.91" width="4.00" shape="5.20,-3.20 5.20,-5.20 2.02,-4.91 -0.58,-4.04 -2.60,-2.60 -4.04,-0.58 -4.91,2.02 -5.20,5.20 -3.20,5.20 -2.97,2.63 -2.27,0.53 -1.10,-1.10 0.53,-2.27 2.63,-2.97"/>
-    </edge>
-    <edge id=":n00_w1" function="walkingarea">
-        <lane id=":n00_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="3.20,5.20 5.20,5.20 5.20,3.20 4.59,3.26 4.09,3.42 3.70,3.70 3.42,4.09 3.26,4.59"/>
-    </edge>
     <edge id=":n01_0" function="internal">
         <lane id=":n01_0_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="-1.60,91.20 -1.60,68.80"/>
     </edge>
@@ -93,7 +78,7 @@
     <edge id=":n01_c1" function="crossing" crossingEdges="n01ton11 n11ton01">
         <lane id=":n01_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="9.20,76.80 9.20,83.20" outlineShape="11.20,76.70 11.20,83.30 8.76,83.42 7.20,83.94 7.20,76.06 8.76,76.58"/>
     </edge>
-    <edge id=":n01_c2" function="crossing" crossingEdges="n01ton00 n00ton01">
+    <edge id=":n01_c2" function="crossing" crossingEdges="n01ton10 n10ton01">
         <lane id=":n01_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="-3.20,70.80 3.20,70.80" outlineShape="-3.20,68.80 3.20,68.80 3.42,71.24 3.94,72.80 -3.20,72.80"/>
     </edge>
     <edge id=":n01_w0" function="walkingarea">
@@ -135,7 +120,7 @@
     <edge id=":n02_9" function="internal">
         <lane id=":n02_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="7.20,187.83 11.20,188.40"/>
     </edge>
-    <edge id=":n02_c0" function="crossing" crossingEdges="n02ton03 n03ton02">
+    <edge id=":n02_c0" function="crossing" crossingEdges="n02ton13 n13ton02">
         <lane id=":n02_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="3.20,199.20 -3.20,199.20" outlineShape="3.20,201.20 -3.20,201.20 -3.20,197.20 3.94,197.20 3.42,198.76"/>
     </edge>
     <edge id=":n02_c1" function="crossing" crossingEdges="n02ton12 n12ton02">
@@ -152,21 +137,6 @@
     </edge>
     <edge id=":n02_w2" function="walkingarea">
         <lane id=":n02_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="11.20,186.80 11.20,184.80 5.20,178.80 3.20,178.80 3.42,181.24 4.09,183.24 5.20,184.80 6.76,185.91 8.76,186.58"/>
-    </edge>
-    <edge id=":n03_0" function="internal">
-        <lane id=":n03_0_0" index="0" disallow="pedestrian" speed="7.10" length="10.97" shape="5.20,261.60 2.23,261.18 0.10,259.90 -1.17,257.78 -1.60,254.80"/>
-    </edge>
-    <edge id=":n03_1" function="internal">
-        <lane id=":n03_1_0" index="0" disallow="pedestrian" speed="5.37" length="5.81" shape="1.60,254.80 1.83,256.38 2.50,257.50 3.63,258.17 5.20,258.40"/>
-    </edge>
-    <edge id=":n03_c0" function="crossing" crossingEdges="n03ton13 n13ton03">
-        <lane id=":n03_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="3.20,256.80 3.20,263.20" outlineShape="5.20,256.80 5.20,263.20 1.20,264.64 2.02,264.91 5.20,265.20 5.20,263.20 1.20,263.20 1.20,256.80 3.20,254.80 3.26,255.41 3.42,255.91 3.70,256.30 4.09,256.58 4.59,256.74"/>
-    </edge>
-    <edge id=":n03_w0" function="walkingarea">
-        <lane id=":n03_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.91" width="4.00" shape="-3.20,254.80 -5.20,254.80 -4.91,257.98 -4.04,260.58 -2.60,262.60 -0.58,264.04 2.02,264.91 5.20,265.20 5.20,263.20 2.63,262.97 0.53,262.27 -1.10,261.10 -2.27,259.47 -2.97,257.37"/>
-    </edge>
-    <edge id=":n03_w1" function="walkingarea">
-        <lane id=":n03_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="5.20,256.80 5.20,254.80 3.20,254.80 3.26,255.41 3.42,255.91 3.70,256.30 4.09,256.58 4.59,256.74"/>
     </edge>
     <edge id=":n10_0" function="internal">
         <lane id=":n10_0_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="88.40,11.20 87.80,7.00 86.00,4.00 83.00,2.20 82.80,2.17"/>
@@ -204,7 +174,7 @@
     <edge id=":n10_c1" function="crossing" crossingEdges="n10ton20 n20ton10">
         <lane id=":n10_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="99.20,-3.20 99.20,3.20" outlineShape="101.20,-3.20 101.20,3.20 98.76,3.42 97.20,3.94 97.20,-3.20"/>
     </edge>
-    <edge id=":n10_c2" function="crossing" crossingEdges="n10ton00 n00ton10">
+    <edge id=":n10_c2" function="crossing" crossingEdges="n10ton01 n01ton10">
         <lane id=":n10_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="80.80,3.20 80.80,-3.20" outlineShape="78.80,3.20 78.80,-3.20 82.80,-3.20 82.80,3.94 81.24,3.42"/>
     </edge>
     <edge id=":n10_w0" function="walkingarea">
@@ -384,7 +354,7 @@
     <edge id=":n13_c1" function="crossing" crossingEdges="n13ton12 n12ton13">
         <lane id=":n13_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="86.80,250.80 93.20,250.80" outlineShape="86.70,248.80 93.30,248.80 93.42,251.24 93.94,252.80 86.06,252.80 86.58,251.24"/>
     </edge>
-    <edge id=":n13_c2" function="crossing" crossingEdges="n13ton03 n03ton13">
+    <edge id=":n13_c2" function="crossing" crossingEdges="n13ton02 n02ton13">
         <lane id=":n13_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="80.80,263.20 80.80,256.80" outlineShape="78.80,263.20 78.80,256.80 81.24,256.58 82.80,256.06 82.80,263.20"/>
     </edge>
     <edge id=":n13_w0" function="walkingarea">
@@ -561,7 +531,7 @@
     <edge id=":n30_1" function="internal">
         <lane id=":n30_1_0" index="0" disallow="pedestrian" speed="11.11" length="4.00" shape="278.00,-1.60 282.00,-1.60"/>
     </edge>
-    <edge id=":n30_c0" function="crossing" crossingEdges="n30ton40 n40ton30">
+    <edge id=":n30_c0" function="crossing" crossingEdges="n30ton41 n41ton30">
         <lane id=":n30_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="280.00,-3.20 280.00,3.20" outlineShape="282.00,-3.20 282.00,3.20 278.00,4.20 278.00,5.20 282.00,5.20 282.00,3.20 278.00,3.20 278.00,-3.20"/>
     </edge>
     <edge id=":n30_w0" function="walkingarea">
@@ -732,7 +702,7 @@
     <edge id=":n33_9" function="internal">
         <lane id=":n33_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="277.83,252.80 278.40,248.80"/>
     </edge>
-    <edge id=":n33_c0" function="crossing" crossingEdges="n33ton43 n43ton33">
+    <edge id=":n33_c0" function="crossing" crossingEdges="n33ton42 n42ton33">
         <lane id=":n33_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="289.20,256.80 289.20,263.20" outlineShape="291.20,256.80 291.20,263.20 287.20,263.20 287.20,256.06 288.76,256.58"/>
     </edge>
     <edge id=":n33_c1" function="crossing" crossingEdges="n33ton32 n32ton33">
@@ -749,24 +719,6 @@
     </edge>
     <edge id=":n33_w2" function="walkingarea">
         <lane id=":n33_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="276.80,248.80 274.80,248.80 268.80,254.80 268.80,256.80 271.24,256.58 273.24,255.91 274.80,254.80 275.91,253.24 276.58,251.24"/>
-    </edge>
-    <edge id=":n40_0" function="internal">
-        <lane id=":n40_0_0" index="0" disallow="pedestrian" speed="5.37" length="5.81" shape="348.40,5.20 348.18,3.62 347.50,2.50 346.38,1.82 344.80,1.60"/>
-    </edge>
-    <edge id=":n40_1" function="internal">
-        <lane id=":n40_1_0" index="0" disallow="pedestrian" speed="7.10" length="6.77" shape="344.80,-1.60 347.78,-1.18 349.90,0.10 350.56,1.20"/>
-    </edge>
-    <edge id=":n40_2" function="internal">
-        <lane id=":n40_2_0" index="0" disallow="pedestrian" speed="7.10" length="4.20" shape="350.56,1.20 351.18,2.22 351.60,5.20"/>
-    </edge>
-    <edge id=":n40_c0" function="crossing" crossingEdges="n40ton41 n41ton40">
-        <lane id=":n40_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="353.20,3.20 346.80,3.20" outlineShape="353.20,5.20 346.80,5.20 344.80,3.20 344.80,5.20 346.80,5.20 346.80,1.20 353.20,1.20 354.64,1.20 354.04,-0.58 352.60,-2.60 350.58,-4.04 347.98,-4.91 344.80,-5.20 344.80,-3.20 347.37,-2.97 349.47,-2.27 351.10,-1.10 352.27,0.53 352.97,2.63"/>
-    </edge>
-    <edge id=":n40_w0" function="walkingarea">
-        <lane id=":n40_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="344.80,3.20 344.80,5.20 346.80,5.20 346.74,4.59 346.58,4.09 346.30,3.70 345.91,3.42 345.41,3.26"/>
-    </edge>
-    <edge id=":n40_w1" function="walkingarea">
-        <lane id=":n40_w1_0" index="0" allow="pedestrian" speed="2.78" length="8.91" width="4.00" shape="353.20,5.20 355.20,5.20 354.91,2.02 354.04,-0.58 352.60,-2.60 350.58,-4.04 347.98,-4.91 344.80,-5.20 344.80,-3.20 347.37,-2.97 349.47,-2.27 351.10,-1.10 352.27,0.53 352.97,2.63"/>
     </edge>
     <edge id=":n41_0" function="internal">
         <lane id=":n41_0_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="348.40,91.20 347.80,87.00 346.00,84.00 343.00,82.20 342.80,82.17"/>
@@ -801,7 +753,7 @@
     <edge id=":n41_c0" function="crossing" crossingEdges="n41ton42 n42ton41">
         <lane id=":n41_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="353.20,89.20 346.80,89.20" outlineShape="353.20,91.20 346.80,91.20 346.58,88.76 346.06,87.20 353.20,87.20"/>
     </edge>
-    <edge id=":n41_c1" function="crossing" crossingEdges="n41ton40 n40ton41">
+    <edge id=":n41_c1" function="crossing" crossingEdges="n41ton30 n30ton41">
         <lane id=":n41_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="346.80,70.80 353.20,70.80" outlineShape="346.80,68.80 353.20,68.80 353.20,72.80 346.06,72.80 346.58,71.24"/>
     </edge>
     <edge id=":n41_c2" function="crossing" crossingEdges="n41ton31 n31ton41">
@@ -846,7 +798,7 @@
     <edge id=":n42_9" function="internal">
         <lane id=":n42_9_0" index="0" disallow="pedestrian" speed="9.55" length="4.04" shape="351.03,197.20 351.60,201.20"/>
     </edge>
-    <edge id=":n42_c0" function="crossing" crossingEdges="n42ton43 n43ton42">
+    <edge id=":n42_c0" function="crossing" crossingEdges="n42ton33 n33ton42">
         <lane id=":n42_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="353.20,199.20 346.80,199.20" outlineShape="353.20,201.20 346.80,201.20 346.58,198.76 346.06,197.20 353.20,197.20"/>
     </edge>
     <edge id=":n42_c1" function="crossing" crossingEdges="n42ton41 n41ton42">
@@ -864,37 +816,14 @@
     <edge id=":n42_w2" function="walkingarea">
         <lane id=":n42_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="346.80,178.80 344.80,178.80 338.80,184.80 338.80,186.80 341.24,186.58 343.24,185.91 344.80,184.80 345.91,183.24 346.58,181.24"/>
     </edge>
-    <edge id=":n43_0" function="internal">
-        <lane id=":n43_0_0" index="0" disallow="pedestrian" speed="7.10" length="10.97" shape="351.60,254.80 351.18,257.78 349.90,259.90 347.78,261.18 344.80,261.60"/>
-    </edge>
-    <edge id=":n43_1" function="internal">
-        <lane id=":n43_1_0" index="0" disallow="pedestrian" speed="5.37" length="5.81" shape="344.80,258.40 346.38,258.18 347.50,257.50 348.17,256.38 348.40,254.80"/>
-    </edge>
-    <edge id=":n43_c0" function="crossing" crossingEdges="n43ton42 n42ton43">
-        <lane id=":n43_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="346.80,256.80 353.20,256.80" outlineShape="346.80,254.80 353.20,254.80 354.64,258.80 354.91,257.98 355.20,254.80 353.20,254.80 353.20,258.80 346.80,258.80 344.80,256.80 345.41,256.74 345.91,256.58 346.30,256.30 346.58,255.91 346.74,255.41"/>
-    </edge>
-    <edge id=":n43_w0" function="walkingarea">
-        <lane id=":n43_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.91" width="4.00" shape="344.80,263.20 344.80,265.20 347.98,264.91 350.58,264.04 352.60,262.60 354.04,260.58 354.91,257.98 355.20,254.80 353.20,254.80 352.97,257.37 352.27,259.47 351.10,261.10 349.47,262.27 347.37,262.97"/>
-    </edge>
-    <edge id=":n43_w1" function="walkingarea">
-        <lane id=":n43_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="346.80,254.80 344.80,254.80 344.80,256.80 345.41,256.74 345.91,256.58 346.30,256.30 346.58,255.91 346.74,255.41"/>
-    </edge>
 
-    <edge id="n00ton01" from="n00" to="n01" priority="-1">
-        <lane id="n00ton01_0" index="0" allow="pedestrian" speed="11.11" length="63.60" width="2.00" shape="4.20,5.20 4.20,68.80"/>
-        <lane id="n00ton01_1" index="1" disallow="pedestrian" speed="11.11" length="63.60" shape="1.60,5.20 1.60,68.80"/>
-    </edge>
-    <edge id="n00ton10" from="n00" to="n10" priority="-1">
-        <lane id="n00ton10_0" index="0" allow="pedestrian" speed="11.11" length="73.60" width="2.00" shape="5.20,-4.20 78.80,-4.20"/>
-        <lane id="n00ton10_1" index="1" disallow="pedestrian" speed="11.11" length="73.60" shape="5.20,-1.60 78.80,-1.60"/>
-    </edge>
-    <edge id="n01ton00" from="n01" to="n00" priority="-1">
-        <lane id="n01ton00_0" index="0" allow="pedestrian" speed="11.11" length="63.60" width="2.00" shape="-4.20,68.80 -4.20,5.20"/>
-        <lane id="n01ton00_1" index="1" disallow="pedestrian" speed="11.11" length="63.60" shape="-1.60,68.80 -1.60,5.20"/>
-    </edge>
     <edge id="n01ton02" from="n01" to="n02" priority="-1">
         <lane id="n01ton02_0" index="0" allow="pedestrian" speed="11.11" length="87.60" width="2.00" shape="4.20,91.20 4.20,178.80"/>
         <lane id="n01ton02_1" index="1" disallow="pedestrian" speed="11.11" length="87.60" shape="1.60,91.20 1.60,178.80"/>
+    </edge>
+    <edge id="n01ton10" from="n01" to="n10" priority="-1" shape="0.00,80.00 0.00,15.00 0.29,12.07 1.14,9.26 2.53,6.67 4.39,4.39 6.67,2.53 9.26,1.14 12.07,0.29 15.00,0.00 90.00,0.00">
+        <lane id="n01ton10_0" index="0" allow="pedestrian" speed="11.11" length="145.69" width="2.00" shape="-4.20,68.80 -4.20,14.79 -3.85,11.25 -2.76,7.64 -0.98,4.33 1.40,1.40 4.33,-0.98 7.64,-2.76 11.25,-3.85 14.79,-4.20 78.80,-4.20"/>
+        <lane id="n01ton10_1" index="1" disallow="pedestrian" speed="11.11" length="145.69" shape="-1.60,68.80 -1.60,14.92 -1.29,11.76 -0.35,8.64 1.19,5.78 3.25,3.25 5.78,1.19 8.64,-0.35 11.76,-1.29 14.92,-1.60 78.80,-1.60"/>
     </edge>
     <edge id="n01ton11" from="n01" to="n11" priority="-1">
         <lane id="n01ton11_0" index="0" allow="pedestrian" speed="11.11" length="67.60" width="2.00" shape="11.20,75.80 78.80,75.80"/>
@@ -904,25 +833,17 @@
         <lane id="n02ton01_0" index="0" allow="pedestrian" speed="11.11" length="87.60" width="2.00" shape="-4.20,178.80 -4.20,91.20"/>
         <lane id="n02ton01_1" index="1" disallow="pedestrian" speed="11.11" length="87.60" shape="-1.60,178.80 -1.60,91.20"/>
     </edge>
-    <edge id="n02ton03" from="n02" to="n03" priority="-1">
-        <lane id="n02ton03_0" index="0" allow="pedestrian" speed="11.11" length="53.60" width="2.00" shape="4.20,201.20 4.20,254.80"/>
-        <lane id="n02ton03_1" index="1" disallow="pedestrian" speed="11.11" length="53.60" shape="1.60,201.20 1.60,254.80"/>
-    </edge>
     <edge id="n02ton12" from="n02" to="n12" priority="-1">
         <lane id="n02ton12_0" index="0" allow="pedestrian" speed="11.11" length="67.60" width="2.00" shape="11.20,185.80 78.80,185.80"/>
         <lane id="n02ton12_1" index="1" disallow="pedestrian" speed="11.11" length="67.60" shape="11.20,188.40 78.80,188.40"/>
     </edge>
-    <edge id="n03ton02" from="n03" to="n02" priority="-1">
-        <lane id="n03ton02_0" index="0" allow="pedestrian" speed="11.11" length="53.60" width="2.00" shape="-4.20,254.80 -4.20,201.20"/>
-        <lane id="n03ton02_1" index="1" disallow="pedestrian" speed="11.11" length="53.60" shape="-1.60,254.80 -1.60,201.20"/>
+    <edge id="n02ton13" from="n02" to="n13" priority="-1" shape="0.00,190.00 0.00,245.00 0.29,247.93 1.14,250.74 2.53,253.33 4.39,255.61 6.67,257.47 9.26,258.86 12.07,259.71 15.00,260.00 90.00,260.00">
+        <lane id="n02ton13_0" index="0" allow="pedestrian" speed="11.11" length="126.56" width="2.00" shape="4.20,201.20 4.20,244.79 4.43,247.11 5.04,249.12 6.04,250.99 7.38,252.62 9.01,253.96 10.88,254.96 12.89,255.57 15.21,255.80 78.80,255.80"/>
+        <lane id="n02ton13_1" index="1" disallow="pedestrian" speed="11.11" length="126.56" shape="1.60,201.20 1.60,244.92 1.87,247.62 2.63,250.12 3.87,252.44 5.53,254.47 7.56,256.13 9.88,257.37 12.38,258.13 15.08,258.40 78.80,258.40"/>
     </edge>
-    <edge id="n03ton13" from="n03" to="n13" priority="-1">
-        <lane id="n03ton13_0" index="0" allow="pedestrian" speed="11.11" length="73.60" width="2.00" shape="5.20,255.80 78.80,255.80"/>
-        <lane id="n03ton13_1" index="1" disallow="pedestrian" speed="11.11" length="73.60" shape="5.20,258.40 78.80,258.40"/>
-    </edge>
-    <edge id="n10ton00" from="n10" to="n00" priority="-1">
-        <lane id="n10ton00_0" index="0" allow="pedestrian" speed="11.11" length="73.60" width="2.00" shape="78.80,4.20 5.20,4.20"/>
-        <lane id="n10ton00_1" index="1" disallow="pedestrian" speed="11.11" length="73.60" shape="78.80,1.60 5.20,1.60"/>
+    <edge id="n10ton01" from="n10" to="n01" priority="-1" shape="90.00,0.00 15.00,0.00 12.07,0.29 9.26,1.14 6.67,2.53 4.39,4.39 2.53,6.67 1.14,9.26 0.29,12.07 0.00,15.00 0.00,80.00">
+        <lane id="n10ton01_0" index="0" allow="pedestrian" speed="11.11" length="136.56" width="2.00" shape="78.80,4.20 15.21,4.20 12.89,4.43 10.88,5.04 9.01,6.04 7.38,7.38 6.04,9.01 5.04,10.88 4.43,12.89 4.20,15.21 4.20,68.80"/>
+        <lane id="n10ton01_1" index="1" disallow="pedestrian" speed="11.11" length="136.56" shape="78.80,1.60 15.08,1.60 12.38,1.87 9.88,2.63 7.56,3.87 5.53,5.53 3.87,7.56 2.63,9.88 1.87,12.38 1.60,15.08 1.60,68.80"/>
     </edge>
     <edge id="n10ton11" from="n10" to="n11" priority="-1">
         <lane id="n10ton11_0" index="0" allow="pedestrian" speed="11.11" length="57.60" width="2.00" shape="94.20,11.20 94.20,68.80"/>
@@ -960,9 +881,9 @@
         <lane id="n12ton13_0" index="0" allow="pedestrian" speed="11.11" length="47.60" width="2.00" shape="94.20,201.20 94.20,248.80"/>
         <lane id="n12ton13_1" index="1" disallow="pedestrian" speed="11.11" length="47.60" shape="91.60,201.20 91.60,248.80"/>
     </edge>
-    <edge id="n13ton03" from="n13" to="n03" priority="-1">
-        <lane id="n13ton03_0" index="0" allow="pedestrian" speed="11.11" length="73.60" width="2.00" shape="78.80,264.20 5.20,264.20"/>
-        <lane id="n13ton03_1" index="1" disallow="pedestrian" speed="11.11" length="73.60" shape="78.80,261.60 5.20,261.60"/>
+    <edge id="n13ton02" from="n13" to="n02" priority="-1" shape="90.00,260.00 15.00,260.00 12.07,259.71 9.26,258.86 6.67,257.47 4.39,255.61 2.53,253.33 1.14,250.74 0.29,247.93 0.00,245.00 0.00,190.00">
+        <lane id="n13ton02_0" index="0" allow="pedestrian" speed="11.11" length="135.69" width="2.00" shape="78.80,264.20 14.79,264.20 11.25,263.85 7.64,262.76 4.33,260.98 1.40,258.60 -0.98,255.67 -2.76,252.36 -3.85,248.75 -4.20,245.21 -4.20,201.20"/>
+        <lane id="n13ton02_1" index="1" disallow="pedestrian" speed="11.11" length="135.69" shape="78.80,261.60 14.92,261.60 11.76,261.29 8.64,260.35 5.78,258.81 3.25,256.75 1.19,254.22 -0.35,251.36 -1.29,248.24 -1.60,245.08 -1.60,201.20"/>
     </edge>
     <edge id="n13ton12" from="n13" to="n12" priority="-1">
         <lane id="n13ton12_0" index="0" allow="pedestrian" speed="11.11" length="47.60" width="2.00" shape="85.80,248.80 85.80,201.20"/>
@@ -1020,9 +941,9 @@
         <lane id="n30ton20_0" index="0" allow="pedestrian" speed="11.11" length="96.80" width="2.00" shape="278.00,4.20 181.20,4.20"/>
         <lane id="n30ton20_1" index="1" disallow="pedestrian" speed="11.11" length="96.80" shape="278.00,1.60 181.20,1.60"/>
     </edge>
-    <edge id="n30ton40" from="n30" to="n40" priority="-1">
-        <lane id="n30ton40_0" index="0" allow="pedestrian" speed="11.11" length="62.80" width="2.00" shape="282.00,-4.20 344.80,-4.20"/>
-        <lane id="n30ton40_1" index="1" disallow="pedestrian" speed="11.11" length="62.80" shape="282.00,-1.60 344.80,-1.60"/>
+    <edge id="n30ton41" from="n30" to="n41" priority="-1" shape="280.00,0.00 335.00,0.00 337.93,0.29 340.74,1.14 343.33,2.53 345.61,4.39 347.47,6.67 348.86,9.26 349.71,12.07 350.00,15.00 350.00,80.00">
+        <lane id="n30ton41_0" index="0" allow="pedestrian" speed="11.11" length="134.89" width="2.00" shape="282.00,-4.20 335.21,-4.20 338.75,-3.85 342.36,-2.76 345.67,-0.98 348.60,1.40 350.98,4.33 352.76,7.64 353.85,11.25 354.20,14.79 354.20,68.80"/>
+        <lane id="n30ton41_1" index="1" disallow="pedestrian" speed="11.11" length="134.89" shape="282.00,-1.60 335.08,-1.60 338.24,-1.29 341.36,-0.35 344.22,1.19 346.75,3.25 348.81,5.78 350.35,8.64 351.29,11.76 351.60,14.92 351.60,68.80"/>
     </edge>
     <edge id="n31ton21" from="n31" to="n21" priority="-1">
         <lane id="n31ton21_0" index="0" allow="pedestrian" speed="11.11" length="87.60" width="2.00" shape="268.80,84.20 181.20,84.20"/>
@@ -1060,25 +981,17 @@
         <lane id="n33ton32_0" index="0" allow="pedestrian" speed="11.11" length="47.60" width="2.00" shape="275.80,248.80 275.80,201.20"/>
         <lane id="n33ton32_1" index="1" disallow="pedestrian" speed="11.11" length="47.60" shape="278.40,248.80 278.40,201.20"/>
     </edge>
-    <edge id="n33ton43" from="n33" to="n43" priority="-1">
-        <lane id="n33ton43_0" index="0" allow="pedestrian" speed="11.11" length="53.60" width="2.00" shape="291.20,255.80 344.80,255.80"/>
-        <lane id="n33ton43_1" index="1" disallow="pedestrian" speed="11.11" length="53.60" shape="291.20,258.40 344.80,258.40"/>
+    <edge id="n33ton42" from="n33" to="n42" priority="-1" shape="280.00,260.00 335.00,260.00 337.93,259.71 340.74,258.86 343.33,257.47 345.61,255.61 347.47,253.33 348.86,250.74 349.71,247.93 350.00,245.00 350.00,190.00">
+        <lane id="n33ton42_0" index="0" allow="pedestrian" speed="11.11" length="106.56" width="2.00" shape="291.20,255.80 334.79,255.80 337.11,255.57 339.12,254.96 340.99,253.96 342.62,252.62 343.96,250.99 344.96,249.12 345.57,247.11 345.80,244.79 345.80,201.20"/>
+        <lane id="n33ton42_1" index="1" disallow="pedestrian" speed="11.11" length="106.56" shape="291.20,258.40 334.92,258.40 337.62,258.13 340.12,257.37 342.44,256.13 344.47,254.47 346.13,252.44 347.37,250.12 348.13,247.62 348.40,244.92 348.40,201.20"/>
     </edge>
-    <edge id="n40ton30" from="n40" to="n30" priority="-1">
-        <lane id="n40ton30_0" index="0" allow="pedestrian" speed="11.11" length="62.80" width="2.00" shape="344.80,4.20 282.00,4.20"/>
-        <lane id="n40ton30_1" index="1" disallow="pedestrian" speed="11.11" length="62.80" shape="344.80,1.60 282.00,1.60"/>
-    </edge>
-    <edge id="n40ton41" from="n40" to="n41" priority="-1">
-        <lane id="n40ton41_0" index="0" allow="pedestrian" speed="11.11" length="63.60" width="2.00" shape="354.20,5.20 354.20,68.80"/>
-        <lane id="n40ton41_1" index="1" disallow="pedestrian" speed="11.11" length="63.60" shape="351.60,5.20 351.60,68.80"/>
+    <edge id="n41ton30" from="n41" to="n30" priority="-1" shape="350.00,80.00 350.00,15.00 349.71,12.07 348.86,9.26 347.47,6.67 345.61,4.39 343.33,2.53 340.74,1.14 337.93,0.29 335.00,0.00 280.00,0.00">
+        <lane id="n41ton30_0" index="0" allow="pedestrian" speed="11.11" length="125.76" width="2.00" shape="345.80,68.80 345.80,15.21 345.57,12.89 344.96,10.88 343.96,9.01 342.62,7.38 340.99,6.04 339.12,5.04 337.11,4.43 334.79,4.20 282.00,4.20"/>
+        <lane id="n41ton30_1" index="1" disallow="pedestrian" speed="11.11" length="125.76" shape="348.40,68.80 348.40,15.08 348.13,12.38 347.37,9.88 346.13,7.56 344.47,5.53 342.44,3.87 340.12,2.63 337.62,1.87 334.92,1.60 282.00,1.60"/>
     </edge>
     <edge id="n41ton31" from="n41" to="n31" priority="-1">
         <lane id="n41ton31_0" index="0" allow="pedestrian" speed="11.11" length="47.60" width="2.00" shape="338.80,84.20 291.20,84.20"/>
         <lane id="n41ton31_1" index="1" disallow="pedestrian" speed="11.11" length="47.60" shape="338.80,81.60 291.20,81.60"/>
-    </edge>
-    <edge id="n41ton40" from="n41" to="n40" priority="-1">
-        <lane id="n41ton40_0" index="0" allow="pedestrian" speed="11.11" length="63.60" width="2.00" shape="345.80,68.80 345.80,5.20"/>
-        <lane id="n41ton40_1" index="1" disallow="pedestrian" speed="11.11" length="63.60" shape="348.40,68.80 348.40,5.20"/>
     </edge>
     <edge id="n41ton42" from="n41" to="n42" priority="-1">
         <lane id="n41ton42_0" index="0" allow="pedestrian" speed="11.11" length="87.60" width="2.00" shape="354.20,91.20 354.20,178.80"/>
@@ -1088,30 +1001,15 @@
         <lane id="n42ton32_0" index="0" allow="pedestrian" speed="11.11" length="47.60" width="2.00" shape="338.80,194.20 291.20,194.20"/>
         <lane id="n42ton32_1" index="1" disallow="pedestrian" speed="11.11" length="47.60" shape="338.80,191.60 291.20,191.60"/>
     </edge>
+    <edge id="n42ton33" from="n42" to="n33" priority="-1" shape="350.00,190.00 350.00,245.00 349.71,247.93 348.86,250.74 347.47,253.33 345.61,255.61 343.33,257.47 340.74,258.86 337.93,259.71 335.00,260.00 280.00,260.00">
+        <lane id="n42ton33_0" index="0" allow="pedestrian" speed="11.11" length="115.69" width="2.00" shape="354.20,201.20 354.20,245.21 353.85,248.75 352.76,252.36 350.98,255.67 348.60,258.60 345.67,260.98 342.36,262.76 338.75,263.85 335.21,264.20 291.20,264.20"/>
+        <lane id="n42ton33_1" index="1" disallow="pedestrian" speed="11.11" length="115.69" shape="351.60,201.20 351.60,245.08 351.29,248.24 350.35,251.36 348.81,254.22 346.75,256.75 344.22,258.81 341.36,260.35 338.24,261.29 335.08,261.60 291.20,261.60"/>
+    </edge>
     <edge id="n42ton41" from="n42" to="n41" priority="-1">
         <lane id="n42ton41_0" index="0" allow="pedestrian" speed="11.11" length="87.60" width="2.00" shape="345.80,178.80 345.80,91.20"/>
         <lane id="n42ton41_1" index="1" disallow="pedestrian" speed="11.11" length="87.60" shape="348.40,178.80 348.40,91.20"/>
     </edge>
-    <edge id="n42ton43" from="n42" to="n43" priority="-1">
-        <lane id="n42ton43_0" index="0" allow="pedestrian" speed="11.11" length="53.60" width="2.00" shape="354.20,201.20 354.20,254.80"/>
-        <lane id="n42ton43_1" index="1" disallow="pedestrian" speed="11.11" length="53.60" shape="351.60,201.20 351.60,254.80"/>
-    </edge>
-    <edge id="n43ton33" from="n43" to="n33" priority="-1">
-        <lane id="n43ton33_0" index="0" allow="pedestrian" speed="11.11" length="53.60" width="2.00" shape="344.80,264.20 291.20,264.20"/>
-        <lane id="n43ton33_1" index="1" disallow="pedestrian" speed="11.11" length="53.60" shape="344.80,261.60 291.20,261.60"/>
-    </edge>
-    <edge id="n43ton42" from="n43" to="n42" priority="-1">
-        <lane id="n43ton42_0" index="0" allow="pedestrian" speed="11.11" length="53.60" width="2.00" shape="345.80,254.80 345.80,201.20"/>
-        <lane id="n43ton42_1" index="1" disallow="pedestrian" speed="11.11" length="53.60" shape="348.40,254.80 348.40,201.20"/>
-    </edge>
 
-    <tlLogic id="n00" type="static" programID="0" offset="0">
-        <phase duration="15" state="Grr"/>
-        <phase duration="3"  state="yrr"/>
-        <phase duration="10" state="rgG"/>
-        <phase duration="5"  state="rgr"/>
-        <phase duration="3"  state="ryr"/>
-    </tlLogic>
     <tlLogic id="n01" type="static" programID="0" offset="0">
         <phase duration="10" state="GgrrgGrGr"/>
         <phase duration="5"  state="GgrrgGrrr"/>
@@ -1127,13 +1025,6 @@
         <phase duration="10" state="rrggrrGrG"/>
         <phase duration="5"  state="rrggrrrrr"/>
         <phase duration="3"  state="rryyrrrrr"/>
-    </tlLogic>
-    <tlLogic id="n03" type="static" programID="0" offset="0">
-        <phase duration="15" state="Grr"/>
-        <phase duration="3"  state="yrr"/>
-        <phase duration="10" state="rgG"/>
-        <phase duration="5"  state="rgr"/>
-        <phase duration="3"  state="ryr"/>
     </tlLogic>
     <tlLogic id="n10" type="static" programID="0" offset="0">
         <phase duration="10" state="rrgGGgGrr"/>
@@ -1228,13 +1119,6 @@
         <phase duration="5"  state="rrggrrrrr"/>
         <phase duration="3"  state="rryyrrrrr"/>
     </tlLogic>
-    <tlLogic id="n40" type="static" programID="0" offset="0">
-        <phase duration="15" state="Grr"/>
-        <phase duration="3"  state="yrr"/>
-        <phase duration="10" state="rgG"/>
-        <phase duration="5"  state="rgr"/>
-        <phase duration="3"  state="ryr"/>
-    </tlLogic>
     <tlLogic id="n41" type="static" programID="0" offset="0">
         <phase duration="10" state="gGGgrrrrG"/>
         <phase duration="5"  state="gGGgrrrrr"/>
@@ -1251,20 +1135,8 @@
         <phase duration="5"  state="rrrrggrrr"/>
         <phase duration="3"  state="rrrryyrrr"/>
     </tlLogic>
-    <tlLogic id="n43" type="static" programID="0" offset="0">
-        <phase duration="15" state="Grr"/>
-        <phase duration="3"  state="yrr"/>
-        <phase duration="10" state="rgG"/>
-        <phase duration="5"  state="rgr"/>
-        <phase duration="3"  state="ryr"/>
-    </tlLogic>
 
-    <junction id="n00" type="traffic_light" x="0.00" y="0.00" incLanes="n01ton00_0 n01ton00_1 n10ton00_0 n10ton00_1 :n00_w1_0" intLanes=":n00_0_0 :n00_1_0 :n00_c0_0" shape="-5.20,5.20 5.20,5.20 5.20,-5.20 2.02,-4.91 -0.58,-4.04 -2.60,-2.60 -4.04,-0.58 -4.91,2.02" radius="6.00">
-        <request index="0" response="100" foes="100" cont="0"/>
-        <request index="1" response="100" foes="100" cont="0"/>
-        <request index="2" response="000" foes="011" cont="0"/>
-    </junction>
-    <junction id="n01" type="traffic_light" x="0.00" y="80.00" incLanes="n02ton01_0 n02ton01_1 n11ton01_0 n11ton01_1 n00ton01_0 n00ton01_1 :n01_w1_0 :n01_w2_0 :n01_w0_0" intLanes=":n01_0_0 :n01_6_0 :n01_7_0 :n01_8_0 :n01_9_0 :n01_5_0 :n01_c0_0 :n01_c1_0 :n01_c2_0" shape="-5.20,91.20 5.20,91.20 5.87,87.87 6.70,86.70 7.87,85.87 9.37,85.37 11.20,85.20 11.20,74.80 7.87,74.13 6.70,73.30 5.87,72.13 5.37,70.63 5.20,68.80 -5.20,68.80" radius="6.00">
+    <junction id="n01" type="traffic_light" x="0.00" y="80.00" incLanes="n02ton01_0 n02ton01_1 n11ton01_0 n11ton01_1 n10ton01_0 n10ton01_1 :n01_w1_0 :n01_w2_0 :n01_w0_0" intLanes=":n01_0_0 :n01_6_0 :n01_7_0 :n01_8_0 :n01_9_0 :n01_5_0 :n01_c0_0 :n01_c1_0 :n01_c2_0" shape="-5.20,91.20 5.20,91.20 5.87,87.87 6.70,86.70 7.87,85.87 9.37,85.37 11.20,85.20 11.20,74.80 7.87,74.13 6.70,73.30 5.87,72.13 5.37,70.63 5.20,68.80 -5.20,68.80" radius="6.00">
         <request index="0" response="101001000" foes="101001000" cont="0"/>
         <request index="1" response="011111000" foes="011111000" cont="1"/>
         <request index="2" response="011100000" foes="011100000" cont="1"/>
@@ -1275,7 +1147,7 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="n02" type="traffic_light" x="0.00" y="190.00" incLanes="n03ton02_0 n03ton02_1 n12ton02_0 n12ton02_1 n01ton02_0 n01ton02_1 :n02_w1_0 :n02_w2_0 :n02_w0_0" intLanes=":n02_0_0 :n02_6_0 :n02_7_0 :n02_8_0 :n02_9_0 :n02_5_0 :n02_c0_0 :n02_c1_0 :n02_c2_0" shape="-5.20,201.20 5.20,201.20 5.87,197.87 6.70,196.70 7.87,195.87 9.37,195.37 11.20,195.20 11.20,184.80 7.87,184.13 6.70,183.30 5.87,182.13 5.37,180.63 5.20,178.80 -5.20,178.80" radius="6.00">
+    <junction id="n02" type="traffic_light" x="0.00" y="190.00" incLanes="n13ton02_0 n13ton02_1 n12ton02_0 n12ton02_1 n01ton02_0 n01ton02_1 :n02_w1_0 :n02_w2_0 :n02_w0_0" intLanes=":n02_0_0 :n02_6_0 :n02_7_0 :n02_8_0 :n02_9_0 :n02_5_0 :n02_c0_0 :n02_c1_0 :n02_c2_0" shape="-5.20,201.20 5.20,201.20 5.87,197.87 6.70,196.70 7.87,195.87 9.37,195.37 11.20,195.20 11.20,184.80 7.87,184.13 6.70,183.30 5.87,182.13 5.37,180.63 5.20,178.80 -5.20,178.80" radius="6.00">
         <request index="0" response="101001000" foes="101001000" cont="0"/>
         <request index="1" response="011111000" foes="011111000" cont="1"/>
         <request index="2" response="011100000" foes="011100000" cont="1"/>
@@ -1286,12 +1158,7 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="n03" type="traffic_light" x="0.00" y="260.00" incLanes="n13ton03_0 n13ton03_1 n02ton03_0 n02ton03_1 :n03_w1_0" intLanes=":n03_0_0 :n03_1_0 :n03_c0_0" shape="5.20,265.20 5.20,254.80 -5.20,254.80 -4.91,257.98 -4.04,260.58 -2.60,262.60 -0.58,264.04 2.02,264.91" radius="6.00">
-        <request index="0" response="100" foes="100" cont="0"/>
-        <request index="1" response="100" foes="100" cont="0"/>
-        <request index="2" response="000" foes="011" cont="0"/>
-    </junction>
-    <junction id="n10" type="traffic_light" x="90.00" y="0.00" incLanes="n11ton10_0 n11ton10_1 n20ton10_0 n20ton10_1 n00ton10_0 n00ton10_1 :n10_w1_0 :n10_w2_0 :n10_w0_0" intLanes=":n10_6_0 :n10_7_0 :n10_8_0 :n10_3_0 :n10_4_0 :n10_9_0 :n10_c0_0 :n10_c1_0 :n10_c2_0" shape="84.80,11.20 95.20,11.20 95.87,7.87 96.70,6.70 97.87,5.87 99.37,5.37 101.20,5.20 101.20,-5.20 78.80,-5.20 78.80,5.20 82.13,5.87 83.30,6.70 84.13,7.87 84.63,9.37" radius="6.00">
+    <junction id="n10" type="traffic_light" x="90.00" y="0.00" incLanes="n11ton10_0 n11ton10_1 n20ton10_0 n20ton10_1 n01ton10_0 n01ton10_1 :n10_w1_0 :n10_w2_0 :n10_w0_0" intLanes=":n10_6_0 :n10_7_0 :n10_8_0 :n10_3_0 :n10_4_0 :n10_9_0 :n10_c0_0 :n10_c1_0 :n10_c2_0" shape="84.80,11.20 95.20,11.20 95.87,7.87 96.70,6.70 97.87,5.87 99.37,5.37 101.20,5.20 101.20,-5.20 78.80,-5.20 78.80,5.20 82.13,5.87 83.30,6.70 84.13,7.87 84.63,9.37" radius="6.00">
         <request index="0" response="101001000" foes="101001000" cont="1"/>
         <request index="1" response="011111000" foes="011111000" cont="1"/>
         <request index="2" response="011000000" foes="011100000" cont="1"/>
@@ -1331,7 +1198,7 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="n13" type="traffic_light" x="90.00" y="260.00" incLanes="n23ton13_0 n23ton13_1 n12ton13_0 n12ton13_1 n03ton13_0 n03ton13_1 :n13_w1_0 :n13_w2_0 :n13_w0_0" intLanes=":n13_0_0 :n13_6_0 :n13_7_0 :n13_8_0 :n13_9_0 :n13_5_0 :n13_c0_0 :n13_c1_0 :n13_c2_0" shape="101.20,265.20 101.20,254.80 97.87,254.13 96.70,253.30 95.87,252.13 95.37,250.63 95.20,248.80 84.80,248.80 84.13,252.13 83.30,253.30 82.13,254.13 80.63,254.63 78.80,254.80 78.80,265.20" radius="6.00">
+    <junction id="n13" type="traffic_light" x="90.00" y="260.00" incLanes="n23ton13_0 n23ton13_1 n12ton13_0 n12ton13_1 n02ton13_0 n02ton13_1 :n13_w1_0 :n13_w2_0 :n13_w0_0" intLanes=":n13_0_0 :n13_6_0 :n13_7_0 :n13_8_0 :n13_9_0 :n13_5_0 :n13_c0_0 :n13_c1_0 :n13_c2_0" shape="101.20,265.20 101.20,254.80 97.87,254.13 96.70,253.30 95.87,252.13 95.37,250.63 95.20,248.80 84.80,248.80 84.13,252.13 83.30,253.30 82.13,254.13 80.63,254.63 78.80,254.80 78.80,265.20" radius="6.00">
         <request index="0" response="101001000" foes="101001000" cont="0"/>
         <request index="1" response="011111000" foes="011111000" cont="1"/>
         <request index="2" response="011100000" foes="011100000" cont="1"/>
@@ -1380,7 +1247,7 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="n30" type="traffic_light" x="280.00" y="0.00" incLanes="n40ton30_0 n40ton30_1 n20ton30_0 n20ton30_1 :n30_w1_0" intLanes=":n30_0_0 :n30_1_0 :n30_c0_0" shape="282.00,5.20 282.00,-5.20 278.00,-5.20 278.00,5.20" radius="1.50">
+    <junction id="n30" type="traffic_light" x="280.00" y="0.00" incLanes="n41ton30_0 n41ton30_1 n20ton30_0 n20ton30_1 :n30_w1_0" intLanes=":n30_0_0 :n30_1_0 :n30_c0_0" shape="282.00,5.20 282.00,-5.20 278.00,-5.20 278.00,5.20" radius="1.50">
         <request index="0" response="100" foes="100" cont="0"/>
         <request index="1" response="100" foes="100" cont="0"/>
         <request index="2" response="000" foes="011" cont="0"/>
@@ -1414,7 +1281,7 @@
         <request index="14" response="0000000000000000" foes="0000001111100010" cont="0"/>
         <request index="15" response="0000000000000000" foes="0000111100010001" cont="0"/>
     </junction>
-    <junction id="n33" type="traffic_light" x="280.00" y="260.00" incLanes="n43ton33_0 n43ton33_1 n32ton33_0 n32ton33_1 n23ton33_0 n23ton33_1 :n33_w1_0 :n33_w2_0 :n33_w0_0" intLanes=":n33_0_0 :n33_6_0 :n33_7_0 :n33_8_0 :n33_9_0 :n33_5_0 :n33_c0_0 :n33_c1_0 :n33_c2_0" shape="291.20,265.20 291.20,254.80 287.87,254.13 286.70,253.30 285.87,252.13 285.37,250.63 285.20,248.80 274.80,248.80 274.13,252.13 273.30,253.30 272.13,254.13 270.63,254.63 268.80,254.80 268.80,265.20" radius="6.00">
+    <junction id="n33" type="traffic_light" x="280.00" y="260.00" incLanes="n42ton33_0 n42ton33_1 n32ton33_0 n32ton33_1 n23ton33_0 n23ton33_1 :n33_w1_0 :n33_w2_0 :n33_w0_0" intLanes=":n33_0_0 :n33_6_0 :n33_7_0 :n33_8_0 :n33_9_0 :n33_5_0 :n33_c0_0 :n33_c1_0 :n33_c2_0" shape="291.20,265.20 291.20,254.80 287.87,254.13 286.70,253.30 285.87,252.13 285.37,250.63 285.20,248.80 274.80,248.80 274.13,252.13 273.30,253.30 272.13,254.13 270.63,254.63 268.80,254.80 268.80,265.20" radius="6.00">
         <request index="0" response="101001000" foes="101001000" cont="0"/>
         <request index="1" response="011111000" foes="011111000" cont="1"/>
         <request index="2" response="011100000" foes="011100000" cont="1"/>
@@ -1425,12 +1292,7 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="n40" type="traffic_light" x="350.00" y="0.00" incLanes="n41ton40_0 n41ton40_1 n30ton40_0 n30ton40_1 :n40_w1_0" intLanes=":n40_0_0 :n40_2_0 :n40_c0_0" shape="344.80,5.20 355.20,5.20 354.91,2.02 354.04,-0.58 352.60,-2.60 350.58,-4.04 347.98,-4.91 344.80,-5.20" radius="6.00">
-        <request index="0" response="100" foes="100" cont="0"/>
-        <request index="1" response="100" foes="100" cont="1"/>
-        <request index="2" response="000" foes="011" cont="0"/>
-    </junction>
-    <junction id="n41" type="traffic_light" x="350.00" y="80.00" incLanes="n42ton41_0 n42ton41_1 n40ton41_0 n40ton41_1 n31ton41_0 n31ton41_1 :n41_w1_0 :n41_w2_0 :n41_w0_0" intLanes=":n41_6_0 :n41_1_0 :n41_2_0 :n41_7_0 :n41_8_0 :n41_9_0 :n41_c0_0 :n41_c1_0 :n41_c2_0" shape="344.80,91.20 355.20,91.20 355.20,68.80 344.80,68.80 344.13,72.13 343.30,73.30 342.13,74.13 340.63,74.63 338.80,74.80 338.80,85.20 342.13,85.87 343.30,86.70 344.13,87.87 344.63,89.37" radius="6.00">
+    <junction id="n41" type="traffic_light" x="350.00" y="80.00" incLanes="n42ton41_0 n42ton41_1 n30ton41_0 n30ton41_1 n31ton41_0 n31ton41_1 :n41_w1_0 :n41_w2_0 :n41_w0_0" intLanes=":n41_6_0 :n41_1_0 :n41_2_0 :n41_7_0 :n41_8_0 :n41_9_0 :n41_c0_0 :n41_c1_0 :n41_c2_0" shape="344.80,91.20 355.20,91.20 355.20,68.80 344.80,68.80 344.13,72.13 343.30,73.30 342.13,74.13 340.63,74.63 338.80,74.80 338.80,85.20 342.13,85.87 343.30,86.70 344.13,87.87 344.63,89.37" radius="6.00">
         <request index="0" response="101000000" foes="101001000" cont="1"/>
         <request index="1" response="011110000" foes="011111000" cont="0"/>
         <request index="2" response="011100000" foes="011100000" cont="0"/>
@@ -1441,7 +1303,7 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="n42" type="traffic_light" x="350.00" y="190.00" incLanes="n43ton42_0 n43ton42_1 n41ton42_0 n41ton42_1 n32ton42_0 n32ton42_1 :n42_w1_0 :n42_w2_0 :n42_w0_0" intLanes=":n42_6_0 :n42_1_0 :n42_2_0 :n42_7_0 :n42_8_0 :n42_9_0 :n42_c0_0 :n42_c1_0 :n42_c2_0" shape="344.80,201.20 355.20,201.20 355.20,178.80 344.80,178.80 344.13,182.13 343.30,183.30 342.13,184.13 340.63,184.63 338.80,184.80 338.80,195.20 342.13,195.87 343.30,196.70 344.13,197.87 344.63,199.37" radius="6.00">
+    <junction id="n42" type="traffic_light" x="350.00" y="190.00" incLanes="n33ton42_0 n33ton42_1 n41ton42_0 n41ton42_1 n32ton42_0 n32ton42_1 :n42_w1_0 :n42_w2_0 :n42_w0_0" intLanes=":n42_6_0 :n42_1_0 :n42_2_0 :n42_7_0 :n42_8_0 :n42_9_0 :n42_c0_0 :n42_c1_0 :n42_c2_0" shape="344.80,201.20 355.20,201.20 355.20,178.80 344.80,178.80 344.13,182.13 343.30,183.30 342.13,184.13 340.63,184.63 338.80,184.80 338.80,195.20 342.13,195.87 343.30,196.70 344.13,197.87 344.63,199.37" radius="6.00">
         <request index="0" response="101000000" foes="101001000" cont="1"/>
         <request index="1" response="011110000" foes="011111000" cont="0"/>
         <request index="2" response="011100000" foes="011100000" cont="0"/>
@@ -1451,14 +1313,9 @@
         <request index="6" response="000000000" foes="000100111" cont="0"/>
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
-    </junction>
-    <junction id="n43" type="traffic_light" x="350.00" y="260.00" incLanes="n42ton43_0 n42ton43_1 n33ton43_0 n33ton43_1 :n43_w1_0" intLanes=":n43_0_0 :n43_1_0 :n43_c0_0" shape="355.20,254.80 344.80,254.80 344.80,265.20 347.98,264.91 350.58,264.04 352.60,262.60 354.04,260.58 354.91,257.98" radius="6.00">
-        <request index="0" response="100" foes="100" cont="0"/>
-        <request index="1" response="100" foes="100" cont="0"/>
-        <request index="2" response="000" foes="011" cont="0"/>
     </junction>
 
-    <junction id=":n01_6_0" type="internal" x="-0.89" y="86.24" incLanes=":n01_1_0 n00ton01_1" intLanes=":n01_3_0 :n01_4_0 :n01_5_0 :n01_c0_0 :n01_c1_0"/>
+    <junction id=":n01_6_0" type="internal" x="-0.89" y="86.24" incLanes=":n01_1_0 n10ton01_1" intLanes=":n01_3_0 :n01_4_0 :n01_5_0 :n01_c0_0 :n01_c1_0"/>
     <junction id=":n01_7_0" type="internal" x="2.17" y="87.20" incLanes=":n01_2_0" intLanes=":n01_5_0 :n01_c0_0 :n01_c1_0"/>
     <junction id=":n01_8_0" type="internal" x="-1.03" y="72.80" incLanes=":n01_3_0" intLanes=":n01_0_0 :n01_1_0 :n01_5_0 :n01_c1_0 :n01_c2_0"/>
     <junction id=":n01_9_0" type="internal" x="7.20" y="77.83" incLanes=":n01_4_0" intLanes=":n01_1_0 :n01_c1_0 :n01_c2_0"/>
@@ -1482,7 +1339,7 @@
     <junction id=":n12_7_0" type="internal" x="90.89" y="183.76" incLanes=":n12_3_0 n13ton12_1" intLanes=":n12_0_0 :n12_1_0 :n12_5_0 :n12_c1_0 :n12_c2_0"/>
     <junction id=":n12_8_0" type="internal" x="87.83" y="182.80" incLanes=":n12_4_0" intLanes=":n12_1_0 :n12_c1_0 :n12_c2_0"/>
     <junction id=":n12_9_0" type="internal" x="91.03" y="197.20" incLanes=":n12_5_0" intLanes=":n12_1_0 :n12_2_0 :n12_3_0 :n12_c0_0 :n12_c2_0"/>
-    <junction id=":n13_6_0" type="internal" x="96.24" y="260.89" incLanes=":n13_1_0 n03ton13_1" intLanes=":n13_3_0 :n13_4_0 :n13_5_0 :n13_c0_0 :n13_c1_0"/>
+    <junction id=":n13_6_0" type="internal" x="96.24" y="260.89" incLanes=":n13_1_0 n02ton13_1" intLanes=":n13_3_0 :n13_4_0 :n13_5_0 :n13_c0_0 :n13_c1_0"/>
     <junction id=":n13_7_0" type="internal" x="97.20" y="257.83" incLanes=":n13_2_0" intLanes=":n13_5_0 :n13_c0_0 :n13_c1_0"/>
     <junction id=":n13_8_0" type="internal" x="82.80" y="261.03" incLanes=":n13_3_0" intLanes=":n13_0_0 :n13_1_0 :n13_5_0 :n13_c1_0 :n13_c2_0"/>
     <junction id=":n13_9_0" type="internal" x="87.83" y="252.80" incLanes=":n13_4_0" intLanes=":n13_1_0 :n13_c1_0 :n13_c2_0"/>
@@ -1514,66 +1371,61 @@
     <junction id=":n33_7_0" type="internal" x="287.20" y="257.83" incLanes=":n33_2_0" intLanes=":n33_5_0 :n33_c0_0 :n33_c1_0"/>
     <junction id=":n33_8_0" type="internal" x="272.80" y="261.03" incLanes=":n33_3_0" intLanes=":n33_0_0 :n33_1_0 :n33_5_0 :n33_c1_0 :n33_c2_0"/>
     <junction id=":n33_9_0" type="internal" x="277.83" y="252.80" incLanes=":n33_4_0" intLanes=":n33_1_0 :n33_c1_0 :n33_c2_0"/>
-    <junction id=":n40_2_0" type="internal" x="350.56" y="1.20" incLanes=":n40_1_0" intLanes=":n40_c0_0"/>
     <junction id=":n41_6_0" type="internal" x="342.80" y="82.17" incLanes=":n41_0_0" intLanes=":n41_3_0 :n41_c0_0 :n41_c2_0"/>
     <junction id=":n41_7_0" type="internal" x="350.89" y="73.76" incLanes=":n41_3_0 n42ton41_1" intLanes=":n41_0_0 :n41_1_0 :n41_5_0 :n41_c1_0 :n41_c2_0"/>
     <junction id=":n41_8_0" type="internal" x="347.83" y="72.80" incLanes=":n41_4_0" intLanes=":n41_1_0 :n41_c1_0 :n41_c2_0"/>
     <junction id=":n41_9_0" type="internal" x="351.03" y="87.20" incLanes=":n41_5_0" intLanes=":n41_1_0 :n41_2_0 :n41_3_0 :n41_c0_0 :n41_c2_0"/>
     <junction id=":n42_6_0" type="internal" x="342.80" y="192.17" incLanes=":n42_0_0" intLanes=":n42_3_0 :n42_c0_0 :n42_c2_0"/>
-    <junction id=":n42_7_0" type="internal" x="350.89" y="183.76" incLanes=":n42_3_0 n43ton42_1" intLanes=":n42_0_0 :n42_1_0 :n42_5_0 :n42_c1_0 :n42_c2_0"/>
+    <junction id=":n42_7_0" type="internal" x="350.89" y="183.76" incLanes=":n42_3_0 n33ton42_1" intLanes=":n42_0_0 :n42_1_0 :n42_5_0 :n42_c1_0 :n42_c2_0"/>
     <junction id=":n42_8_0" type="internal" x="347.83" y="182.80" incLanes=":n42_4_0" intLanes=":n42_1_0 :n42_c1_0 :n42_c2_0"/>
     <junction id=":n42_9_0" type="internal" x="351.03" y="197.20" incLanes=":n42_5_0" intLanes=":n42_1_0 :n42_2_0 :n42_3_0 :n42_c0_0 :n42_c2_0"/>
 
-    <connection from="n00ton01" to="n01ton11" fromLane="1" toLane="1" via=":n01_4_0" tl="n01" linkIndex="4" dir="r" state="o"/>
-    <connection from="n00ton01" to="n01ton02" fromLane="1" toLane="1" via=":n01_5_0" tl="n01" linkIndex="5" dir="s" state="o"/>
-    <connection from="n00ton10" to="n10ton20" fromLane="1" toLane="1" via=":n10_4_0" tl="n10" linkIndex="4" dir="s" state="o"/>
-    <connection from="n00ton10" to="n10ton11" fromLane="1" toLane="1" via=":n10_5_0" tl="n10" linkIndex="5" dir="l" state="o"/>
-    <connection from="n01ton00" to="n00ton10" fromLane="1" toLane="1" via=":n00_0_0" tl="n00" linkIndex="0" dir="l" state="o"/>
     <connection from="n01ton02" to="n02ton12" fromLane="1" toLane="1" via=":n02_4_0" tl="n02" linkIndex="4" dir="r" state="o"/>
-    <connection from="n01ton02" to="n02ton03" fromLane="1" toLane="1" via=":n02_5_0" tl="n02" linkIndex="5" dir="s" state="o"/>
+    <connection from="n01ton02" to="n02ton13" fromLane="1" toLane="1" via=":n02_5_0" tl="n02" linkIndex="5" dir="s" state="o"/>
+    <connection from="n01ton10" to="n10ton20" fromLane="1" toLane="1" via=":n10_4_0" tl="n10" linkIndex="4" dir="s" state="o"/>
+    <connection from="n01ton10" to="n10ton11" fromLane="1" toLane="1" via=":n10_5_0" tl="n10" linkIndex="5" dir="l" state="o"/>
     <connection from="n01ton11" to="n11ton10" fromLane="1" toLane="1" via=":n11_9_0" tl="n11" linkIndex="9" dir="r" state="o"/>
     <connection from="n01ton11" to="n11ton21" fromLane="1" toLane="1" via=":n11_10_0" tl="n11" linkIndex="10" dir="s" state="o"/>
     <connection from="n01ton11" to="n11ton12" fromLane="1" toLane="1" via=":n11_11_0" tl="n11" linkIndex="11" dir="l" state="o"/>
-    <connection from="n02ton01" to="n01ton00" fromLane="1" toLane="1" via=":n01_0_0" tl="n01" linkIndex="0" dir="s" state="o"/>
+    <connection from="n02ton01" to="n01ton10" fromLane="1" toLane="1" via=":n01_0_0" tl="n01" linkIndex="0" dir="s" state="o"/>
     <connection from="n02ton01" to="n01ton11" fromLane="1" toLane="1" via=":n01_1_0" tl="n01" linkIndex="1" dir="l" state="o"/>
-    <connection from="n02ton03" to="n03ton13" fromLane="1" toLane="1" via=":n03_1_0" tl="n03" linkIndex="1" dir="r" state="o"/>
     <connection from="n02ton12" to="n12ton11" fromLane="1" toLane="1" via=":n12_4_0" tl="n12" linkIndex="4" dir="r" state="o"/>
     <connection from="n02ton12" to="n12ton13" fromLane="1" toLane="1" via=":n12_5_0" tl="n12" linkIndex="5" dir="l" state="o"/>
-    <connection from="n03ton02" to="n02ton01" fromLane="1" toLane="1" via=":n02_0_0" tl="n02" linkIndex="0" dir="s" state="o"/>
-    <connection from="n03ton02" to="n02ton12" fromLane="1" toLane="1" via=":n02_1_0" tl="n02" linkIndex="1" dir="l" state="o"/>
-    <connection from="n03ton13" to="n13ton12" fromLane="1" toLane="1" via=":n13_4_0" tl="n13" linkIndex="4" dir="r" state="o"/>
-    <connection from="n03ton13" to="n13ton23" fromLane="1" toLane="1" via=":n13_5_0" tl="n13" linkIndex="5" dir="s" state="o"/>
-    <connection from="n10ton00" to="n00ton01" fromLane="1" toLane="1" via=":n00_1_0" tl="n00" linkIndex="1" dir="r" state="o"/>
+    <connection from="n02ton13" to="n13ton12" fromLane="1" toLane="1" via=":n13_4_0" tl="n13" linkIndex="4" dir="r" state="o"/>
+    <connection from="n02ton13" to="n13ton23" fromLane="1" toLane="1" via=":n13_5_0" tl="n13" linkIndex="5" dir="s" state="o"/>
+    <connection from="n10ton01" to="n01ton11" fromLane="1" toLane="1" via=":n01_4_0" tl="n01" linkIndex="4" dir="r" state="o"/>
+    <connection from="n10ton01" to="n01ton02" fromLane="1" toLane="1" via=":n01_5_0" tl="n01" linkIndex="5" dir="s" state="o"/>
     <connection from="n10ton11" to="n11ton21" fromLane="1" toLane="1" via=":n11_6_0" tl="n11" linkIndex="6" dir="r" state="o"/>
     <connection from="n10ton11" to="n11ton12" fromLane="1" toLane="1" via=":n11_7_0" tl="n11" linkIndex="7" dir="s" state="o"/>
     <connection from="n10ton11" to="n11ton01" fromLane="1" toLane="1" via=":n11_8_0" tl="n11" linkIndex="8" dir="l" state="o"/>
     <connection from="n10ton20" to="n20ton30" fromLane="1" toLane="1" via=":n20_4_0" tl="n20" linkIndex="4" dir="s" state="o"/>
     <connection from="n10ton20" to="n20ton21" fromLane="1" toLane="1" via=":n20_5_0" tl="n20" linkIndex="5" dir="l" state="o"/>
     <connection from="n11ton01" to="n01ton02" fromLane="1" toLane="1" via=":n01_2_0" tl="n01" linkIndex="2" dir="r" state="o"/>
-    <connection from="n11ton01" to="n01ton00" fromLane="1" toLane="1" via=":n01_3_0" tl="n01" linkIndex="3" dir="l" state="o"/>
-    <connection from="n11ton10" to="n10ton00" fromLane="1" toLane="1" via=":n10_0_0" tl="n10" linkIndex="0" dir="r" state="o"/>
+    <connection from="n11ton01" to="n01ton10" fromLane="1" toLane="1" via=":n01_3_0" tl="n01" linkIndex="3" dir="l" state="o"/>
+    <connection from="n11ton10" to="n10ton01" fromLane="1" toLane="1" via=":n10_0_0" tl="n10" linkIndex="0" dir="r" state="o"/>
     <connection from="n11ton10" to="n10ton20" fromLane="1" toLane="1" via=":n10_1_0" tl="n10" linkIndex="1" dir="l" state="o"/>
     <connection from="n11ton12" to="n12ton13" fromLane="1" toLane="1" via=":n12_2_0" tl="n12" linkIndex="2" dir="s" state="o"/>
     <connection from="n11ton12" to="n12ton02" fromLane="1" toLane="1" via=":n12_3_0" tl="n12" linkIndex="3" dir="l" state="o"/>
     <connection from="n11ton21" to="n21ton20" fromLane="1" toLane="1" via=":n21_4_0" tl="n21" linkIndex="4" dir="r" state="o"/>
     <connection from="n11ton21" to="n21ton31" fromLane="1" toLane="1" via=":n21_5_0" tl="n21" linkIndex="5" dir="s" state="o"/>
-    <connection from="n12ton02" to="n02ton03" fromLane="1" toLane="1" via=":n02_2_0" tl="n02" linkIndex="2" dir="r" state="o"/>
+    <connection from="n12ton02" to="n02ton13" fromLane="1" toLane="1" via=":n02_2_0" tl="n02" linkIndex="2" dir="r" state="o"/>
     <connection from="n12ton02" to="n02ton01" fromLane="1" toLane="1" via=":n02_3_0" tl="n02" linkIndex="3" dir="l" state="o"/>
     <connection from="n12ton11" to="n11ton01" fromLane="1" toLane="1" via=":n11_0_0" tl="n11" linkIndex="0" dir="r" state="o"/>
     <connection from="n12ton11" to="n11ton10" fromLane="1" toLane="1" via=":n11_1_0" tl="n11" linkIndex="1" dir="s" state="o"/>
     <connection from="n12ton11" to="n11ton21" fromLane="1" toLane="1" via=":n11_2_0" tl="n11" linkIndex="2" dir="l" state="o"/>
     <connection from="n12ton13" to="n13ton23" fromLane="1" toLane="1" via=":n13_2_0" tl="n13" linkIndex="2" dir="r" state="o"/>
-    <connection from="n12ton13" to="n13ton03" fromLane="1" toLane="1" via=":n13_3_0" tl="n13" linkIndex="3" dir="l" state="o"/>
-    <connection from="n13ton03" to="n03ton02" fromLane="1" toLane="1" via=":n03_0_0" tl="n03" linkIndex="0" dir="l" state="o"/>
+    <connection from="n12ton13" to="n13ton02" fromLane="1" toLane="1" via=":n13_3_0" tl="n13" linkIndex="3" dir="l" state="o"/>
+    <connection from="n13ton02" to="n02ton01" fromLane="1" toLane="1" via=":n02_0_0" tl="n02" linkIndex="0" dir="s" state="o"/>
+    <connection from="n13ton02" to="n02ton12" fromLane="1" toLane="1" via=":n02_1_0" tl="n02" linkIndex="1" dir="l" state="o"/>
     <connection from="n13ton12" to="n12ton02" fromLane="1" toLane="1" via=":n12_0_0" tl="n12" linkIndex="0" dir="r" state="o"/>
     <connection from="n13ton12" to="n12ton11" fromLane="1" toLane="1" via=":n12_1_0" tl="n12" linkIndex="1" dir="s" state="o"/>
     <connection from="n13ton23" to="n23ton22" fromLane="1" toLane="1" via=":n23_4_0" tl="n23" linkIndex="4" dir="r" state="o"/>
     <connection from="n13ton23" to="n23ton33" fromLane="1" toLane="1" via=":n23_5_0" tl="n23" linkIndex="5" dir="s" state="o"/>
     <connection from="n20ton10" to="n10ton11" fromLane="1" toLane="1" via=":n10_2_0" tl="n10" linkIndex="2" dir="r" state="o"/>
-    <connection from="n20ton10" to="n10ton00" fromLane="1" toLane="1" via=":n10_3_0" tl="n10" linkIndex="3" dir="s" state="o"/>
+    <connection from="n20ton10" to="n10ton01" fromLane="1" toLane="1" via=":n10_3_0" tl="n10" linkIndex="3" dir="s" state="o"/>
     <connection from="n20ton21" to="n21ton31" fromLane="1" toLane="1" via=":n21_2_0" tl="n21" linkIndex="2" dir="r" state="o"/>
     <connection from="n20ton21" to="n21ton11" fromLane="1" toLane="1" via=":n21_3_0" tl="n21" linkIndex="3" dir="l" state="o"/>
-    <connection from="n20ton30" to="n30ton40" fromLane="1" toLane="1" via=":n30_1_0" tl="n30" linkIndex="1" dir="s" state="o"/>
+    <connection from="n20ton30" to="n30ton41" fromLane="1" toLane="1" via=":n30_1_0" tl="n30" linkIndex="1" dir="s" state="o"/>
     <connection from="n21ton11" to="n11ton12" fromLane="1" toLane="1" via=":n11_3_0" tl="n11" linkIndex="3" dir="r" state="o"/>
     <connection from="n21ton11" to="n11ton01" fromLane="1" toLane="1" via=":n11_4_0" tl="n11" linkIndex="4" dir="s" state="o"/>
     <connection from="n21ton11" to="n11ton10" fromLane="1" toLane="1" via=":n11_5_0" tl="n11" linkIndex="5" dir="l" state="o"/>
@@ -1586,84 +1438,76 @@
     <connection from="n22ton32" to="n32ton31" fromLane="1" toLane="1" via=":n32_9_0" tl="n32" linkIndex="9" dir="r" state="o"/>
     <connection from="n22ton32" to="n32ton42" fromLane="1" toLane="1" via=":n32_10_0" tl="n32" linkIndex="10" dir="s" state="o"/>
     <connection from="n22ton32" to="n32ton33" fromLane="1" toLane="1" via=":n32_11_0" tl="n32" linkIndex="11" dir="l" state="o"/>
-    <connection from="n23ton13" to="n13ton03" fromLane="1" toLane="1" via=":n13_0_0" tl="n13" linkIndex="0" dir="s" state="o"/>
+    <connection from="n23ton13" to="n13ton02" fromLane="1" toLane="1" via=":n13_0_0" tl="n13" linkIndex="0" dir="s" state="o"/>
     <connection from="n23ton13" to="n13ton12" fromLane="1" toLane="1" via=":n13_1_0" tl="n13" linkIndex="1" dir="l" state="o"/>
     <connection from="n23ton22" to="n22ton32" fromLane="1" toLane="1" via=":n22_0_0" tl="n22" linkIndex="0" dir="l" state="o"/>
     <connection from="n23ton33" to="n33ton32" fromLane="1" toLane="1" via=":n33_4_0" tl="n33" linkIndex="4" dir="r" state="o"/>
-    <connection from="n23ton33" to="n33ton43" fromLane="1" toLane="1" via=":n33_5_0" tl="n33" linkIndex="5" dir="s" state="o"/>
+    <connection from="n23ton33" to="n33ton42" fromLane="1" toLane="1" via=":n33_5_0" tl="n33" linkIndex="5" dir="s" state="o"/>
     <connection from="n30ton20" to="n20ton21" fromLane="1" toLane="1" via=":n20_2_0" tl="n20" linkIndex="2" dir="r" state="o"/>
     <connection from="n30ton20" to="n20ton10" fromLane="1" toLane="1" via=":n20_3_0" tl="n20" linkIndex="3" dir="s" state="o"/>
-    <connection from="n30ton40" to="n40ton41" fromLane="1" toLane="1" via=":n40_1_0" tl="n40" linkIndex="1" dir="l" state="o"/>
+    <connection from="n30ton41" to="n41ton42" fromLane="1" toLane="1" via=":n41_2_0" tl="n41" linkIndex="2" dir="s" state="o"/>
+    <connection from="n30ton41" to="n41ton31" fromLane="1" toLane="1" via=":n41_3_0" tl="n41" linkIndex="3" dir="l" state="o"/>
     <connection from="n31ton21" to="n21ton11" fromLane="1" toLane="1" via=":n21_0_0" tl="n21" linkIndex="0" dir="s" state="o"/>
     <connection from="n31ton21" to="n21ton20" fromLane="1" toLane="1" via=":n21_1_0" tl="n21" linkIndex="1" dir="l" state="o"/>
     <connection from="n31ton32" to="n32ton42" fromLane="1" toLane="1" via=":n32_6_0" tl="n32" linkIndex="6" dir="r" state="o"/>
     <connection from="n31ton32" to="n32ton33" fromLane="1" toLane="1" via=":n32_7_0" tl="n32" linkIndex="7" dir="s" state="o"/>
     <connection from="n31ton32" to="n32ton22" fromLane="1" toLane="1" via=":n32_8_0" tl="n32" linkIndex="8" dir="l" state="o"/>
-    <connection from="n31ton41" to="n41ton40" fromLane="1" toLane="1" via=":n41_4_0" tl="n41" linkIndex="4" dir="r" state="o"/>
+    <connection from="n31ton41" to="n41ton30" fromLane="1" toLane="1" via=":n41_4_0" tl="n41" linkIndex="4" dir="r" state="o"/>
     <connection from="n31ton41" to="n41ton42" fromLane="1" toLane="1" via=":n41_5_0" tl="n41" linkIndex="5" dir="l" state="o"/>
     <connection from="n32ton22" to="n22ton23" fromLane="1" toLane="1" via=":n22_1_0" tl="n22" linkIndex="1" dir="r" state="o"/>
     <connection from="n32ton31" to="n31ton21" fromLane="1" toLane="1" via=":n31_0_0" tl="n31" linkIndex="0" dir="r" state="o"/>
     <connection from="n32ton31" to="n31ton41" fromLane="1" toLane="1" via=":n31_1_0" tl="n31" linkIndex="1" dir="l" state="o"/>
-    <connection from="n32ton33" to="n33ton43" fromLane="1" toLane="1" via=":n33_2_0" tl="n33" linkIndex="2" dir="r" state="o"/>
+    <connection from="n32ton33" to="n33ton42" fromLane="1" toLane="1" via=":n33_2_0" tl="n33" linkIndex="2" dir="r" state="o"/>
     <connection from="n32ton33" to="n33ton23" fromLane="1" toLane="1" via=":n33_3_0" tl="n33" linkIndex="3" dir="l" state="o"/>
     <connection from="n32ton42" to="n42ton41" fromLane="1" toLane="1" via=":n42_4_0" tl="n42" linkIndex="4" dir="r" state="o"/>
-    <connection from="n32ton42" to="n42ton43" fromLane="1" toLane="1" via=":n42_5_0" tl="n42" linkIndex="5" dir="l" state="o"/>
+    <connection from="n32ton42" to="n42ton33" fromLane="1" toLane="1" via=":n42_5_0" tl="n42" linkIndex="5" dir="l" state="o"/>
     <connection from="n33ton23" to="n23ton13" fromLane="1" toLane="1" via=":n23_0_0" tl="n23" linkIndex="0" dir="s" state="o"/>
     <connection from="n33ton23" to="n23ton22" fromLane="1" toLane="1" via=":n23_1_0" tl="n23" linkIndex="1" dir="l" state="o"/>
     <connection from="n33ton32" to="n32ton22" fromLane="1" toLane="1" via=":n32_0_0" tl="n32" linkIndex="0" dir="r" state="o"/>
     <connection from="n33ton32" to="n32ton31" fromLane="1" toLane="1" via=":n32_1_0" tl="n32" linkIndex="1" dir="s" state="o"/>
     <connection from="n33ton32" to="n32ton42" fromLane="1" toLane="1" via=":n32_2_0" tl="n32" linkIndex="2" dir="l" state="o"/>
-    <connection from="n33ton43" to="n43ton42" fromLane="1" toLane="1" via=":n43_1_0" tl="n43" linkIndex="1" dir="r" state="o"/>
-    <connection from="n40ton30" to="n30ton20" fromLane="1" toLane="1" via=":n30_0_0" tl="n30" linkIndex="0" dir="s" state="o"/>
-    <connection from="n40ton41" to="n41ton42" fromLane="1" toLane="1" via=":n41_2_0" tl="n41" linkIndex="2" dir="s" state="o"/>
-    <connection from="n40ton41" to="n41ton31" fromLane="1" toLane="1" via=":n41_3_0" tl="n41" linkIndex="3" dir="l" state="o"/>
+    <connection from="n33ton42" to="n42ton32" fromLane="1" toLane="1" via=":n42_0_0" tl="n42" linkIndex="0" dir="r" state="o"/>
+    <connection from="n33ton42" to="n42ton41" fromLane="1" toLane="1" via=":n42_1_0" tl="n42" linkIndex="1" dir="s" state="o"/>
+    <connection from="n41ton30" to="n30ton20" fromLane="1" toLane="1" via=":n30_0_0" tl="n30" linkIndex="0" dir="s" state="o"/>
     <connection from="n41ton31" to="n31ton32" fromLane="1" toLane="1" via=":n31_2_0" tl="n31" linkIndex="2" dir="r" state="o"/>
     <connection from="n41ton31" to="n31ton21" fromLane="1" toLane="1" via=":n31_3_0" tl="n31" linkIndex="3" dir="s" state="o"/>
-    <connection from="n41ton40" to="n40ton30" fromLane="1" toLane="1" via=":n40_0_0" tl="n40" linkIndex="0" dir="r" state="o"/>
-    <connection from="n41ton42" to="n42ton43" fromLane="1" toLane="1" via=":n42_2_0" tl="n42" linkIndex="2" dir="s" state="o"/>
+    <connection from="n41ton42" to="n42ton33" fromLane="1" toLane="1" via=":n42_2_0" tl="n42" linkIndex="2" dir="s" state="o"/>
     <connection from="n41ton42" to="n42ton32" fromLane="1" toLane="1" via=":n42_3_0" tl="n42" linkIndex="3" dir="l" state="o"/>
     <connection from="n42ton32" to="n32ton33" fromLane="1" toLane="1" via=":n32_3_0" tl="n32" linkIndex="3" dir="r" state="o"/>
     <connection from="n42ton32" to="n32ton22" fromLane="1" toLane="1" via=":n32_4_0" tl="n32" linkIndex="4" dir="s" state="o"/>
     <connection from="n42ton32" to="n32ton31" fromLane="1" toLane="1" via=":n32_5_0" tl="n32" linkIndex="5" dir="l" state="o"/>
+    <connection from="n42ton33" to="n33ton23" fromLane="1" toLane="1" via=":n33_0_0" tl="n33" linkIndex="0" dir="s" state="o"/>
+    <connection from="n42ton33" to="n33ton32" fromLane="1" toLane="1" via=":n33_1_0" tl="n33" linkIndex="1" dir="l" state="o"/>
     <connection from="n42ton41" to="n41ton31" fromLane="1" toLane="1" via=":n41_0_0" tl="n41" linkIndex="0" dir="r" state="o"/>
-    <connection from="n42ton41" to="n41ton40" fromLane="1" toLane="1" via=":n41_1_0" tl="n41" linkIndex="1" dir="s" state="o"/>
-    <connection from="n42ton43" to="n43ton33" fromLane="1" toLane="1" via=":n43_0_0" tl="n43" linkIndex="0" dir="l" state="o"/>
-    <connection from="n43ton33" to="n33ton23" fromLane="1" toLane="1" via=":n33_0_0" tl="n33" linkIndex="0" dir="s" state="o"/>
-    <connection from="n43ton33" to="n33ton32" fromLane="1" toLane="1" via=":n33_1_0" tl="n33" linkIndex="1" dir="l" state="o"/>
-    <connection from="n43ton42" to="n42ton32" fromLane="1" toLane="1" via=":n42_0_0" tl="n42" linkIndex="0" dir="r" state="o"/>
-    <connection from="n43ton42" to="n42ton41" fromLane="1" toLane="1" via=":n42_1_0" tl="n42" linkIndex="1" dir="s" state="o"/>
+    <connection from="n42ton41" to="n41ton30" fromLane="1" toLane="1" via=":n41_1_0" tl="n41" linkIndex="1" dir="s" state="o"/>
 
-    <connection from=":n00_0" to="n00ton10" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":n00_1" to="n00ton01" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":n01_0" to="n01ton00" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n01_0" to="n01ton10" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n01_1" to="n01ton11" fromLane="0" toLane="1" via=":n01_6_0" dir="l" state="m"/>
     <connection from=":n01_6" to="n01ton11" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":n01_2" to="n01ton02" fromLane="0" toLane="1" via=":n01_7_0" dir="r" state="m"/>
     <connection from=":n01_7" to="n01ton02" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n01_3" to="n01ton00" fromLane="0" toLane="1" via=":n01_8_0" dir="l" state="m"/>
-    <connection from=":n01_8" to="n01ton00" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n01_3" to="n01ton10" fromLane="0" toLane="1" via=":n01_8_0" dir="l" state="m"/>
+    <connection from=":n01_8" to="n01ton10" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":n01_4" to="n01ton11" fromLane="0" toLane="1" via=":n01_9_0" dir="r" state="m"/>
     <connection from=":n01_9" to="n01ton11" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n01_5" to="n01ton02" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n02_0" to="n02ton01" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n02_1" to="n02ton12" fromLane="0" toLane="1" via=":n02_6_0" dir="l" state="m"/>
     <connection from=":n02_6" to="n02ton12" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n02_2" to="n02ton03" fromLane="0" toLane="1" via=":n02_7_0" dir="r" state="m"/>
-    <connection from=":n02_7" to="n02ton03" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n02_2" to="n02ton13" fromLane="0" toLane="1" via=":n02_7_0" dir="r" state="m"/>
+    <connection from=":n02_7" to="n02ton13" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n02_3" to="n02ton01" fromLane="0" toLane="1" via=":n02_8_0" dir="l" state="m"/>
     <connection from=":n02_8" to="n02ton01" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":n02_4" to="n02ton12" fromLane="0" toLane="1" via=":n02_9_0" dir="r" state="m"/>
     <connection from=":n02_9" to="n02ton12" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n02_5" to="n02ton03" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n03_0" to="n03ton02" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":n03_1" to="n03ton13" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":n10_0" to="n10ton00" fromLane="0" toLane="1" via=":n10_6_0" dir="r" state="m"/>
-    <connection from=":n10_6" to="n10ton00" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n02_5" to="n02ton13" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n10_0" to="n10ton01" fromLane="0" toLane="1" via=":n10_6_0" dir="r" state="m"/>
+    <connection from=":n10_6" to="n10ton01" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n10_1" to="n10ton20" fromLane="0" toLane="1" via=":n10_7_0" dir="l" state="m"/>
     <connection from=":n10_7" to="n10ton20" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":n10_2" to="n10ton11" fromLane="0" toLane="1" via=":n10_8_0" dir="r" state="m"/>
     <connection from=":n10_8" to="n10ton11" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n10_3" to="n10ton00" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n10_3" to="n10ton01" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n10_4" to="n10ton20" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n10_5" to="n10ton11" fromLane="0" toLane="1" via=":n10_9_0" dir="l" state="m"/>
     <connection from=":n10_9" to="n10ton11" fromLane="0" toLane="1" dir="l" state="m"/>
@@ -1697,13 +1541,13 @@
     <connection from=":n12_8" to="n12ton11" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n12_5" to="n12ton13" fromLane="0" toLane="1" via=":n12_9_0" dir="l" state="m"/>
     <connection from=":n12_9" to="n12ton13" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n13_0" to="n13ton03" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n13_0" to="n13ton02" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n13_1" to="n13ton12" fromLane="0" toLane="1" via=":n13_6_0" dir="l" state="m"/>
     <connection from=":n13_6" to="n13ton12" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":n13_2" to="n13ton23" fromLane="0" toLane="1" via=":n13_7_0" dir="r" state="m"/>
     <connection from=":n13_7" to="n13ton23" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n13_3" to="n13ton03" fromLane="0" toLane="1" via=":n13_8_0" dir="l" state="m"/>
-    <connection from=":n13_8" to="n13ton03" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n13_3" to="n13ton02" fromLane="0" toLane="1" via=":n13_8_0" dir="l" state="m"/>
+    <connection from=":n13_8" to="n13ton02" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":n13_4" to="n13ton12" fromLane="0" toLane="1" via=":n13_9_0" dir="r" state="m"/>
     <connection from=":n13_9" to="n13ton12" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n13_5" to="n13ton23" fromLane="0" toLane="1" dir="s" state="M"/>
@@ -1740,7 +1584,7 @@
     <connection from=":n23_9" to="n23ton22" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n23_5" to="n23ton33" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n30_0" to="n30ton20" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n30_1" to="n30ton40" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n30_1" to="n30ton41" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n31_0" to="n31ton21" fromLane="0" toLane="1" via=":n31_6_0" dir="r" state="m"/>
     <connection from=":n31_6" to="n31ton21" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n31_1" to="n31ton41" fromLane="0" toLane="1" via=":n31_7_0" dir="l" state="m"/>
@@ -1774,87 +1618,70 @@
     <connection from=":n33_0" to="n33ton23" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n33_1" to="n33ton32" fromLane="0" toLane="1" via=":n33_6_0" dir="l" state="m"/>
     <connection from=":n33_6" to="n33ton32" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n33_2" to="n33ton43" fromLane="0" toLane="1" via=":n33_7_0" dir="r" state="m"/>
-    <connection from=":n33_7" to="n33ton43" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n33_2" to="n33ton42" fromLane="0" toLane="1" via=":n33_7_0" dir="r" state="m"/>
+    <connection from=":n33_7" to="n33ton42" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n33_3" to="n33ton23" fromLane="0" toLane="1" via=":n33_8_0" dir="l" state="m"/>
     <connection from=":n33_8" to="n33ton23" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":n33_4" to="n33ton32" fromLane="0" toLane="1" via=":n33_9_0" dir="r" state="m"/>
     <connection from=":n33_9" to="n33ton32" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n33_5" to="n33ton43" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n40_0" to="n40ton30" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":n40_1" to="n40ton41" fromLane="0" toLane="1" via=":n40_2_0" dir="l" state="m"/>
-    <connection from=":n40_2" to="n40ton41" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n33_5" to="n33ton42" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n41_0" to="n41ton31" fromLane="0" toLane="1" via=":n41_6_0" dir="r" state="m"/>
     <connection from=":n41_6" to="n41ton31" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n41_1" to="n41ton40" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n41_1" to="n41ton30" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n41_2" to="n41ton42" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n41_3" to="n41ton31" fromLane="0" toLane="1" via=":n41_7_0" dir="l" state="m"/>
     <connection from=":n41_7" to="n41ton31" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n41_4" to="n41ton40" fromLane="0" toLane="1" via=":n41_8_0" dir="r" state="m"/>
-    <connection from=":n41_8" to="n41ton40" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n41_4" to="n41ton30" fromLane="0" toLane="1" via=":n41_8_0" dir="r" state="m"/>
+    <connection from=":n41_8" to="n41ton30" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n41_5" to="n41ton42" fromLane="0" toLane="1" via=":n41_9_0" dir="l" state="m"/>
     <connection from=":n41_9" to="n41ton42" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":n42_0" to="n42ton32" fromLane="0" toLane="1" via=":n42_6_0" dir="r" state="m"/>
     <connection from=":n42_6" to="n42ton32" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n42_1" to="n42ton41" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n42_2" to="n42ton43" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n42_2" to="n42ton33" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n42_3" to="n42ton32" fromLane="0" toLane="1" via=":n42_7_0" dir="l" state="m"/>
     <connection from=":n42_7" to="n42ton32" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":n42_4" to="n42ton41" fromLane="0" toLane="1" via=":n42_8_0" dir="r" state="m"/>
     <connection from=":n42_8" to="n42ton41" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n42_5" to="n42ton43" fromLane="0" toLane="1" via=":n42_9_0" dir="l" state="m"/>
-    <connection from=":n42_9" to="n42ton43" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n43_0" to="n43ton33" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":n43_1" to="n43ton42" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":n42_5" to="n42ton33" fromLane="0" toLane="1" via=":n42_9_0" dir="l" state="m"/>
+    <connection from=":n42_9" to="n42ton33" fromLane="0" toLane="1" dir="l" state="m"/>
 
-    <connection from=":n00_c0" to=":n00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n00_w0" to="n00ton10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n01ton00" to=":n00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n00_w1" to=":n00_c0" fromLane="0" toLane="0" tl="n00" linkIndex="2" dir="s" state="M"/>
-    <connection from=":n00_w1" to="n00ton01" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n10ton00" to=":n00_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n01_c0" to=":n01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n01_c1" to=":n01_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n01_c2" to=":n01_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n01_w0" to=":n01_c2" fromLane="0" toLane="0" tl="n01" linkIndex="8" dir="s" state="M"/>
-    <connection from=":n01_w0" to="n01ton00" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n01_w0" to="n01ton10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n02ton01" to=":n01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n01_w1" to=":n01_c0" fromLane="0" toLane="0" tl="n01" linkIndex="6" dir="s" state="M"/>
     <connection from=":n01_w1" to="n01ton02" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n11ton01" to=":n01_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n01_w2" to=":n01_c1" fromLane="0" toLane="0" tl="n01" linkIndex="7" dir="s" state="M"/>
     <connection from=":n01_w2" to="n01ton11" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n00ton01" to=":n01_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n10ton01" to=":n01_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n02_c0" to=":n02_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n02_c1" to=":n02_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n02_c2" to=":n02_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n02_w0" to=":n02_c2" fromLane="0" toLane="0" tl="n02" linkIndex="8" dir="s" state="M"/>
     <connection from=":n02_w0" to="n02ton01" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n03ton02" to=":n02_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n13ton02" to=":n02_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n02_w1" to=":n02_c0" fromLane="0" toLane="0" tl="n02" linkIndex="6" dir="s" state="M"/>
-    <connection from=":n02_w1" to="n02ton03" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n02_w1" to="n02ton13" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n12ton02" to=":n02_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n02_w2" to=":n02_c1" fromLane="0" toLane="0" tl="n02" linkIndex="7" dir="s" state="M"/>
     <connection from=":n02_w2" to="n02ton12" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n01ton02" to=":n02_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n03_c0" to=":n03_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n03_w0" to="n03ton02" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n13ton03" to=":n03_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n03_w1" to=":n03_c0" fromLane="0" toLane="0" tl="n03" linkIndex="2" dir="s" state="M"/>
-    <connection from=":n03_w1" to="n03ton13" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n02ton03" to=":n03_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n10_c0" to=":n10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n10_c1" to=":n10_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n10_c2" to=":n10_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n10_w0" to=":n10_c2" fromLane="0" toLane="0" tl="n10" linkIndex="8" dir="s" state="M"/>
-    <connection from=":n10_w0" to="n10ton00" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n10_w0" to="n10ton01" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n11ton10" to=":n10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n10_w1" to=":n10_c0" fromLane="0" toLane="0" tl="n10" linkIndex="6" dir="s" state="M"/>
     <connection from=":n10_w1" to="n10ton11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n20ton10" to=":n10_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n10_w2" to=":n10_c1" fromLane="0" toLane="0" tl="n10" linkIndex="7" dir="s" state="M"/>
     <connection from=":n10_w2" to="n10ton20" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n00ton10" to=":n10_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n01ton10" to=":n10_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n11_c0" to=":n11_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n11_c1" to=":n11_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n11_c2" to=":n11_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1887,14 +1714,14 @@
     <connection from=":n13_c1" to=":n13_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n13_c2" to=":n13_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n13_w0" to=":n13_c2" fromLane="0" toLane="0" tl="n13" linkIndex="8" dir="s" state="M"/>
-    <connection from=":n13_w0" to="n13ton03" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n13_w0" to="n13ton02" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n23ton13" to=":n13_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n13_w1" to=":n13_c0" fromLane="0" toLane="0" tl="n13" linkIndex="6" dir="s" state="M"/>
     <connection from=":n13_w1" to="n13ton23" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n12ton13" to=":n13_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n13_w2" to=":n13_c1" fromLane="0" toLane="0" tl="n13" linkIndex="7" dir="s" state="M"/>
     <connection from=":n13_w2" to="n13ton12" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n03ton13" to=":n13_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n02ton13" to=":n13_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n20_c0" to=":n20_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n20_c1" to=":n20_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n20_c2" to=":n20_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1939,9 +1766,9 @@
     <connection from="n13ton23" to=":n23_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n30_c0" to=":n30_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n30_w0" to="n30ton20" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n40ton30" to=":n30_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n41ton30" to=":n30_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n30_w1" to=":n30_c0" fromLane="0" toLane="0" tl="n30" linkIndex="2" dir="s" state="M"/>
-    <connection from=":n30_w1" to="n30ton40" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n30_w1" to="n30ton41" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n20ton30" to=":n30_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n31_c0" to=":n31_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n31_c1" to=":n31_w1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1976,19 +1803,13 @@
     <connection from=":n33_c2" to=":n33_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n33_w0" to=":n33_c2" fromLane="0" toLane="0" tl="n33" linkIndex="8" dir="s" state="M"/>
     <connection from=":n33_w0" to="n33ton23" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n43ton33" to=":n33_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n42ton33" to=":n33_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n33_w1" to=":n33_c0" fromLane="0" toLane="0" tl="n33" linkIndex="6" dir="s" state="M"/>
-    <connection from=":n33_w1" to="n33ton43" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n33_w1" to="n33ton42" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n32ton33" to=":n33_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n33_w2" to=":n33_c1" fromLane="0" toLane="0" tl="n33" linkIndex="7" dir="s" state="M"/>
     <connection from=":n33_w2" to="n33ton32" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n23ton33" to=":n33_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n40_c0" to=":n40_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n40_w0" to="n40ton30" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n41ton40" to=":n40_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n40_w1" to=":n40_c0" fromLane="0" toLane="0" tl="n40" linkIndex="2" dir="s" state="M"/>
-    <connection from=":n40_w1" to="n40ton41" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n30ton40" to=":n40_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n41_c0" to=":n41_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n41_c1" to=":n41_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n41_c2" to=":n41_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1997,26 +1818,20 @@
     <connection from="n42ton41" to=":n41_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n41_w1" to=":n41_c0" fromLane="0" toLane="0" tl="n41" linkIndex="6" dir="s" state="M"/>
     <connection from=":n41_w1" to="n41ton42" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n40ton41" to=":n41_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n30ton41" to=":n41_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n41_w2" to=":n41_c1" fromLane="0" toLane="0" tl="n41" linkIndex="7" dir="s" state="M"/>
-    <connection from=":n41_w2" to="n41ton40" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n41_w2" to="n41ton30" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n31ton41" to=":n41_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n42_c0" to=":n42_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n42_c1" to=":n42_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n42_c2" to=":n42_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n42_w0" to=":n42_c2" fromLane="0" toLane="0" tl="n42" linkIndex="8" dir="s" state="M"/>
     <connection from=":n42_w0" to="n42ton32" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n43ton42" to=":n42_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n33ton42" to=":n42_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n42_w1" to=":n42_c0" fromLane="0" toLane="0" tl="n42" linkIndex="6" dir="s" state="M"/>
-    <connection from=":n42_w1" to="n42ton43" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n42_w1" to="n42ton33" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n41ton42" to=":n42_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n42_w2" to=":n42_c1" fromLane="0" toLane="0" tl="n42" linkIndex="7" dir="s" state="M"/>
     <connection from=":n42_w2" to="n42ton41" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n32ton42" to=":n42_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n43_c0" to=":n43_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n43_w0" to="n43ton33" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n42ton43" to=":n43_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n43_w1" to=":n43_c0" fromLane="0" toLane="0" tl="n43" linkIndex="2" dir="s" state="M"/>
-    <connection from=":n43_w1" to="n43ton42" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n33ton43" to=":n43_w1" fromLane="0" toLane="0" dir="s" state="M"/>
 </net>

@@ -1,10 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- town02 junctions [m] -->
+<!-- town02 junctions [m]; the four corners of the lattice are curved roads (radius 15 m), not junctions -->
 <nodes>
-    <node id="n00" x="0.0" y="0.0"/>
     <node id="n01" x="0.0" y="80.0"/>
     <node id="n02" x="0.0" y="190.0"/>
-    <node id="n03" x="0.0" y="260.0"/>
     <node id="n10" x="90.0" y="0.0"/>
     <node id="n11" x="90.0" y="80.0"/>
     <node id="n12" x="90.0" y="190.0"/>
@@ -17,8 +15,6 @@
     <node id="n31" x="280.0" y="80.0"/>
     <node id="n32" x="280.0" y="190.0"/>
     <node id="n33" x="280.0" y="260.0"/>
-    <node id="n40" x="350.0" y="0.0"/>
     <node id="n41" x="350.0" y="80.0"/>
     <node id="n42" x="350.0" y="190.0"/>
-    <node id="n43" x="350.0" y="260.0"/>
 </nodes>
