@@ -134,14 +134,10 @@ class RuleBasedExpert:
         # in its way now (stopping there would block the junction for everyone)
         committed = any(j.s_enter - front <= view.route_s <= j.s_exit for j in view.route.junctions)
         veh_horizon = cfg.horizon[:1] if committed else cfg.horizon
-        # before a junction, its whole span up to the exit crossing must stay clear of people while
-        # the car crosses it: once in, it must not wait there (SUMO's cars do not avoid a moved ego)
-        span = ahead[0].s_exit - view.route_s + 3.0 if ahead and not committed else -np.inf
-        for agents, margin, gap, clear in ((self._vehicle_points(view, veh_horizon),
-                                            view.ego_width / 2 + cfg.vehicle_margin, cfg.vehicle_gap, -np.inf),
-                                           (self._pedestrian_points(view, cfg.horizon),
-                                            view.ego_width / 2 + cfg.pedestrian_margin, cfg.pedestrian_gap,
-                                            span)):
+        for agents, margin, gap in ((self._vehicle_points(view, veh_horizon),
+                                     view.ego_width / 2 + cfg.vehicle_margin, cfg.vehicle_gap),
+                                    (self._pedestrian_points(view, cfg.horizon),
+                                     view.ego_width / 2 + cfg.pedestrian_margin, cfg.pedestrian_gap)):
             pts, times, extra = agents
             if not len(pts):
                 continue
@@ -151,14 +147,10 @@ class RuleBasedExpert:
             arc = arcs[k]
             # in the corridor, ahead of the front bumper, and there by the time the ego could be
             reach = np.minimum(v * times + 0.5 * cfg.reach_accel * times ** 2, cfg.cruise_speed * times)
-            hit = (lat < margin + extra) & (arc > front - 0.5) & ((arc <= front + reach + 5.0) | (arc <= clear))
+            hit = (lat < margin + extra) & (arc > front - 0.5) & (arc <= front + reach + 5.0)
             hit &= k < len(path) - 1  # the nearest point is the path's end: the agent is beyond the scan
             if hit.any():
-                first = float(np.min(arc[hit]))
-                if first <= clear:  # wait at the stop line, not in the junction
-                    out.append(ahead[0].s_enter - view.route_s - front - cfg.stop_margin)
-                else:
-                    out.append(first - front - gap)
+                out.append(float(np.min(arc[hit])) - front - gap)
         return out
 
     def _vehicle_points(self, view: WorldView, horizon: tuple[float, ...]

@@ -118,6 +118,7 @@ class UrbanDriveEnv(gym.Env):
         s0 = self.route.start_s
         h0 = self.route.heading_at(s0)
         p0 = self.route.point_at(s0) + lat * np.array([-np.sin(h0), np.cos(h0)])
+        self.traffic.keep_clear = set(self.route.edges)
         self.traffic.remove_near(p0, 15.0)
         libsumo.vehicletype.copy("DEFAULT_VEHTYPE", EGO_TYPE)
         libsumo.vehicletype.setLength(EGO_TYPE, LENGTH)
@@ -169,7 +170,7 @@ class UrbanDriveEnv(gym.Env):
         self.car.apply(steer, throttle, brake, self.dt)
         self._place_ego()
         libsumo.simulationStep()
-        self.traffic.after_step()
+        self.traffic.after_step(self.car.position)
         self._tls_cache = {}
         self.t += self.dt
         self.distance += self.car.speed * self.dt

@@ -22,6 +22,7 @@ VEH_PREFIX, PED_PREFIX = "veh", "ped"  # ids of NPC vehicles and walkers
 MIN_TRIP = 150.0  # [m] shortest NPC trip
 YIELD_GAP = 2.0  # [m] an NPC keeps this much room in front of the ego ...
 YIELD_TIME = 1.0  # [s] ... plus its speed times this
+TELEPORT_CLEAR = 15.0  # [m]
 YIELD_DECEL = 6.0  # [m/s^2] how hard it brakes for the ego
 
 
@@ -64,6 +65,9 @@ class Traffic:
         self._vehicles: set[str] = set()
         self._walkers: set[str] = set()
         self._braking: set[str] = set()
+        #: edges respawned NPCs must not start on: SUMO's insertion does not see a moved ego and
+        #: may drop a car onto it, so the env puts the ego's route here
+        self.keep_clear: set[str] = set()
 
     def _new_id(self, prefix: str) -> str:
         self._next_id += 1
@@ -73,6 +77,8 @@ class Traffic:
         edges = self.town.road_edges
         for _ in range(50):
             a, b = edges[self.rng.integers(len(edges))], edges[self.rng.integers(len(edges))]
+            if a in self.keep_clear:
+                continue
             route = libsumo.simulation.findRoute(a, b)
             if route.edges and route.length >= MIN_TRIP:
                 break
@@ -112,8 +118,20 @@ class Traffic:
         for _ in range(self.n_walkers):
             self._spawn_walker()
 
-    def after_step(self, vehicles_near: np.ndarray | None = None) -> None:
-        """Respawn the NPCs that arrived during the last SUMO step; move the jaywalkers."""
+    def after_step(self, ego_xy: np.ndarray | None = None) -> None:
+        """Respawn the NPCs that arrived during the last SUMO step; move the jaywalkers.
+
+        SUMO teleports a car out of a jam onto the next free spot of its route, and its insertion does
+        not see the moved ego: a car that lands within TELEPORT_CLEAR of ``ego_xy`` [m] is taken out
+        and respawned elsewhere.
+        """
+        if ego_xy is not None:
+            for vid in libsumo.simulation.getEndingTeleportIDList():
+                x, y = libsumo.vehicle.getPosition(vid)
+                if vid in self._vehicles and (x - ego_xy[0]) ** 2 + (y - ego_xy[1]) ** 2 < TELEPORT_CLEAR ** 2:
+                    libsumo.vehicle.remove(vid)
+                    self._vehicles.discard(vid)
+                    self._spawn_vehicle("random_free")
         for vid in libsumo.simulation.getArrivedIDList():
             if vid in self._vehicles:
                 self._vehicles.discard(vid)
