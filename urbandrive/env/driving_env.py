@@ -166,6 +166,7 @@ class UrbanDriveEnv(gym.Env):
     def step(self, action):
         if not self._live:
             raise UrbanDriveError("step() before reset(): call env.reset() first")
+        sumo.require(self)
         steer, throttle, brake = self._check_action(action)
         self.car.apply(steer, throttle, brake, self.dt)
         self._place_ego()
@@ -264,6 +265,7 @@ class UrbanDriveEnv(gym.Env):
 
     def world_view(self) -> WorldView:
         """The privileged state of the current step (see ``urbandrive.env.world``)."""
+        sumo.require(self)
         return WorldView(
             ego_position=self.car.position.copy(), ego_heading=self.car.heading, ego_speed=self.car.speed,
             ego_length=LENGTH, ego_width=WIDTH, max_steer=MAX_STEER, friction=self.weather.friction,
@@ -305,5 +307,5 @@ class UrbanDriveEnv(gym.Env):
 
     def close(self):
         if self._live:
-            sumo.close(self)
+            sumo.close(self)  # only if it still owns the simulation
             self._live = False

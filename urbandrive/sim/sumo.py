@@ -1,7 +1,8 @@
 """Starting and stopping the one libsumo simulation this process may run.
 
 libsumo runs ONE simulation per process and is not thread-safe (FACTS.md, SUMO docs): parallel
-rollouts use one process per simulation. A second live owner in the same process is refused.
+rollouts use one process per simulation. Within a process the env that reset last owns the simulation;
+an env whose simulation was taken over must reset again (``owns`` tells).
 """
 
 from __future__ import annotations
@@ -34,18 +35,27 @@ def sumo_args(net_file: Path, seed: int) -> list[str]:
 
 
 def start(owner: object, net_file: Path, seed: int) -> None:
-    """(Re)start the process's simulation for ``owner``; refuses while another owner is alive."""
+    """(Re)start the process's simulation for ``owner`` (taking it over from any other owner)."""
     global _owner
-    current = _owner() if _owner is not None else None
-    if current is not None and current is not owner:
-        raise UrbanDriveError("libsumo runs one simulation per process and another env still holds it; "
-                              "close() that env first, or run this env in a worker process")
     args = sumo_args(net_file, seed)
     if libsumo.simulation.isLoaded():
         libsumo.load(args[1:])
     else:
         libsumo.start(args)
     _owner = weakref.ref(owner)
+
+
+def owns(owner: object) -> bool:
+    """Whether ``owner`` still holds the process's simulation."""
+    return _owner is not None and _owner() is owner
+
+
+def require(owner: object) -> None:
+    """Raise a clear error when ``owner`` lost the simulation to another env of this process."""
+    if not owns(owner):
+        raise UrbanDriveError("this env's simulation was taken over by another env of this process "
+                              "(libsumo runs one simulation per process); reset() this env again, "
+                              "or run each env in its own worker process")
 
 
 def close(owner: object) -> None:

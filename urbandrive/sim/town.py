@@ -45,8 +45,9 @@ def resolve_town(town: str) -> Path:
     return path
 
 
-def build_town(name: str) -> Path:
-    """Rebuild a shipped town's ``.net.xml`` from its sources with SUMO's netgenerate / netconvert."""
+def build_town(name: str, dest: Path | None = None) -> Path:
+    """Rebuild a shipped town's ``.net.xml`` from its sources with SUMO's netconvert / netgenerate,
+    into its own folder or into ``dest``."""
     if name not in shipped_towns():
         raise UrbanDriveError(f"unknown town {name!r}; shipped towns are {', '.join(shipped_towns())}")
     folder = TOWNS / name
@@ -54,11 +55,14 @@ def build_town(name: str) -> Path:
     if spec["tool"] not in ("netgenerate", "netconvert"):
         raise UrbanDriveError(f"{folder / 'build.toml'}: tool must be netgenerate or netconvert")
     binary = sumolib.checkBinary(spec["tool"])
-    tmp = folder / (spec["output"] + ".tmp.xml")
-    subprocess.run([binary, *spec["args"], "-o", tmp.name], cwd=folder, check=True,
-                   capture_output=True, text=True)
-    tmp.replace(folder / spec["output"])
-    return folder / spec["output"]
+    target = Path(dest or folder) / spec["output"]
+    tmp = target.with_name(spec["output"] + ".tmp.xml")
+    done = subprocess.run([binary, *spec["args"], "-o", str(tmp.resolve())], cwd=folder,
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        raise UrbanDriveError(f"{spec['tool']} failed for town {name}: {done.stderr.strip()[-500:]}")
+    tmp.replace(target)
+    return target
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,68 @@
+"""Every entry point, smoke-run at tiny scale through the real `urbandrive` command."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import imageio.v2 as imageio
+import pandas as pd
+
+
+def urbandrive(*args: str, check: bool = True) -> subprocess.CompletedProcess:
+    done = subprocess.run([sys.executable, "-m", "urbandrive.cli", *args], capture_output=True, text=True,
+                          timeout=600)
+    if check:
+        assert done.returncode == 0, done.stderr
+    return done
+
+
+def last_json(done: subprocess.CompletedProcess) -> dict:
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def test_evaluate_writes_rows_and_a_summary_and_resumes(tmp_path):
+    out = tmp_path / "ev"
+    args = ["evaluate", "--driver", "expert", "--conditions", "train,ntw", "--density", "empty", "--routes", "1",
+            "--out", str(out), "--json", "--no-progress"]
+    summary = last_json(urbandrive(*args))
+    assert summary["episodes"] == 2
+    assert set(summary) >= {"success_rate", "episodes", "infractions"}
+    assert set(summary["infractions"]) == {"collision_vehicle", "collision_pedestrian", "collision_other",
+                                           "red_light"}
+    rows = pd.read_parquet(out / "episodes.parquet")
+    assert list(rows["condition"]) == ["train", "ntw"] and list(rows["town"]) == ["town01", "town02"]
+    assert rows["weather"].iloc[1] in ("wet_cloudy_sunset", "soft_rain_sunset", "hard_rain_noon", "fog_morning",
+                                       "night", "snow")
+    # an interrupted run: one finished episode in the log, the other not yet driven
+    (out / "episodes.partial.jsonl").write_text(json.dumps(rows.iloc[0].to_dict()) + "\n{\"cut")
+    again = last_json(urbandrive(*args, "--resume"))
+    assert again["episodes"] == 2 and again["success_rate"] == summary["success_rate"]
+    assert not (out / "episodes.partial.jsonl").exists()  # a finished evaluation leaves no log behind
+
+
+def test_evaluate_bad_input_exits_2_with_the_fix(tmp_path):
+    done = urbandrive("evaluate", "--conditions", "train,mars", "--out", str(tmp_path), check=False)
+    assert done.returncode == 2 and "unknown condition" in done.stderr and "ntw" in done.stderr
+    done = urbandrive("evaluate", "--town", "nowhere", "--out", str(tmp_path), check=False)
+    assert done.returncode == 2 and "unknown town 'nowhere'" in done.stderr
+    (tmp_path / "episodes.partial.jsonl").write_text("")
+    done = urbandrive("evaluate", "--routes", "1", "--density", "empty", "--out", str(tmp_path), check=False)
+    assert done.returncode == 2 and "--resume" in done.stderr
+
+
+def test_drive_writes_a_video(tmp_path):
+    out = tmp_path / "ep.gif"
+    result = last_json(urbandrive("drive", "--driver", "expert", "--town", "town02", "--weather", "night",
+                                  "--density", "regular", "--route", "0", "--every", "10", "--out", str(out),
+                                  "--json"))
+    frames = imageio.mimread(out)
+    assert len(frames) > 5 and frames[0].shape[0] == 384
+    assert result["success"] in (True, False) and result["t"] > 0
+
+
+def test_bench_env_prints_the_three_figures():
+    figures = last_json(urbandrive("bench", "env", "--steps", "200"))
+    for key in ("env_steps_per_s", "sumo_steps_per_s", "highway_env_steps_per_s"):
+        assert figures[key] > 0

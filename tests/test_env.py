@@ -1,0 +1,149 @@
+"""The gymnasium env: API, observations, weathers, determinism and bad input, on real SUMO."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+from urbandrive.env import ENV_IDS, register_envs
+from urbandrive.env.vehicle import EgoCar
+from urbandrive.env.weather import load_weather, weather_names
+from urbandrive.errors import UrbanDriveError
+
+
+@pytest.mark.parametrize("env_id", sorted(ENV_IDS))
+def test_check_env_on_every_registered_id(env_id):
+    register_envs()
+    env = gym.make(env_id, density="regular", warmup_s=2.0)
+    try:
+        check_env(env.unwrapped)
+        obs, _ = env.reset(seed=0)
+        assert env.observation_space.contains(obs)
+        obs, *_ = env.step(env.action_space.sample())
+        assert env.observation_space.contains(obs)
+    finally:
+        env.close()
+
+
+def test_gymnasium_finds_the_envs_through_the_plugin_entry_point():
+    assert "UrbanDrive-Town01-v0" in gym.registry
+
+
+def _drive(env, expert, seed: int, steps: int):
+    obs, info = env.reset(seed=seed)
+    images, infos = [obs["image"]], [info]
+    for _ in range(steps):
+        obs, _, term, trunc, info = env.step(expert.act(env.world_view()))
+        images.append(obs["image"])
+        infos.append(info)
+        if term or trunc:
+            break
+    return np.stack(images), infos
+
+
+def test_same_seed_same_observations_and_expert_results(make_env, expert):
+    env = make_env(density="dense", weather="soft_rain_sunset")
+    a_img, a_info = _drive(env, expert, seed=5, steps=150)
+    b_img, b_info = _drive(env, expert, seed=5, steps=150)
+    assert np.array_equal(a_img, b_img)
+    assert a_info == b_info
+    c_img, _ = _drive(env, expert, seed=6, steps=150)
+    assert not np.array_equal(a_img[: len(c_img)], c_img[: len(a_img)])
+
+
+def test_observation_shows_the_ego_and_the_image_size_is_configurable(make_env):
+    env = make_env(density="empty", image_size=48)
+    obs, _ = env.reset(seed=0)
+    img = obs["image"]
+    assert img.shape == (48, 48, 3) and img.dtype == np.uint8
+    ego_colour = np.array([250, 250, 250])
+    rows = np.flatnonzero((img == ego_colour).all(axis=2).any(axis=1))
+    assert rows.min() > 48 * 0.6  # the ego sits in the lower part of the frame, looking up
+
+
+def test_render_gives_a_larger_frame(make_env):
+    env = make_env(density="empty", render_mode="rgb_array", render_size=200)
+    env.reset(seed=0)
+    assert env.render().shape == (200, 200, 3)
+
+
+def test_weathers_split_and_new_ones_look_different(make_env):
+    assert len(weather_names("train")) >= 4 and len(weather_names("new")) >= 6
+    env = make_env(density="regular")
+    frames = {}
+    for name in weather_names():
+        obs, _ = env.reset(seed=2, options={"weather": name})
+        frames[name] = obs["image"].astype(np.float64)
+    for new in weather_names("new"):
+        gap = min(np.abs(frames[new] - frames[t]).mean() for t in weather_names("train"))
+        assert gap > 8.0, new  # grey levels of mean difference to the closest training weather
+
+
+def test_friction_scales_braking_distance():
+    def stop_distance(friction: float) -> float:
+        car = EgoCar(np.zeros(2), 0.0, speed=10.0, friction=friction)
+        while car.speed > 0:
+            car.apply(0.0, 0.0, 1.0, 0.1)
+        return float(car.position[0])
+
+    dry, snow = stop_distance(load_weather("clear_noon").friction), stop_distance(load_weather("snow").friction)
+    assert snow > 1.8 * dry
+
+
+def test_world_view_matches_the_simulation(make_env):
+    import libsumo
+
+    env = make_env(density="dense")
+    env.reset(seed=3)
+    view = env.world_view()
+    assert len(view.vehicles) > 0 and len(view.pedestrians) > 0
+    vid = env._vehicle_ids[0]
+    front = np.array(libsumo.vehicle.getPosition(vid))
+    centre, heading, length = view.vehicles[0, :2], view.vehicles[0, 2], view.vehicles[0, 4]
+    assert np.allclose(centre + length / 2 * np.array([np.cos(heading), np.sin(heading)]), front, atol=1e-6)
+    view.vehicles[:] = 0  # a copy: the env's own state is untouched
+    assert np.any(env.world_view().vehicles != 0)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"town": "atlantis"}, "unknown town 'atlantis'"),
+    ({"weather": "monsoon"}, "unknown weather 'monsoon'.*clear_noon"),
+    ({"density": "rush"}, "unknown density 'rush'.*dense"),
+    ({"image_sise": 64}, "unknown key.*image_sise.*image_size"),
+])
+def test_bad_config_is_named(kwargs, match):
+    from urbandrive.env import UrbanDriveEnv
+
+    with pytest.raises(UrbanDriveError, match=match):
+        UrbanDriveEnv(**kwargs)
+
+
+def test_bad_actions_and_options_are_refused(make_env):
+    env = make_env(density="empty")
+    with pytest.raises(UrbanDriveError, match="reset"):
+        env.step([0, 0, 0])
+    env.reset(seed=0)
+    with pytest.raises(UrbanDriveError, match="NaN"):
+        env.step([np.nan, 0.5, 0.0])
+    with pytest.raises(UrbanDriveError, match="out of range"):
+        env.step([0.0, 1.5, 0.0])
+    with pytest.raises(UrbanDriveError, match="shape"):
+        env.step([0.0, 1.0])
+    with pytest.raises(UrbanDriveError, match="unknown reset option"):
+        env.reset(seed=0, options={"wether": "snow"})
+
+
+def test_one_simulation_per_process(make_env):
+    from urbandrive.env import UrbanDriveEnv
+
+    env = make_env(density="empty")
+    env.reset(seed=0)
+    other = UrbanDriveEnv(density="empty")
+    other.reset(seed=0)  # the env that reset last owns the process's simulation
+    with pytest.raises(UrbanDriveError, match="taken over"):
+        env.step([0.0, 0.0, 0.0])
+    other.close()
+    env.reset(seed=0)
+    env.step([0.0, 0.0, 0.0])

@@ -1,0 +1,88 @@
+"""Towns: the shipped ones load, differ, rebuild from source; other networks work or fail clearly."""
+
+from __future__ import annotations
+
+import subprocess
+from collections import Counter
+
+import pytest
+import sumolib
+
+from urbandrive.errors import UrbanDriveError
+from urbandrive.sim.town import Town, build_town, load_town, resolve_town, shipped_towns
+
+
+def arms(town: Town) -> Counter:
+    """How many junctions have 3 and 4 road arms."""
+    counts = Counter()
+    for node in town.net.getNodes():
+        roads = {e.getID() for e in node.getIncoming() + node.getOutgoing() if e.getID() in town.road_edges}
+        counts[len(roads) // 2] += 1
+    return counts
+
+
+def test_shipped_towns_have_what_the_env_needs():
+    assert {"town01", "town02"} <= set(shipped_towns())
+    for name in ("town01", "town02"):
+        town = load_town(name)
+        kinds = Counter(ln.kind for ln in town.lanes)
+        assert kinds["sidewalk"] > 0 and kinds["crossing"] > 0 and kinds["road"] > 0
+        assert len(town.tls_ids) >= 10
+
+
+def test_towns_differ_in_layout_and_size():
+    a, b = load_town("town01"), load_town("town02")
+    assert arms(a)[4] > arms(b)[4]  # town02 trades X-junctions for T-junctions
+    assert arms(b)[3] > arms(a)[3]
+    assert 0.5 < b.road_length / a.road_length < 0.8  # NoCrash's second town is smaller
+    assert a.bbox != b.bbox
+
+
+def test_rebuild_reproduces_the_committed_network(tmp_path):
+    built = build_town("town02", dest=tmp_path)
+    fresh = sumolib.net.readNet(str(built))
+    shipped = load_town("town02").net
+    assert sorted(e.getID() for e in fresh.getEdges()) == sorted(e.getID() for e in shipped.getEdges(withInternal=False))
+    assert len(fresh.getTrafficLights()) == len(shipped.getTrafficLights())
+
+
+def _netconvert(tmp_path, *extra) -> str:
+    nod = tmp_path / "t.nod.xml"
+    edg = tmp_path / "t.edg.xml"
+    nod.write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="120" y="0"/>'
+                   '<node id="c" x="120" y="120"/><node id="d" x="0" y="120"/></nodes>')
+    edg.write_text("<edges>" + "".join(
+        f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="11.11"/>'
+        for u, v in ("ab", "ba", "bc", "cb", "cd", "dc", "da", "ad")) + "</edges>")
+    out = tmp_path / "t.net.xml"
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(nod), "-e", str(edg), "--no-turnarounds",
+                    "true", *extra, "-o", str(out)], check=True, capture_output=True)
+    return str(out)
+
+
+def test_network_without_sidewalks_is_refused_with_the_fix(tmp_path):
+    path = _netconvert(tmp_path)
+    with pytest.raises(UrbanDriveError, match="sidewalks.*--sidewalks.guess"):
+        Town(resolve_town(path))
+
+
+def test_corrupt_network_and_unknown_town_are_named(tmp_path):
+    bad = tmp_path / "bad.net.xml"
+    bad.write_text("<net><edge id=")
+    with pytest.raises(UrbanDriveError, match="bad.net.xml"):
+        Town(resolve_town(str(bad)))
+    with pytest.raises(UrbanDriveError, match="unknown town 'town99'.*town01"):
+        resolve_town("town99")
+
+
+def test_any_network_with_sidewalks_is_a_town(tmp_path, make_env, expert):
+    path = _netconvert(tmp_path, "--sidewalks.guess", "true", "--crossings.guess", "true",
+                       "--tls.guess", "true", "--default-junction-type", "traffic_light")
+    env = make_env(town=path, density="regular", min_route=100.0, max_route=400.0, warmup_s=5.0)
+    obs, info = env.reset(seed=1)
+    assert env.observation_space.contains(obs)
+    for _ in range(50):
+        obs, _, term, trunc, info = env.step(expert.act(env.world_view()))
+        if term or trunc:
+            break
+    assert info["distance"] > 5.0

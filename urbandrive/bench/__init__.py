@@ -1,0 +1,1 @@
+"""Speed benchmarks (`urbandrive bench ...`): each prints JSON figures, measured side by side."""

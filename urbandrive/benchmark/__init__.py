@@ -1,0 +1,1 @@
+"""The NoCrash-like benchmark: fixed routes per town, the four conditions, and evaluation."""

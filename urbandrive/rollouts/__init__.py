@@ -1,0 +1,1 @@
+"""Who drives an episode, and running one."""
