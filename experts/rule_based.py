@@ -88,14 +88,12 @@ class RuleBasedExpert:
         target = min(target, max(2.0, cfg.cruise_speed * (1.0 - abs(heading_error) / (np.pi / 2))))
         if abs(view.lateral_offset) > 1.5:
             target = min(target, 3.0)
-        pts = view.route_ahead(30.0, step=1.0)
         dists, limits = [], []
-        if len(pts) > 4:
-            seg = np.diff(pts, axis=0)
-            heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
-            kappa = np.abs(np.gradient(heading)) + 1e-6  # [1/m], points are 1 m apart
-            dists.append(np.arange(len(kappa), dtype=np.float64) - view.ego_length / 2)
-            limits.append(np.sqrt(cfg.lateral_accel / kappa))
+        route = view.route
+        lo, hi = np.searchsorted(route.s, [view.route_s, view.route_s + 30.0])
+        if hi > lo:  # curves ahead: v^2 kappa <= lateral_accel
+            dists.append(route.s[lo:hi] - view.route_s - view.ego_length / 2)
+            limits.append(np.sqrt(cfg.lateral_accel / (route.curvature[lo:hi] + 1e-6)))
         stops = self._stops(view)
         if stops:
             dists.append(np.asarray(stops))

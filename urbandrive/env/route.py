@@ -41,6 +41,7 @@ class Route:
     junctions: tuple[Junction, ...]
     start_s: float  # [m] where the ego starts
     goal_s: float  # [m] where the goal is
+    curvature: np.ndarray  # (n,) |d heading / ds| at each point [1/m]
 
     @property
     def length(self) -> float:
@@ -155,7 +156,12 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
     points = _densify(np.concatenate(pieces))
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
     scale = length / s[-1] if s[-1] > 0 else 1.0  # densifying keeps vertices, so lengths agree
-    return Route(tuple(edges), points, s * scale, tuple(junctions), start_s, goal_s)
+    s = s * scale
+    seg = np.diff(points, axis=0)
+    heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+    turn = np.abs(np.gradient(np.concatenate([heading, heading[-1:]]))) if len(heading) > 1 else np.zeros(len(s))
+    ds = np.maximum(np.gradient(s), 1e-6) if len(s) > 1 else np.ones(len(s))
+    return Route(tuple(edges), points, s, tuple(junctions), start_s, goal_s, turn / ds)
 
 
 def random_route(town: Town, rng: np.random.Generator, min_length: float, max_length: float,

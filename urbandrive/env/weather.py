@@ -42,8 +42,10 @@ class Weather:
 
     def apply(self, image: np.ndarray, dist: np.ndarray, ahead: np.ndarray, rng: np.random.Generator,
               fog_rgb: np.ndarray) -> np.ndarray:
-        """Post-effects on a rendered frame (in place where possible). ``dist`` [m] from the ego and
-        ``ahead`` (cosine of the bearing from the ego's heading) are per-pixel maps of the frame."""
+        """Post-effects on a rendered frame. ``dist`` [m] from the ego and ``ahead`` (cosine of the
+        bearing from the ego's heading) are per-pixel maps of the frame."""
+        if not (self.fog or self.night or self.rain or self.noise or self.brightness or self.contrast != 1.0):
+            return image
         img = image.astype(np.float32)
         if self.fog > 0:
             keep = np.exp(-dist / self.fog)[..., None]  # Koschmieder-like extinction

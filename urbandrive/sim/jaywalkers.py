@@ -78,18 +78,18 @@ class Jaywalkers:
 
     def step(self) -> None:
         """Advance every jaywalker by one 0.1 s step."""
-        for i in range(self.count):
-            if self.crossing[i]:
-                delta = self.goal[i] - self.pos[i]
-                dist = float(np.hypot(*delta))
-                if dist <= self.speed[i] * STEP:
-                    self._respawn(i)
-                else:
-                    self.pos[i] += delta / dist * self.speed[i] * STEP
-            else:
-                self.timer[i] -= STEP
-                if self.timer[i] <= 0 and self._gap_clear(i):
-                    self.crossing[i] = True
+        if not self.count:
+            return
+        delta = self.goal - self.pos
+        dist = np.hypot(delta[:, 0], delta[:, 1])
+        walk = self.crossing & (dist > self.speed * STEP)
+        self.pos[walk] += delta[walk] / dist[walk, None] * (self.speed[walk, None] * STEP)
+        for i in np.flatnonzero(self.crossing & ~walk):  # arrived on the far sidewalk
+            self._respawn(i)
+        self.timer[~self.crossing] -= STEP
+        for i in np.flatnonzero(~self.crossing & (self.timer <= 0)):
+            if self._gap_clear(i):
+                self.crossing[i] = True
 
     def _gap_clear(self, i: int) -> bool:
         mid = (self.pos[i] + self.goal[i]) / 2
