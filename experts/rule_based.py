@@ -32,7 +32,7 @@ class ExpertConfig:
     stop_margin: float = 1.0  # front bumper stops this far before a stop line
     vehicle_gap: float = 3.0  # bumper-to-bumper gap kept to a vehicle in the path
     pedestrian_gap: float = 3.5  # gap kept to a pedestrian in the path
-    vehicle_margin: float = 0.4  # lateral clearance to vehicles beyond half widths
+    vehicle_margin: float = 0.6  # lateral clearance to vehicles beyond half widths
     pedestrian_margin: float = 0.9  # lateral clearance to pedestrians beyond the ego's half width
     horizon: tuple[float, ...] = (0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0)  # [s] times agents are predicted at
     reach_accel: float = 1.5  # [m/s^2] how fast the ego could close in on a predicted conflict

@@ -231,7 +231,7 @@ class UrbanDriveEnv(gym.Env):
             (x, y), speed = v[tc.VAR_POSITION], v[tc.VAR_SPEED]
             if oid.startswith(PED_PREFIX):
                 walkers.append((x, y, speed * np.cos(h), speed * np.sin(h)))
-            elif oid != EGO:  # SUMO gives the front bumper: move to the centre
+            elif oid != EGO and oid not in self.traffic.removed:  # SUMO gives the front bumper
                 ids.append(oid)
                 vehicles.append((x - NPC_LENGTH / 2 * np.cos(h), y - NPC_LENGTH / 2 * np.sin(h), h, speed,
                                  NPC_LENGTH, NPC_WIDTH))

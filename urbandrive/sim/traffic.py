@@ -20,8 +20,8 @@ DENSITIES = ("empty", "regular", "dense")
 NPC_TYPE = "npc_car"
 VEH_PREFIX, PED_PREFIX = "veh", "ped"  # ids of NPC vehicles and walkers
 MIN_TRIP = 150.0  # [m] shortest NPC trip
-YIELD_GAP = 2.0  # [m] an NPC keeps this much room in front of the ego ...
-YIELD_TIME = 1.0  # [s] ... plus its speed times this
+YIELD_GAP = 3.0  # [m] an NPC keeps this much room in front of the ego ...
+YIELD_TIME = 1.5  # [s] ... plus its speed times this
 TELEPORT_CLEAR = 15.0  # [m]
 YIELD_DECEL = 6.0  # [m/s^2] how hard it brakes for the ego
 
@@ -65,6 +65,7 @@ class Traffic:
         self._vehicles: set[str] = set()
         self._walkers: set[str] = set()
         self._braking: set[str] = set()
+        self.removed: set[str] = set()
         #: edges respawned NPCs must not start on: SUMO's insertion does not see a moved ego and
         #: may drop a car onto it, so the env puts the ego's route here
         self.keep_clear: set[str] = set()
@@ -125,11 +126,13 @@ class Traffic:
         not see the moved ego: a car that lands within TELEPORT_CLEAR of ``ego_xy`` [m] is taken out
         and respawned elsewhere.
         """
+        self.removed = set()  # taken out during this step: still in this step's subscriptions
         if ego_xy is not None:
             for vid in libsumo.simulation.getEndingTeleportIDList():
                 x, y = libsumo.vehicle.getPosition(vid)
                 if vid in self._vehicles and (x - ego_xy[0]) ** 2 + (y - ego_xy[1]) ** 2 < TELEPORT_CLEAR ** 2:
                     libsumo.vehicle.remove(vid)
+                    self.removed.add(vid)
                     self._vehicles.discard(vid)
                     self._spawn_vehicle("random_free")
         for vid in libsumo.simulation.getArrivedIDList():
@@ -155,6 +158,8 @@ class Traffic:
             reach = vehicles[:, 4:5] / 2 + YIELD_GAP + vehicles[:, 3:4] * YIELD_TIME  # [m] ahead of centre
             hit = (fwd > 0) & (fwd < reach) & (np.abs(lat) < vehicles[:, 5:6] / 2 + 0.3)
             for i in np.flatnonzero(hit.any(axis=1)):
+                if ids[i] not in self._vehicles:
+                    continue  # not one of ours (a test's obstacle) or just taken out
                 braking.add(ids[i])
                 libsumo.vehicle.setSpeed(ids[i], max(0.0, vehicles[i, 3] - YIELD_DECEL * 0.1))
         for vid in self._braking - braking:

@@ -21,8 +21,6 @@
     <edge id="n12ton11" from="n12" to="n11" numLanes="1" speed="11.11"/>
     <edge id="n12ton13" from="n12" to="n13" numLanes="1" speed="11.11"/>
     <edge id="n13ton12" from="n13" to="n12" numLanes="1" speed="11.11"/>
-    <edge id="n13ton23" from="n13" to="n23" numLanes="1" speed="11.11"/>
-    <edge id="n23ton13" from="n23" to="n13" numLanes="1" speed="11.11"/>
     <edge id="n13ton14" from="n13" to="n14" numLanes="1" speed="11.11"/>
     <edge id="n14ton13" from="n14" to="n13" numLanes="1" speed="11.11"/>
     <edge id="n14ton24" from="n14" to="n24" numLanes="1" speed="11.11"/>
@@ -83,4 +81,6 @@
     <edge id="n51ton40" from="n51" to="n40" numLanes="1" speed="11.11" shape="440.00,80.00 440.00,15.00 439.71,12.07 438.86,9.26 437.47,6.67 435.61,4.39 433.33,2.53 430.74,1.14 427.93,0.29 425.00,0.00 350.00,0.00"/>
     <edge id="n44ton53" from="n44" to="n53" numLanes="1" speed="11.11" shape="350.00,340.00 425.00,340.00 427.93,339.71 430.74,338.86 433.33,337.47 435.61,335.61 437.47,333.33 438.86,330.74 439.71,327.93 440.00,325.00 440.00,260.00"/>
     <edge id="n53ton44" from="n53" to="n44" numLanes="1" speed="11.11" shape="440.00,260.00 440.00,325.00 439.71,327.93 438.86,330.74 437.47,333.33 435.61,335.61 433.33,337.47 430.74,338.86 427.93,339.71 425.00,340.00 350.00,340.00"/>
+    <edge id="n12ton22" from="n12" to="n22" numLanes="1" speed="11.11"/>
+    <edge id="n22ton12" from="n22" to="n12" numLanes="1" speed="11.11"/>
 </edges>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T10:40:11.461766+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T10:59:23.155295+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -9,7 +9,7 @@
     </input>
 
     <output>
-        <output-file value="town02.net.xml.tmp.xml"/>
+        <output-file value="/work/main/scenarios/towns/town02/town02.net.xml.tmp.xml"/>
     </output>
 
     <building_defaults>
@@ -324,47 +324,83 @@
     <edge id=":n12_1" function="internal">
         <lane id=":n12_1_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="88.40,201.20 88.40,178.80"/>
     </edge>
-    <edge id=":n12_6" function="internal">
-        <lane id=":n12_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="82.80,192.17 78.80,191.60"/>
-    </edge>
     <edge id=":n12_2" function="internal">
-        <lane id=":n12_2_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="91.60,178.80 91.60,201.20"/>
+        <lane id=":n12_2_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="88.40,201.20 89.11,196.24"/>
+    </edge>
+    <edge id=":n12_12" function="internal">
+        <lane id=":n12_12_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="82.80,192.17 78.80,191.60"/>
+    </edge>
+    <edge id=":n12_13" function="internal">
+        <lane id=":n12_13_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="89.11,196.24 89.20,195.60 91.60,191.60 95.60,189.20 101.20,188.40"/>
     </edge>
     <edge id=":n12_3" function="internal">
-        <lane id=":n12_3_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="91.60,178.80 90.89,183.76"/>
-    </edge>
-    <edge id=":n12_7" function="internal">
-        <lane id=":n12_7_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="90.89,183.76 90.80,184.40 88.40,188.40 84.40,190.80 78.80,191.60"/>
+        <lane id=":n12_3_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="101.20,191.60 97.00,192.20 94.00,194.00 92.20,197.00 92.17,197.20"/>
     </edge>
     <edge id=":n12_4" function="internal">
-        <lane id=":n12_4_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="78.80,188.40 83.00,187.80 86.00,186.00 87.80,183.00 87.83,182.80"/>
+        <lane id=":n12_4_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="101.20,191.60 78.80,191.60"/>
     </edge>
     <edge id=":n12_5" function="internal">
-        <lane id=":n12_5_0" index="0" disallow="pedestrian" speed="9.55" length="16.60" shape="78.80,188.40 84.40,189.20 88.40,191.60 90.80,195.60 91.03,197.20"/>
+        <lane id=":n12_5_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="101.20,191.60 96.24,190.89"/>
+    </edge>
+    <edge id=":n12_14" function="internal">
+        <lane id=":n12_14_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="92.17,197.20 91.60,201.20"/>
+    </edge>
+    <edge id=":n12_15" function="internal">
+        <lane id=":n12_15_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="96.24,190.89 95.60,190.80 91.60,188.40 89.20,184.40 88.40,178.80"/>
+    </edge>
+    <edge id=":n12_6" function="internal">
+        <lane id=":n12_6_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="91.60,178.80 92.20,183.00 94.00,186.00 97.00,187.80 97.20,187.83"/>
+    </edge>
+    <edge id=":n12_7" function="internal">
+        <lane id=":n12_7_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="91.60,178.80 91.60,201.20"/>
     </edge>
     <edge id=":n12_8" function="internal">
-        <lane id=":n12_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="87.83,182.80 88.40,178.80"/>
+        <lane id=":n12_8_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="91.60,178.80 90.89,183.76"/>
+    </edge>
+    <edge id=":n12_16" function="internal">
+        <lane id=":n12_16_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="97.20,187.83 101.20,188.40"/>
+    </edge>
+    <edge id=":n12_17" function="internal">
+        <lane id=":n12_17_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="90.89,183.76 90.80,184.40 88.40,188.40 84.40,190.80 78.80,191.60"/>
     </edge>
     <edge id=":n12_9" function="internal">
-        <lane id=":n12_9_0" index="0" disallow="pedestrian" speed="9.55" length="4.04" shape="91.03,197.20 91.60,201.20"/>
+        <lane id=":n12_9_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="78.80,188.40 83.00,187.80 86.00,186.00 87.80,183.00 87.83,182.80"/>
+    </edge>
+    <edge id=":n12_10" function="internal">
+        <lane id=":n12_10_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="78.80,188.40 101.20,188.40"/>
+    </edge>
+    <edge id=":n12_11" function="internal">
+        <lane id=":n12_11_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="78.80,188.40 83.76,189.11"/>
+    </edge>
+    <edge id=":n12_18" function="internal">
+        <lane id=":n12_18_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="87.83,182.80 88.40,178.80"/>
+    </edge>
+    <edge id=":n12_19" function="internal">
+        <lane id=":n12_19_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="83.76,189.11 84.40,189.20 88.40,191.60 90.80,195.60 91.60,201.20"/>
     </edge>
     <edge id=":n12_c0" function="crossing" crossingEdges="n12ton13 n13ton12">
-        <lane id=":n12_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="93.20,199.20 86.80,199.20" outlineShape="93.30,201.20 86.70,201.20 86.58,198.76 86.06,197.20 93.20,197.20"/>
+        <lane id=":n12_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="93.20,199.20 86.80,199.20" outlineShape="93.30,201.20 86.70,201.20 86.58,198.76 86.06,197.20 93.94,197.20 93.42,198.76"/>
     </edge>
-    <edge id=":n12_c1" function="crossing" crossingEdges="n12ton11 n11ton12">
-        <lane id=":n12_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="86.80,180.80 93.20,180.80" outlineShape="86.70,178.80 93.30,178.80 93.20,182.80 86.06,182.80 86.58,181.24"/>
+    <edge id=":n12_c1" function="crossing" crossingEdges="n12ton22 n22ton12">
+        <lane id=":n12_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="99.20,186.80 99.20,193.20" outlineShape="101.20,186.70 101.20,193.30 98.76,193.42 97.20,193.94 97.20,186.06 98.76,186.58"/>
     </edge>
-    <edge id=":n12_c2" function="crossing" crossingEdges="n12ton02 n02ton12">
-        <lane id=":n12_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="80.80,193.20 80.80,186.80" outlineShape="78.80,193.30 78.80,186.70 81.24,186.58 82.80,186.06 82.80,193.94 81.24,193.42"/>
+    <edge id=":n12_c2" function="crossing" crossingEdges="n12ton11 n11ton12">
+        <lane id=":n12_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="86.80,180.80 93.20,180.80" outlineShape="86.70,178.80 93.30,178.80 93.42,181.24 93.94,182.80 86.06,182.80 86.58,181.24"/>
+    </edge>
+    <edge id=":n12_c3" function="crossing" crossingEdges="n12ton02 n02ton12">
+        <lane id=":n12_c3_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="80.80,193.20 80.80,186.80" outlineShape="78.80,193.30 78.80,186.70 81.24,186.58 82.80,186.06 82.80,193.94 81.24,193.42"/>
     </edge>
     <edge id=":n12_w0" function="walkingarea">
         <lane id=":n12_w0_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="78.80,193.20 78.80,195.20 84.80,201.20 86.80,201.20 86.58,198.76 85.91,196.76 84.80,195.20 83.24,194.09 81.24,193.42"/>
     </edge>
     <edge id=":n12_w1" function="walkingarea">
-        <lane id=":n12_w1_0" index="0" allow="pedestrian" speed="2.78" length="14.35" width="4.00" shape="93.20,197.20 93.20,201.20 95.20,201.20 95.20,178.80 93.20,178.80 93.20,182.80"/>
+        <lane id=":n12_w1_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="93.20,201.20 95.20,201.20 101.20,195.20 101.20,193.20 98.76,193.42 96.76,194.09 95.20,195.20 94.09,196.76 93.42,198.76"/>
     </edge>
     <edge id=":n12_w2" function="walkingarea">
-        <lane id=":n12_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="86.80,178.80 84.80,178.80 78.80,184.80 78.80,186.80 81.24,186.58 83.24,185.91 84.80,184.80 85.91,183.24 86.58,181.24"/>
+        <lane id=":n12_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="101.20,186.80 101.20,184.80 95.20,178.80 93.20,178.80 93.42,181.24 94.09,183.24 95.20,184.80 96.76,185.91 98.76,186.58"/>
+    </edge>
+    <edge id=":n12_w3" function="walkingarea">
+        <lane id=":n12_w3_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="86.80,178.80 84.80,178.80 78.80,184.80 78.80,186.80 81.24,186.58 83.24,185.91 84.80,184.80 85.91,183.24 86.58,181.24"/>
     </edge>
     <edge id=":n13_0" function="internal">
         <lane id=":n13_0_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="88.40,271.20 87.80,267.00 86.00,264.00 83.00,262.20 82.80,262.17"/>
@@ -372,83 +408,47 @@
     <edge id=":n13_1" function="internal">
         <lane id=":n13_1_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="88.40,271.20 88.40,248.80"/>
     </edge>
+    <edge id=":n13_6" function="internal">
+        <lane id=":n13_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="82.80,262.17 78.80,261.60"/>
+    </edge>
     <edge id=":n13_2" function="internal">
-        <lane id=":n13_2_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="88.40,271.20 89.11,266.24"/>
-    </edge>
-    <edge id=":n13_12" function="internal">
-        <lane id=":n13_12_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="82.80,262.17 78.80,261.60"/>
-    </edge>
-    <edge id=":n13_13" function="internal">
-        <lane id=":n13_13_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="89.11,266.24 89.20,265.60 91.60,261.60 95.60,259.20 101.20,258.40"/>
+        <lane id=":n13_2_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="91.60,248.80 91.60,271.20"/>
     </edge>
     <edge id=":n13_3" function="internal">
-        <lane id=":n13_3_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="101.20,261.60 97.00,262.20 94.00,264.00 92.20,267.00 92.17,267.20"/>
-    </edge>
-    <edge id=":n13_4" function="internal">
-        <lane id=":n13_4_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="101.20,261.60 78.80,261.60"/>
-    </edge>
-    <edge id=":n13_5" function="internal">
-        <lane id=":n13_5_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="101.20,261.60 96.24,260.89"/>
-    </edge>
-    <edge id=":n13_14" function="internal">
-        <lane id=":n13_14_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="92.17,267.20 91.60,271.20"/>
-    </edge>
-    <edge id=":n13_15" function="internal">
-        <lane id=":n13_15_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="96.24,260.89 95.60,260.80 91.60,258.40 89.20,254.40 88.40,248.80"/>
-    </edge>
-    <edge id=":n13_6" function="internal">
-        <lane id=":n13_6_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="91.60,248.80 92.20,253.00 94.00,256.00 97.00,257.80 97.20,257.83"/>
+        <lane id=":n13_3_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="91.60,248.80 90.89,253.76"/>
     </edge>
     <edge id=":n13_7" function="internal">
-        <lane id=":n13_7_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="91.60,248.80 91.60,271.20"/>
+        <lane id=":n13_7_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="90.89,253.76 90.80,254.40 88.40,258.40 84.40,260.80 78.80,261.60"/>
+    </edge>
+    <edge id=":n13_4" function="internal">
+        <lane id=":n13_4_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="78.80,258.40 83.00,257.80 86.00,256.00 87.80,253.00 87.83,252.80"/>
+    </edge>
+    <edge id=":n13_5" function="internal">
+        <lane id=":n13_5_0" index="0" disallow="pedestrian" speed="9.55" length="16.60" shape="78.80,258.40 84.40,259.20 88.40,261.60 90.80,265.60 91.03,267.20"/>
     </edge>
     <edge id=":n13_8" function="internal">
-        <lane id=":n13_8_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="91.60,248.80 90.89,253.76"/>
-    </edge>
-    <edge id=":n13_16" function="internal">
-        <lane id=":n13_16_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="97.20,257.83 101.20,258.40"/>
-    </edge>
-    <edge id=":n13_17" function="internal">
-        <lane id=":n13_17_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="90.89,253.76 90.80,254.40 88.40,258.40 84.40,260.80 78.80,261.60"/>
+        <lane id=":n13_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="87.83,252.80 88.40,248.80"/>
     </edge>
     <edge id=":n13_9" function="internal">
-        <lane id=":n13_9_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="78.80,258.40 83.00,257.80 86.00,256.00 87.80,253.00 87.83,252.80"/>
-    </edge>
-    <edge id=":n13_10" function="internal">
-        <lane id=":n13_10_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="78.80,258.40 101.20,258.40"/>
-    </edge>
-    <edge id=":n13_11" function="internal">
-        <lane id=":n13_11_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="78.80,258.40 83.76,259.11"/>
-    </edge>
-    <edge id=":n13_18" function="internal">
-        <lane id=":n13_18_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="87.83,252.80 88.40,248.80"/>
-    </edge>
-    <edge id=":n13_19" function="internal">
-        <lane id=":n13_19_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="83.76,259.11 84.40,259.20 88.40,261.60 90.80,265.60 91.60,271.20"/>
+        <lane id=":n13_9_0" index="0" disallow="pedestrian" speed="9.55" length="4.04" shape="91.03,267.20 91.60,271.20"/>
     </edge>
     <edge id=":n13_c0" function="crossing" crossingEdges="n13ton14 n14ton13">
-        <lane id=":n13_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="93.20,269.20 86.80,269.20" outlineShape="93.30,271.20 86.70,271.20 86.58,268.76 86.06,267.20 93.94,267.20 93.42,268.76"/>
+        <lane id=":n13_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="93.20,269.20 86.80,269.20" outlineShape="93.30,271.20 86.70,271.20 86.58,268.76 86.06,267.20 93.20,267.20"/>
     </edge>
-    <edge id=":n13_c1" function="crossing" crossingEdges="n13ton23 n23ton13">
-        <lane id=":n13_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="99.20,256.80 99.20,263.20" outlineShape="101.20,256.80 101.20,263.20 98.76,263.42 97.20,263.94 97.20,256.06 98.76,256.58"/>
+    <edge id=":n13_c1" function="crossing" crossingEdges="n13ton12 n12ton13">
+        <lane id=":n13_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="86.80,250.80 93.20,250.80" outlineShape="86.70,248.80 93.30,248.80 93.20,252.80 86.06,252.80 86.58,251.24"/>
     </edge>
-    <edge id=":n13_c2" function="crossing" crossingEdges="n13ton12 n12ton13">
-        <lane id=":n13_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="86.80,250.80 93.20,250.80" outlineShape="86.70,248.80 93.30,248.80 93.42,251.24 93.94,252.80 86.06,252.80 86.58,251.24"/>
-    </edge>
-    <edge id=":n13_c3" function="crossing" crossingEdges="n13ton03 n03ton13">
-        <lane id=":n13_c3_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="80.80,263.20 80.80,256.80" outlineShape="78.80,263.20 78.80,256.80 81.24,256.58 82.80,256.06 82.80,263.94 81.24,263.42"/>
+    <edge id=":n13_c2" function="crossing" crossingEdges="n13ton03 n03ton13">
+        <lane id=":n13_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="80.80,263.20 80.80,256.80" outlineShape="78.80,263.20 78.80,256.80 81.24,256.58 82.80,256.06 82.80,263.94 81.24,263.42"/>
     </edge>
     <edge id=":n13_w0" function="walkingarea">
         <lane id=":n13_w0_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="78.80,263.20 78.80,265.20 84.80,271.20 86.80,271.20 86.58,268.76 85.91,266.76 84.80,265.20 83.24,264.09 81.24,263.42"/>
     </edge>
     <edge id=":n13_w1" function="walkingarea">
-        <lane id=":n13_w1_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="93.20,271.20 95.20,271.20 101.20,265.20 101.20,263.20 98.76,263.42 96.76,264.09 95.20,265.20 94.09,266.76 93.42,268.76"/>
+        <lane id=":n13_w1_0" index="0" allow="pedestrian" speed="2.78" length="14.35" width="4.00" shape="93.20,267.20 93.20,271.20 95.20,271.20 95.20,248.80 93.20,248.80 93.20,252.80"/>
     </edge>
     <edge id=":n13_w2" function="walkingarea">
-        <lane id=":n13_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="101.20,256.80 101.20,254.80 95.20,248.80 93.20,248.80 93.42,251.24 94.09,253.24 95.20,254.80 96.76,255.91 98.76,256.58"/>
-    </edge>
-    <edge id=":n13_w3" function="walkingarea">
-        <lane id=":n13_w3_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="86.80,248.80 84.80,248.80 78.80,254.80 78.80,256.80 81.24,256.58 83.24,255.91 84.80,254.80 85.91,253.24 86.58,251.24"/>
+        <lane id=":n13_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="86.80,248.80 84.80,248.80 78.80,254.80 78.80,256.80 81.24,256.58 83.24,255.91 84.80,254.80 85.91,253.24 86.58,251.24"/>
     </edge>
     <edge id=":n14_0" function="internal">
         <lane id=":n14_0_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="101.20,341.60 78.80,341.60"/>
@@ -595,103 +595,100 @@
         <lane id=":n21_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="166.80,68.80 164.80,68.80 158.80,74.80 158.80,76.80 161.24,76.58 163.24,75.91 164.80,74.80 165.91,73.24 166.58,71.24"/>
     </edge>
     <edge id=":n22_0" function="internal">
-        <lane id=":n22_0_0" index="0" disallow="pedestrian" speed="7.10" length="10.97" shape="168.40,195.20 168.82,192.22 170.10,190.10 172.23,188.83 175.20,188.40"/>
+        <lane id=":n22_0_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="168.40,201.20 167.80,197.00 166.00,194.00 163.00,192.20 162.80,192.17"/>
     </edge>
     <edge id=":n22_1" function="internal">
-        <lane id=":n22_1_0" index="0" disallow="pedestrian" speed="5.37" length="5.81" shape="175.20,191.60 173.62,191.82 172.50,192.50 171.82,193.62 171.60,195.20"/>
+        <lane id=":n22_1_0" index="0" disallow="pedestrian" speed="9.55" length="16.60" shape="168.40,201.20 169.20,195.60 171.60,191.60 175.60,189.20 177.20,188.97"/>
+    </edge>
+    <edge id=":n22_6" function="internal">
+        <lane id=":n22_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="162.80,192.17 158.80,191.60"/>
+    </edge>
+    <edge id=":n22_7" function="internal">
+        <lane id=":n22_7_0" index="0" disallow="pedestrian" speed="9.55" length="4.04" shape="177.20,188.97 181.20,188.40"/>
+    </edge>
+    <edge id=":n22_2" function="internal">
+        <lane id=":n22_2_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="181.20,191.60 177.00,192.20 174.00,194.00 172.20,197.00 172.17,197.20"/>
+    </edge>
+    <edge id=":n22_3" function="internal">
+        <lane id=":n22_3_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="181.20,191.60 158.80,191.60"/>
+    </edge>
+    <edge id=":n22_8" function="internal">
+        <lane id=":n22_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="172.17,197.20 171.60,201.20"/>
+    </edge>
+    <edge id=":n22_4" function="internal">
+        <lane id=":n22_4_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="158.80,188.40 181.20,188.40"/>
+    </edge>
+    <edge id=":n22_5" function="internal">
+        <lane id=":n22_5_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="158.80,188.40 163.76,189.11"/>
+    </edge>
+    <edge id=":n22_9" function="internal">
+        <lane id=":n22_9_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="163.76,189.11 164.40,189.20 168.40,191.60 170.80,195.60 171.60,201.20"/>
     </edge>
     <edge id=":n22_c0" function="crossing" crossingEdges="n22ton23 n23ton22">
-        <lane id=":n22_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="173.20,193.20 166.80,193.20" outlineShape="173.30,195.20 166.70,195.20 165.36,191.20 165.09,192.02 164.80,195.20 166.80,195.20 166.80,191.20 173.20,191.20 175.20,193.20 174.59,193.26 174.09,193.42 173.70,193.70 173.42,194.09 173.26,194.59"/>
+        <lane id=":n22_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="173.20,199.20 166.80,199.20" outlineShape="173.30,201.20 166.70,201.20 166.58,198.76 166.06,197.20 173.94,197.20 173.42,198.76"/>
+    </edge>
+    <edge id=":n22_c1" function="crossing" crossingEdges="n22ton32 n32ton22">
+        <lane id=":n22_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="179.20,186.80 179.20,193.20" outlineShape="181.20,186.70 181.20,193.30 178.76,193.42 177.20,193.94 177.20,186.80"/>
+    </edge>
+    <edge id=":n22_c2" function="crossing" crossingEdges="n22ton12 n12ton22">
+        <lane id=":n22_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="160.80,193.20 160.80,186.80" outlineShape="158.80,193.30 158.80,186.70 162.80,186.80 162.80,193.94 161.24,193.42"/>
     </edge>
     <edge id=":n22_w0" function="walkingarea">
-        <lane id=":n22_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.91" width="4.00" shape="175.20,186.80 175.20,184.80 172.02,185.09 169.42,185.96 167.40,187.40 165.96,189.42 165.09,192.02 164.80,195.20 166.80,195.20 167.03,192.63 167.73,190.53 168.90,188.90 170.53,187.73 172.63,187.03"/>
+        <lane id=":n22_w0_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="158.80,193.20 158.80,195.20 164.80,201.20 166.80,201.20 166.58,198.76 165.91,196.76 164.80,195.20 163.24,194.09 161.24,193.42"/>
     </edge>
     <edge id=":n22_w1" function="walkingarea">
-        <lane id=":n22_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="173.20,195.20 175.20,195.20 175.20,193.20 174.59,193.26 174.09,193.42 173.70,193.70 173.42,194.09 173.26,194.59"/>
+        <lane id=":n22_w1_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="173.20,201.20 175.20,201.20 181.20,195.20 181.20,193.20 178.76,193.42 176.76,194.09 175.20,195.20 174.09,196.76 173.42,198.76"/>
+    </edge>
+    <edge id=":n22_w2" function="walkingarea">
+        <lane id=":n22_w2_0" index="0" allow="pedestrian" speed="2.78" length="14.35" width="4.00" shape="177.20,186.80 181.20,186.80 181.20,184.80 158.80,184.80 158.80,186.80 162.80,186.80"/>
     </edge>
     <edge id=":n23_0" function="internal">
-        <lane id=":n23_0_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="168.40,271.20 167.80,267.00 166.00,264.00 163.00,262.20 162.80,262.17"/>
+        <lane id=":n23_0_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="168.40,271.20 168.40,248.80"/>
     </edge>
     <edge id=":n23_1" function="internal">
-        <lane id=":n23_1_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="168.40,271.20 168.40,248.80"/>
-    </edge>
-    <edge id=":n23_2" function="internal">
-        <lane id=":n23_2_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="168.40,271.20 169.11,266.24"/>
-    </edge>
-    <edge id=":n23_12" function="internal">
-        <lane id=":n23_12_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="162.80,262.17 158.80,261.60"/>
-    </edge>
-    <edge id=":n23_13" function="internal">
-        <lane id=":n23_13_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="169.11,266.24 169.20,265.60 171.60,261.60 175.60,259.20 181.20,258.40"/>
-    </edge>
-    <edge id=":n23_3" function="internal">
-        <lane id=":n23_3_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="181.20,261.60 177.00,262.20 174.00,264.00 172.20,267.00 172.17,267.20"/>
-    </edge>
-    <edge id=":n23_4" function="internal">
-        <lane id=":n23_4_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="181.20,261.60 158.80,261.60"/>
-    </edge>
-    <edge id=":n23_5" function="internal">
-        <lane id=":n23_5_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="181.20,261.60 176.24,260.89"/>
-    </edge>
-    <edge id=":n23_14" function="internal">
-        <lane id=":n23_14_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="172.17,267.20 171.60,271.20"/>
-    </edge>
-    <edge id=":n23_15" function="internal">
-        <lane id=":n23_15_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="176.24,260.89 175.60,260.80 171.60,258.40 169.20,254.40 168.40,248.80"/>
+        <lane id=":n23_1_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="168.40,271.20 169.11,266.24"/>
     </edge>
     <edge id=":n23_6" function="internal">
-        <lane id=":n23_6_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="171.60,248.80 172.20,253.00 174.00,256.00 177.00,257.80 177.20,257.83"/>
+        <lane id=":n23_6_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="169.11,266.24 169.20,265.60 171.60,261.60 175.60,259.20 181.20,258.40"/>
+    </edge>
+    <edge id=":n23_2" function="internal">
+        <lane id=":n23_2_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="181.20,261.60 177.00,262.20 174.00,264.00 172.20,267.00 172.17,267.20"/>
+    </edge>
+    <edge id=":n23_3" function="internal">
+        <lane id=":n23_3_0" index="0" disallow="pedestrian" speed="9.55" length="16.60" shape="181.20,261.60 175.60,260.80 171.60,258.40 169.20,254.40 168.97,252.80"/>
     </edge>
     <edge id=":n23_7" function="internal">
-        <lane id=":n23_7_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="171.60,248.80 171.60,271.20"/>
+        <lane id=":n23_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="172.17,267.20 171.60,271.20"/>
     </edge>
     <edge id=":n23_8" function="internal">
-        <lane id=":n23_8_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="171.60,248.80 170.89,253.76"/>
+        <lane id=":n23_8_0" index="0" disallow="pedestrian" speed="9.55" length="4.04" shape="168.97,252.80 168.40,248.80"/>
     </edge>
-    <edge id=":n23_16" function="internal">
-        <lane id=":n23_16_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="177.20,257.83 181.20,258.40"/>
+    <edge id=":n23_4" function="internal">
+        <lane id=":n23_4_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="171.60,248.80 172.20,253.00 174.00,256.00 177.00,257.80 177.20,257.83"/>
     </edge>
-    <edge id=":n23_17" function="internal">
-        <lane id=":n23_17_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="170.89,253.76 170.80,254.40 168.40,258.40 164.40,260.80 158.80,261.60"/>
+    <edge id=":n23_5" function="internal">
+        <lane id=":n23_5_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="171.60,248.80 171.60,271.20"/>
     </edge>
     <edge id=":n23_9" function="internal">
-        <lane id=":n23_9_0" index="0" disallow="pedestrian" speed="8.33" length="11.44" shape="158.80,258.40 163.00,257.80 166.00,256.00 167.80,253.00 167.83,252.80"/>
-    </edge>
-    <edge id=":n23_10" function="internal">
-        <lane id=":n23_10_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="158.80,258.40 181.20,258.40"/>
-    </edge>
-    <edge id=":n23_11" function="internal">
-        <lane id=":n23_11_0" index="0" disallow="pedestrian" speed="9.55" length="5.01" shape="158.80,258.40 163.76,259.11"/>
-    </edge>
-    <edge id=":n23_18" function="internal">
-        <lane id=":n23_18_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="167.83,252.80 168.40,248.80"/>
-    </edge>
-    <edge id=":n23_19" function="internal">
-        <lane id=":n23_19_0" index="0" disallow="pedestrian" speed="9.55" length="15.63" shape="163.76,259.11 164.40,259.20 168.40,261.60 170.80,265.60 171.60,271.20"/>
+        <lane id=":n23_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" shape="177.20,257.83 181.20,258.40"/>
     </edge>
     <edge id=":n23_c0" function="crossing" crossingEdges="n23ton24 n24ton23">
-        <lane id=":n23_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="173.20,269.20 166.80,269.20" outlineShape="173.30,271.20 166.70,271.20 166.58,268.76 166.06,267.20 173.94,267.20 173.42,268.76"/>
+        <lane id=":n23_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="173.20,269.20 166.80,269.20" outlineShape="173.30,271.20 166.70,271.20 166.80,267.20 173.94,267.20 173.42,268.76"/>
     </edge>
     <edge id=":n23_c1" function="crossing" crossingEdges="n23ton33 n33ton23">
         <lane id=":n23_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="179.20,256.80 179.20,263.20" outlineShape="181.20,256.80 181.20,263.20 178.76,263.42 177.20,263.94 177.20,256.06 178.76,256.58"/>
     </edge>
     <edge id=":n23_c2" function="crossing" crossingEdges="n23ton22 n22ton23">
-        <lane id=":n23_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="166.80,250.80 173.20,250.80" outlineShape="166.70,248.80 173.30,248.80 173.42,251.24 173.94,252.80 166.06,252.80 166.58,251.24"/>
-    </edge>
-    <edge id=":n23_c3" function="crossing" crossingEdges="n23ton13 n13ton23">
-        <lane id=":n23_c3_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="160.80,263.20 160.80,256.80" outlineShape="158.80,263.20 158.80,256.80 161.24,256.58 162.80,256.06 162.80,263.94 161.24,263.42"/>
+        <lane id=":n23_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="166.80,250.80 173.20,250.80" outlineShape="166.70,248.80 173.30,248.80 173.42,251.24 173.94,252.80 166.80,252.80"/>
     </edge>
     <edge id=":n23_w0" function="walkingarea">
-        <lane id=":n23_w0_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="158.80,263.20 158.80,265.20 164.80,271.20 166.80,271.20 166.58,268.76 165.91,266.76 164.80,265.20 163.24,264.09 161.24,263.42"/>
+        <lane id=":n23_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.35" width="4.00" shape="166.80,252.80 166.80,248.80 164.80,248.80 164.80,271.20 166.80,271.20 166.80,267.20"/>
     </edge>
     <edge id=":n23_w1" function="walkingarea">
         <lane id=":n23_w1_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="173.20,271.20 175.20,271.20 181.20,265.20 181.20,263.20 178.76,263.42 176.76,264.09 175.20,265.20 174.09,266.76 173.42,268.76"/>
     </edge>
     <edge id=":n23_w2" function="walkingarea">
         <lane id=":n23_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="181.20,256.80 181.20,254.80 175.20,248.80 173.20,248.80 173.42,251.24 174.09,253.24 175.20,254.80 176.76,255.91 178.76,256.58"/>
-    </edge>
-    <edge id=":n23_w3" function="walkingarea">
-        <lane id=":n23_w3_0" index="0" allow="pedestrian" speed="2.78" length="6.95" width="4.00" shape="166.80,248.80 164.80,248.80 158.80,254.80 158.80,256.80 161.24,256.58 163.24,255.91 164.80,254.80 165.91,253.24 166.58,251.24"/>
     </edge>
     <edge id=":n24_0" function="internal">
         <lane id=":n24_0_0" index="0" disallow="pedestrian" speed="11.11" length="22.40" shape="181.20,341.60 158.80,341.60"/>
@@ -1517,6 +1514,10 @@
         <lane id="n12ton13_0" index="0" allow="pedestrian" speed="11.11" length="47.60" width="2.00" shape="94.20,201.20 94.20,248.80"/>
         <lane id="n12ton13_1" index="1" disallow="pedestrian" speed="11.11" length="47.60" shape="91.60,201.20 91.60,248.80"/>
     </edge>
+    <edge id="n12ton22" from="n12" to="n22" priority="-1">
+        <lane id="n12ton22_0" index="0" allow="pedestrian" speed="11.11" length="57.60" width="2.00" shape="101.20,185.80 158.80,185.80"/>
+        <lane id="n12ton22_1" index="1" disallow="pedestrian" speed="11.11" length="57.60" shape="101.20,188.40 158.80,188.40"/>
+    </edge>
     <edge id="n13ton03" from="n13" to="n03" priority="-1">
         <lane id="n13ton03_0" index="0" allow="pedestrian" speed="11.11" length="67.60" width="2.00" shape="78.80,264.20 11.20,264.20"/>
         <lane id="n13ton03_1" index="1" disallow="pedestrian" speed="11.11" length="67.60" shape="78.80,261.60 11.20,261.60"/>
@@ -1528,10 +1529,6 @@
     <edge id="n13ton14" from="n13" to="n14" priority="-1">
         <lane id="n13ton14_0" index="0" allow="pedestrian" speed="11.11" length="57.60" width="2.00" shape="94.20,271.20 94.20,328.80"/>
         <lane id="n13ton14_1" index="1" disallow="pedestrian" speed="11.11" length="57.60" shape="91.60,271.20 91.60,328.80"/>
-    </edge>
-    <edge id="n13ton23" from="n13" to="n23" priority="-1">
-        <lane id="n13ton23_0" index="0" allow="pedestrian" speed="11.11" length="57.60" width="2.00" shape="101.20,255.80 158.80,255.80"/>
-        <lane id="n13ton23_1" index="1" disallow="pedestrian" speed="11.11" length="57.60" shape="101.20,258.40 158.80,258.40"/>
     </edge>
     <edge id="n14ton03" from="n14" to="n03" priority="-1" shape="90.00,340.00 15.00,340.00 12.07,339.71 9.26,338.86 6.67,337.47 4.39,335.61 2.53,333.33 1.14,330.74 0.29,327.93 0.00,325.00 0.00,260.00">
         <lane id="n14ton03_0" index="0" allow="pedestrian" speed="11.11" length="145.69" width="2.00" shape="78.80,344.20 14.79,344.20 11.25,343.85 7.64,342.76 4.33,340.98 1.40,338.60 -0.98,335.67 -2.76,332.36 -3.85,328.75 -4.20,325.21 -4.20,271.20"/>
@@ -1569,21 +1566,21 @@
         <lane id="n21ton31_0" index="0" allow="pedestrian" speed="11.11" length="87.60" width="2.00" shape="181.20,75.80 268.80,75.80"/>
         <lane id="n21ton31_1" index="1" disallow="pedestrian" speed="11.11" length="87.60" shape="181.20,78.40 268.80,78.40"/>
     </edge>
+    <edge id="n22ton12" from="n22" to="n12" priority="-1">
+        <lane id="n22ton12_0" index="0" allow="pedestrian" speed="11.11" length="57.60" width="2.00" shape="158.80,194.20 101.20,194.20"/>
+        <lane id="n22ton12_1" index="1" disallow="pedestrian" speed="11.11" length="57.60" shape="158.80,191.60 101.20,191.60"/>
+    </edge>
     <edge id="n22ton23" from="n22" to="n23" priority="-1">
-        <lane id="n22ton23_0" index="0" allow="pedestrian" speed="11.11" length="53.60" width="2.00" shape="174.20,195.20 174.20,248.80"/>
-        <lane id="n22ton23_1" index="1" disallow="pedestrian" speed="11.11" length="53.60" shape="171.60,195.20 171.60,248.80"/>
+        <lane id="n22ton23_0" index="0" allow="pedestrian" speed="11.11" length="47.60" width="2.00" shape="174.20,201.20 174.20,248.80"/>
+        <lane id="n22ton23_1" index="1" disallow="pedestrian" speed="11.11" length="47.60" shape="171.60,201.20 171.60,248.80"/>
     </edge>
     <edge id="n22ton32" from="n22" to="n32" priority="-1">
-        <lane id="n22ton32_0" index="0" allow="pedestrian" speed="11.11" length="93.60" width="2.00" shape="175.20,185.80 268.80,185.80"/>
-        <lane id="n22ton32_1" index="1" disallow="pedestrian" speed="11.11" length="93.60" shape="175.20,188.40 268.80,188.40"/>
-    </edge>
-    <edge id="n23ton13" from="n23" to="n13" priority="-1">
-        <lane id="n23ton13_0" index="0" allow="pedestrian" speed="11.11" length="57.60" width="2.00" shape="158.80,264.20 101.20,264.20"/>
-        <lane id="n23ton13_1" index="1" disallow="pedestrian" speed="11.11" length="57.60" shape="158.80,261.60 101.20,261.60"/>
+        <lane id="n22ton32_0" index="0" allow="pedestrian" speed="11.11" length="87.60" width="2.00" shape="181.20,185.80 268.80,185.80"/>
+        <lane id="n22ton32_1" index="1" disallow="pedestrian" speed="11.11" length="87.60" shape="181.20,188.40 268.80,188.40"/>
     </edge>
     <edge id="n23ton22" from="n23" to="n22" priority="-1">
-        <lane id="n23ton22_0" index="0" allow="pedestrian" speed="11.11" length="53.60" width="2.00" shape="165.80,248.80 165.80,195.20"/>
-        <lane id="n23ton22_1" index="1" disallow="pedestrian" speed="11.11" length="53.60" shape="168.40,248.80 168.40,195.20"/>
+        <lane id="n23ton22_0" index="0" allow="pedestrian" speed="11.11" length="47.60" width="2.00" shape="165.80,248.80 165.80,201.20"/>
+        <lane id="n23ton22_1" index="1" disallow="pedestrian" speed="11.11" length="47.60" shape="168.40,248.80 168.40,201.20"/>
     </edge>
     <edge id="n23ton24" from="n23" to="n24" priority="-1">
         <lane id="n23ton24_0" index="0" allow="pedestrian" speed="11.11" length="57.60" width="2.00" shape="174.20,271.20 174.20,328.80"/>
@@ -1626,8 +1623,8 @@
         <lane id="n31ton41_1" index="1" disallow="pedestrian" speed="11.11" length="47.60" shape="291.20,78.40 338.80,78.40"/>
     </edge>
     <edge id="n32ton22" from="n32" to="n22" priority="-1">
-        <lane id="n32ton22_0" index="0" allow="pedestrian" speed="11.11" length="93.60" width="2.00" shape="268.80,194.20 175.20,194.20"/>
-        <lane id="n32ton22_1" index="1" disallow="pedestrian" speed="11.11" length="93.60" shape="268.80,191.60 175.20,191.60"/>
+        <lane id="n32ton22_0" index="0" allow="pedestrian" speed="11.11" length="87.60" width="2.00" shape="268.80,194.20 181.20,194.20"/>
+        <lane id="n32ton22_1" index="1" disallow="pedestrian" speed="11.11" length="87.60" shape="268.80,191.60 181.20,191.60"/>
     </edge>
     <edge id="n32ton31" from="n32" to="n31" priority="-1">
         <lane id="n32ton31_0" index="0" allow="pedestrian" speed="11.11" length="87.60" width="2.00" shape="275.80,178.80 275.80,91.20"/>
@@ -1811,20 +1808,20 @@
         <phase duration="3"  state="rrryyyrrryyyrrrr"/>
     </tlLogic>
     <tlLogic id="n12" type="static" programID="0" offset="0">
-        <phase duration="10" state="gGGgrrrrG"/>
-        <phase duration="5"  state="gGGgrrrrr"/>
-        <phase duration="3"  state="yyyyrrrrr"/>
-        <phase duration="10" state="rrrrggGGr"/>
-        <phase duration="5"  state="rrrrggrrr"/>
-        <phase duration="3"  state="rrrryyrrr"/>
-    </tlLogic>
-    <tlLogic id="n13" type="static" programID="0" offset="0">
         <phase duration="10" state="gGgrrrgGgrrrrGrG"/>
         <phase duration="5"  state="gGgrrrgGgrrrrrrr"/>
         <phase duration="3"  state="yyyrrryyyrrrrrrr"/>
         <phase duration="10" state="rrrgGgrrrgGgGrGr"/>
         <phase duration="5"  state="rrrgGgrrrgGgrrrr"/>
         <phase duration="3"  state="rrryyyrrryyyrrrr"/>
+    </tlLogic>
+    <tlLogic id="n13" type="static" programID="0" offset="0">
+        <phase duration="10" state="gGGgrrrrG"/>
+        <phase duration="5"  state="gGGgrrrrr"/>
+        <phase duration="3"  state="yyyyrrrrr"/>
+        <phase duration="10" state="rrrrggGGr"/>
+        <phase duration="5"  state="rrrrggrrr"/>
+        <phase duration="3"  state="rrrryyrrr"/>
     </tlLogic>
     <tlLogic id="n14" type="static" programID="0" offset="0">
         <phase duration="10" state="GgrrgGrGr"/>
@@ -1851,19 +1848,20 @@
         <phase duration="3"  state="rryyrrrrr"/>
     </tlLogic>
     <tlLogic id="n22" type="static" programID="0" offset="0">
-        <phase duration="15" state="Grr"/>
-        <phase duration="3"  state="yrr"/>
-        <phase duration="10" state="rgG"/>
-        <phase duration="5"  state="rgr"/>
-        <phase duration="3"  state="ryr"/>
+        <phase duration="10" state="rrgGGgGrr"/>
+        <phase duration="5"  state="rrgGGgrrr"/>
+        <phase duration="3"  state="rryyyyrrr"/>
+        <phase duration="10" state="ggrrrrrGG"/>
+        <phase duration="5"  state="ggrrrrrrr"/>
+        <phase duration="3"  state="yyrrrrrrr"/>
     </tlLogic>
     <tlLogic id="n23" type="static" programID="0" offset="0">
-        <phase duration="10" state="gGgrrrgGgrrrrGrG"/>
-        <phase duration="5"  state="gGgrrrgGgrrrrrrr"/>
-        <phase duration="3"  state="yyyrrryyyrrrrrrr"/>
-        <phase duration="10" state="rrrgGgrrrgGgGrGr"/>
-        <phase duration="5"  state="rrrgGgrrrgGgrrrr"/>
-        <phase duration="3"  state="rrryyyrrryyyrrrr"/>
+        <phase duration="10" state="GgrrgGrGr"/>
+        <phase duration="5"  state="GgrrgGrrr"/>
+        <phase duration="3"  state="yyrryyrrr"/>
+        <phase duration="10" state="rrggrrGrG"/>
+        <phase duration="5"  state="rrggrrrrr"/>
+        <phase duration="3"  state="rryyrrrrr"/>
     </tlLogic>
     <tlLogic id="n24" type="static" programID="0" offset="0">
         <phase duration="10" state="GgrrgGrGr"/>
@@ -2038,18 +2036,7 @@
         <request index="14" response="0000000000000000" foes="0000001111100010" cont="0"/>
         <request index="15" response="0000000000000000" foes="0000111100010001" cont="0"/>
     </junction>
-    <junction id="n12" type="traffic_light" x="90.00" y="190.00" incLanes="n13ton12_0 n13ton12_1 n11ton12_0 n11ton12_1 n02ton12_0 n02ton12_1 :n12_w1_0 :n12_w2_0 :n12_w0_0" intLanes=":n12_6_0 :n12_1_0 :n12_2_0 :n12_7_0 :n12_8_0 :n12_9_0 :n12_c0_0 :n12_c1_0 :n12_c2_0" shape="84.80,201.20 95.20,201.20 95.20,178.80 84.80,178.80 84.13,182.13 83.30,183.30 82.13,184.13 80.63,184.63 78.80,184.80 78.80,195.20 82.13,195.87 83.30,196.70 84.13,197.87 84.63,199.37" radius="6.00">
-        <request index="0" response="101000000" foes="101001000" cont="1"/>
-        <request index="1" response="011110000" foes="011111000" cont="0"/>
-        <request index="2" response="011100000" foes="011100000" cont="0"/>
-        <request index="3" response="110100011" foes="110100011" cont="1"/>
-        <request index="4" response="110000010" foes="110000010" cont="1"/>
-        <request index="5" response="101001110" foes="101001110" cont="1"/>
-        <request index="6" response="000000000" foes="000100111" cont="0"/>
-        <request index="7" response="000000000" foes="000011110" cont="0"/>
-        <request index="8" response="000000000" foes="000111001" cont="0"/>
-    </junction>
-    <junction id="n13" type="traffic_light" x="90.00" y="260.00" incLanes="n14ton13_0 n14ton13_1 n23ton13_0 n23ton13_1 n12ton13_0 n12ton13_1 n03ton13_0 n03ton13_1 :n13_w1_0 :n13_w2_0 :n13_w3_0 :n13_w0_0" intLanes=":n13_12_0 :n13_1_0 :n13_13_0 :n13_14_0 :n13_4_0 :n13_15_0 :n13_16_0 :n13_7_0 :n13_17_0 :n13_18_0 :n13_10_0 :n13_19_0 :n13_c0_0 :n13_c1_0 :n13_c2_0 :n13_c3_0" shape="84.80,271.20 95.20,271.20 95.87,267.87 96.70,266.70 97.87,265.87 99.37,265.37 101.20,265.20 101.20,254.80 97.87,254.13 96.70,253.30 95.87,252.13 95.37,250.63 95.20,248.80 84.80,248.80 84.13,252.13 83.30,253.30 82.13,254.13 80.63,254.63 78.80,254.80 78.80,265.20 82.13,265.87 83.30,266.70 84.13,267.87 84.63,269.37" radius="6.00">
+    <junction id="n12" type="traffic_light" x="90.00" y="190.00" incLanes="n13ton12_0 n13ton12_1 n22ton12_0 n22ton12_1 n11ton12_0 n11ton12_1 n02ton12_0 n02ton12_1 :n12_w1_0 :n12_w2_0 :n12_w3_0 :n12_w0_0" intLanes=":n12_12_0 :n12_1_0 :n12_13_0 :n12_14_0 :n12_4_0 :n12_15_0 :n12_16_0 :n12_7_0 :n12_17_0 :n12_18_0 :n12_10_0 :n12_19_0 :n12_c0_0 :n12_c1_0 :n12_c2_0 :n12_c3_0" shape="84.80,201.20 95.20,201.20 95.87,197.87 96.70,196.70 97.87,195.87 99.37,195.37 101.20,195.20 101.20,184.80 97.87,184.13 96.70,183.30 95.87,182.13 95.37,180.63 95.20,178.80 84.80,178.80 84.13,182.13 83.30,183.30 82.13,184.13 80.63,184.63 78.80,184.80 78.80,195.20 82.13,195.87 83.30,196.70 84.13,197.87 84.63,199.37" radius="6.00">
         <request index="0"  response="1001000000000000" foes="1001000100010000" cont="1"/>
         <request index="1"  response="0101101000100000" foes="0101111100110000" cont="0"/>
         <request index="2"  response="0011100011100000" foes="0011110011110000" cont="1"/>
@@ -2066,6 +2053,17 @@
         <request index="13" response="0000000000000000" foes="0000010001111100" cont="0"/>
         <request index="14" response="0000000000000000" foes="0000001111100010" cont="0"/>
         <request index="15" response="0000000000000000" foes="0000111100010001" cont="0"/>
+    </junction>
+    <junction id="n13" type="traffic_light" x="90.00" y="260.00" incLanes="n14ton13_0 n14ton13_1 n12ton13_0 n12ton13_1 n03ton13_0 n03ton13_1 :n13_w1_0 :n13_w2_0 :n13_w0_0" intLanes=":n13_6_0 :n13_1_0 :n13_2_0 :n13_7_0 :n13_8_0 :n13_9_0 :n13_c0_0 :n13_c1_0 :n13_c2_0" shape="84.80,271.20 95.20,271.20 95.20,248.80 84.80,248.80 84.13,252.13 83.30,253.30 82.13,254.13 80.63,254.63 78.80,254.80 78.80,265.20 82.13,265.87 83.30,266.70 84.13,267.87 84.63,269.37" radius="6.00">
+        <request index="0" response="101000000" foes="101001000" cont="1"/>
+        <request index="1" response="011110000" foes="011111000" cont="0"/>
+        <request index="2" response="011100000" foes="011100000" cont="0"/>
+        <request index="3" response="110100011" foes="110100011" cont="1"/>
+        <request index="4" response="110000010" foes="110000010" cont="1"/>
+        <request index="5" response="101001110" foes="101001110" cont="1"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
     <junction id="n14" type="traffic_light" x="90.00" y="340.00" incLanes="n24ton14_0 n24ton14_1 n13ton14_0 n13ton14_1 n03ton14_0 n03ton14_1 :n14_w1_0 :n14_w2_0 :n14_w0_0" intLanes=":n14_0_0 :n14_6_0 :n14_7_0 :n14_8_0 :n14_9_0 :n14_5_0 :n14_c0_0 :n14_c1_0 :n14_c2_0" shape="101.20,345.20 101.20,334.80 97.87,334.13 96.70,333.30 95.87,332.13 95.37,330.63 95.20,328.80 84.80,328.80 84.13,332.13 83.30,333.30 82.13,334.13 80.63,334.63 78.80,334.80 78.80,345.20" radius="6.00">
         <request index="0" response="101001000" foes="101001000" cont="0"/>
@@ -2100,28 +2098,27 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="n22" type="traffic_light" x="170.00" y="190.00" incLanes="n23ton22_0 n23ton22_1 n32ton22_0 n32ton22_1 :n22_w1_0" intLanes=":n22_0_0 :n22_1_0 :n22_c0_0" shape="164.80,195.20 175.20,195.20 175.20,184.80 172.02,185.09 169.42,185.96 167.40,187.40 165.96,189.42 165.09,192.02" radius="6.00">
-        <request index="0" response="100" foes="100" cont="0"/>
-        <request index="1" response="100" foes="100" cont="0"/>
-        <request index="2" response="000" foes="011" cont="0"/>
+    <junction id="n22" type="traffic_light" x="170.00" y="190.00" incLanes="n23ton22_0 n23ton22_1 n32ton22_0 n32ton22_1 n12ton22_0 n12ton22_1 :n22_w1_0 :n22_w2_0 :n22_w0_0" intLanes=":n22_6_0 :n22_7_0 :n22_8_0 :n22_3_0 :n22_4_0 :n22_9_0 :n22_c0_0 :n22_c1_0 :n22_c2_0" shape="164.80,201.20 175.20,201.20 175.87,197.87 176.70,196.70 177.87,195.87 179.37,195.37 181.20,195.20 181.20,184.80 158.80,184.80 158.80,195.20 162.13,195.87 163.30,196.70 164.13,197.87 164.63,199.37" radius="6.00">
+        <request index="0" response="101001000" foes="101001000" cont="1"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011000000" foes="011100000" cont="1"/>
+        <request index="3" response="110000011" foes="110100011" cont="0"/>
+        <request index="4" response="110000010" foes="110000010" cont="0"/>
+        <request index="5" response="101001110" foes="101001110" cont="1"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="n23" type="traffic_light" x="170.00" y="260.00" incLanes="n24ton23_0 n24ton23_1 n33ton23_0 n33ton23_1 n22ton23_0 n22ton23_1 n13ton23_0 n13ton23_1 :n23_w1_0 :n23_w2_0 :n23_w3_0 :n23_w0_0" intLanes=":n23_12_0 :n23_1_0 :n23_13_0 :n23_14_0 :n23_4_0 :n23_15_0 :n23_16_0 :n23_7_0 :n23_17_0 :n23_18_0 :n23_10_0 :n23_19_0 :n23_c0_0 :n23_c1_0 :n23_c2_0 :n23_c3_0" shape="164.80,271.20 175.20,271.20 175.87,267.87 176.70,266.70 177.87,265.87 179.37,265.37 181.20,265.20 181.20,254.80 177.87,254.13 176.70,253.30 175.87,252.13 175.37,250.63 175.20,248.80 164.80,248.80 164.13,252.13 163.30,253.30 162.13,254.13 160.63,254.63 158.80,254.80 158.80,265.20 162.13,265.87 163.30,266.70 164.13,267.87 164.63,269.37" radius="6.00">
-        <request index="0"  response="1001000000000000" foes="1001000100010000" cont="1"/>
-        <request index="1"  response="0101101000100000" foes="0101111100110000" cont="0"/>
-        <request index="2"  response="0011100011100000" foes="0011110011110000" cont="1"/>
-        <request index="3"  response="0011000010000000" foes="0011100010000000" cont="1"/>
-        <request index="4"  response="1010000110000111" foes="1010100110000111" cont="0"/>
-        <request index="5"  response="0110011110000110" foes="0110011110000110" cont="1"/>
-        <request index="6"  response="0110000000000000" foes="0110010000000100" cont="1"/>
-        <request index="7"  response="0101100000101000" foes="0101110000111100" cont="0"/>
-        <request index="8"  response="1100100000100011" foes="1100110000110011" cont="1"/>
-        <request index="9"  response="1100000000000010" foes="1100000000100010" cont="1"/>
-        <request index="10" response="1010000111000110" foes="1010000111100110" cont="0"/>
-        <request index="11" response="1001000110011110" foes="1001000110011110" cont="1"/>
-        <request index="12" response="0000000000000000" foes="0000100010001111" cont="0"/>
-        <request index="13" response="0000000000000000" foes="0000010001111100" cont="0"/>
-        <request index="14" response="0000000000000000" foes="0000001111100010" cont="0"/>
-        <request index="15" response="0000000000000000" foes="0000111100010001" cont="0"/>
+    <junction id="n23" type="traffic_light" x="170.00" y="260.00" incLanes="n24ton23_0 n24ton23_1 n33ton23_0 n33ton23_1 n22ton23_0 n22ton23_1 :n23_w1_0 :n23_w2_0 :n23_w0_0" intLanes=":n23_0_0 :n23_6_0 :n23_7_0 :n23_8_0 :n23_9_0 :n23_5_0 :n23_c0_0 :n23_c1_0 :n23_c2_0" shape="164.80,271.20 175.20,271.20 175.87,267.87 176.70,266.70 177.87,265.87 179.37,265.37 181.20,265.20 181.20,254.80 177.87,254.13 176.70,253.30 175.87,252.13 175.37,250.63 175.20,248.80 164.80,248.80" radius="6.00">
+        <request index="0" response="101001000" foes="101001000" cont="0"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011100000" foes="011100000" cont="1"/>
+        <request index="3" response="110100011" foes="110100011" cont="1"/>
+        <request index="4" response="110000000" foes="110000010" cont="1"/>
+        <request index="5" response="101001100" foes="101001110" cont="0"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
     <junction id="n24" type="traffic_light" x="170.00" y="340.00" incLanes="n34ton24_0 n34ton24_1 n23ton24_0 n23ton24_1 n14ton24_0 n14ton24_1 :n24_w1_0 :n24_w2_0 :n24_w0_0" intLanes=":n24_0_0 :n24_6_0 :n24_7_0 :n24_8_0 :n24_9_0 :n24_5_0 :n24_c0_0 :n24_c1_0 :n24_c2_0" shape="181.20,345.20 181.20,334.80 177.87,334.13 176.70,333.30 175.87,332.13 175.37,330.63 175.20,328.80 164.80,328.80 164.13,332.13 163.30,333.30 162.13,334.13 160.63,334.63 158.80,334.80 158.80,345.20" radius="6.00">
         <request index="0" response="101001000" foes="101001000" cont="0"/>
@@ -2317,18 +2314,18 @@
     <junction id=":n11_17_0" type="internal" x="90.89" y="73.76" incLanes=":n11_8_0 n12ton11_1" intLanes=":n11_0_0 :n11_1_0 :n11_4_0 :n11_5_0 :n11_10_0 :n11_11_0 :n11_c2_0 :n11_c3_0"/>
     <junction id=":n11_18_0" type="internal" x="87.83" y="72.80" incLanes=":n11_9_0" intLanes=":n11_1_0 :n11_5_0 :n11_c2_0 :n11_c3_0"/>
     <junction id=":n11_19_0" type="internal" x="83.76" y="79.11" incLanes=":n11_11_0 n21ton11_1" intLanes=":n11_1_0 :n11_2_0 :n11_3_0 :n11_4_0 :n11_7_0 :n11_8_0 :n11_c0_0 :n11_c3_0"/>
-    <junction id=":n12_6_0" type="internal" x="82.80" y="192.17" incLanes=":n12_0_0" intLanes=":n12_3_0 :n12_c0_0 :n12_c2_0"/>
-    <junction id=":n12_7_0" type="internal" x="90.89" y="183.76" incLanes=":n12_3_0 n13ton12_1" intLanes=":n12_0_0 :n12_1_0 :n12_5_0 :n12_c1_0 :n12_c2_0"/>
-    <junction id=":n12_8_0" type="internal" x="87.83" y="182.80" incLanes=":n12_4_0" intLanes=":n12_1_0 :n12_c1_0 :n12_c2_0"/>
-    <junction id=":n12_9_0" type="internal" x="91.03" y="197.20" incLanes=":n12_5_0" intLanes=":n12_1_0 :n12_2_0 :n12_3_0 :n12_c0_0 :n12_c2_0"/>
-    <junction id=":n13_12_0" type="internal" x="82.80" y="262.17" incLanes=":n13_0_0" intLanes=":n13_4_0 :n13_8_0 :n13_c0_0 :n13_c3_0"/>
-    <junction id=":n13_13_0" type="internal" x="89.11" y="266.24" incLanes=":n13_2_0 n12ton13_1" intLanes=":n13_4_0 :n13_5_0 :n13_6_0 :n13_7_0 :n13_10_0 :n13_11_0 :n13_c0_0 :n13_c1_0"/>
-    <junction id=":n13_14_0" type="internal" x="92.17" y="267.20" incLanes=":n13_3_0" intLanes=":n13_7_0 :n13_11_0 :n13_c0_0 :n13_c1_0"/>
-    <junction id=":n13_15_0" type="internal" x="96.24" y="260.89" incLanes=":n13_5_0 n03ton13_1" intLanes=":n13_1_0 :n13_2_0 :n13_7_0 :n13_8_0 :n13_9_0 :n13_10_0 :n13_c1_0 :n13_c2_0"/>
-    <junction id=":n13_16_0" type="internal" x="97.20" y="257.83" incLanes=":n13_6_0" intLanes=":n13_2_0 :n13_10_0 :n13_c1_0 :n13_c2_0"/>
-    <junction id=":n13_17_0" type="internal" x="90.89" y="253.76" incLanes=":n13_8_0 n14ton13_1" intLanes=":n13_0_0 :n13_1_0 :n13_4_0 :n13_5_0 :n13_10_0 :n13_11_0 :n13_c2_0 :n13_c3_0"/>
-    <junction id=":n13_18_0" type="internal" x="87.83" y="252.80" incLanes=":n13_9_0" intLanes=":n13_1_0 :n13_5_0 :n13_c2_0 :n13_c3_0"/>
-    <junction id=":n13_19_0" type="internal" x="83.76" y="259.11" incLanes=":n13_11_0 n23ton13_1" intLanes=":n13_1_0 :n13_2_0 :n13_3_0 :n13_4_0 :n13_7_0 :n13_8_0 :n13_c0_0 :n13_c3_0"/>
+    <junction id=":n12_12_0" type="internal" x="82.80" y="192.17" incLanes=":n12_0_0" intLanes=":n12_4_0 :n12_8_0 :n12_c0_0 :n12_c3_0"/>
+    <junction id=":n12_13_0" type="internal" x="89.11" y="196.24" incLanes=":n12_2_0 n11ton12_1" intLanes=":n12_4_0 :n12_5_0 :n12_6_0 :n12_7_0 :n12_10_0 :n12_11_0 :n12_c0_0 :n12_c1_0"/>
+    <junction id=":n12_14_0" type="internal" x="92.17" y="197.20" incLanes=":n12_3_0" intLanes=":n12_7_0 :n12_11_0 :n12_c0_0 :n12_c1_0"/>
+    <junction id=":n12_15_0" type="internal" x="96.24" y="190.89" incLanes=":n12_5_0 n02ton12_1" intLanes=":n12_1_0 :n12_2_0 :n12_7_0 :n12_8_0 :n12_9_0 :n12_10_0 :n12_c1_0 :n12_c2_0"/>
+    <junction id=":n12_16_0" type="internal" x="97.20" y="187.83" incLanes=":n12_6_0" intLanes=":n12_2_0 :n12_10_0 :n12_c1_0 :n12_c2_0"/>
+    <junction id=":n12_17_0" type="internal" x="90.89" y="183.76" incLanes=":n12_8_0 n13ton12_1" intLanes=":n12_0_0 :n12_1_0 :n12_4_0 :n12_5_0 :n12_10_0 :n12_11_0 :n12_c2_0 :n12_c3_0"/>
+    <junction id=":n12_18_0" type="internal" x="87.83" y="182.80" incLanes=":n12_9_0" intLanes=":n12_1_0 :n12_5_0 :n12_c2_0 :n12_c3_0"/>
+    <junction id=":n12_19_0" type="internal" x="83.76" y="189.11" incLanes=":n12_11_0 n22ton12_1" intLanes=":n12_1_0 :n12_2_0 :n12_3_0 :n12_4_0 :n12_7_0 :n12_8_0 :n12_c0_0 :n12_c3_0"/>
+    <junction id=":n13_6_0" type="internal" x="82.80" y="262.17" incLanes=":n13_0_0" intLanes=":n13_3_0 :n13_c0_0 :n13_c2_0"/>
+    <junction id=":n13_7_0" type="internal" x="90.89" y="253.76" incLanes=":n13_3_0 n14ton13_1" intLanes=":n13_0_0 :n13_1_0 :n13_5_0 :n13_c1_0 :n13_c2_0"/>
+    <junction id=":n13_8_0" type="internal" x="87.83" y="252.80" incLanes=":n13_4_0" intLanes=":n13_1_0 :n13_c1_0 :n13_c2_0"/>
+    <junction id=":n13_9_0" type="internal" x="91.03" y="267.20" incLanes=":n13_5_0" intLanes=":n13_1_0 :n13_2_0 :n13_3_0 :n13_c0_0 :n13_c2_0"/>
     <junction id=":n14_6_0" type="internal" x="96.24" y="340.89" incLanes=":n14_1_0 n03ton14_1" intLanes=":n14_3_0 :n14_4_0 :n14_5_0 :n14_c0_0 :n14_c1_0"/>
     <junction id=":n14_7_0" type="internal" x="97.20" y="337.83" incLanes=":n14_2_0" intLanes=":n14_5_0 :n14_c0_0 :n14_c1_0"/>
     <junction id=":n14_8_0" type="internal" x="82.80" y="341.03" incLanes=":n14_3_0" intLanes=":n14_0_0 :n14_1_0 :n14_5_0 :n14_c1_0 :n14_c2_0"/>
@@ -2341,14 +2338,14 @@
     <junction id=":n21_7_0" type="internal" x="177.20" y="77.83" incLanes=":n21_2_0" intLanes=":n21_5_0 :n21_c0_0 :n21_c1_0"/>
     <junction id=":n21_8_0" type="internal" x="162.80" y="81.03" incLanes=":n21_3_0" intLanes=":n21_0_0 :n21_1_0 :n21_5_0 :n21_c1_0 :n21_c2_0"/>
     <junction id=":n21_9_0" type="internal" x="167.83" y="72.80" incLanes=":n21_4_0" intLanes=":n21_1_0 :n21_c1_0 :n21_c2_0"/>
-    <junction id=":n23_12_0" type="internal" x="162.80" y="262.17" incLanes=":n23_0_0" intLanes=":n23_4_0 :n23_8_0 :n23_c0_0 :n23_c3_0"/>
-    <junction id=":n23_13_0" type="internal" x="169.11" y="266.24" incLanes=":n23_2_0 n22ton23_1" intLanes=":n23_4_0 :n23_5_0 :n23_6_0 :n23_7_0 :n23_10_0 :n23_11_0 :n23_c0_0 :n23_c1_0"/>
-    <junction id=":n23_14_0" type="internal" x="172.17" y="267.20" incLanes=":n23_3_0" intLanes=":n23_7_0 :n23_11_0 :n23_c0_0 :n23_c1_0"/>
-    <junction id=":n23_15_0" type="internal" x="176.24" y="260.89" incLanes=":n23_5_0 n13ton23_1" intLanes=":n23_1_0 :n23_2_0 :n23_7_0 :n23_8_0 :n23_9_0 :n23_10_0 :n23_c1_0 :n23_c2_0"/>
-    <junction id=":n23_16_0" type="internal" x="177.20" y="257.83" incLanes=":n23_6_0" intLanes=":n23_2_0 :n23_10_0 :n23_c1_0 :n23_c2_0"/>
-    <junction id=":n23_17_0" type="internal" x="170.89" y="253.76" incLanes=":n23_8_0 n24ton23_1" intLanes=":n23_0_0 :n23_1_0 :n23_4_0 :n23_5_0 :n23_10_0 :n23_11_0 :n23_c2_0 :n23_c3_0"/>
-    <junction id=":n23_18_0" type="internal" x="167.83" y="252.80" incLanes=":n23_9_0" intLanes=":n23_1_0 :n23_5_0 :n23_c2_0 :n23_c3_0"/>
-    <junction id=":n23_19_0" type="internal" x="163.76" y="259.11" incLanes=":n23_11_0 n33ton23_1" intLanes=":n23_1_0 :n23_2_0 :n23_3_0 :n23_4_0 :n23_7_0 :n23_8_0 :n23_c0_0 :n23_c3_0"/>
+    <junction id=":n22_6_0" type="internal" x="162.80" y="192.17" incLanes=":n22_0_0" intLanes=":n22_3_0 :n22_c0_0 :n22_c2_0"/>
+    <junction id=":n22_7_0" type="internal" x="177.20" y="188.97" incLanes=":n22_1_0" intLanes=":n22_3_0 :n22_4_0 :n22_5_0 :n22_c0_0 :n22_c1_0"/>
+    <junction id=":n22_8_0" type="internal" x="172.17" y="197.20" incLanes=":n22_2_0" intLanes=":n22_5_0 :n22_c0_0 :n22_c1_0"/>
+    <junction id=":n22_9_0" type="internal" x="163.76" y="189.11" incLanes=":n22_5_0 n32ton22_1" intLanes=":n22_1_0 :n22_2_0 :n22_3_0 :n22_c0_0 :n22_c2_0"/>
+    <junction id=":n23_6_0" type="internal" x="169.11" y="266.24" incLanes=":n23_1_0 n22ton23_1" intLanes=":n23_3_0 :n23_4_0 :n23_5_0 :n23_c0_0 :n23_c1_0"/>
+    <junction id=":n23_7_0" type="internal" x="172.17" y="267.20" incLanes=":n23_2_0" intLanes=":n23_5_0 :n23_c0_0 :n23_c1_0"/>
+    <junction id=":n23_8_0" type="internal" x="168.97" y="252.80" incLanes=":n23_3_0" intLanes=":n23_0_0 :n23_1_0 :n23_5_0 :n23_c1_0 :n23_c2_0"/>
+    <junction id=":n23_9_0" type="internal" x="177.20" y="257.83" incLanes=":n23_4_0" intLanes=":n23_1_0 :n23_c1_0 :n23_c2_0"/>
     <junction id=":n24_6_0" type="internal" x="176.24" y="340.89" incLanes=":n24_1_0 n14ton24_1" intLanes=":n24_3_0 :n24_4_0 :n24_5_0 :n24_c0_0 :n24_c1_0"/>
     <junction id=":n24_7_0" type="internal" x="177.20" y="337.83" incLanes=":n24_2_0" intLanes=":n24_5_0 :n24_c0_0 :n24_c1_0"/>
     <junction id=":n24_8_0" type="internal" x="162.80" y="341.03" incLanes=":n24_3_0" intLanes=":n24_0_0 :n24_1_0 :n24_5_0 :n24_c1_0 :n24_c2_0"/>
@@ -2425,13 +2422,13 @@
     <connection from="n02ton01" to="n01ton11" fromLane="1" toLane="1" via=":n01_1_0" tl="n01" linkIndex="1" dir="l" state="o"/>
     <connection from="n02ton03" to="n03ton13" fromLane="1" toLane="1" via=":n03_4_0" tl="n03" linkIndex="4" dir="r" state="o"/>
     <connection from="n02ton03" to="n03ton14" fromLane="1" toLane="1" via=":n03_5_0" tl="n03" linkIndex="5" dir="s" state="o"/>
-    <connection from="n02ton12" to="n12ton11" fromLane="1" toLane="1" via=":n12_4_0" tl="n12" linkIndex="4" dir="r" state="o"/>
-    <connection from="n02ton12" to="n12ton13" fromLane="1" toLane="1" via=":n12_5_0" tl="n12" linkIndex="5" dir="l" state="o"/>
+    <connection from="n02ton12" to="n12ton11" fromLane="1" toLane="1" via=":n12_9_0" tl="n12" linkIndex="9" dir="r" state="o"/>
+    <connection from="n02ton12" to="n12ton22" fromLane="1" toLane="1" via=":n12_10_0" tl="n12" linkIndex="10" dir="s" state="o"/>
+    <connection from="n02ton12" to="n12ton13" fromLane="1" toLane="1" via=":n12_11_0" tl="n12" linkIndex="11" dir="l" state="o"/>
     <connection from="n03ton02" to="n02ton01" fromLane="1" toLane="1" via=":n02_0_0" tl="n02" linkIndex="0" dir="s" state="o"/>
     <connection from="n03ton02" to="n02ton12" fromLane="1" toLane="1" via=":n02_1_0" tl="n02" linkIndex="1" dir="l" state="o"/>
-    <connection from="n03ton13" to="n13ton12" fromLane="1" toLane="1" via=":n13_9_0" tl="n13" linkIndex="9" dir="r" state="o"/>
-    <connection from="n03ton13" to="n13ton23" fromLane="1" toLane="1" via=":n13_10_0" tl="n13" linkIndex="10" dir="s" state="o"/>
-    <connection from="n03ton13" to="n13ton14" fromLane="1" toLane="1" via=":n13_11_0" tl="n13" linkIndex="11" dir="l" state="o"/>
+    <connection from="n03ton13" to="n13ton12" fromLane="1" toLane="1" via=":n13_4_0" tl="n13" linkIndex="4" dir="r" state="o"/>
+    <connection from="n03ton13" to="n13ton14" fromLane="1" toLane="1" via=":n13_5_0" tl="n13" linkIndex="5" dir="l" state="o"/>
     <connection from="n03ton14" to="n14ton13" fromLane="1" toLane="1" via=":n14_4_0" tl="n14" linkIndex="4" dir="r" state="o"/>
     <connection from="n03ton14" to="n14ton24" fromLane="1" toLane="1" via=":n14_5_0" tl="n14" linkIndex="5" dir="s" state="o"/>
     <connection from="n10ton01" to="n01ton11" fromLane="1" toLane="1" via=":n01_4_0" tl="n01" linkIndex="4" dir="r" state="o"/>
@@ -2445,8 +2442,9 @@
     <connection from="n11ton01" to="n01ton10" fromLane="1" toLane="1" via=":n01_3_0" tl="n01" linkIndex="3" dir="l" state="o"/>
     <connection from="n11ton10" to="n10ton01" fromLane="1" toLane="1" via=":n10_0_0" tl="n10" linkIndex="0" dir="r" state="o"/>
     <connection from="n11ton10" to="n10ton20" fromLane="1" toLane="1" via=":n10_1_0" tl="n10" linkIndex="1" dir="l" state="o"/>
-    <connection from="n11ton12" to="n12ton13" fromLane="1" toLane="1" via=":n12_2_0" tl="n12" linkIndex="2" dir="s" state="o"/>
-    <connection from="n11ton12" to="n12ton02" fromLane="1" toLane="1" via=":n12_3_0" tl="n12" linkIndex="3" dir="l" state="o"/>
+    <connection from="n11ton12" to="n12ton22" fromLane="1" toLane="1" via=":n12_6_0" tl="n12" linkIndex="6" dir="r" state="o"/>
+    <connection from="n11ton12" to="n12ton13" fromLane="1" toLane="1" via=":n12_7_0" tl="n12" linkIndex="7" dir="s" state="o"/>
+    <connection from="n11ton12" to="n12ton02" fromLane="1" toLane="1" via=":n12_8_0" tl="n12" linkIndex="8" dir="l" state="o"/>
     <connection from="n11ton21" to="n21ton20" fromLane="1" toLane="1" via=":n21_4_0" tl="n21" linkIndex="4" dir="r" state="o"/>
     <connection from="n11ton21" to="n21ton31" fromLane="1" toLane="1" via=":n21_5_0" tl="n21" linkIndex="5" dir="s" state="o"/>
     <connection from="n12ton02" to="n02ton03" fromLane="1" toLane="1" via=":n02_2_0" tl="n02" linkIndex="2" dir="r" state="o"/>
@@ -2454,23 +2452,21 @@
     <connection from="n12ton11" to="n11ton01" fromLane="1" toLane="1" via=":n11_0_0" tl="n11" linkIndex="0" dir="r" state="o"/>
     <connection from="n12ton11" to="n11ton10" fromLane="1" toLane="1" via=":n11_1_0" tl="n11" linkIndex="1" dir="s" state="o"/>
     <connection from="n12ton11" to="n11ton21" fromLane="1" toLane="1" via=":n11_2_0" tl="n11" linkIndex="2" dir="l" state="o"/>
-    <connection from="n12ton13" to="n13ton23" fromLane="1" toLane="1" via=":n13_6_0" tl="n13" linkIndex="6" dir="r" state="o"/>
-    <connection from="n12ton13" to="n13ton14" fromLane="1" toLane="1" via=":n13_7_0" tl="n13" linkIndex="7" dir="s" state="o"/>
-    <connection from="n12ton13" to="n13ton03" fromLane="1" toLane="1" via=":n13_8_0" tl="n13" linkIndex="8" dir="l" state="o"/>
+    <connection from="n12ton13" to="n13ton14" fromLane="1" toLane="1" via=":n13_2_0" tl="n13" linkIndex="2" dir="s" state="o"/>
+    <connection from="n12ton13" to="n13ton03" fromLane="1" toLane="1" via=":n13_3_0" tl="n13" linkIndex="3" dir="l" state="o"/>
+    <connection from="n12ton22" to="n22ton32" fromLane="1" toLane="1" via=":n22_4_0" tl="n22" linkIndex="4" dir="s" state="o"/>
+    <connection from="n12ton22" to="n22ton23" fromLane="1" toLane="1" via=":n22_5_0" tl="n22" linkIndex="5" dir="l" state="o"/>
     <connection from="n13ton03" to="n03ton14" fromLane="1" toLane="1" via=":n03_2_0" tl="n03" linkIndex="2" dir="r" state="o"/>
     <connection from="n13ton03" to="n03ton02" fromLane="1" toLane="1" via=":n03_3_0" tl="n03" linkIndex="3" dir="l" state="o"/>
     <connection from="n13ton12" to="n12ton02" fromLane="1" toLane="1" via=":n12_0_0" tl="n12" linkIndex="0" dir="r" state="o"/>
     <connection from="n13ton12" to="n12ton11" fromLane="1" toLane="1" via=":n12_1_0" tl="n12" linkIndex="1" dir="s" state="o"/>
+    <connection from="n13ton12" to="n12ton22" fromLane="1" toLane="1" via=":n12_2_0" tl="n12" linkIndex="2" dir="l" state="o"/>
     <connection from="n13ton14" to="n14ton24" fromLane="1" toLane="1" via=":n14_2_0" tl="n14" linkIndex="2" dir="r" state="o"/>
     <connection from="n13ton14" to="n14ton03" fromLane="1" toLane="1" via=":n14_3_0" tl="n14" linkIndex="3" dir="l" state="o"/>
-    <connection from="n13ton23" to="n23ton22" fromLane="1" toLane="1" via=":n23_9_0" tl="n23" linkIndex="9" dir="r" state="o"/>
-    <connection from="n13ton23" to="n23ton33" fromLane="1" toLane="1" via=":n23_10_0" tl="n23" linkIndex="10" dir="s" state="o"/>
-    <connection from="n13ton23" to="n23ton24" fromLane="1" toLane="1" via=":n23_11_0" tl="n23" linkIndex="11" dir="l" state="o"/>
     <connection from="n14ton03" to="n03ton02" fromLane="1" toLane="1" via=":n03_0_0" tl="n03" linkIndex="0" dir="s" state="o"/>
     <connection from="n14ton03" to="n03ton13" fromLane="1" toLane="1" via=":n03_1_0" tl="n03" linkIndex="1" dir="l" state="o"/>
     <connection from="n14ton13" to="n13ton03" fromLane="1" toLane="1" via=":n13_0_0" tl="n13" linkIndex="0" dir="r" state="o"/>
     <connection from="n14ton13" to="n13ton12" fromLane="1" toLane="1" via=":n13_1_0" tl="n13" linkIndex="1" dir="s" state="o"/>
-    <connection from="n14ton13" to="n13ton23" fromLane="1" toLane="1" via=":n13_2_0" tl="n13" linkIndex="2" dir="l" state="o"/>
     <connection from="n14ton24" to="n24ton23" fromLane="1" toLane="1" via=":n24_4_0" tl="n24" linkIndex="4" dir="r" state="o"/>
     <connection from="n14ton24" to="n24ton34" fromLane="1" toLane="1" via=":n24_5_0" tl="n24" linkIndex="5" dir="s" state="o"/>
     <connection from="n20ton10" to="n10ton11" fromLane="1" toLane="1" via=":n10_2_0" tl="n10" linkIndex="2" dir="r" state="o"/>
@@ -2485,16 +2481,16 @@
     <connection from="n21ton20" to="n20ton30" fromLane="1" toLane="1" via=":n20_1_0" tl="n20" linkIndex="1" dir="l" state="o"/>
     <connection from="n21ton31" to="n31ton41" fromLane="1" toLane="1" via=":n31_4_0" tl="n31" linkIndex="4" dir="s" state="o"/>
     <connection from="n21ton31" to="n31ton32" fromLane="1" toLane="1" via=":n31_5_0" tl="n31" linkIndex="5" dir="l" state="o"/>
-    <connection from="n22ton23" to="n23ton33" fromLane="1" toLane="1" via=":n23_6_0" tl="n23" linkIndex="6" dir="r" state="o"/>
-    <connection from="n22ton23" to="n23ton24" fromLane="1" toLane="1" via=":n23_7_0" tl="n23" linkIndex="7" dir="s" state="o"/>
-    <connection from="n22ton23" to="n23ton13" fromLane="1" toLane="1" via=":n23_8_0" tl="n23" linkIndex="8" dir="l" state="o"/>
+    <connection from="n22ton12" to="n12ton13" fromLane="1" toLane="1" via=":n12_3_0" tl="n12" linkIndex="3" dir="r" state="o"/>
+    <connection from="n22ton12" to="n12ton02" fromLane="1" toLane="1" via=":n12_4_0" tl="n12" linkIndex="4" dir="s" state="o"/>
+    <connection from="n22ton12" to="n12ton11" fromLane="1" toLane="1" via=":n12_5_0" tl="n12" linkIndex="5" dir="l" state="o"/>
+    <connection from="n22ton23" to="n23ton33" fromLane="1" toLane="1" via=":n23_4_0" tl="n23" linkIndex="4" dir="r" state="o"/>
+    <connection from="n22ton23" to="n23ton24" fromLane="1" toLane="1" via=":n23_5_0" tl="n23" linkIndex="5" dir="s" state="o"/>
     <connection from="n22ton32" to="n32ton31" fromLane="1" toLane="1" via=":n32_9_0" tl="n32" linkIndex="9" dir="r" state="o"/>
     <connection from="n22ton32" to="n32ton42" fromLane="1" toLane="1" via=":n32_10_0" tl="n32" linkIndex="10" dir="s" state="o"/>
     <connection from="n22ton32" to="n32ton33" fromLane="1" toLane="1" via=":n32_11_0" tl="n32" linkIndex="11" dir="l" state="o"/>
-    <connection from="n23ton13" to="n13ton14" fromLane="1" toLane="1" via=":n13_3_0" tl="n13" linkIndex="3" dir="r" state="o"/>
-    <connection from="n23ton13" to="n13ton03" fromLane="1" toLane="1" via=":n13_4_0" tl="n13" linkIndex="4" dir="s" state="o"/>
-    <connection from="n23ton13" to="n13ton12" fromLane="1" toLane="1" via=":n13_5_0" tl="n13" linkIndex="5" dir="l" state="o"/>
-    <connection from="n23ton22" to="n22ton32" fromLane="1" toLane="1" via=":n22_0_0" tl="n22" linkIndex="0" dir="l" state="o"/>
+    <connection from="n23ton22" to="n22ton12" fromLane="1" toLane="1" via=":n22_0_0" tl="n22" linkIndex="0" dir="r" state="o"/>
+    <connection from="n23ton22" to="n22ton32" fromLane="1" toLane="1" via=":n22_1_0" tl="n22" linkIndex="1" dir="l" state="o"/>
     <connection from="n23ton24" to="n24ton34" fromLane="1" toLane="1" via=":n24_2_0" tl="n24" linkIndex="2" dir="r" state="o"/>
     <connection from="n23ton24" to="n24ton14" fromLane="1" toLane="1" via=":n24_3_0" tl="n24" linkIndex="3" dir="l" state="o"/>
     <connection from="n23ton33" to="n33ton32" fromLane="1" toLane="1" via=":n33_9_0" tl="n33" linkIndex="9" dir="r" state="o"/>
@@ -2502,9 +2498,8 @@
     <connection from="n23ton33" to="n33ton34" fromLane="1" toLane="1" via=":n33_11_0" tl="n33" linkIndex="11" dir="l" state="o"/>
     <connection from="n24ton14" to="n14ton03" fromLane="1" toLane="1" via=":n14_0_0" tl="n14" linkIndex="0" dir="s" state="o"/>
     <connection from="n24ton14" to="n14ton13" fromLane="1" toLane="1" via=":n14_1_0" tl="n14" linkIndex="1" dir="l" state="o"/>
-    <connection from="n24ton23" to="n23ton13" fromLane="1" toLane="1" via=":n23_0_0" tl="n23" linkIndex="0" dir="r" state="o"/>
-    <connection from="n24ton23" to="n23ton22" fromLane="1" toLane="1" via=":n23_1_0" tl="n23" linkIndex="1" dir="s" state="o"/>
-    <connection from="n24ton23" to="n23ton33" fromLane="1" toLane="1" via=":n23_2_0" tl="n23" linkIndex="2" dir="l" state="o"/>
+    <connection from="n24ton23" to="n23ton22" fromLane="1" toLane="1" via=":n23_0_0" tl="n23" linkIndex="0" dir="s" state="o"/>
+    <connection from="n24ton23" to="n23ton33" fromLane="1" toLane="1" via=":n23_1_0" tl="n23" linkIndex="1" dir="l" state="o"/>
     <connection from="n24ton34" to="n34ton33" fromLane="1" toLane="1" via=":n34_4_0" tl="n34" linkIndex="4" dir="r" state="o"/>
     <connection from="n24ton34" to="n34ton44" fromLane="1" toLane="1" via=":n34_5_0" tl="n34" linkIndex="5" dir="s" state="o"/>
     <connection from="n30ton20" to="n20ton21" fromLane="1" toLane="1" via=":n20_2_0" tl="n20" linkIndex="2" dir="r" state="o"/>
@@ -2519,7 +2514,8 @@
     <connection from="n31ton41" to="n41ton40" fromLane="1" toLane="1" via=":n41_9_0" tl="n41" linkIndex="9" dir="r" state="o"/>
     <connection from="n31ton41" to="n41ton51" fromLane="1" toLane="1" via=":n41_10_0" tl="n41" linkIndex="10" dir="s" state="o"/>
     <connection from="n31ton41" to="n41ton42" fromLane="1" toLane="1" via=":n41_11_0" tl="n41" linkIndex="11" dir="l" state="o"/>
-    <connection from="n32ton22" to="n22ton23" fromLane="1" toLane="1" via=":n22_1_0" tl="n22" linkIndex="1" dir="r" state="o"/>
+    <connection from="n32ton22" to="n22ton23" fromLane="1" toLane="1" via=":n22_2_0" tl="n22" linkIndex="2" dir="r" state="o"/>
+    <connection from="n32ton22" to="n22ton12" fromLane="1" toLane="1" via=":n22_3_0" tl="n22" linkIndex="3" dir="s" state="o"/>
     <connection from="n32ton31" to="n31ton21" fromLane="1" toLane="1" via=":n31_0_0" tl="n31" linkIndex="0" dir="r" state="o"/>
     <connection from="n32ton31" to="n31ton41" fromLane="1" toLane="1" via=":n31_1_0" tl="n31" linkIndex="1" dir="l" state="o"/>
     <connection from="n32ton33" to="n33ton43" fromLane="1" toLane="1" via=":n33_6_0" tl="n33" linkIndex="6" dir="r" state="o"/>
@@ -2527,9 +2523,8 @@
     <connection from="n32ton33" to="n33ton23" fromLane="1" toLane="1" via=":n33_8_0" tl="n33" linkIndex="8" dir="l" state="o"/>
     <connection from="n32ton42" to="n42ton41" fromLane="1" toLane="1" via=":n42_4_0" tl="n42" linkIndex="4" dir="r" state="o"/>
     <connection from="n32ton42" to="n42ton52" fromLane="1" toLane="1" via=":n42_5_0" tl="n42" linkIndex="5" dir="s" state="o"/>
-    <connection from="n33ton23" to="n23ton24" fromLane="1" toLane="1" via=":n23_3_0" tl="n23" linkIndex="3" dir="r" state="o"/>
-    <connection from="n33ton23" to="n23ton13" fromLane="1" toLane="1" via=":n23_4_0" tl="n23" linkIndex="4" dir="s" state="o"/>
-    <connection from="n33ton23" to="n23ton22" fromLane="1" toLane="1" via=":n23_5_0" tl="n23" linkIndex="5" dir="l" state="o"/>
+    <connection from="n33ton23" to="n23ton24" fromLane="1" toLane="1" via=":n23_2_0" tl="n23" linkIndex="2" dir="r" state="o"/>
+    <connection from="n33ton23" to="n23ton22" fromLane="1" toLane="1" via=":n23_3_0" tl="n23" linkIndex="3" dir="l" state="o"/>
     <connection from="n33ton32" to="n32ton22" fromLane="1" toLane="1" via=":n32_0_0" tl="n32" linkIndex="0" dir="r" state="o"/>
     <connection from="n33ton32" to="n32ton31" fromLane="1" toLane="1" via=":n32_1_0" tl="n32" linkIndex="1" dir="s" state="o"/>
     <connection from="n33ton32" to="n32ton42" fromLane="1" toLane="1" via=":n32_2_0" tl="n32" linkIndex="2" dir="l" state="o"/>
@@ -2659,36 +2654,36 @@
     <connection from=":n11_10" to="n11ton21" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n11_11" to="n11ton12" fromLane="0" toLane="1" via=":n11_19_0" dir="l" state="m"/>
     <connection from=":n11_19" to="n11ton12" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n12_0" to="n12ton02" fromLane="0" toLane="1" via=":n12_6_0" dir="r" state="m"/>
-    <connection from=":n12_6" to="n12ton02" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n12_0" to="n12ton02" fromLane="0" toLane="1" via=":n12_12_0" dir="r" state="m"/>
+    <connection from=":n12_12" to="n12ton02" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n12_1" to="n12ton11" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n12_2" to="n12ton13" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n12_3" to="n12ton02" fromLane="0" toLane="1" via=":n12_7_0" dir="l" state="m"/>
-    <connection from=":n12_7" to="n12ton02" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n12_4" to="n12ton11" fromLane="0" toLane="1" via=":n12_8_0" dir="r" state="m"/>
-    <connection from=":n12_8" to="n12ton11" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n12_5" to="n12ton13" fromLane="0" toLane="1" via=":n12_9_0" dir="l" state="m"/>
-    <connection from=":n12_9" to="n12ton13" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n13_0" to="n13ton03" fromLane="0" toLane="1" via=":n13_12_0" dir="r" state="m"/>
-    <connection from=":n13_12" to="n13ton03" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n12_2" to="n12ton22" fromLane="0" toLane="1" via=":n12_13_0" dir="l" state="m"/>
+    <connection from=":n12_13" to="n12ton22" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n12_3" to="n12ton13" fromLane="0" toLane="1" via=":n12_14_0" dir="r" state="m"/>
+    <connection from=":n12_14" to="n12ton13" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n12_4" to="n12ton02" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n12_5" to="n12ton11" fromLane="0" toLane="1" via=":n12_15_0" dir="l" state="m"/>
+    <connection from=":n12_15" to="n12ton11" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n12_6" to="n12ton22" fromLane="0" toLane="1" via=":n12_16_0" dir="r" state="m"/>
+    <connection from=":n12_16" to="n12ton22" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n12_7" to="n12ton13" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n12_8" to="n12ton02" fromLane="0" toLane="1" via=":n12_17_0" dir="l" state="m"/>
+    <connection from=":n12_17" to="n12ton02" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n12_9" to="n12ton11" fromLane="0" toLane="1" via=":n12_18_0" dir="r" state="m"/>
+    <connection from=":n12_18" to="n12ton11" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n12_10" to="n12ton22" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n12_11" to="n12ton13" fromLane="0" toLane="1" via=":n12_19_0" dir="l" state="m"/>
+    <connection from=":n12_19" to="n12ton13" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n13_0" to="n13ton03" fromLane="0" toLane="1" via=":n13_6_0" dir="r" state="m"/>
+    <connection from=":n13_6" to="n13ton03" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n13_1" to="n13ton12" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n13_2" to="n13ton23" fromLane="0" toLane="1" via=":n13_13_0" dir="l" state="m"/>
-    <connection from=":n13_13" to="n13ton23" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n13_3" to="n13ton14" fromLane="0" toLane="1" via=":n13_14_0" dir="r" state="m"/>
-    <connection from=":n13_14" to="n13ton14" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n13_4" to="n13ton03" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n13_5" to="n13ton12" fromLane="0" toLane="1" via=":n13_15_0" dir="l" state="m"/>
-    <connection from=":n13_15" to="n13ton12" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n13_6" to="n13ton23" fromLane="0" toLane="1" via=":n13_16_0" dir="r" state="m"/>
-    <connection from=":n13_16" to="n13ton23" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n13_7" to="n13ton14" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n13_8" to="n13ton03" fromLane="0" toLane="1" via=":n13_17_0" dir="l" state="m"/>
-    <connection from=":n13_17" to="n13ton03" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n13_9" to="n13ton12" fromLane="0" toLane="1" via=":n13_18_0" dir="r" state="m"/>
-    <connection from=":n13_18" to="n13ton12" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n13_10" to="n13ton23" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n13_11" to="n13ton14" fromLane="0" toLane="1" via=":n13_19_0" dir="l" state="m"/>
-    <connection from=":n13_19" to="n13ton14" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n13_2" to="n13ton14" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n13_3" to="n13ton03" fromLane="0" toLane="1" via=":n13_7_0" dir="l" state="m"/>
+    <connection from=":n13_7" to="n13ton03" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n13_4" to="n13ton12" fromLane="0" toLane="1" via=":n13_8_0" dir="r" state="m"/>
+    <connection from=":n13_8" to="n13ton12" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n13_5" to="n13ton14" fromLane="0" toLane="1" via=":n13_9_0" dir="l" state="m"/>
+    <connection from=":n13_9" to="n13ton14" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":n14_0" to="n14ton03" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n14_1" to="n14ton13" fromLane="0" toLane="1" via=":n14_6_0" dir="l" state="m"/>
     <connection from=":n14_6" to="n14ton13" fromLane="0" toLane="1" dir="l" state="m"/>
@@ -2719,28 +2714,26 @@
     <connection from=":n21_4" to="n21ton20" fromLane="0" toLane="1" via=":n21_9_0" dir="r" state="m"/>
     <connection from=":n21_9" to="n21ton20" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n21_5" to="n21ton31" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n22_0" to="n22ton32" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":n22_1" to="n22ton23" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":n23_0" to="n23ton13" fromLane="0" toLane="1" via=":n23_12_0" dir="r" state="m"/>
-    <connection from=":n23_12" to="n23ton13" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n23_1" to="n23ton22" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n23_2" to="n23ton33" fromLane="0" toLane="1" via=":n23_13_0" dir="l" state="m"/>
-    <connection from=":n23_13" to="n23ton33" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n23_3" to="n23ton24" fromLane="0" toLane="1" via=":n23_14_0" dir="r" state="m"/>
-    <connection from=":n23_14" to="n23ton24" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n23_4" to="n23ton13" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n23_5" to="n23ton22" fromLane="0" toLane="1" via=":n23_15_0" dir="l" state="m"/>
-    <connection from=":n23_15" to="n23ton22" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n23_6" to="n23ton33" fromLane="0" toLane="1" via=":n23_16_0" dir="r" state="m"/>
-    <connection from=":n23_16" to="n23ton33" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n23_7" to="n23ton24" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n23_8" to="n23ton13" fromLane="0" toLane="1" via=":n23_17_0" dir="l" state="m"/>
-    <connection from=":n23_17" to="n23ton13" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":n23_9" to="n23ton22" fromLane="0" toLane="1" via=":n23_18_0" dir="r" state="m"/>
-    <connection from=":n23_18" to="n23ton22" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":n23_10" to="n23ton33" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n23_11" to="n23ton24" fromLane="0" toLane="1" via=":n23_19_0" dir="l" state="m"/>
-    <connection from=":n23_19" to="n23ton24" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n22_0" to="n22ton12" fromLane="0" toLane="1" via=":n22_6_0" dir="r" state="m"/>
+    <connection from=":n22_6" to="n22ton12" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n22_1" to="n22ton32" fromLane="0" toLane="1" via=":n22_7_0" dir="l" state="m"/>
+    <connection from=":n22_7" to="n22ton32" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n22_2" to="n22ton23" fromLane="0" toLane="1" via=":n22_8_0" dir="r" state="m"/>
+    <connection from=":n22_8" to="n22ton23" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n22_3" to="n22ton12" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n22_4" to="n22ton32" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n22_5" to="n22ton23" fromLane="0" toLane="1" via=":n22_9_0" dir="l" state="m"/>
+    <connection from=":n22_9" to="n22ton23" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n23_0" to="n23ton22" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n23_1" to="n23ton33" fromLane="0" toLane="1" via=":n23_6_0" dir="l" state="m"/>
+    <connection from=":n23_6" to="n23ton33" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n23_2" to="n23ton24" fromLane="0" toLane="1" via=":n23_7_0" dir="r" state="m"/>
+    <connection from=":n23_7" to="n23ton24" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n23_3" to="n23ton22" fromLane="0" toLane="1" via=":n23_8_0" dir="l" state="m"/>
+    <connection from=":n23_8" to="n23ton22" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":n23_4" to="n23ton33" fromLane="0" toLane="1" via=":n23_9_0" dir="r" state="m"/>
+    <connection from=":n23_9" to="n23ton33" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":n23_5" to="n23ton24" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n24_0" to="n24ton14" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n24_1" to="n24ton23" fromLane="0" toLane="1" via=":n24_6_0" dir="l" state="m"/>
     <connection from=":n24_6" to="n24ton23" fromLane="0" toLane="1" dir="l" state="m"/>
@@ -2971,31 +2964,31 @@
     <connection from=":n12_c0" to=":n12_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n12_c1" to=":n12_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n12_c2" to=":n12_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n12_w0" to=":n12_c2" fromLane="0" toLane="0" tl="n12" linkIndex="8" dir="s" state="M"/>
+    <connection from=":n12_c3" to=":n12_w3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n12_w0" to=":n12_c3" fromLane="0" toLane="0" tl="n12" linkIndex="15" dir="s" state="M"/>
     <connection from=":n12_w0" to="n12ton02" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n13ton12" to=":n12_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n12_w1" to=":n12_c0" fromLane="0" toLane="0" tl="n12" linkIndex="6" dir="s" state="M"/>
+    <connection from=":n12_w1" to=":n12_c0" fromLane="0" toLane="0" tl="n12" linkIndex="12" dir="s" state="M"/>
     <connection from=":n12_w1" to="n12ton13" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n11ton12" to=":n12_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n12_w2" to=":n12_c1" fromLane="0" toLane="0" tl="n12" linkIndex="7" dir="s" state="M"/>
-    <connection from=":n12_w2" to="n12ton11" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n02ton12" to=":n12_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n22ton12" to=":n12_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n12_w2" to=":n12_c1" fromLane="0" toLane="0" tl="n12" linkIndex="13" dir="s" state="M"/>
+    <connection from=":n12_w2" to="n12ton22" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n11ton12" to=":n12_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n12_w3" to=":n12_c2" fromLane="0" toLane="0" tl="n12" linkIndex="14" dir="s" state="M"/>
+    <connection from=":n12_w3" to="n12ton11" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n02ton12" to=":n12_w3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n13_c0" to=":n13_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n13_c1" to=":n13_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n13_c2" to=":n13_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n13_c3" to=":n13_w3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n13_w0" to=":n13_c3" fromLane="0" toLane="0" tl="n13" linkIndex="15" dir="s" state="M"/>
+    <connection from=":n13_w0" to=":n13_c2" fromLane="0" toLane="0" tl="n13" linkIndex="8" dir="s" state="M"/>
     <connection from=":n13_w0" to="n13ton03" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n14ton13" to=":n13_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n13_w1" to=":n13_c0" fromLane="0" toLane="0" tl="n13" linkIndex="12" dir="s" state="M"/>
+    <connection from=":n13_w1" to=":n13_c0" fromLane="0" toLane="0" tl="n13" linkIndex="6" dir="s" state="M"/>
     <connection from=":n13_w1" to="n13ton14" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n23ton13" to=":n13_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n13_w2" to=":n13_c1" fromLane="0" toLane="0" tl="n13" linkIndex="13" dir="s" state="M"/>
-    <connection from=":n13_w2" to="n13ton23" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n12ton13" to=":n13_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n13_w3" to=":n13_c2" fromLane="0" toLane="0" tl="n13" linkIndex="14" dir="s" state="M"/>
-    <connection from=":n13_w3" to="n13ton12" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n03ton13" to=":n13_w3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n12ton13" to=":n13_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n13_w2" to=":n13_c1" fromLane="0" toLane="0" tl="n13" linkIndex="7" dir="s" state="M"/>
+    <connection from=":n13_w2" to="n13ton12" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n03ton13" to=":n13_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n14_c0" to=":n14_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n14_c1" to=":n14_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n14_c2" to=":n14_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -3033,27 +3026,29 @@
     <connection from=":n21_w2" to="n21ton20" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n11ton21" to=":n21_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n22_c0" to=":n22_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n22_w0" to="n22ton32" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n22_c1" to=":n22_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n22_c2" to=":n22_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n22_w0" to=":n22_c2" fromLane="0" toLane="0" tl="n22" linkIndex="8" dir="s" state="M"/>
+    <connection from=":n22_w0" to="n22ton12" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n23ton22" to=":n22_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n22_w1" to=":n22_c0" fromLane="0" toLane="0" tl="n22" linkIndex="2" dir="s" state="M"/>
+    <connection from=":n22_w1" to=":n22_c0" fromLane="0" toLane="0" tl="n22" linkIndex="6" dir="s" state="M"/>
     <connection from=":n22_w1" to="n22ton23" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n32ton22" to=":n22_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n22_w2" to=":n22_c1" fromLane="0" toLane="0" tl="n22" linkIndex="7" dir="s" state="M"/>
+    <connection from=":n22_w2" to="n22ton32" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n12ton22" to=":n22_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n23_c0" to=":n23_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n23_c1" to=":n23_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n23_c2" to=":n23_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n23_c3" to=":n23_w3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n23_w0" to=":n23_c3" fromLane="0" toLane="0" tl="n23" linkIndex="15" dir="s" state="M"/>
-    <connection from=":n23_w0" to="n23ton13" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n23_w0" to=":n23_c2" fromLane="0" toLane="0" tl="n23" linkIndex="8" dir="s" state="M"/>
+    <connection from=":n23_w0" to="n23ton22" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n24ton23" to=":n23_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n23_w1" to=":n23_c0" fromLane="0" toLane="0" tl="n23" linkIndex="12" dir="s" state="M"/>
+    <connection from=":n23_w1" to=":n23_c0" fromLane="0" toLane="0" tl="n23" linkIndex="6" dir="s" state="M"/>
     <connection from=":n23_w1" to="n23ton24" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n33ton23" to=":n23_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n23_w2" to=":n23_c1" fromLane="0" toLane="0" tl="n23" linkIndex="13" dir="s" state="M"/>
+    <connection from=":n23_w2" to=":n23_c1" fromLane="0" toLane="0" tl="n23" linkIndex="7" dir="s" state="M"/>
     <connection from=":n23_w2" to="n23ton33" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n22ton23" to=":n23_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n23_w3" to=":n23_c2" fromLane="0" toLane="0" tl="n23" linkIndex="14" dir="s" state="M"/>
-    <connection from=":n23_w3" to="n23ton22" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n13ton23" to=":n23_w3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n24_c0" to=":n24_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n24_c1" to=":n24_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n24_c2" to=":n24_w2" fromLane="0" toLane="0" dir="s" state="M"/>
