@@ -129,15 +129,13 @@ class UrbanDriveEnv(gym.Env):
         libsumo.vehicle.setLaneChangeMode(EGO, 0)
         self.car = EgoCar(p0, h0 + dh, v0, friction=self.weather.friction)
         self._place_ego()
-        libsumo.simulationStep()
-        self.traffic.after_step()
         r = self.config.sense_radius
         libsumo.vehicle.subscribeContext(EGO, tc.CMD_GET_VEHICLE_VARIABLE, r,
                                          [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED])
         libsumo.vehicle.subscribeContext(EGO, tc.CMD_GET_PERSON_VARIABLE, r,
                                          [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED])
-        libsumo.simulationStep()
-        self.traffic.after_step()
+        libsumo.simulationStep()  # inserts the ego where it was placed and fills the subscriptions
+        self.traffic.after_step(self.car.position)
         self.t = 0.0  # [s] since the ego started
         self.timeout = self.route.length / TIMEOUT_SPEED + TIMEOUT_EXTRA  # [s]
         self.s, self.lateral = self.route.project(self.car.position, s0)
