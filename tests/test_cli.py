@@ -66,3 +66,15 @@ def test_bench_env_prints_the_three_figures():
     figures = last_json(urbandrive("bench", "env", "--steps", "200"))
     for key in ("env_steps_per_s", "sumo_steps_per_s", "highway_env_steps_per_s"):
         assert figures[key] > 0
+
+
+def test_same_seed_same_expert_benchmark_results(tmp_path):
+    from urbandrive.benchmark.evaluate import evaluate
+    from urbandrive.benchmark.protocol import episodes
+
+    specs = episodes(["nt"], routes=2, seed=3)
+    a = evaluate("expert", specs, density="regular", out=tmp_path / "a", progress=False)
+    b = evaluate("expert", specs, density="regular", out=tmp_path / "b", progress=False)
+    assert a == b
+    pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "a" / "episodes.parquet"),
+                                  pd.read_parquet(tmp_path / "b" / "episodes.parquet"))
