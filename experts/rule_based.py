@@ -33,6 +33,7 @@ class ExpertConfig:
     vehicle_gap: float = 3.0  # bumper-to-bumper gap kept to a vehicle in the path
     pedestrian_gap: float = 3.5  # gap kept to a pedestrian in the path
     vehicle_margin: float = 0.6  # lateral clearance to vehicles beyond half widths
+    junction_margin: float = 0.2  # ... inside a junction, where squeezing past beats a deadlock
     pedestrian_margin: float = 0.9  # lateral clearance to pedestrians beyond the ego's half width
     horizon: tuple[float, ...] = (0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0)  # [s] times agents are predicted at
     reach_accel: float = 1.5  # [m/s^2] how fast the ego could close in on a predicted conflict
@@ -132,8 +133,9 @@ class RuleBasedExpert:
         # in its way now (stopping there would block the junction for everyone)
         committed = any(j.s_enter - front <= view.route_s <= j.s_exit for j in view.route.junctions)
         veh_horizon = cfg.horizon[:1] if committed else cfg.horizon
+        veh_margin = cfg.junction_margin if committed else cfg.vehicle_margin
         for agents, margin, gap in ((self._vehicle_points(view, veh_horizon),
-                                     view.ego_width / 2 + cfg.vehicle_margin, cfg.vehicle_gap),
+                                     view.ego_width / 2 + veh_margin, cfg.vehicle_gap),
                                     (self._pedestrian_points(view, cfg.horizon),
                                      view.ego_width / 2 + cfg.pedestrian_margin, cfg.pedestrian_gap)):
             pts, times, extra = agents
