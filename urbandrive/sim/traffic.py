@@ -24,6 +24,8 @@ YIELD_GAP = 3.0  # [m] an NPC keeps this much room in front of the ego ...
 YIELD_TIME = 1.5  # [s] ... plus its speed times this
 TELEPORT_CLEAR = 15.0  # [m]
 YIELD_DECEL = 6.0  # [m/s^2] how hard it brakes for the ego
+HOLD_LIMIT = 15.0  # [s] held this long for the ego, an NPC is respawned elsewhere
+STEP = 0.1  # [s] SUMO step
 
 
 @dataclass(frozen=True)
@@ -66,6 +68,7 @@ class Traffic:
         self._walkers: set[str] = set()
         self._braking: set[str] = set()
         self.removed: set[str] = set()
+        self._held: dict[str, float] = {}  # [s] each braking NPC has been held for the ego
         #: edges respawned NPCs must not start on: SUMO's insertion does not see a moved ego and
         #: may drop a car onto it, so the env puts the ego's route here
         self.keep_clear: set[str] = set()
@@ -131,10 +134,7 @@ class Traffic:
             for vid in libsumo.simulation.getEndingTeleportIDList():
                 x, y = libsumo.vehicle.getPosition(vid)
                 if vid in self._vehicles and (x - ego_xy[0]) ** 2 + (y - ego_xy[1]) ** 2 < TELEPORT_CLEAR ** 2:
-                    libsumo.vehicle.remove(vid)
-                    self.removed.add(vid)
-                    self._vehicles.discard(vid)
-                    self._spawn_vehicle("random_free")
+                    self._replace(vid)
         for vid in libsumo.simulation.getArrivedIDList():
             if vid in self._vehicles:
                 self._vehicles.discard(vid)
@@ -148,7 +148,9 @@ class Traffic:
     def yield_to_ego(self, ids: list[str], vehicles: np.ndarray, ego: np.ndarray) -> None:
         """Make NPCs about to drive into the ego's box brake (SUMO does not see a moved vehicle as a
         foe inside junctions). ``vehicles`` (N, 6) rows of urbandrive.env.world.VEHICLE_COLUMNS for
-        ``ids``; ``ego`` its (4, 2) corners [m]. Braking NPCs are released once their way is clear."""
+        ``ids``; ``ego`` its (4, 2) corners [m]. Braking NPCs are released once their way is clear.
+        An NPC held longer than HOLD_LIMIT is in a deadlock with the ego (each waits for the other
+        inside a junction): it is taken out and respawned, as SUMO teleports its own stuck cars."""
         braking = set()
         if len(vehicles):
             c, s = np.cos(vehicles[:, 2]), np.sin(vehicles[:, 2])
@@ -158,14 +160,28 @@ class Traffic:
             reach = vehicles[:, 4:5] / 2 + YIELD_GAP + vehicles[:, 3:4] * YIELD_TIME  # [m] ahead of centre
             hit = (fwd > 0) & (fwd < reach) & (np.abs(lat) < vehicles[:, 5:6] / 2 + 0.3)
             for i in np.flatnonzero(hit.any(axis=1)):
-                if ids[i] not in self._vehicles:
+                vid = ids[i]
+                if vid not in self._vehicles:
                     continue  # not one of ours (a test's obstacle) or just taken out
-                braking.add(ids[i])
-                libsumo.vehicle.setSpeed(ids[i], max(0.0, vehicles[i, 3] - YIELD_DECEL * 0.1))
+                self._held[vid] = self._held.get(vid, 0.0) + STEP
+                if self._held[vid] > HOLD_LIMIT:
+                    self._replace(vid)
+                    continue
+                braking.add(vid)
+                libsumo.vehicle.setSpeed(vid, max(0.0, vehicles[i, 3] - YIELD_DECEL * STEP))
         for vid in self._braking - braking:
+            self._held.pop(vid, None)
             if vid in self._vehicles:
                 libsumo.vehicle.setSpeed(vid, -1)  # back to SUMO's own car-following
         self._braking = braking
+
+    def _replace(self, vid: str) -> None:
+        """Take NPC ``vid`` out of the simulation and spawn a new one elsewhere."""
+        libsumo.vehicle.remove(vid)
+        self._vehicles.discard(vid)
+        self._held.pop(vid, None)
+        self.removed.add(vid)
+        self._spawn_vehicle("random_free")
 
     def remove_near(self, point: np.ndarray, radius: float) -> int:
         """Take out (and respawn elsewhere) NPC vehicles within ``radius`` [m] of ``point``: clears the ego's start."""
