@@ -35,6 +35,7 @@ class ExpertConfig:
     vehicle_margin: float = 0.6  # lateral clearance to vehicles beyond half widths
     junction_margin: float = 0.2  # ... inside a junction, where squeezing past beats a deadlock
     pedestrian_margin: float = 0.9  # lateral clearance to pedestrians beyond the ego's half width
+    pedestrian_clearance: float = 0.6  # the car stays put while a walker is this close to its box
     horizon: tuple[float, ...] = (0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0)  # [s] times agents are predicted at
     reach_accel: float = 1.5  # [m/s^2] how fast the ego could close in on a predicted conflict
     scan: float = 35.0  # how far along the route obstacles are looked for
@@ -125,6 +126,8 @@ class RuleBasedExpert:
         ahead = [j for j in view.route.junctions if j.s_enter - front > view.route_s - 0.5]
         if view.must_yield and ahead:  # a minor link with a foe coming: wait at the line (SUMO's own
             out.append(ahead[0].s_enter - view.route_s - front - cfg.stop_margin)  # foes ignore a moved ego)
+        if self._someone_at_the_car(view):
+            out.append(-1.0)  # a walker next to the car (SUMO's walkers do not avoid it): stay put
         path = view.route_ahead(cfg.scan, step=1.0)
         if len(path) < 2:
             return out
@@ -152,6 +155,23 @@ class RuleBasedExpert:
             if hit.any():
                 out.append(float(np.min(arc[hit])) - front - gap)
         return out
+
+    def _someone_at_the_car(self, view: WorldView) -> bool:
+        """A pedestrian on the road within ``pedestrian_clearance`` of the ego's box, now or within a
+        second (people waiting on the sidewalk next to the car do not count)."""
+        ped = view.pedestrians
+        if not len(ped):
+            return False
+        c, s = np.cos(view.ego_heading), np.sin(view.ego_heading)
+        room = self.config.pedestrian_clearance
+        for t in (0.0, 0.5, 1.0):
+            at = ped[:, :2] + t * ped[:, 2:4]
+            d = at - view.ego_position
+            fwd, lat = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
+            close = (np.abs(fwd) < view.ego_length / 2 + room) & (np.abs(lat) < view.ego_width / 2 + room)
+            if np.any(close & view.on_road(at)):
+                return True
+        return False
 
     def _vehicle_points(self, view: WorldView, horizon: tuple[float, ...]
                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
