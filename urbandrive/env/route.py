@@ -99,7 +99,7 @@ class Route:
 
 def _densify(points: np.ndarray, step: float = 1.0) -> np.ndarray:
     out = [points[:1]]
-    for a, b in zip(points[:-1], points[1:]):
+    for a, b in zip(points[:-1], points[1:], strict=True):
         n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
         out.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
     return np.concatenate(out)

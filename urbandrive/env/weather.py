@@ -63,7 +63,7 @@ class Weather:
             y0 = rng.uniform(-h * 0.1, h, n)
             length = rng.uniform(0.05, 0.12, n) * h
             overlay = np.zeros((h, w), np.uint8)
-            for a, b, ln in zip(x0, y0, length):
+            for a, b, ln in zip(x0, y0, length, strict=True):
                 cv2.line(overlay, (int(a), int(b)), (int(a - ln * 0.25), int(b + ln)), 255, 1)
             img = np.where(overlay[..., None] > 0, img * 0.5 + 110.0, img)
         if self.noise:
@@ -101,15 +101,3 @@ def load_weather(name: str) -> Weather:
     if "tint" in spec:
         spec["tint"] = tuple(spec["tint"])
     return from_dict(Weather, {"name": name, **spec}, f"weather {name!r} in scenarios/weathers.toml")
-
-
-def resolve_weathers(spec: str) -> list[str]:
-    """``train`` / ``new`` / ``all`` or a comma list of names -> weather names (validated)."""
-    if spec in SPLITS:
-        return weather_names(spec)
-    if spec == "all":
-        return weather_names()
-    names = [s.strip() for s in spec.split(",") if s.strip()]
-    for n in names:
-        load_weather(n)
-    return names

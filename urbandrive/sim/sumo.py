@@ -30,6 +30,8 @@ def sumo_args(net_file: Path, seed: int) -> list[str]:
         "--collision.action", "none",
         "--time-to-teleport", "60",  # [s] a stuck NPC jumps ahead instead of gridlocking the town
         "--pedestrian.model", "striping",
+        # walkers blocked by a car on a crossing (the ego, waiting for them) walk on after 3 s
+        "--pedestrian.striping.jamtime.crossing", "3", "--pedestrian.striping.jamtime", "20",
         "--ignore-route-errors", "true",
     ]
 
