@@ -4,9 +4,10 @@ Stateless on purpose: its control is a function of the world view alone, so it c
 learner drives into (off-centre, wrong heading, too fast), as DAgger needs.
 
 Speed planner: the target speed is the least of the cruise speed, a curvature limit on the route
-ahead, a limit for a large heading or lateral error, and, for every reason to stop (red or yellow
-signal, a vehicle or pedestrian in the path now or predicted there soon), the speed from which the car
-can still stop before it. Pedals come from inverting the ego's longitudinal model.
+ahead, a limit for a large heading or lateral error, and, for every reason to stop (a red or yellow
+signal, a foe SUMO reports at the ego's minor link, a vehicle or pedestrian in the path now or
+predicted there soon, a walker on the road right at the car), the speed from which the car can still
+stop before it. Pedals come from inverting the ego's longitudinal model.
 """
 
 from __future__ import annotations
