@@ -234,8 +234,8 @@ class UrbanDriveEnv(gym.Env):
                 vehicles.append((x - NPC_LENGTH / 2 * np.cos(h), y - NPC_LENGTH / 2 * np.sin(h), h, speed,
                                  NPC_LENGTH, NPC_WIDTH))
         self._vehicles = np.array(vehicles, dtype=np.float64).reshape(-1, 6)
-        self._vehicle_corners = np.array([box_corners(r[:2], r[2], r[4], r[5]) for r in self._vehicles]
-                                         ).reshape(-1, 4, 2)
+        veh = self._vehicles
+        self._vehicle_corners = box_corners(veh[:, :2], veh[:, 2], veh[:, 4], veh[:, 5])
         self._vehicle_ids = ids
         peds = np.array(walkers, dtype=np.float64).reshape(-1, 4)
         jay = self.traffic.jaywalkers

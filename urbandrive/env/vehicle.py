@@ -71,9 +71,10 @@ class EgoCar:
         return box_corners(self.position, self.heading, LENGTH, WIDTH)
 
 
-def box_corners(centre: np.ndarray, heading: float, length: float, width: float) -> np.ndarray:
-    """(4, 2) corners of a rectangle: front-left, front-right, rear-right, rear-left [m]."""
+def box_corners(centre: np.ndarray, heading, length, width) -> np.ndarray:
+    """Corners of rectangles: front-left, front-right, rear-right, rear-left [m]. One box: (4, 2);
+    ``centre`` (N, 2) with (N,) heading / length / width: (N, 4, 2)."""
     c, s = np.cos(heading), np.sin(heading)
-    fwd = np.array([c, s]) * length / 2
-    left = np.array([-s, c]) * width / 2
-    return np.array([centre + fwd + left, centre + fwd - left, centre - fwd - left, centre - fwd + left])
+    fwd = np.stack([c, s], axis=-1) * (np.asarray(length) / 2)[..., None]
+    left = np.stack([-s, c], axis=-1) * (np.asarray(width) / 2)[..., None]
+    return np.stack([centre + fwd + left, centre + fwd - left, centre - fwd - left, centre - fwd + left], axis=-2)
