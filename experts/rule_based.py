@@ -165,14 +165,12 @@ class RuleBasedExpert:
             return False
         c, s = np.cos(view.ego_heading), np.sin(view.ego_heading)
         room = self.config.pedestrian_clearance
-        for t in (0.0, 0.5, 1.0):
-            at = ped[:, :2] + t * ped[:, 2:4]
-            d = at - view.ego_position
-            fwd, lat = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
-            close = (np.abs(fwd) < view.ego_length / 2 + room) & (np.abs(lat) < view.ego_width / 2 + room)
-            if np.any(close & view.on_road(at)):
-                return True
-        return False
+        t = np.array([0.0, 0.5, 1.0])[:, None, None]
+        at = (ped[None, :, :2] + t * ped[None, :, 2:4]).reshape(-1, 2)
+        d = at - view.ego_position
+        fwd, lat = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
+        close = (np.abs(fwd) < view.ego_length / 2 + room) & (np.abs(lat) < view.ego_width / 2 + room)
+        return bool(np.any(close) and np.any(view.on_road(at[close])))
 
     def _vehicle_points(self, view: WorldView, horizon: tuple[float, ...]
                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

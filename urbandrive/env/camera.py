@@ -47,12 +47,11 @@ class TownMap:
 
     def class_at(self, xy: np.ndarray) -> np.ndarray:
         """Class of the map under each point of ``xy`` (..., 2) [m]; outside the map is OFFROAD."""
-        px = np.floor(self.to_px(xy)).astype(np.int64)
+        col = np.floor((xy[..., 0] - self.x0) / MAP_RES).astype(np.int64)
+        row = np.floor((self.y1 - xy[..., 1]) / MAP_RES).astype(np.int64)
         h, w = self.classes.shape
-        inside = (px[..., 0] >= 0) & (px[..., 0] < w) & (px[..., 1] >= 0) & (px[..., 1] < h)
-        out = np.zeros(xy.shape[:-1], np.uint8)
-        out[inside] = self.classes[px[..., 1][inside], px[..., 0][inside]]
-        return out
+        inside = (col >= 0) & (col < w) & (row >= 0) & (row < h)
+        return np.where(inside, self.classes[np.clip(row, 0, h - 1), np.clip(col, 0, w - 1)], OFFROAD)
 
 
 @functools.lru_cache(maxsize=8)
@@ -173,10 +172,11 @@ class Camera:
 
     def _world_to_px(self, xy: np.ndarray, pos: np.ndarray, heading: float) -> np.ndarray:
         c, s = np.cos(heading), np.sin(heading)
-        d = xy - pos
-        fwd = d[..., 0] * c + d[..., 1] * s
-        right = d[..., 0] * s - d[..., 1] * c
-        return np.stack([self.ego_px[0] + right * self.ppm, self.ego_px[1] - fwd * self.ppm], axis=-1)
+        dx, dy = xy[..., 0] - pos[0], xy[..., 1] - pos[1]
+        out = np.empty(xy.shape)
+        out[..., 0] = self.ego_px[0] + (dx * s - dy * c) * self.ppm  # right of the ego
+        out[..., 1] = self.ego_px[1] - (dx * c + dy * s) * self.ppm  # ahead of the ego
+        return out
 
     def render(self, *, pos: np.ndarray, heading: float, corners: dict[str, np.ndarray],
                pedestrians: np.ndarray, bars: list[tuple[StopBar, str]], weather: Weather,

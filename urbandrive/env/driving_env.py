@@ -149,6 +149,7 @@ class UrbanDriveEnv(gym.Env):
         self._route_links = {self.town.car_lane(self.route.edges[i]): (j.tls, j.link)
                              for i, j in enumerate(self.route.junctions) if j.tls}
         self._sense()
+        self._ego_corners = self.car.corners()
         return self._observe(), self._info()
 
     def _route(self, spec, rng: np.random.Generator) -> Route:
@@ -180,7 +181,7 @@ class UrbanDriveEnv(gym.Env):
             if j.tls and prev_s < j.s_enter <= self.s and self._signal_state(j.tls, j.link) == "r":
                 self.counts["red_light"] += 1
         self._sense()
-        corners = self.car.corners()
+        corners = self._ego_corners = self.car.corners()
         self.traffic.yield_to_ego(self._vehicle_ids, self._vehicles, corners)
         hit = ""
         if infractions.boxes_overlap(corners, self._vehicle_corners).any():
@@ -279,7 +280,7 @@ class UrbanDriveEnv(gym.Env):
             tls, link = self._route_links.get(bar.lane, (bar.tls, bar.link))
             bars.append((bar, self._signal_state(tls, link)))
         return camera.render(pos=pos, heading=self.car.heading,
-                             corners={"ego": self.car.corners(), "vehicles": self._vehicle_corners},
+                             corners={"ego": self._ego_corners, "vehicles": self._vehicle_corners},
                              pedestrians=self._peds[:, :2], bars=bars, weather=self.weather, rng=rng)
 
     def _observe(self) -> dict:
