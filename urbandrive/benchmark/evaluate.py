@@ -19,12 +19,18 @@ from tqdm import tqdm
 from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
 from urbandrive.env.driving_env import FAILURES, EnvConfig, UrbanDriveEnv
 from urbandrive.errors import UrbanDriveError
+from urbandrive.files import atomic_write
 from urbandrive.rollouts.drivers import make_driver
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.sim.town import load_town
 
 INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light")
 PARTIAL = "episodes.partial.jsonl"
+
+
+def _key(spec: EpisodeSpec) -> tuple:
+    """What identifies an episode in the log of an interrupted evaluation."""
+    return spec.condition, spec.route, spec.repetition
 
 
 def _row(spec: EpisodeSpec, info: dict) -> dict:
@@ -48,12 +54,6 @@ def summarize(rows: pd.DataFrame) -> dict:
     return out
 
 
-def _atomic_write(path: Path, write) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    write(tmp)
-    os.replace(tmp, path)
-
-
 def evaluate(driver_spec: str, specs: list[EpisodeSpec], *, density: str, out: Path,
              resume: bool = False, image_size: int = 64, progress: bool = True) -> dict:
     """Drive every episode of ``specs``; returns the summary (also written to ``out``)."""
@@ -69,15 +69,15 @@ def evaluate(driver_spec: str, specs: list[EpisodeSpec], *, density: str, out: P
                 row = json.loads(line)
             except json.JSONDecodeError:
                 continue  # a line cut short by a crash: that episode is driven again
-            done[(row["condition"], row["route"], row["repetition"])] = row
+            done[(row["condition"], row["route"], row["repetition"])] = row  # the fields of _key
     driver = make_driver(driver_spec)
     rows = []
     bar = tqdm(total=len(specs), desc=f"evaluate {driver_spec}", unit="ep", disable=not progress)
     with partial.open("a") as log:
         for town_name, group in groupby(specs, key=lambda s: s.town):
             group = list(group)
-            todo = [s for s in group if (s.condition, s.route, s.repetition) not in done]
-            rows += [done[(s.condition, s.route, s.repetition)] for s in group if s not in todo]
+            todo = [s for s in group if _key(s) not in done]
+            rows += [done[_key(s)] for s in group if _key(s) in done]
             bar.update(len(group) - len(todo))
             if not todo:
                 continue
@@ -99,7 +99,7 @@ def evaluate(driver_spec: str, specs: list[EpisodeSpec], *, density: str, out: P
     bar.close()
     table = pd.DataFrame(rows)
     summary = {"driver": driver_spec, "density": density, **summarize(table)}
-    _atomic_write(out / "episodes.parquet", lambda p: table.to_parquet(p, index=False))
-    _atomic_write(out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2)))
+    atomic_write(out / "episodes.parquet", lambda p: table.to_parquet(p, index=False))
+    atomic_write(out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2)))
     partial.unlink()
     return summary

@@ -16,6 +16,7 @@ import numpy as np
 from urbandrive.env.route import Route, build_route, random_route
 from urbandrive.env.weather import weather_names
 from urbandrive.errors import UrbanDriveError
+from urbandrive.files import atomic_write
 from urbandrive.paths import ROUTES
 from urbandrive.sim.town import Town, load_town
 
@@ -55,9 +56,7 @@ def write_routes(town: Town, routes: list[Route], path: Path) -> None:
         goal_pos = r.goal_s - (r.s[-1] - town.net.getEdge(r.edges[-1]).getLength())
         lines.append(f"[[route]]\nedges = [{edges}]\nstart_pos = {r.start_s:.2f}\n"
                      f"goal_pos = {goal_pos:.2f}\nlength = {r.length:.1f}\n")
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text("\n".join(lines))
-    tmp.replace(path)
+    atomic_write(path, lambda p: p.write_text("\n".join(lines)))
 
 
 def town_routes(town: Town) -> list[Route]:

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from urbandrive.env.weather import PALETTE_KEYS, Weather, base_palette
+from urbandrive.env.weather import PALETTE_KEYS, Weather
 from urbandrive.sim.town import Town
 
 OFFROAD, ROAD, SIDEWALK, CROSSING, MARKING = 0, 1, 2, 3, 4
@@ -144,16 +144,6 @@ def signal_class(ch: str) -> str:
     return "g" if ch in "oO" else "r"
 
 
-_COLOURS: dict[str, np.ndarray] = {}
-
-
-def _colours(weather: Weather) -> np.ndarray:
-    """The weather's palette, computed once per weather name."""
-    if weather.name not in _COLOURS:
-        _COLOURS[weather.name] = weather.colours(base_palette())
-    return _COLOURS[weather.name]
-
-
 class Camera:
     """Renders square frames of ``size`` px showing ``ahead`` m in front of the ego, ``behind`` m behind."""
 
@@ -183,7 +173,7 @@ class Camera:
                rng: np.random.Generator) -> np.ndarray:
         """One frame. ``corners``: 'ego' (4, 2) and 'vehicles' (N, 4, 2) [m]; ``pedestrians`` (M, 2)
         [m]; ``bars``: the stop bars in view (``bars_in_view``) with their state 'r' / 'y' / 'g'."""
-        colours = _colours(weather)
+        colours = weather.colours
         c, s = np.cos(heading), np.sin(heading)
         # output pixel (u, v) -> world pos + (c, s)(ego_v - v)/ppm + (s, -c)(u - ego_u)/ppm -> map px
         k = 1.0 / (self.ppm * MAP_RES)

@@ -34,9 +34,11 @@ class Weather:
     fog: float = 0.0  # [m] visibility, 0 = none
     night: bool = False  # headlights only
 
-    def colours(self, base: dict) -> np.ndarray:
-        """(len(PALETTE_KEYS), 3) uint8 colours after overrides and tint, index = PALETTE_KEYS order."""
-        merged = {**base, **(self.palette or {})}
+    @functools.cached_property
+    def colours(self) -> np.ndarray:
+        """(len(PALETTE_KEYS), 3) uint8 colours: the base palette with this weather's overrides and
+        tint, index = PALETTE_KEYS order (computed once per weather)."""
+        merged = {**base_palette(), **(self.palette or {})}
         rgb = np.array([merged[k] for k in PALETTE_KEYS], dtype=np.float64) * np.asarray(self.tint)
         return np.clip(rgb, 0, 255).astype(np.uint8)
 

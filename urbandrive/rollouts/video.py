@@ -11,6 +11,7 @@ import numpy as np
 from urbandrive.env.driving_env import UrbanDriveEnv
 from urbandrive.env.route import COMMAND_NAMES
 from urbandrive.errors import UrbanDriveError
+from urbandrive.files import atomic_write
 from urbandrive.rollouts.drivers import Driver
 from urbandrive.rollouts.episode import run_episode
 
@@ -52,11 +53,9 @@ def record(env: UrbanDriveEnv, driver: Driver, out: Path, *, seed: int, options:
 
     info = run_episode(env, driver, seed=seed, options=options, on_step=keep)
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.stem + ".tmp" + out.suffix)
     fps = env.metadata["render_fps"] / every
     if out.suffix == ".gif":
-        imageio.mimsave(tmp, frames, duration=1.0 / fps, loop=0)
+        atomic_write(out, lambda p: imageio.mimsave(p, frames, duration=1.0 / fps, loop=0))
     else:
-        imageio.mimsave(tmp, frames, fps=fps, macro_block_size=8)
-    tmp.replace(out)
+        atomic_write(out, lambda p: imageio.mimsave(p, frames, fps=fps, macro_block_size=8))
     return info

@@ -13,6 +13,7 @@ import libsumo
 import numpy as np
 from sumolib.geomhelper import positionAtShapeOffset
 
+from urbandrive.sim.sumo import STEP_LENGTH as STEP
 from urbandrive.sim.town import CAR, WALKER, Town
 
 EDGE_MARGIN = 15.0  # [m] no jaywalking this close to a junction
@@ -20,7 +21,6 @@ NPC_GAP = 20.0  # [m] a jaywalker waits while an NPC car is this close to its pa
 EGO_GAP = 12.0  # [m] ... and while the ego is this close (roughly a braking distance at 30 km/h)
 WAIT_S = (1.0, 8.0)  # [s] time on the sidewalk before looking for a gap
 SPEED = (1.0, 1.6)  # [m/s] walking speed across the road
-STEP = 0.1  # [s]
 
 
 class Jaywalkers:

@@ -7,6 +7,7 @@ needs (roads for cars, sidewalks for pedestrians) and says what is missing other
 from __future__ import annotations
 
 import functools
+import os
 import subprocess
 import tomllib
 from dataclasses import dataclass
@@ -16,6 +17,7 @@ import numpy as np
 import sumolib
 
 from urbandrive.errors import UrbanDriveError
+from urbandrive.files import atomic_write
 from urbandrive.paths import TOWNS
 
 CAR = "passenger"
@@ -55,14 +57,15 @@ def build_town(name: str, dest: Path | None = None) -> Path:
     if spec["tool"] not in ("netgenerate", "netconvert"):
         raise UrbanDriveError(f"{folder / 'build.toml'}: tool must be netgenerate or netconvert")
     binary = sumolib.checkBinary(spec["tool"])
-    target = Path(dest or folder) / spec["output"]
-    tmp = target.with_name(spec["output"] + ".tmp.xml")
-    done = subprocess.run([binary, *spec["args"], "-o", str(tmp.resolve())], cwd=folder,
-                          capture_output=True, text=True)
-    if done.returncode != 0:
-        raise UrbanDriveError(f"{spec['tool']} failed for town {name}: {done.stderr.strip()[-500:]}")
-    tmp.replace(target)
-    return target
+    def run(tmp: Path) -> None:
+        # relative to the town folder, so the net's header records no machine's absolute path
+        out = os.path.relpath(tmp.resolve(), folder)
+        done = subprocess.run([binary, *spec["args"], "-o", out], cwd=folder,
+                              capture_output=True, text=True)
+        if done.returncode != 0:
+            raise UrbanDriveError(f"{spec['tool']} failed for town {name}: {done.stderr.strip()[-500:]}")
+
+    return atomic_write(Path(dest or folder) / spec["output"], run)
 
 
 @dataclass(frozen=True)

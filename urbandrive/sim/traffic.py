@@ -14,6 +14,7 @@ import numpy as np
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
 from urbandrive.sim.jaywalkers import Jaywalkers
+from urbandrive.sim.sumo import STEP_LENGTH as STEP
 from urbandrive.sim.town import Town
 
 DENSITIES = ("empty", "regular", "dense")
@@ -25,7 +26,6 @@ YIELD_TIME = 1.5  # [s] ... plus its speed times this
 TELEPORT_CLEAR = 15.0  # [m]
 YIELD_DECEL = 6.0  # [m/s^2] how hard it brakes for the ego
 HOLD_LIMIT = 15.0  # [s] held this long for the ego, an NPC is respawned elsewhere
-STEP = 0.1  # [s] SUMO step
 
 
 @dataclass(frozen=True)
@@ -185,19 +185,17 @@ class Traffic:
 
     def remove_near(self, point: np.ndarray, radius: float) -> int:
         """Take out (and respawn elsewhere) NPC vehicles within ``radius`` [m] of ``point``: clears the ego's start."""
-        removed = 0
+        near = []
         for vid in sorted(self._vehicles):
             try:
                 x, y = libsumo.vehicle.getPosition(vid)
             except libsumo.TraCIException:
                 continue  # not yet inserted
             if (x - point[0]) ** 2 + (y - point[1]) ** 2 < radius ** 2:
-                libsumo.vehicle.remove(vid)
-                self._vehicles.discard(vid)
-                removed += 1
-        for _ in range(removed):
-            self._spawn_vehicle("random_free")
-        return removed
+                near.append(vid)
+        for vid in near:
+            self._replace(vid)
+        return len(near)
 
     def vehicle_count(self) -> int:
         """NPC vehicles in the episode, inserted or waiting for a free spot."""
