@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T10:40:11.339110+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T12:08:26.158031+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -9,7 +9,7 @@
     </input>
 
     <output>
-        <output-file value="town01.net.xml.tmp.xml"/>
+        <output-file value="town01.net.tmp.xml"/>
     </output>
 
     <building_defaults>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T10:59:23.155295+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T12:08:26.273814+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -9,7 +9,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/scenarios/towns/town02/town02.net.xml.tmp.xml"/>
+        <output-file value="town02.net.tmp.xml"/>
     </output>
 
     <building_defaults>
