@@ -31,7 +31,7 @@ def test_expert_recovers_from_a_perturbed_start(make_env, offset):
     assert abs(info["lateral_offset"]) > 0.5
     expert = ExpertDriver()
     for _ in range(80):
-        obs, _, term, trunc, info = env.step(expert.act(obs, env.world_view()))
+        obs, _, term, trunc, info = env.step(expert.act(obs, env.world_view()).action)
         assert not term, info
     assert abs(info["lateral_offset"]) < 0.3  # back on the centre-line within 8 s
 

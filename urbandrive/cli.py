@@ -40,7 +40,7 @@ def _evaluate(args) -> dict:
                      town=args.town)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{args.density}")
     summary = evaluate(args.driver, specs, density=args.density, out=out, resume=args.resume,
-                       progress=not args.no_progress)
+                       workers=args.workers, progress=not args.no_progress)
     summary["out"] = str(out)
     if not args.json:
         for cond, block in summary["conditions"].items():
@@ -52,7 +52,7 @@ def _evaluate(args) -> dict:
 def _drive(args) -> dict:
     from urbandrive.benchmark.protocol import town_routes
     from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
-    from urbandrive.rollouts.drivers import make_driver
+    from urbandrive.policy.driver import driver_factory
     from urbandrive.rollouts.video import record
     from urbandrive.sim.town import load_town
 
@@ -60,11 +60,77 @@ def _drive(args) -> dict:
                         render_mode="rgb_array")
     options = {"route": town_routes(load_town(args.town))[args.route]} if args.route is not None else None
     try:
-        info = record(env, make_driver(args.driver), Path(args.out), seed=args.seed, options=options,
+        info = record(env, driver_factory(args.driver)(), Path(args.out), seed=args.seed, options=options,
                       every=args.every)
     finally:
         env.close()
     return {"out": args.out, "success": info["success"], "failure": info["failure"], "t": info["t"]}
+
+
+def _collect(args) -> dict:
+    from urbandrive.data.collect import CollectConfig, collect, resolve_weathers
+    from urbandrive.data.store import FPS
+    from urbandrive.rollouts.drivers import ExpertFactory
+
+    if (args.frames is None) == (args.hours is None):
+        raise UrbanDriveError("give exactly one of --frames N or --hours H")
+    frames = args.frames if args.frames is not None else round(args.hours * 3600 * FPS)
+    config = CollectConfig(town=args.town, weathers=resolve_weathers(args.weathers), density=args.density,
+                           frames=frames, seed=args.seed, keep_failed=args.keep_failed,
+                           image_size=args.image_size, min_route=args.min_route, max_route=args.max_route)
+    factory = ExpertFactory.parse(args.driver)
+    return collect(config, factory, Path(args.out), workers=args.workers, resume=args.resume,
+                   progress=not args.no_progress, driver_spec=args.driver)
+
+
+def _data_info(args) -> dict:
+    from urbandrive.data.inspect import info
+
+    result = info(Path(args.store))
+    if not args.json:
+        print(f"{result['store']}: {result['frames']} frames ({result['hours']:.2f} h) in {result['episodes']} "
+              f"episodes ({result['dropped_episodes']} dropped), driver {result['driver']}")
+        for key in ("by_town", "by_weather", "by_command", "outcomes"):
+            print(f"  {key[3:] if key.startswith('by_') else key}: {result[key]}")
+    return result
+
+
+def _data_check(args) -> dict:
+    from urbandrive.data.inspect import check
+
+    result = check(Path(args.store), repair=args.repair)
+    if not args.json:
+        print(f"{result['store']}: {'ok' if result['ok'] else 'BAD'} ({result['episodes']} episodes)")
+        for ep, why in result["problems"].items():
+            print(f"  bad shard of episode {ep}: {why}" + ("  -> removed" if args.repair else ""))
+        if result["problems"] and not args.repair:
+            print("  run again with --repair to drop only these episodes")
+    args.exit_code = 0 if result["ok"] or args.repair else 1
+    return result
+
+
+def _train(args) -> dict:
+    from urbandrive.data.frames import frame_table
+    from urbandrive.data.store import EpisodeStore
+    from urbandrive.policy.model import PolicyConfig
+    from urbandrive.policy.train import CAMERA_KEYS, TrainConfig, train
+
+    roots = [Path(d) for d in args.data.split(",") if d]
+    cameras = {json.dumps({k: EpisodeStore.open(r).meta["env"][k] for k in CAMERA_KEYS}) for r in roots}
+    if len(cameras) > 1:
+        raise UrbanDriveError(f"the stores of --data were collected with different cameras: {sorted(cameras)}")
+    env = json.loads(cameras.pop())
+    config = TrainConfig(epochs=args.epochs, steps=args.steps, batch_size=args.batch_size, lr=args.lr,
+                         seed=args.seed, device=args.device)
+    policy = PolicyConfig(backbone=args.backbone, image_size=int(env["image_size"]), pretrained=args.pretrained or "")
+    return train(frame_table(roots), Path(args.out), config=config, policy=policy, env=env,
+                 init=Path(args.init) if args.init else None, resume=args.resume, progress=not args.no_progress)
+
+
+def _bench_collect(args) -> dict:
+    from urbandrive.bench.collect_bench import bench_collect
+
+    return bench_collect(args.frames, args.town, args.density, args.read_gb)
 
 
 def _bench_env(args) -> dict:
@@ -88,7 +154,8 @@ def parser() -> argparse.ArgumentParser:
     r.set_defaults(run=_routes_make)
 
     e = sub.add_parser("evaluate", help="drive the NoCrash-like benchmark")
-    e.add_argument("--driver", default="expert", help="expert (more kinds come with the policy)")
+    e.add_argument("--driver", default="expert", help="expert, expert+triangular, policy:RUN or policy:RUN1+RUN2")
+    e.add_argument("--workers", type=int, default=1, help="episodes driven in parallel processes")
     e.add_argument("--conditions", default="train,nw,nt,ntw", help="comma list of train, nw, nt, ntw")
     e.add_argument("--density", default="dense", help="empty, regular or dense")
     e.add_argument("--town", default=None, help="replace the town of every condition (name or .net.xml)")
@@ -102,7 +169,7 @@ def parser() -> argparse.ArgumentParser:
     e.set_defaults(run=_evaluate)
 
     d = sub.add_parser("drive", help="drive one episode and write a video (.gif / .mp4)")
-    d.add_argument("--driver", default="expert")
+    d.add_argument("--driver", default="expert", help="expert or policy:RUN")
     d.add_argument("--town", default="town01")
     d.add_argument("--weather", default="clear_noon")
     d.add_argument("--density", default="dense")
@@ -113,6 +180,53 @@ def parser() -> argparse.ArgumentParser:
     d.add_argument("--json", action="store_true")
     d.set_defaults(run=_drive)
 
+    c = sub.add_parser("collect", help="collect a dataset of driven episodes into an episode store")
+    c.add_argument("--driver", default="expert", help="expert, expert+triangular, expert+gaussian:s,t,b|FILE.json")
+    c.add_argument("--town", default="town01", help="town name or .net.xml")
+    c.add_argument("--weathers", default="train", help="train, new, all or a comma list of weather names")
+    c.add_argument("--density", default="dense", help="empty, regular or dense")
+    c.add_argument("--frames", type=int, default=None, help="kept frames to collect (10 per second of driving)")
+    c.add_argument("--hours", type=float, default=None, help="... or hours of driving")
+    c.add_argument("--workers", type=int, default=2, help="rollout processes (one SUMO each)")
+    c.add_argument("--seed", type=int, default=0)
+    c.add_argument("--image-size", type=int, default=64, help="[px] square camera image")
+    c.add_argument("--min-route", type=float, default=250.0, help="[m] shortest random route")
+    c.add_argument("--max-route", type=float, default=600.0, help="[m] longest random route")
+    c.add_argument("--keep-failed", action="store_true", help="keep failed episodes (default: drop them)")
+    c.add_argument("--out", required=True, help="the store folder")
+    c.add_argument("--resume", action="store_true", help="continue an interrupted collection in --out")
+    c.add_argument("--no-progress", action="store_true")
+    c.add_argument("--json", action="store_true", help="end with one JSON line of the summary")
+    c.set_defaults(run=_collect)
+
+    data = sub.add_parser("data", help="inspect episode stores").add_subparsers(dest="what", required=True)
+    di = data.add_parser("info", help="frames, hours, breakdown by town / weather / command, outcomes")
+    di.add_argument("store")
+    di.add_argument("--json", action="store_true")
+    di.set_defaults(run=_data_info)
+    dc = data.add_parser("check", help="verify every shard against the index and its checksum")
+    dc.add_argument("store")
+    dc.add_argument("--repair", action="store_true", help="remove the bad episodes (only those)")
+    dc.add_argument("--json", action="store_true")
+    dc.set_defaults(run=_data_check)
+
+    t = sub.add_parser("train", help="train the conditional ResNet policy on episode stores")
+    t.add_argument("--data", required=True, help="comma list of store folders")
+    t.add_argument("--out", required=True, help="run folder (policy.pt, last.pt, metrics.csv, tb/)")
+    t.add_argument("--init", default=None, help="start from this policy (run folder or .pt)")
+    t.add_argument("--pretrained", default=None, help="torchvision state dict of the backbone (e.g. ImageNet)")
+    t.add_argument("--backbone", default="resnet18", help="resnet18 or resnet34")
+    t.add_argument("--epochs", type=int, default=10)
+    t.add_argument("--steps", type=int, default=0, help="stop after N optimiser steps (overrides --epochs)")
+    t.add_argument("--batch-size", type=int, default=120)
+    t.add_argument("--lr", type=float, default=2e-4)
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--device", default="auto", help="auto (CUDA when present), cpu or cuda")
+    t.add_argument("--resume", action="store_true", help="continue an interrupted run in --out")
+    t.add_argument("--no-progress", action="store_true")
+    t.add_argument("--json", action="store_true")
+    t.set_defaults(run=_train)
+
     bench = sub.add_parser("bench", help="speed benchmarks (JSON figures)").add_subparsers(dest="what",
                                                                                           required=True)
     be = bench.add_parser("env", help="env steps/s against bare SUMO and highway-env")
@@ -121,6 +235,12 @@ def parser() -> argparse.ArgumentParser:
     be.add_argument("--steps", type=int, default=3000)
     be.add_argument("--image-size", type=int, default=64)
     be.set_defaults(run=_bench_env, json=True)
+    bc = bench.add_parser("collect", help="collection frames/s with 1 and 2 workers; Dataset read rate and memory")
+    bc.add_argument("--frames", type=int, default=6000)
+    bc.add_argument("--town", default="town01")
+    bc.add_argument("--density", default="dense")
+    bc.add_argument("--read-gb", type=float, default=10.0, help="size of the store the memory test reads")
+    bc.set_defaults(run=_bench_collect, json=True)
     return p
 
 
@@ -136,7 +256,7 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     if getattr(args, "json", False) or args.command in ("towns", "routes"):
         print(json.dumps(result))
-    return 0
+    return getattr(args, "exit_code", 0)
 
 
 if __name__ == "__main__":

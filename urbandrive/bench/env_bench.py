@@ -30,7 +30,7 @@ def env_steps_per_s(town: str, density: str, steps: int, image_size: int, seed: 
     busy, done = 0.0, 0
     while done < steps:
         t0 = time.perf_counter()
-        action = driver.act(obs, env.world_view())
+        action = driver.act(obs, env.world_view()).action
         obs, _, term, trunc, _ = env.step(action)
         busy += time.perf_counter() - t0
         done += 1

@@ -10,18 +10,21 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
-from itertools import groupby
+from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import pandas as pd
 from tqdm import tqdm
 
 from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
-from urbandrive.env.driving_env import FAILURES, EnvConfig, UrbanDriveEnv
+from urbandrive.env.driving_env import FAILURES, EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
-from urbandrive.rollouts.drivers import make_driver
+from urbandrive.policy.driver import driver_factory
+from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
+from urbandrive.rollouts.pool import LocalPool, reset_worker, worker_driver, worker_env
 from urbandrive.sim.town import load_town
 
 INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light")
@@ -54,9 +57,35 @@ def summarize(rows: pd.DataFrame) -> dict:
     return out
 
 
-def evaluate(driver_spec: str, specs: list[EpisodeSpec], *, density: str, out: Path,
-             resume: bool = False, image_size: int = 64, progress: bool = True) -> dict:
-    """Drive every episode of ``specs``; returns the summary (also written to ``out``)."""
+@dataclass(frozen=True)
+class BenchmarkJob:
+    spec: EpisodeSpec
+    env: EnvConfig
+    driver: DriverFactory
+
+    def __str__(self) -> str:
+        return f"{self.spec.condition} route {self.spec.route} repetition {self.spec.repetition}"
+
+
+@lru_cache(maxsize=8)
+def _routes(town: str) -> list:
+    return town_routes(load_town(town))
+
+
+def drive_benchmark_episode(job: BenchmarkJob) -> dict:
+    """Drive one benchmark episode (in this process's env for the job's config); its table row."""
+    env = worker_env(job.env)
+    info = run_episode(env, worker_driver(job.driver), seed=job.spec.seed,
+                       options={"route": _routes(job.spec.town)[job.spec.route], "weather": job.spec.weather})
+    return _row(job.spec, info)
+
+
+def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: str, out: Path,
+             resume: bool = False, image_size: int = 64, workers: int = 1, progress: bool = True) -> dict:
+    """Drive every episode of ``specs`` (in ``workers`` processes; 1 = in this process); returns the
+    summary (also written to ``out``)."""
+    factory = driver_factory(driver) if isinstance(driver, str) else driver
+    name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
     out.mkdir(parents=True, exist_ok=True)
     partial = out / PARTIAL
     done: dict[tuple, dict] = {}
@@ -70,35 +99,33 @@ def evaluate(driver_spec: str, specs: list[EpisodeSpec], *, density: str, out: P
             except json.JSONDecodeError:
                 continue  # a line cut short by a crash: that episode is driven again
             done[(row["condition"], row["route"], row["repetition"])] = row  # the fields of _key
-    driver = make_driver(driver_spec)
-    rows = []
-    bar = tqdm(total=len(specs), desc=f"evaluate {driver_spec}", unit="ep", disable=not progress)
-    with partial.open("a") as log:
-        for town_name, group in groupby(specs, key=lambda s: s.town):
-            group = list(group)
-            todo = [s for s in group if _key(s) not in done]
-            rows += [done[_key(s)] for s in group if _key(s) in done]
-            bar.update(len(group) - len(todo))
-            if not todo:
-                continue
-            routes = town_routes(load_town(town_name))
-            env = UrbanDriveEnv(EnvConfig(town=town_name, density=density, image_size=image_size))
-            try:
-                for spec in todo:
-                    info = run_episode(env, driver, seed=spec.seed,
-                                       options={"route": routes[spec.route], "weather": spec.weather})
-                    row = _row(spec, info)
-                    log.write(json.dumps(row) + "\n")
-                    log.flush()
-                    os.fsync(log.fileno())
-                    rows.append(row)
-                    bar.update(1)
-                    bar.set_postfix(success=f"{sum(r['success'] for r in rows) / len(rows):.0%}")
-            finally:
-                env.close()
-    bar.close()
-    table = pd.DataFrame(rows)
-    summary = {"driver": driver_spec, "density": density, **summarize(table)}
+    rows = [done[_key(s)] for s in specs if _key(s) in done]
+    jobs = [BenchmarkJob(s, EnvConfig(town=s.town, density=density, image_size=image_size), factory)
+            for s in specs if _key(s) not in done]
+    if workers < 1:
+        raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
+    pool = LocalPool(workers, log=tqdm.write) if workers > 1 else None
+    results = (pool.map_unordered(drive_benchmark_episode, jobs) if pool
+               else ((job, drive_benchmark_episode(job)) for job in jobs))
+    bar = tqdm(total=len(specs), initial=len(rows), desc=f"evaluate {name}", unit="ep", disable=not progress)
+    try:
+        with partial.open("a") as log:
+            for _, row in results:
+                log.write(json.dumps(row) + "\n")
+                log.flush()
+                os.fsync(log.fileno())
+                rows.append(row)
+                bar.update(1)
+                bar.set_postfix(success=f"{sum(r['success'] for r in rows) / len(rows):.0%}")
+    finally:
+        bar.close()
+        if pool:
+            pool.close()
+        else:
+            reset_worker()
+    order = {_key(s): i for i, s in enumerate(specs)}
+    table = pd.DataFrame(sorted(rows, key=lambda r: order[(r["condition"], r["route"], r["repetition"])]))
+    summary = {"driver": name, "density": density, **summarize(table)}
     atomic_write(out / "episodes.parquet", lambda p: table.to_parquet(p, index=False))
     atomic_write(out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2)))
     partial.unlink()

@@ -1,11 +1,21 @@
 """Drivers: what turns an observation (and, for experts, the privileged world view) into controls.
 
-A driver is anything with ``name``, ``reset()`` and ``act(obs, view) -> [steer, throttle, brake]``.
-Learners ignore ``view``; experts read only ``view``. New kinds plug into ``DRIVERS``.
+A driver has ``name``, ``reset(rng)`` (start of an episode, with the episode's generator) and
+``act(obs, view) -> Decision``. A decision carries the executed control, the clean expert label and
+the learner's prediction when a learner ran, so that any sampling rule can later be computed from the
+stored frames alone. Learners ignore ``view``; experts read only ``view``.
+
+Drivers travel to worker processes as *factories*: frozen (hashable, picklable) dataclasses whose call
+builds the driver, so a worker can keep one driver per factory. ``ExpertFactory`` makes the expert
+drivers named by a spec string (``expert``, ``expert+triangular``, ``expert+gaussian:COV``); the policy
+layer adds learners and mixtures of them without this module knowing it.
 """
 
 from __future__ import annotations
 
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Callable, Protocol
 
 import numpy as np
@@ -13,42 +23,113 @@ import numpy as np
 from experts import ExpertConfig, RuleBasedExpert
 from urbandrive.env.world import WorldView
 from urbandrive.errors import UrbanDriveError
+from urbandrive.rollouts.noise import GaussianNoise, TriangularNoise
+
+
+@dataclass
+class Decision:
+    """One step's controls, each [steer, throttle, brake]."""
+
+    action: np.ndarray  # executed
+    expert: np.ndarray | None = None  # clean expert label (None when no expert ran)
+    learner: np.ndarray | None = None  # learner prediction (None when no learner ran)
+    noise: bool = False  # the executed control was perturbed
+    by_expert: bool = True  # the expert (possibly perturbed) chose the executed control
 
 
 class Driver(Protocol):
     name: str
 
-    def reset(self) -> None:
-        """Called at the start of every episode."""
+    def reset(self, rng: np.random.Generator) -> None:
+        """Called at the start of every episode with the episode's generator."""
 
-    def act(self, obs: dict, view: WorldView) -> np.ndarray:
-        """Controls [steer, throttle, brake] for this step."""
+    def act(self, obs: dict, view: WorldView) -> Decision:
+        """Controls for this step."""
+
+
+DriverFactory = Callable[[], Driver]
 
 
 class ExpertDriver:
-    """The rule-based expert (``experts.rule_based``)."""
+    """The rule-based expert (``experts.rule_based``), optionally with noise on what it executes."""
 
-    name = "expert"
-
-    def __init__(self, config: ExpertConfig | None = None):
+    def __init__(self, noise: TriangularNoise | GaussianNoise | None = None, name: str = "expert",
+                 config: ExpertConfig | None = None):
         self.expert = RuleBasedExpert(config)
+        self.noise = noise
+        self.name = name
 
-    def reset(self) -> None:
-        pass
+    def reset(self, rng: np.random.Generator) -> None:
+        if self.noise is not None:
+            self.noise.reset(rng)
 
-    def act(self, obs: dict, view: WorldView) -> np.ndarray:
+    def label(self, view: WorldView) -> np.ndarray:
         return self.expert.act(view)
 
+    def act(self, obs: dict, view: WorldView) -> Decision:
+        label = self.expert.act(view)
+        if self.noise is None:
+            return Decision(label, expert=label)
+        executed, noisy = self.noise.apply(label, view.ego_speed, view.dt)
+        return Decision(executed, expert=label, noise=noisy)
 
-#: driver spec -> factory. A spec is a name, or ``name:ARG`` for drivers that take one.
-DRIVERS: dict[str, Callable[[str | None], Driver]] = {
-    "expert": lambda arg: ExpertDriver(),
-}
+
+EXPERT_KINDS = ("expert", "expert+triangular", "expert+gaussian")
 
 
-def make_driver(spec: str) -> Driver:
-    """Build the driver named by ``spec`` (e.g. ``expert``)."""
-    name, _, arg = spec.partition(":")
-    if name not in DRIVERS:
-        raise UrbanDriveError(f"unknown driver {spec!r}; available drivers: {', '.join(sorted(DRIVERS))}")
-    return DRIVERS[name](arg or None)
+def parse_covariance(arg: str) -> list:
+    """``s,t,b`` (three variances) or a JSON file holding a 3x3 ``covariance`` (as DART writes)."""
+    path = Path(arg)
+    if path.suffix == ".json":
+        if not path.is_file():
+            raise UrbanDriveError(f"covariance file {path} does not exist")
+        try:
+            return json.loads(path.read_text())["covariance"]
+        except (json.JSONDecodeError, KeyError) as exc:
+            raise UrbanDriveError(f"{path} must be JSON with a 3x3 'covariance'") from exc
+    try:
+        values = [float(v) for v in arg.split(",")]
+    except ValueError as exc:
+        raise UrbanDriveError(f"covariance {arg!r}: give three variances 's,t,b' or a .json file") from exc
+    if len(values) != 3:
+        raise UrbanDriveError(f"covariance {arg!r}: give three variances 's,t,b' or a .json file")
+    return values
+
+
+@dataclass(frozen=True)
+class ExpertFactory:
+    """Builds an expert driver: ``kind`` in EXPERT_KINDS; ``covariance`` for the Gaussian kind."""
+
+    kind: str = "expert"
+    covariance: tuple = field(default=())
+
+    def __post_init__(self):
+        if self.kind not in EXPERT_KINDS:
+            raise UrbanDriveError(f"unknown expert driver {self.kind!r}; choose from {', '.join(EXPERT_KINDS)}")
+        if self.kind == "expert+gaussian":
+            GaussianNoise(self.covariance)  # validate here, not in a worker
+
+    @classmethod
+    def parse(cls, spec: str) -> ExpertFactory:
+        name, _, arg = spec.partition(":")
+        if name not in EXPERT_KINDS:
+            raise UrbanDriveError(f"unknown driver {spec!r}; expert drivers are {', '.join(EXPERT_KINDS)}")
+        if name == "expert+gaussian":
+            if not arg:
+                raise UrbanDriveError("expert+gaussian needs a covariance: expert+gaussian:s,t,b or :FILE.json")
+            cov = np.asarray(parse_covariance(arg), dtype=np.float64)
+            return cls(name, tuple(map(tuple, cov)) if cov.ndim == 2 else tuple(cov))
+        if arg:
+            raise UrbanDriveError(f"driver {name!r} takes no argument (got {arg!r})")
+        return cls(name)
+
+    @property
+    def spec(self) -> str:
+        return self.kind
+
+    def __call__(self) -> ExpertDriver:
+        if self.kind == "expert+triangular":
+            return ExpertDriver(TriangularNoise(), name=self.kind)
+        if self.kind == "expert+gaussian":
+            return ExpertDriver(GaussianNoise(self.covariance), name=self.kind)
+        return ExpertDriver()

@@ -7,22 +7,27 @@ from typing import Callable
 import numpy as np
 
 from urbandrive.env.driving_env import UrbanDriveEnv
-from urbandrive.rollouts.drivers import Driver
+from urbandrive.rollouts.drivers import Decision, Driver
 
-StepHook = Callable[[dict, np.ndarray, dict], None]
+StepHook = Callable[[dict, Decision, dict], None]
+
+
+def driver_rng(seed: int) -> np.random.Generator:
+    """The driver's generator of the episode of ``seed`` (independent of the env's streams)."""
+    return np.random.default_rng(np.random.SeedSequence([seed, 1]))
 
 
 def run_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: dict | None = None,
                 on_step: StepHook | None = None) -> dict:
-    """Drive until the episode ends; returns the final ``info``. ``on_step(obs, action, info)`` sees
-    every step (the observation the action was chosen from and the info that followed)."""
+    """Drive until the episode ends; returns the final ``info``. ``on_step(obs, decision, info)`` sees
+    every step (the observation the decision was made from and the info that followed)."""
     obs, info = env.reset(seed=seed, options=options)
-    driver.reset()
+    driver.reset(driver_rng(seed))
     while True:
-        action = driver.act(obs, env.world_view())
-        next_obs, _, terminated, truncated, info = env.step(action)
+        decision = driver.act(obs, env.world_view())
+        next_obs, _, terminated, truncated, info = env.step(decision.action)
         if on_step is not None:
-            on_step(obs, action, info)
+            on_step(obs, decision, info)
         obs = next_obs
         if terminated or truncated:
             return info

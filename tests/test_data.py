@@ -1,0 +1,147 @@
+"""Collection into the episode store, its index, checks and repair, lazy reading; real SUMO throughout."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import torch
+
+from urbandrive.cli import main
+from urbandrive.data.collect import CollectConfig, collect
+from urbandrive.data.frames import FrameDataset, frame_table
+from urbandrive.data.inspect import check, info
+from urbandrive.data.store import EpisodeStore
+from urbandrive.errors import UrbanDriveError
+from urbandrive.rollouts.drivers import ExpertFactory
+from urbandrive.rollouts.pool import LocalPool
+
+# small and quick: short routes in an empty town (the store does not care about traffic)
+CONFIG = CollectConfig(town="town01", weathers=("clear_noon", "wet_noon"), density="empty", frames=900, seed=3,
+                       min_route=100.0, max_route=180.0)
+CLI = ["--driver", "expert+triangular", "--town", "town01", "--weathers", "clear_noon,wet_noon",
+       "--density", "empty", "--frames", "900", "--seed", "3", "--min-route", "100", "--max-route", "180",
+       "--no-progress"]
+
+
+def _frames(root: Path) -> pd.DataFrame:
+    return EpisodeStore.open(root).index().drop(columns="dataset")
+
+
+@pytest.fixture(scope="module")
+def store(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("data") / "ref"
+    collect(CONFIG, ExpertFactory("expert+triangular"), out, workers=1, progress=False,
+            driver_spec="expert+triangular")
+    return out
+
+
+def test_index_and_shards_agree(store):
+    index = EpisodeStore.open(store).index()
+    assert len(index) >= CONFIG.frames
+    assert index.groupby("episode")["frame"].apply(lambda f: (f.to_numpy() == np.arange(len(f))).all()).all()
+    assert set(index["weather"]) == {"clear_noon", "wet_noon"} and index["success"].all()
+    noisy = index[index["noise"]]
+    clean = index[~index["noise"]]
+    assert len(noisy)  # perturbed frames: executed differs from the clean label, which is kept
+    controls, labels = ["steer", "throttle", "brake"], ["expert_steer", "expert_throttle", "expert_brake"]
+    changed = np.abs(noisy[controls].to_numpy() - noisy[labels].to_numpy()).max(axis=1) > 0
+    assert changed.mean() > 0.5  # the rest were clipped (e.g. more throttle at full throttle)
+    assert np.array_equal(clean[controls].to_numpy(), clean[labels].to_numpy())
+    assert index["learner_steer"].isna().all()
+    assert check(store)["ok"]
+    summary = info(store)
+    assert summary["frames"] == len(index) and summary["episodes"] == index["episode"].nunique()
+    ep = index["episode"].iloc[0]
+    images = np.load(store / "shards" / f"{ep}.npy")
+    ds = FrameDataset(frame_table([store]))
+    assert np.array_equal(ds.image(5), images[5]) and ds[5]["image"].dtype == torch.uint8
+
+
+def test_kill_9_then_resume_gives_the_uninterrupted_dataset_with_two_workers(store, tmp_path):
+    out = tmp_path / "killed"
+    cmd = [sys.executable, "-m", "urbandrive.cli", "collect", *CLI, "--workers", "2", "--out", str(out)]
+    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while not list(out.glob("index/*.parquet")) and time.time() < deadline:
+        time.sleep(0.2)  # until the first episode is in the store, the others are being driven
+    os.killpg(proc.pid, signal.SIGKILL)  # the collector and its workers, mid-episode
+    proc.wait()
+    partial = EpisodeStore.open(out).episodes()
+    assert 0 < len(partial) < EpisodeStore.open(store).index()["episode"].nunique()
+    assert main(["collect", *CLI, "--workers", "2", "--out", str(out), "--resume"]) == 0
+    assert check(out)["ok"]
+    assert not [p for p in out.rglob("*") if ".tmp" in p.name]
+    pd.testing.assert_frame_equal(_frames(out), _frames(store))  # no duplicate, no partial episode
+
+
+def test_a_corrupt_shard_is_found_and_repair_drops_only_it(store, tmp_path, capsys):
+    copy = tmp_path / "copy"
+    shutil.copytree(store, copy)
+    episodes = EpisodeStore.open(copy).episodes()
+    victim = copy / "shards" / f"{episodes[1]}.npy"
+    data = bytearray(victim.read_bytes())
+    data[-100] ^= 0xFF
+    victim.write_bytes(bytes(data))
+    assert main(["data", "check", str(copy), "--json"]) == 1
+    result = capsys.readouterr().out.strip().splitlines()[-1]
+    assert str(victim) in result and '"ok": false' in result
+    assert main(["data", "check", str(copy), "--repair"]) == 0
+    assert EpisodeStore.open(copy).episodes() == [e for e in episodes if e != episodes[1]]
+    assert check(copy)["ok"]
+    (copy / "shards" / f"{episodes[0]}.npy").write_bytes(b"\x93NUMPY garbage")  # a truncated shard
+    assert check(copy)["bad_shards"] == [str(copy / "shards" / f"{episodes[0]}.npy")]
+
+
+def test_datasets_compose_and_load_lazily_with_weights(store, tmp_path):
+    other = tmp_path / "other"
+    collect(CollectConfig(town="town02", density="empty", frames=200, seed=5, min_route=80.0, max_route=150.0),
+            ExpertFactory(), other, workers=1, progress=False)
+    table = frame_table([store, other])
+    assert set(table["town"]) == {"town01", "town02"}
+    table["weight"] = np.where(table["town"] == "town02", 2.0, 1.0)
+    loader = torch.utils.data.DataLoader(FrameDataset(table), batch_size=128, shuffle=True, num_workers=1)
+    batch = next(iter(loader))
+    assert batch["image"].shape == (128, 64, 64, 3) and batch["target"].shape == (128, 3)
+    assert set(batch["weight"].tolist()) <= {1.0, 2.0}
+
+
+def _die_once(marker: str) -> int:
+    if not os.path.exists(marker):
+        Path(marker).write_text("died")
+        os._exit(9)  # the worker process dies without a word
+    return os.getpid()
+
+
+def test_a_dead_worker_is_replaced_and_its_job_retried(tmp_path):
+    log = []
+    pool = LocalPool(1, log=log.append)
+    try:
+        results = list(pool.map_unordered(_die_once, [str(tmp_path / "marker")]))
+    finally:
+        pool.close()
+    assert len(results) == 1 and any("died" in m for m in log)
+
+
+def test_bad_collect_input_is_refused(tmp_path, capsys):
+    assert main(["collect", "--driver", "pilot", "--frames", "10", "--out", str(tmp_path / "a")]) == 2
+    assert "unknown driver 'pilot'" in capsys.readouterr().err
+    assert main(["collect", "--workers", "0", "--frames", "10", "--out", str(tmp_path / "b")]) == 2
+    assert "--workers must be at least 1" in capsys.readouterr().err
+    (tmp_path / "c").mkdir()
+    (tmp_path / "c" / "notes.txt").write_text("mine")
+    assert main(["collect", "--frames", "10", "--out", str(tmp_path / "c")]) == 2
+    assert "holds other data" in capsys.readouterr().err
+    assert (tmp_path / "c" / "notes.txt").read_text() == "mine"
+    assert main(["collect", "--weathers", "tornado", "--frames", "10", "--out", str(tmp_path / "d")]) == 2
+    assert "tornado" in capsys.readouterr().err
+    with pytest.raises(UrbanDriveError, match="not an episode store"):
+        EpisodeStore.open(tmp_path / "nothing")

@@ -1,0 +1,139 @@
+"""The conditional ResNet policy: model, loss, training, resume, uncertainty, ensembles, driving."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+import torch
+
+from urbandrive.cli import main
+from urbandrive.data.collect import CollectConfig, collect
+from urbandrive.data.frames import FrameDataset, frame_table
+from urbandrive.data.store import EpisodeStore
+from urbandrive.errors import UrbanDriveError
+from urbandrive.policy.checkpoint import load_policy, read_checkpoint, save_policy
+from urbandrive.policy.driver import Ensemble, PolicyFactory, drive_rules
+from urbandrive.policy.model import CILRS, PolicyConfig
+from urbandrive.policy.train import TrainConfig, loss_fn, train
+from urbandrive.rollouts.drivers import ExpertFactory
+
+ENV = {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}
+
+
+@pytest.fixture(scope="module")
+def store(tmp_path_factory):
+    out = tmp_path_factory.mktemp("policy") / "expert"
+    collect(CollectConfig(town="town01", density="empty", frames=300, seed=1, min_route=80.0, max_route=150.0),
+            ExpertFactory(), out, workers=1, progress=False)
+    return out
+
+
+def _batch(n=6, size=64, seed=0):
+    g = torch.Generator().manual_seed(seed)
+    return (torch.randint(0, 256, (n, size, size, 3), dtype=torch.uint8, generator=g),
+            torch.rand(n, generator=g) * 10, torch.arange(n) % 4)
+
+
+def test_outputs_and_branch_selection():
+    model = CILRS(PolicyConfig()).eval()
+    image, speed, command = _batch()
+    out = model(image, speed, command)
+    assert out["controls"].shape == (6, 3) and out["branches"].shape == (6, 4, 3) and out["speed"].shape == (6,)
+    assert torch.equal(out["controls"], out["branches"][torch.arange(6), command])
+
+
+def test_the_loss_uses_only_the_commanded_branch():
+    model = CILRS(PolicyConfig())
+    image, speed, _ = _batch(4)
+    command = torch.full((4,), 2)
+    batch = {"target": torch.rand(4, 3), "speed": speed, "weight": torch.ones(4)}
+    loss, _ = loss_fn(model(image, speed, command), batch, TrainConfig(), "cpu")
+    loss.backward()
+    grads = [sum(p.grad.abs().sum() for p in b.parameters() if p.grad is not None) for b in model.branches]
+    assert grads[2] > 0 and all(g == 0 for i, g in enumerate(grads) if i != 2)
+
+
+def test_a_small_model_overfits_a_small_dataset(store, tmp_path):
+    table = frame_table([store]).iloc[:48]
+    cfg = TrainConfig(epochs=25, batch_size=16, lr=1e-3, val_share=0.0, early_stop=99, plateau_patience=99)
+    result = train(table, tmp_path / "run", config=cfg, policy=PolicyConfig(dropout=0.0), env=ENV, progress=False)
+    losses = pd.read_csv(tmp_path / "run" / "metrics.csv")["train_loss"].to_numpy()
+    assert losses[-3:].mean() < 0.4 * losses[0], losses  # from ~0.3 to under 0.1 when tried
+    assert result["epoch"] == 25 and (tmp_path / "run" / "tb").is_dir()
+
+
+def test_save_load_identical_and_resume_equals_an_uninterrupted_run(store, tmp_path):
+    table = frame_table([store])
+    cfg = dict(batch_size=32, early_stop=99, plateau_patience=99, val_share=0.3)
+    train(table, tmp_path / "full", config=TrainConfig(epochs=3, **cfg), env=ENV, progress=False)
+    train(table, tmp_path / "cut", config=TrainConfig(epochs=1, **cfg), env=ENV, progress=False)
+    train(table, tmp_path / "cut", config=TrainConfig(epochs=3, **cfg), env=ENV, progress=False, resume=True)
+    a = torch.load(tmp_path / "full" / "last.pt", weights_only=False)["model"]
+    b = torch.load(tmp_path / "cut" / "last.pt", weights_only=False)["model"]
+    assert all(torch.allclose(a[k].float(), b[k].float(), atol=1e-6) for k in a)
+    model, payload = load_policy(tmp_path / "full")
+    assert payload["env"] == ENV and payload["policy"]["image_size"] == 64
+    save_policy(tmp_path / "again.pt", model, env=ENV, train={})
+    again, _ = load_policy(tmp_path / "again.pt")
+    image, speed, command = _batch()
+    with torch.no_grad():
+        assert torch.equal(model(image, speed, command)["controls"], again(image, speed, command)["controls"])
+    with pytest.raises(UrbanDriveError, match="holds a training run"):
+        train(table, tmp_path / "full", config=TrainConfig(epochs=3, **cfg), env=ENV, progress=False)
+
+
+def test_mc_dropout_variance_is_zero_without_dropout_and_positive_with_it():
+    image, speed, command = _batch(3)
+    torch.manual_seed(0)
+    _, var_off = CILRS(PolicyConfig(dropout=0.0)).mc_dropout(image, speed, command, passes=20)
+    _, var_on = CILRS(PolicyConfig(dropout=0.5)).mc_dropout(image, speed, command, passes=20)
+    assert torch.all(var_off == 0) and torch.all(var_on.max(1).values > 0)
+
+
+def test_an_ensemble_of_one_is_the_model_and_of_two_is_the_mean():
+    a, b = CILRS(PolicyConfig()).eval(), CILRS(PolicyConfig()).eval()
+    image, speed, command = _batch()
+    with torch.no_grad():
+        ca, cb = a(image, speed, command)["controls"].numpy(), b(image, speed, command)["controls"].numpy()
+    args = (image.numpy(), speed.numpy(), command.numpy())
+    assert np.allclose(Ensemble([a], torch.device("cpu")).predict(*args), ca, atol=1e-6)
+    assert np.allclose(Ensemble([a, b], torch.device("cpu")).predict(*args), (ca + cb) / 2, atol=1e-6)
+
+
+def test_drive_rules():
+    out = drive_rules(np.array([[1.4, 0.6, 0.3], [0.0, 0.1, 0.04], [-0.2, 0.1, 0.5]]))
+    assert np.allclose(out, [[1.0, 0.6, 0.0], [0.0, 0.1, 0.0], [-0.2, 0.1, 0.5]])
+
+
+def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, tmp_path, capsys):
+    run = tmp_path / "run"
+    assert main(["train", "--data", str(store), "--out", str(run), "--steps", "3", "--no-progress"]) == 0
+    out = tmp_path / "eval"
+    assert main(["evaluate", "--driver", f"policy:{run}", "--conditions", "train", "--routes", "1",
+                 "--density", "empty", "--out", str(out), "--no-progress", "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert summary["episodes"] == 1 and summary["driver"] == f"policy:{run}"
+    # another image size
+    from urbandrive.env import UrbanDriveEnv
+    from urbandrive.rollouts.episode import run_episode
+
+    env = UrbanDriveEnv(density="empty", image_size=48)
+    try:
+        with pytest.raises(UrbanDriveError, match="made for 64 px"):
+            run_episode(env, PolicyFactory(((str(run),),))(), seed=0)
+    finally:
+        env.close()
+    # a checkpoint without its config, an empty dataset, a missing run
+    payload = torch.load(run / "policy.pt", weights_only=False)
+    del payload["env"]
+    torch.save(payload, tmp_path / "bare.pt")
+    with pytest.raises(UrbanDriveError, match="lacks its 'env' config"):
+        read_checkpoint(tmp_path / "bare.pt")
+    with pytest.raises(UrbanDriveError, match="empty"):
+        FrameDataset(frame_table([store]).iloc[:0])
+    assert main(["evaluate", "--driver", f"policy:{tmp_path / 'nope'}", "--out", str(tmp_path / "e2")]) == 2
+    assert "no policy at" in capsys.readouterr().err
+    assert EpisodeStore.open(store).frames() >= 300

@@ -1,0 +1,162 @@
+"""Collecting a dataset: drive seeded episodes in worker processes and add them to an episode store.
+
+The plan is an endless, seeded list of episodes: episode i drives a random route of the town in weather
+``weathers[i % len(weathers)]`` with seed ``SeedSequence([seed, i])``. The dataset is the shortest
+prefix of that plan whose kept frames reach the target, so the same seed gives the same dataset
+whatever the number of workers, and an interrupted collection resumes (``resume=True``) with the
+episodes it has not yet finished. Failed episodes are dropped (``keep_failed=False``, the rule for
+expert data) or kept (the rule for on-policy data); a dropped episode is remembered, not driven again.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from urbandrive.data.store import FPS, EpisodeStore
+from urbandrive.env.driving_env import EnvConfig
+from urbandrive.env.weather import load_weather, weather_names
+from urbandrive.errors import UrbanDriveError
+from urbandrive.rollouts.drivers import DriverFactory
+from urbandrive.rollouts.pool import LocalPool, WorkerPool, worker_driver, worker_env
+from urbandrive.rollouts.record import record_episode
+from urbandrive.sim.town import load_town
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    town: str = "town01"
+    weathers: tuple = ("clear_noon",)
+    density: str = "dense"
+    frames: int = 10_000  # target of kept frames (10 per second of driving)
+    seed: int = 0
+    keep_failed: bool = False  # False for expert data (as the paper's code), True for on-policy data
+    image_size: int = 64  # [px]
+    min_route: float = 250.0  # [m]
+    max_route: float = 600.0  # [m]
+
+
+def resolve_weathers(spec: str) -> tuple:
+    """``train``, ``new``, ``all`` or a comma list of weather names (each checked)."""
+    if spec in ("train", "new", "all"):
+        return tuple(weather_names(spec))
+    names = tuple(w.strip() for w in spec.split(",") if w.strip())
+    for name in names:
+        load_weather(name)  # raises naming the weather and the valid ones
+    if not names:
+        raise UrbanDriveError("--weathers is empty; give train, new, all or a comma list of weather names")
+    return names
+
+
+@dataclass(frozen=True)
+class EpisodeJob:
+    """What a worker needs to drive and store one episode."""
+
+    store: Path
+    episode: str
+    seed: int
+    weather: str
+    env: EnvConfig
+    driver: DriverFactory
+    keep_failed: bool
+
+    def __str__(self) -> str:
+        return f"episode {self.episode}"
+
+
+def episode_seed(seed: int, i: int) -> int:
+    return int(np.random.SeedSequence([seed, i]).generate_state(1)[0])
+
+
+def drive_and_store(job: EpisodeJob) -> dict:
+    """Worker side: drive the episode and write it (or its drop note) into the store."""
+    store = EpisodeStore.open(job.store)
+    env = worker_env(job.env)
+    rec = record_episode(env, worker_driver(job.driver), seed=job.seed, options={"weather": job.weather})
+    outcome = {"success": bool(rec.info["success"]), "failure": rec.info["failure"], "frames": len(rec.frames)}
+    if rec.info["success"] or job.keep_failed:
+        store.write_episode(job.episode, rec.images, rec.frames)
+        return {**outcome, "kept": len(rec.frames)}
+    store.write_dropped(job.episode, outcome)
+    return {**outcome, "kept": 0}
+
+
+def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers: int = 1, resume: bool = False,
+            pool: WorkerPool | None = None, progress: bool = True, driver_spec: str | None = None) -> dict:
+    """Fill the store at ``out`` up to ``config.frames`` kept frames; returns a summary."""
+    if config.frames < 1:
+        raise UrbanDriveError(f"--frames must be at least 1, got {config.frames}")
+    load_town(config.town)  # fail early on a bad town
+    for w in config.weathers:
+        load_weather(w)
+    env_config = EnvConfig(town=config.town, density=config.density, image_size=config.image_size,
+                           min_route=config.min_route, max_route=config.max_route)
+    meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},
+            "driver": driver_spec or repr(driver), "env": dataclasses.asdict(env_config)}
+    store = EpisodeStore.create(out, meta, resume=resume)
+    kept = {ep: len(g) for ep, g in store.index().groupby("episode")}
+    finished: dict[int, int] = {int(ep): n for ep, n in kept.items()}
+    finished.update({int(ep): 0 for ep in store.dropped()})
+    log_file = store.root / "collect.log"
+
+    def log(msg: str) -> None:
+        with log_file.open("a") as f:
+            f.write(f"{datetime.now(timezone.utc).isoformat(timespec='seconds')} {msg}\n")
+        tqdm.write(f"urbandrive collect: {msg}")
+
+    def prefix_end() -> int | None:
+        """Last episode of the shortest finished prefix that reaches the target, if there is one."""
+        total = 0
+        for i in itertools.count():
+            if i not in finished:
+                return None
+            total += finished[i]
+            if total >= config.frames:
+                return i
+
+    in_flight: set[int] = set()
+
+    def jobs():
+        """Next unfinished episodes, while the frames expected from what is finished and in flight
+        (at the mean kept frames per finished episode) fall short of the target."""
+        for i in itertools.count():
+            if i in finished:
+                continue
+            if finished and sum(finished.values()) + len(in_flight) * np.mean(list(finished.values())) >= config.frames:
+                return
+            in_flight.add(i)
+            yield EpisodeJob(store.root, f"{i:06d}", episode_seed(config.seed, i),
+                             config.weathers[i % len(config.weathers)], env_config, driver, config.keep_failed)
+
+    own_pool = pool is None
+    pool = pool or LocalPool(workers, log=log)
+    bar = tqdm(total=config.frames, initial=min(sum(finished.values()), config.frames), unit="frame",
+               desc=f"collect {store.name}", disable=not progress)
+    try:
+        while prefix_end() is None:
+            for job, result in pool.map_unordered(drive_and_store, jobs()):
+                in_flight.discard(int(job.episode))
+                finished[int(job.episode)] = result["kept"]
+                bar.update(min(result["kept"], max(config.frames - bar.n, 0)))
+                if prefix_end() is not None:
+                    break
+    finally:
+        bar.close()
+        if own_pool:
+            pool.close()
+    last = prefix_end()
+    if last is not None:  # episodes past the prefix (finished while the target was being reached) go
+        for ep in set(store.episodes()) | set(store.dropped()):
+            if int(ep) > last:
+                store.remove_episode(ep)
+    store.remove_debris()
+    store = EpisodeStore.open(out)
+    index = store.index()
+    return {"out": str(out), "frames": int(len(index)), "episodes": int(index["episode"].nunique()),
+            "dropped": len(store.dropped()), "hours": len(index) / FPS / 3600}

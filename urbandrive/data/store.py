@@ -1,0 +1,208 @@
+"""The episode store: a folder of driven episodes, images in per-episode shards and a parquet frame index.
+
+Layout of a store ``DIR``::
+
+    store.json               kind, format version, the env and collection configs
+    shards/EP.npy            uint8 images (frames, H, W, 3) of episode EP (plain .npy, read by offset)
+    index/EP.parquet         one row per frame of episode EP (columns: FRAME_COLUMNS)
+    index/EP.dropped.json    an episode that was driven but not kept (failed expert run), with its outcome
+    collect.log              failures of workers (retried)
+
+Shards are uncompressed .npy: a 64x64 frame is 12 KiB, 1 h at 10 fps is 0.44 GB, and a frame is read
+with one ``pread`` at a computed offset (no decompression, no memory map, so reading a store larger than
+RAM keeps the reader's memory flat). ``urbandrive bench collect`` measures the read rate.
+Every file is written atomically; an episode is in the store exactly when its index file exists (the
+shard is written first, and a shard without an index file is debris from a crash, removed on resume).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from numpy.lib import format as npy_format
+
+from urbandrive.errors import UrbanDriveError
+from urbandrive.files import atomic_write
+
+KIND = "urbandrive-episodes"
+VERSION = 1
+FPS = 10  # frames per second of driving (the env's 10 Hz control)
+
+#: every column of the frame index, in order. Controls are [steer, throttle, brake].
+FRAME_COLUMNS = (
+    "dataset", "episode", "frame", "town", "weather", "density", "driver",
+    "command", "speed",  # speed [m/s]
+    "expert_steer", "expert_throttle", "expert_brake",  # clean expert label (NaN when no expert ran)
+    "steer", "throttle", "brake",  # executed
+    "learner_steer", "learner_throttle", "learner_brake",  # learner prediction (NaN when none ran)
+    "noise", "by_expert",  # executed control was perturbed / was the expert's
+    "collision_vehicle", "collision_pedestrian", "collision_other", "red_light",  # happened at this step
+    "x", "y", "heading", "route_s",  # pose [m, m, rad] and progress along the route [m]
+    "success", "failure", "route_completion",  # episode outcome, repeated on every frame
+    "shard_sha256",
+)
+
+
+@dataclass(frozen=True)
+class Shard:
+    """Where the images of one episode lie in its .npy file."""
+
+    path: Path
+    offset: int  # [bytes] start of frame 0
+    frames: int
+    shape: tuple  # (H, W, 3)
+
+    @property
+    def frame_bytes(self) -> int:
+        return int(np.prod(self.shape))
+
+
+def sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def open_shard(path: Path) -> Shard:
+    """Read a shard's header; a damaged header raises UrbanDriveError naming the file."""
+    try:
+        with open(path, "rb") as f:
+            version = npy_format.read_magic(f)
+            read_header = npy_format.read_array_header_1_0 if version == (1, 0) else npy_format.read_array_header_2_0
+            shape, fortran, dtype = read_header(f)
+            offset = f.tell()
+    except (OSError, ValueError) as exc:
+        raise UrbanDriveError(f"shard {path} is unreadable ({exc}); run `urbandrive data check "
+                              f"{path.parent.parent} --repair`") from exc
+    if dtype != np.uint8 or fortran or len(shape) != 4 or shape[3] != 3:
+        raise UrbanDriveError(f"shard {path} is not a uint8 (frames, H, W, 3) array; run `urbandrive data "
+                              f"check {path.parent.parent} --repair`")
+    size = os.path.getsize(path)
+    if size != offset + int(np.prod(shape)):
+        raise UrbanDriveError(f"shard {path} is truncated ({size} bytes, header says "
+                              f"{offset + int(np.prod(shape))}); run `urbandrive data check "
+                              f"{path.parent.parent} --repair`")
+    return Shard(path, offset, shape[0], tuple(shape[1:]))
+
+
+class EpisodeStore:
+    """A store folder (see the module docstring). ``meta`` is what ``store.json`` holds."""
+
+    def __init__(self, root: Path, meta: dict):
+        self.root = Path(root)
+        self.meta = meta
+        self.name = meta.get("name", self.root.name)
+
+    # ------------------------------------------------------------------------------ open / create
+    @classmethod
+    def open(cls, root: Path) -> EpisodeStore:
+        root = Path(root)
+        meta_file = root / "store.json"
+        if not meta_file.is_file():
+            if root.is_dir() and any(root.iterdir()):
+                raise UrbanDriveError(f"{root} holds other data (no store.json): it is not an urbandrive "
+                                      "episode store; choose another folder")
+            raise UrbanDriveError(f"{root} is not an episode store (no store.json); collect one with "
+                                  "`urbandrive collect --out DIR`")
+        try:
+            meta = json.loads(meta_file.read_text())
+        except json.JSONDecodeError as exc:
+            raise UrbanDriveError(f"{meta_file} is corrupt ({exc})") from exc
+        if meta.get("kind") != KIND:
+            raise UrbanDriveError(f"{root} holds {meta.get('kind')!r} data, not an episode store")
+        if meta.get("version") != VERSION:
+            raise UrbanDriveError(f"{root} is store format {meta.get('version')}; this urbandrive reads {VERSION}")
+        return cls(root, meta)
+
+    @classmethod
+    def create(cls, root: Path, meta: dict, *, resume: bool = False) -> EpisodeStore:
+        """A new store at ``root``, or (``resume``) the existing one if its ``meta`` matches."""
+        root = Path(root)
+        meta = {"kind": KIND, "version": VERSION, "name": root.name, **meta}
+        if (root / "store.json").exists():
+            store = cls.open(root)
+            if not resume:
+                raise UrbanDriveError(f"{root} already holds a store; pass --resume to continue its "
+                                      "collection, or choose another --out")
+            if store.meta != meta:
+                diff = sorted(k for k in set(meta) | set(store.meta) if meta.get(k) != store.meta.get(k))
+                raise UrbanDriveError(f"{root} was collected with other settings ({', '.join(diff)} differ); "
+                                      "resume with the same settings or choose another --out")
+            store.remove_debris()
+            return store
+        if root.is_dir() and any(root.iterdir()):
+            raise UrbanDriveError(f"{root} holds other data (no store.json); choose an empty or new folder")
+        (root / "shards").mkdir(parents=True, exist_ok=True)
+        (root / "index").mkdir(exist_ok=True)
+        atomic_write(root / "store.json", lambda p: p.write_text(json.dumps(meta, indent=2)))
+        return cls(root, meta)
+
+    # ----------------------------------------------------------------------------------- writing
+    def shard_path(self, episode: str) -> Path:
+        return self.root / "shards" / f"{episode}.npy"
+
+    def index_path(self, episode: str) -> Path:
+        return self.root / "index" / f"{episode}.parquet"
+
+    def dropped_path(self, episode: str) -> Path:
+        return self.root / "index" / f"{episode}.dropped.json"
+
+    def write_episode(self, episode: str, images: np.ndarray, frames: pd.DataFrame) -> None:
+        """Add one episode: shard first, then its index file (which makes it part of the store)."""
+        if images.dtype != np.uint8 or images.ndim != 4 or len(images) != len(frames) or not len(frames):
+            raise UrbanDriveError(f"episode {episode}: {len(frames)} frames and images of shape {images.shape}")
+        shard = atomic_write(self.shard_path(episode), lambda p: np.save(p, images))
+        frames = frames.assign(dataset=self.name, episode=episode, frame=np.arange(len(frames)),
+                               shard_sha256=sha256(shard))
+        table = frames[list(FRAME_COLUMNS)]
+        atomic_write(self.index_path(episode), lambda p: table.to_parquet(p, index=False))
+
+    def write_dropped(self, episode: str, outcome: dict) -> None:
+        atomic_write(self.dropped_path(episode), lambda p: p.write_text(json.dumps(outcome)))
+
+    def remove_episode(self, episode: str) -> None:
+        for path in (self.index_path(episode), self.dropped_path(episode), self.shard_path(episode)):
+            path.unlink(missing_ok=True)
+        self._index = None
+
+    def remove_debris(self) -> None:
+        """Temp files and shards without an index file (an interrupted write)."""
+        kept = set(self.episodes())
+        for path in list((self.root / "shards").iterdir()) + list((self.root / "index").iterdir()):
+            if ".tmp" in path.name or (path.parent.name == "shards" and path.stem not in kept):
+                path.unlink()
+
+    # ----------------------------------------------------------------------------------- reading
+    def episodes(self) -> list[str]:
+        """Kept episodes, sorted."""
+        return sorted(p.name[:-len(".parquet")] for p in (self.root / "index").glob("*.parquet")
+                      if ".tmp" not in p.name)
+
+    def dropped(self) -> dict[str, dict]:
+        return {p.name[:-len(".dropped.json")]: json.loads(p.read_text())
+                for p in sorted((self.root / "index").glob("*.dropped.json")) if ".tmp" not in p.name}
+
+    def index(self) -> pd.DataFrame:
+        """The frame index of every kept episode (one row per frame, FRAME_COLUMNS), cached."""
+        if getattr(self, "_index", None) is None:
+            parts = []
+            for ep in self.episodes():
+                try:
+                    parts.append(pd.read_parquet(self.index_path(ep)))
+                except Exception as exc:  # pyarrow raises several types for a damaged file
+                    raise UrbanDriveError(f"index file {self.index_path(ep)} is corrupt ({exc}); run "
+                                          f"`urbandrive data check {self.root} --repair`") from exc
+            self._index = (pd.concat(parts, ignore_index=True) if parts
+                           else pd.DataFrame({c: [] for c in FRAME_COLUMNS}))
+        return self._index
+
+    def frames(self) -> int:
+        return len(self.index())

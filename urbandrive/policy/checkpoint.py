@@ -1,0 +1,54 @@
+"""Saving and loading policies: the state dict with every config that made it, so nothing is guessed.
+
+A training run folder ``RUN`` holds ``policy.pt`` (the best validation checkpoint), ``last.pt`` (for
+resuming), ``metrics.csv`` and TensorBoard events. ``load_policy`` accepts a run folder or a ``.pt``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import torch
+
+from urbandrive.errors import UrbanDriveError
+from urbandrive.files import atomic_write
+from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig
+
+FORMAT = "urbandrive-policy"
+POLICY_FILE = "policy.pt"
+
+
+def save_policy(path: Path, model: CILRS, *, env: dict, train: dict, extra: dict | None = None) -> Path:
+    payload = {"format": FORMAT, "version": 1, "policy": dataclasses.asdict(model.config), "env": env,
+               "train": train, "normalisation": {"pixels": "x / 255", "speed_norm": SPEED_NORM},
+               "state_dict": model.state_dict(), **(extra or {})}
+    return atomic_write(Path(path), lambda p: torch.save(payload, p))
+
+
+def read_checkpoint(path: Path) -> dict:
+    path = Path(path)
+    if path.is_dir():
+        path = path / POLICY_FILE
+    if not path.is_file():
+        raise UrbanDriveError(f"no policy at {path}; train one with `urbandrive train --out RUN`")
+    try:
+        payload = torch.load(path, map_location="cpu", weights_only=False)
+    except Exception as exc:  # torch raises several types for a damaged file
+        raise UrbanDriveError(f"{path} is not a readable policy checkpoint ({exc})") from exc
+    if not isinstance(payload, dict) or payload.get("format") != FORMAT:
+        raise UrbanDriveError(f"{path} is not an urbandrive policy checkpoint")
+    for key in ("policy", "env", "state_dict"):
+        if key not in payload:
+            raise UrbanDriveError(f"{path} lacks its {key!r} config; it cannot be loaded without guessing")
+    payload["path"] = str(path)
+    return payload
+
+
+def load_policy(path: Path, device: str | torch.device = "cpu") -> tuple[CILRS, dict]:
+    """The model (eval mode) and the checkpoint's payload (configs) of ``path``."""
+    payload = read_checkpoint(path)
+    config = PolicyConfig(**{**payload["policy"], "pretrained": ""})  # the weights are in the state dict
+    model = CILRS(config)
+    model.load_state_dict(payload["state_dict"])
+    return model.to(device).eval(), payload

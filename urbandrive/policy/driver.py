@@ -1,0 +1,137 @@
+"""Learned drivers: a policy (or an ensemble of policies) at the wheel, and mixtures with the expert.
+
+``PolicyFactory`` is the picklable recipe workers build drivers from. ``members`` are the learners of
+a stochastic mixture, each an ensemble of checkpoints whose controls are averaged (the (E) variants);
+``weights`` their shares and ``expert_weight`` the expert's share (DAgger's beta, SMILe's mixture).
+One member is drawn per episode or per step. With ``label`` the expert labels every frame (on-policy
+data); the learner's prediction is recorded on every frame, also when the expert executed.
+
+Drive-time rules of CILRS's agent: brake < 0.05 -> 0; if throttle > brake, brake = 0.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from urbandrive.errors import UrbanDriveError
+from urbandrive.policy.checkpoint import load_policy
+from urbandrive.policy.model import CILRS
+from urbandrive.rollouts.drivers import Decision, ExpertDriver, ExpertFactory
+
+PER = ("episode", "step")
+
+
+def drive_rules(controls: np.ndarray) -> np.ndarray:
+    """Clip to the action box and apply CILRS's brake rules (rows of [steer, throttle, brake])."""
+    c = np.clip(np.asarray(controls, dtype=np.float64), [-1.0, 0.0, 0.0], [1.0, 1.0, 1.0])
+    brake = c[..., 2]
+    brake[brake < 0.05] = 0.0
+    brake[c[..., 1] > brake] = 0.0
+    return c
+
+
+class Ensemble:
+    """Averages the controls of several policies (one policy = that policy)."""
+
+    def __init__(self, models: list[CILRS], device: torch.device):
+        if not models:
+            raise UrbanDriveError("an ensemble needs at least one policy")
+        sizes = {m.config.image_size for m in models}
+        if len(sizes) > 1:
+            raise UrbanDriveError(f"ensemble members expect different image sizes {sorted(sizes)}")
+        self.models, self.device = models, device
+        self.image_size = sizes.pop()
+
+    @torch.no_grad()
+    def predict(self, images: np.ndarray, speeds: np.ndarray, commands: np.ndarray) -> np.ndarray:
+        """Raw (unclipped) mean controls (B, 3) for uint8 images (B, H, W, 3), speeds [m/s], commands."""
+        img = torch.from_numpy(np.ascontiguousarray(images)).to(self.device)
+        spd = torch.as_tensor(speeds, dtype=torch.float32, device=self.device)
+        cmd = torch.as_tensor(commands, dtype=torch.long, device=self.device)
+        outs = [m(img, spd, cmd)["controls"] for m in self.models]
+        return torch.stack(outs).mean(0).float().cpu().numpy()
+
+
+def load_ensemble(runs: tuple[str, ...], device: str | torch.device = "cpu") -> Ensemble:
+    return Ensemble([load_policy(Path(r), device)[0] for r in runs], torch.device(device))
+
+
+class PolicyDriver:
+    """See the module docstring."""
+
+    def __init__(self, members: list[Ensemble], weights: list[float], expert_weight: float = 0.0,
+                 per: str = "episode", label: bool = False, name: str = "policy"):
+        self.members, self.name, self.per, self.label = members, name, per, label
+        probs = np.array([expert_weight, *weights], dtype=np.float64)
+        self.probs = probs / probs.sum()
+        self.expert = ExpertDriver() if (label or expert_weight > 0) else None
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+        self.pick = self._draw()
+
+    def _draw(self) -> int:
+        return int(self.rng.choice(len(self.probs), p=self.probs))  # 0 = the expert
+
+    def act(self, obs: dict, view) -> Decision:
+        pick = self._draw() if self.per == "step" else self.pick
+        member = self.members[pick - 1] if pick > 0 else self.members[-1]
+        raw = member.predict(obs["image"][None], obs["speed"][:1], np.array([obs["command"]]))[0]
+        learner = drive_rules(raw)
+        expert = self.expert.label(view) if self.expert is not None else None
+        if pick == 0:
+            return Decision(expert, expert=expert, learner=learner, by_expert=True)
+        return Decision(learner, expert=expert, learner=learner, by_expert=False)
+
+
+@dataclass(frozen=True)
+class PolicyFactory:
+    """Picklable recipe of a PolicyDriver (checkpoints are loaded in the process that drives)."""
+
+    members: tuple  # of tuples of checkpoint paths (each an ensemble)
+    weights: tuple = ()  # per member; () = equal
+    expert_weight: float = 0.0
+    per: str = "episode"
+    label: bool = False
+    device: str = "cpu"
+
+    def __post_init__(self):
+        if not self.members or not all(self.members):
+            raise UrbanDriveError("a policy driver needs at least one checkpoint")
+        if self.per not in PER:
+            raise UrbanDriveError(f"mixture per {self.per!r}; choose from {', '.join(PER)}")
+        if self.weights and len(self.weights) != len(self.members):
+            raise UrbanDriveError("give one mixture weight per member")
+        if self.expert_weight < 0 or any(w < 0 for w in self.weights) or (
+                self.expert_weight + sum(self.weights or [1.0]) <= 0):
+            raise UrbanDriveError("mixture weights must be >= 0 and not all zero")
+
+    @property
+    def spec(self) -> str:
+        return "policy:" + ",".join("+".join(m) for m in self.members)
+
+    def __call__(self) -> PolicyDriver:
+        members = [load_ensemble(m, self.device) for m in self.members]
+        weights = list(self.weights) or [1.0] * len(members)
+        return PolicyDriver(members, weights, self.expert_weight, self.per, self.label,
+                            name="mixture" if self.expert_weight or len(members) > 1 else "policy")
+
+
+def driver_factory(spec: str):
+    """Any driver by spec: the expert kinds, or ``policy:RUN`` (``policy:RUN1+RUN2`` averages an ensemble)."""
+    name, _, arg = spec.partition(":")
+    if name == "policy":
+        if not arg:
+            raise UrbanDriveError("policy needs a run folder or checkpoint: policy:RUN (policy:RUN1+RUN2 for an ensemble)")
+        runs = tuple(arg.split("+"))
+        for r in runs:
+            load_policy(Path(r))  # fail here, with the path, rather than in a worker
+        return PolicyFactory((runs,))
+    try:
+        return ExpertFactory.parse(spec)
+    except UrbanDriveError as exc:
+        raise UrbanDriveError(f"{exc}; or policy:RUN for a trained policy") from None

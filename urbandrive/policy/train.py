@@ -1,0 +1,217 @@
+"""Training the conditional policy on a frame table (CILRS loss and optimiser; numbers in FACTS.md).
+
+L1 on the commanded branch, per-control weights steer 0.5 / throttle 0.45 / brake 0.05, branch loss
+weight 0.95 and speed loss 0.05, optional per-frame weights; Adam (lr 2e-4) with the learning rate
+x0.1 when validation stalls; validation frames are whole episodes; early stopping. Every epoch writes
+``last.pt`` (model, optimiser, scheduler, counters), so an interrupted run resumes at the epoch it
+was in and, epochs being seeded by (seed, epoch), ends where the uninterrupted run would.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+import time
+import zlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import torch
+from torch.utils.data import DataLoader, RandomSampler, Subset
+from tqdm import tqdm
+
+from urbandrive.data.frames import FrameDataset
+from urbandrive.errors import UrbanDriveError
+from urbandrive.files import atomic_write
+from urbandrive.policy.checkpoint import POLICY_FILE, load_policy, save_policy
+from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig
+
+LAST_FILE = "last.pt"
+CAMERA_KEYS = ("image_size", "view_ahead", "view_behind")  # the env settings a policy depends on
+METRICS = ("epoch", "step", "lr", "train_loss", "val_loss", "val_control_l1", "samples_per_s")
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    epochs: int = 10
+    steps: int = 0  # > 0: stop after this many optimiser steps (overrides epochs)
+    batch_size: int = 120
+    lr: float = 2e-4
+    control_weights: tuple = (0.5, 0.45, 0.05)  # steer, throttle, brake
+    branch_weight: float = 0.95
+    speed_weight: float = 0.05
+    val_share: float = 0.1  # share of episodes held out
+    plateau_patience: int = 1  # [epochs] without improvement before lr x plateau_factor
+    plateau_factor: float = 0.1
+    early_stop: int = 3  # [epochs] without improvement before stopping
+    seed: int = 0
+    loader_workers: int = -1  # -1: 0 on CPU (reads are cheap), 4 on CUDA
+    device: str = "auto"  # auto / cpu / cuda
+
+
+def pick_device(name: str) -> torch.device:
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    if name.startswith("cuda") and not torch.cuda.is_available():
+        raise UrbanDriveError("--device cuda: no CUDA device here; use --device auto or cpu")
+    if name not in ("cpu",) and not name.startswith("cuda"):
+        raise UrbanDriveError(f"unknown device {name!r}; use auto, cpu or cuda")
+    return torch.device(name)
+
+
+def split_episodes(table: pd.DataFrame, share: float, seed: int) -> np.ndarray:
+    """Boolean mask of validation rows: whole episodes, chosen by a seeded hash of (store, episode)."""
+    if share <= 0:
+        return np.zeros(len(table), bool)
+    keys = (table["root"].astype(str) + "/" + table["episode"].astype(str)).to_numpy()
+    uniq, inverse = np.unique(keys, return_inverse=True)
+    score = np.array([zlib.crc32(f"{seed}:{k}".encode()) / 2**32 for k in uniq])
+    val = score < share
+    if val.all() or (not val.any() and len(uniq) > 1):
+        val = np.zeros(len(uniq), bool)
+        val[np.argmin(score)] = True  # at least one episode each way
+    if len(uniq) == 1:
+        val[:] = False
+    return val[inverse]
+
+
+def loss_fn(out: dict, batch: dict, cfg: TrainConfig, device) -> tuple[torch.Tensor, torch.Tensor]:
+    """(weighted loss, per-frame control L1) of a batch."""
+    w = torch.tensor(cfg.control_weights, device=device)
+    control = (out["controls"] - batch["target"]).abs()  # (B, 3), the commanded branch only
+    speed = (out["speed"] - batch["speed"]).abs() / SPEED_NORM  # in CILRS's normalised units
+    per_frame = (control * w).sum(1) * cfg.branch_weight + cfg.speed_weight * speed
+    weight = batch["weight"]
+    return (per_frame * weight).sum() / weight.sum(), control.mean(1)
+
+
+def _to(batch: dict, device) -> dict:
+    return {k: v.to(device, non_blocking=True) for k, v in batch.items()}
+
+
+def _evaluate(model, loader, cfg, device) -> tuple[float, float]:
+    model.eval()
+    total = l1 = n = 0.0
+    with torch.no_grad():
+        for batch in loader:
+            batch = _to(batch, device)
+            out = model(batch["image"], batch["speed"], batch["command"])
+            loss, control = loss_fn(out, batch, cfg, device)
+            total += float(loss) * len(control)
+            l1 += float(control.sum())
+            n += len(control)
+    model.train()
+    return total / max(n, 1), l1 / max(n, 1)
+
+
+def _write_csv(path: Path, rows: list[dict]) -> None:
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=METRICS)
+        w.writeheader()
+        w.writerows(rows)
+
+
+def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig(),
+          policy: PolicyConfig | None = None, env: dict, init: Path | None = None, resume: bool = False,
+          progress: bool = True) -> dict:
+    """Train on ``table`` (a frame table); writes the run folder ``out``; returns the final metrics."""
+    out = Path(out)
+    device = pick_device(config.device)
+    policy = policy or PolicyConfig(image_size=int(env["image_size"]))
+    if policy.image_size != int(env["image_size"]):
+        raise UrbanDriveError(f"the data has {env['image_size']} px images but the policy expects {policy.image_size}")
+    if (out / LAST_FILE).exists() and not resume:
+        raise UrbanDriveError(f"{out} holds a training run; pass --resume to continue it or choose another --out")
+    out.mkdir(parents=True, exist_ok=True)
+    dataset = FrameDataset(table)
+    val_mask = split_episodes(table, config.val_share, config.seed)
+    train_idx, val_idx = np.flatnonzero(~val_mask), np.flatnonzero(val_mask)
+    workers = config.loader_workers if config.loader_workers >= 0 else (4 if device.type == "cuda" else 0)
+    val_loader = DataLoader(Subset(dataset, val_idx), batch_size=256, num_workers=workers)
+
+    torch.manual_seed(config.seed)
+    model = CILRS(policy)
+    if init is not None:
+        prev, _ = load_policy(init)
+        if prev.config.backbone != policy.backbone or prev.config.image_size != policy.image_size:
+            raise UrbanDriveError(f"--init {init} is a {prev.config.backbone} for {prev.config.image_size} px; "
+                                  f"this run trains a {policy.backbone} for {policy.image_size} px")
+        model.load_state_dict(prev.state_dict())
+    model.to(device)
+    optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)
+    scheduler = torch.optim.lr_scheduler.ReduceLROnPlateau(optimiser, factor=config.plateau_factor,
+                                                           patience=config.plateau_patience)
+    amp = device.type == "cuda"
+    scaler = torch.amp.GradScaler("cuda", enabled=amp)
+    state = {"epoch": 0, "step": 0, "best": float("inf"), "bad_epochs": 0, "done": False, "history": []}
+    if resume and (out / LAST_FILE).exists():
+        last = torch.load(out / LAST_FILE, map_location=device, weights_only=False)
+        model.load_state_dict(last["model"])
+        optimiser.load_state_dict(last["optimiser"])
+        scheduler.load_state_dict(last["scheduler"])
+        state = last["state"]
+    meta = {"env": env, "train": {**dataclasses.asdict(config), "frames": len(table), "train_frames": len(train_idx),
+                                  "val_frames": len(val_idx), "init": str(init) if init else None}}
+    atomic_write(out / "train.json", lambda p: p.write_text(json.dumps({**meta, "policy": dataclasses.asdict(policy)},
+                                                                       indent=2)))
+    from torch.utils.tensorboard import SummaryWriter
+
+    writer = SummaryWriter(str(out / "tb"))
+    metrics_file = out / "metrics.csv"
+    max_epochs = config.epochs if config.steps <= 0 else 10**9
+    bar = tqdm(total=config.steps if config.steps > 0 else config.epochs * -(-len(train_idx) // config.batch_size),
+               initial=state["step"], unit="step", desc=f"train {out.name}", disable=not progress)
+    while not state["done"] and state["epoch"] < max_epochs:
+        epoch = state["epoch"]
+        torch.manual_seed(config.seed * 100003 + epoch)  # dropout and shuffling of this epoch
+        sampler = RandomSampler(Subset(dataset, train_idx), generator=torch.Generator().manual_seed(config.seed + epoch))
+        loader = DataLoader(Subset(dataset, train_idx), batch_size=config.batch_size, sampler=sampler,
+                            num_workers=workers, pin_memory=amp, drop_last=len(train_idx) > config.batch_size)
+        model.train()
+        t0, seen, running = time.perf_counter(), 0, 0.0
+        for batch in loader:
+            batch = _to(batch, device)
+            with torch.autocast(device.type, dtype=torch.float16, enabled=amp):
+                result = model(batch["image"], batch["speed"], batch["command"])
+                loss, _ = loss_fn(result, batch, config, device)
+            optimiser.zero_grad(set_to_none=True)
+            scaler.scale(loss).backward()
+            scaler.step(optimiser)
+            scaler.update()
+            state["step"] += 1
+            seen += len(batch["command"])
+            running += loss.item() * len(batch["command"])
+            bar.update(1)
+            if 0 < config.steps <= state["step"]:
+                state["done"] = True
+                break
+        rate = seen / (time.perf_counter() - t0)
+        val_loss, val_l1 = _evaluate(model, val_loader, config, device) if len(val_idx) else (running / max(seen, 1), float("nan"))
+        scheduler.step(val_loss)
+        state["epoch"] = epoch + 1
+        row = {"epoch": epoch + 1, "step": state["step"], "lr": optimiser.param_groups[0]["lr"],
+               "train_loss": running / max(seen, 1), "val_loss": val_loss, "val_control_l1": val_l1,
+               "samples_per_s": rate}
+        if val_loss < state["best"]:
+            state["best"], state["bad_epochs"] = val_loss, 0
+            save_policy(out / POLICY_FILE, model, env=env, train=meta["train"], extra={"epoch": epoch + 1})
+        else:
+            state["bad_epochs"] += 1
+            if state["bad_epochs"] >= config.early_stop:
+                state["done"] = True
+        for k in METRICS[2:]:
+            writer.add_scalar(k, row[k], state["step"])
+        state["history"].append(row)
+        atomic_write(metrics_file, lambda p: _write_csv(p, state["history"]))
+        atomic_write(out / LAST_FILE, lambda p: torch.save(
+            {"model": model.state_dict(), "optimiser": optimiser.state_dict(),
+             "scheduler": scheduler.state_dict(), "state": state}, p))
+        bar.set_postfix(loss=f"{row['train_loss']:.3f}", val=f"{val_loss:.3f}")
+    bar.close()
+    writer.close()
+    return {"out": str(out), **{k: v for k, v in state.items() if k != "history"}, "frames": len(table),
+            "last": state["history"][-1] if state["history"] else None}
+

@@ -1,0 +1,161 @@
+"""Rollout workers: one process per simulation (libsumo runs one per process).
+
+The interface the algorithms use is ``WorkerPool.map_unordered(fn, jobs)``: call the picklable ``fn`` on
+every job in a worker process and yield ``(job, result)`` as they finish; ``close()`` ends the
+workers. ``LocalPool`` implements it with ``concurrent.futures.ProcessPoolExecutor`` (spawned processes:
+a forked child would inherit the parent's simulation). A job that raises anything but UrbanDriveError
+(a SUMO failure, say) is logged and retried on a fresh simulation; a worker that dies is replaced (the
+executor is rebuilt) and its jobs retried. A distributed backend implements the same two methods.
+
+Inside a worker, ``worker_env`` and ``worker_driver`` keep one env and one driver per factory alive
+between jobs, so a worker pays for SUMO start-up and model loading once.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any, Callable, Iterable, Iterator, Protocol
+
+from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
+from urbandrive.errors import UrbanDriveError
+from urbandrive.rollouts.drivers import Driver, DriverFactory
+
+Log = Callable[[str], None]
+
+
+class WorkerPool(Protocol):
+    workers: int
+
+    def map_unordered(self, fn: Callable[[Any], Any], jobs: Iterable[Any]) -> Iterator[tuple[Any, Any]]:
+        """``(job, fn(job))`` for every job, in the order they finish."""
+
+    def close(self) -> None:
+        """Stop the workers."""
+
+
+# ------------------------------------------------------------------------------ inside a worker
+_env: UrbanDriveEnv | None = None
+_drivers: dict[DriverFactory, Driver] = {}
+
+
+def worker_env(config: EnvConfig) -> UrbanDriveEnv:
+    """This process's env for ``config`` (made on first use, replaced when the config changes)."""
+    global _env
+    if _env is None or _env.config != config:
+        reset_worker()
+        _env = UrbanDriveEnv(config)
+    return _env
+
+
+def worker_driver(factory: DriverFactory) -> Driver:
+    """This process's driver made by ``factory`` (made once per factory)."""
+    if factory not in _drivers:
+        _drivers[factory] = factory()
+    return _drivers[factory]
+
+
+def reset_worker() -> None:
+    """Drop the env (its simulation is closed) so that the next job starts a fresh one."""
+    global _env
+    if _env is not None:
+        _env.close()
+        _env = None
+
+
+def _init_worker() -> None:
+    # each worker is one of `workers` processes sharing the machine's cores: one thread each
+    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ[var] = "1"
+
+
+def _guarded(fn: Callable[[Any], Any], job: Any) -> Any:
+    try:
+        return fn(job)
+    except UrbanDriveError:
+        raise
+    except BaseException:
+        reset_worker()  # the simulation may be broken: the retry starts a new one
+        raise
+
+
+# ------------------------------------------------------------------------------------ the pool
+class LocalPool:
+    """``workers`` processes on this machine, one job in flight each (the next job is drawn from the
+    iterator only when a worker is free, so the caller can decide late whether more are needed)."""
+
+    def __init__(self, workers: int, *, retries: int = 2, log: Log | None = None):
+        if workers < 1:
+            raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
+        self.workers = workers
+        self.retries = retries
+        self.log = log or (lambda msg: None)
+        self._executor: ProcessPoolExecutor | None = None
+
+    def _pool(self) -> ProcessPoolExecutor:
+        if self._executor is None:
+            self._executor = ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"),
+                                                 initializer=_init_worker)
+        return self._executor
+
+    def map_unordered(self, fn, jobs):
+        jobs = iter(jobs)
+        flight: dict[Future, tuple[Any, int]] = {}  # future -> (job, attempt)
+        exhausted = False
+        try:
+            while True:
+                while not exhausted and len(flight) < self.workers:
+                    job = next(jobs, None)
+                    if job is None:
+                        exhausted = True
+                        break
+                    flight[self._pool().submit(_guarded, fn, job)] = (job, 0)
+                if not flight:
+                    return
+                done, _ = wait(flight, return_when=FIRST_COMPLETED)
+                broken = False
+                for fut in done:
+                    job, attempt = flight.pop(fut)
+                    try:
+                        result = fut.result()
+                    except UrbanDriveError:
+                        raise
+                    except BrokenProcessPool:
+                        broken = True
+                        self._retry(flight, fn, job, attempt, "a worker process died", defer=True)
+                        continue
+                    except Exception as exc:  # a SUMO or driver failure inside the worker
+                        self._retry(flight, fn, job, attempt, f"{type(exc).__name__}: {exc}")
+                        continue
+                    yield job, result
+                if broken:
+                    self._restart(flight, fn)
+        finally:
+            for fut in flight:
+                fut.cancel()
+
+    def _retry(self, flight, fn, job, attempt: int, why: str, defer: bool = False) -> None:
+        if attempt >= self.retries:
+            raise UrbanDriveError(f"job {job} failed {attempt + 1} times; last error: {why}")
+        self.log(f"job {job} failed ({why}); retrying (attempt {attempt + 2})")
+        if defer:  # resubmitted by _restart once the broken executor is replaced
+            flight[Future()] = (job, attempt + 1)
+        else:
+            flight[self._pool().submit(_guarded, fn, job)] = (job, attempt + 1)
+
+    def _restart(self, flight, fn) -> None:
+        """Replace a broken executor and resubmit everything that was in flight on it."""
+        self.log("a worker died; restarting the workers")
+        self._executor.shutdown(wait=False, cancel_futures=True)
+        self._executor = None
+        pending = list(flight.values())
+        flight.clear()
+        for job, attempt in pending:
+            flight[self._pool().submit(_guarded, fn, job)] = (job, attempt)
+
+    def close(self) -> None:
+        if self._executor is not None:
+            self._executor.shutdown(wait=True, cancel_futures=True)
+            self._executor = None
