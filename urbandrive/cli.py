@@ -127,6 +127,50 @@ def _train(args) -> dict:
                  init=Path(args.init) if args.init else None, resume=args.resume, progress=not args.no_progress)
 
 
+def _study_list() -> dict:
+    from urbandrive.algorithms.preset import load_preset, preset_names
+    from urbandrive.algorithms.variants import BASES
+    from urbandrive.algorithms.criteria import CRITERIA
+
+    presets = {n: load_preset(n) for n in preset_names()}
+    print("presets:")
+    for name, p in presets.items():
+        print(f"  {name:8} {', '.join(p.variants)} | {p.iterations} iterations, {p.seeds} seed(s) - {p.description}")
+    print("variants (add + for triangular-perturbed expert data, (e) for the ensemble of all iterations):")
+    for base, (kind, text) in BASES.items():
+        print(f"  {base:8} {text}")
+    print(f"criteria of da-cs / da-rb (as da-rb+/NAME): {', '.join(CRITERIA)} (default ae_b)")
+    return {"presets": list(presets), "variants": list(BASES), "criteria": list(CRITERIA)}
+
+
+def _study(args, variants=None) -> dict:
+    from urbandrive.algorithms.preset import load_preset
+    from urbandrive.algorithms.study import Study
+    from urbandrive.reports.report import write_report
+
+    if getattr(args, "list", False):
+        return _study_list()
+    config = load_preset(args.preset, args.set)
+    root = Path(args.out or f"runs/study/{config.name}")
+    result = Study(config, root, resume=args.resume, progress=not args.no_progress).run(variants)
+    if variants is None:
+        result["report"] = str(write_report(root, args.report_dir))
+        print(f"report: {result['report']}")
+    return result
+
+
+def _iterate(args) -> dict:
+    return _study(args, variants=[args.variant])
+
+
+def _report(args) -> dict:
+    from urbandrive.reports.report import write_report
+
+    path = write_report(Path(args.study_dir), Path(args.out) if args.out else None)
+    print(f"report: {path}")
+    return {"report": str(path)}
+
+
 def _bench_collect(args) -> dict:
     from urbandrive.bench.collect_bench import bench_collect
 
@@ -226,6 +270,28 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--no-progress", action="store_true")
     t.add_argument("--json", action="store_true")
     t.set_defaults(run=_train)
+
+    for name, help_text in (("study", "run a data-aggregation study end to end and write its report"),
+                            ("iterate", "run one variant's iterations (and the shared stages it needs)")):
+        st = sub.add_parser(name, help=help_text)
+        st.add_argument("--preset", default="quick", help="preset name in scenarios/presets or a .toml path")
+        st.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a preset key")
+        st.add_argument("--out", default=None, help="study folder (default runs/study/PRESET)")
+        st.add_argument("--resume", action="store_true", help="continue the study in --out; finished stages are kept")
+        st.add_argument("--no-progress", action="store_true")
+        st.add_argument("--json", action="store_true")
+        if name == "study":
+            st.add_argument("--list", action="store_true", help="show presets, variants and criteria")
+            st.add_argument("--report-dir", default=None, help="where the report goes (default reports/PRESET)")
+            st.set_defaults(run=_study)
+        else:
+            st.add_argument("--variant", required=True, help="e.g. da-rb+, dagger, da-rb+/unc")
+            st.set_defaults(run=_iterate)
+    rp = sub.add_parser("report", help="write the report of a study folder")
+    rp.add_argument("study_dir", metavar="RUN", help="study folder")
+    rp.add_argument("--out", default=None, help="report folder (default reports/<preset name>)")
+    rp.add_argument("--json", action="store_true")
+    rp.set_defaults(run=_report)
 
     bench = sub.add_parser("bench", help="speed benchmarks (JSON figures)").add_subparsers(dest="what",
                                                                                           required=True)

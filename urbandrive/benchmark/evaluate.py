@@ -81,7 +81,8 @@ def drive_benchmark_episode(job: BenchmarkJob) -> dict:
 
 
 def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: str, out: Path,
-             resume: bool = False, image_size: int = 64, workers: int = 1, progress: bool = True) -> dict:
+             resume: bool = False, image_size: int = 64, workers: int = 1, timeout_cap: float = 0.0,
+             progress: bool = True) -> dict:
     """Drive every episode of ``specs`` (in ``workers`` processes; 1 = in this process); returns the
     summary (also written to ``out``)."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
@@ -100,7 +101,8 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
                 continue  # a line cut short by a crash: that episode is driven again
             done[(row["condition"], row["route"], row["repetition"])] = row  # the fields of _key
     rows = [done[_key(s)] for s in specs if _key(s) in done]
-    jobs = [BenchmarkJob(s, EnvConfig(town=s.town, density=density, image_size=image_size), factory)
+    jobs = [BenchmarkJob(s, EnvConfig(town=s.town, density=density, image_size=image_size,
+                                      timeout_cap=timeout_cap), factory)
             for s in specs if _key(s) not in done]
     if workers < 1:
         raise UrbanDriveError(f"--workers must be at least 1, got {workers}")

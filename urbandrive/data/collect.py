@@ -29,6 +29,9 @@ from urbandrive.rollouts.record import record_episode
 from urbandrive.sim.town import load_town
 
 
+GIVE_UP = 20  # episodes: when this many finished and none was kept, the collection stops with an error
+
+
 @dataclass(frozen=True)
 class CollectConfig:
     town: str = "town01"
@@ -40,6 +43,7 @@ class CollectConfig:
     image_size: int = 64  # [px]
     min_route: float = 250.0  # [m]
     max_route: float = 600.0  # [m]
+    timeout_cap: float = 0.0  # [s] > 0: cap episode length (smoke runs)
 
 
 def resolve_weathers(spec: str) -> tuple:
@@ -96,7 +100,7 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     for w in config.weathers:
         load_weather(w)
     env_config = EnvConfig(town=config.town, density=config.density, image_size=config.image_size,
-                           min_route=config.min_route, max_route=config.max_route)
+                           min_route=config.min_route, max_route=config.max_route, timeout_cap=config.timeout_cap)
     meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},
             "driver": driver_spec or repr(driver), "env": dataclasses.asdict(env_config)}
     store = EpisodeStore.create(out, meta, resume=resume)
@@ -146,6 +150,10 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
                 bar.update(min(result["kept"], max(config.frames - bar.n, 0)))
                 if prefix_end() is not None:
                     break
+                if len(finished) >= GIVE_UP and not any(finished.values()):
+                    failures = sorted({d.get("failure", "?") for d in store.dropped().values()})
+                    raise UrbanDriveError(f"the first {len(finished)} episodes all failed ({', '.join(failures)}) and "
+                                          "were dropped; the driver cannot drive this setting (or use --keep-failed)")
     finally:
         bar.close()
         if own_pool:

@@ -58,6 +58,7 @@ class EnvConfig:
     sense_radius: float = 40.0  # [m] vehicles / pedestrians within this reach the world view
     min_route: float = 250.0  # [m] random routes are at least this long ...
     max_route: float = 600.0  # [m] ... and at most this
+    timeout_cap: float = 0.0  # [s] > 0: end episodes after this long at most (smoke tests; 0 = NoCrash rule)
 
 
 class UrbanDriveEnv(gym.Env):
@@ -138,6 +139,8 @@ class UrbanDriveEnv(gym.Env):
         self.traffic.after_step(self.car.position)
         self.t = 0.0  # [s] since the ego started
         self.timeout = self.route.length / TIMEOUT_SPEED + TIMEOUT_EXTRA  # [s]
+        if self.config.timeout_cap > 0:
+            self.timeout = min(self.timeout, self.config.timeout_cap)
         self.s, self.lateral = self.route.project(self.car.position, s0)
         self.max_s = self.s
         self.distance = 0.0  # [m] driven

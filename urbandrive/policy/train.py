@@ -47,7 +47,8 @@ class TrainConfig:
     plateau_patience: int = 1  # [epochs] without improvement before lr x plateau_factor
     plateau_factor: float = 0.1
     early_stop: int = 3  # [epochs] without improvement before stopping
-    seed: int = 0
+    seed: int = 0  # initialisation, shuffling, dropout
+    split_seed: int = 0  # which episodes are held out (a study keeps it fixed, so D0's held-out stay held out)
     loader_workers: int = -1  # -1: 0 on CPU (reads are cheap), 4 on CUDA
     device: str = "auto"  # auto / cpu / cuda
 
@@ -127,7 +128,7 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         raise UrbanDriveError(f"{out} holds a training run; pass --resume to continue it or choose another --out")
     out.mkdir(parents=True, exist_ok=True)
     dataset = FrameDataset(table)
-    val_mask = split_episodes(table, config.val_share, config.seed)
+    val_mask = split_episodes(table, config.val_share, config.split_seed)
     train_idx, val_idx = np.flatnonzero(~val_mask), np.flatnonzero(val_mask)
     workers = config.loader_workers if config.loader_workers >= 0 else (4 if device.type == "cuda" else 0)
     val_loader = DataLoader(Subset(dataset, val_idx), batch_size=256, num_workers=workers)

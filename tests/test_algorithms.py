@@ -1,0 +1,118 @@
+"""Sampling criteria, the threshold rule, the replay buffer, DART's covariance, SMILe's mixture, presets."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from urbandrive.algorithms import buffer, criteria, dart, smile
+from urbandrive.algorithms.preset import load_preset
+from urbandrive.algorithms.variants import parse_variant
+from urbandrive.errors import UrbanDriveError
+
+
+def _frames(n=200, seed=0) -> pd.DataFrame:
+    rng = np.random.default_rng(seed)
+    expert = rng.uniform(0, 1, (n, 3))
+    learner = expert.copy()
+    df = pd.DataFrame({"command": rng.integers(0, 4, n), "episode": "e", "frame": np.arange(n)})
+    for i, c in enumerate(("steer", "throttle", "brake")):
+        df[f"expert_{c}"] = expert[:, i]
+        df[f"learner_{c}"] = learner[:, i]
+    return df
+
+
+def test_each_criterion_picks_the_frames_it_should():
+    df = _frames()
+    df.loc[10, "learner_brake"] += 0.9  # a brake mistake
+    df.loc[20, ["learner_steer", "learner_throttle"]] += 0.6  # steering and throttle mistakes, brake right
+    assert np.argmax(criteria.score(df, "ae_b")) == 10
+    assert np.argmax(criteria.score(df, "ae_all")) == 20  # 1.2 / 3 > 0.9 / 3
+    assert np.argmax(criteria.score(df, "rank")) == 20  # steer and throttle weigh more in the CILRS loss
+    it = criteria.score(df, "it")
+    assert np.array_equal(it > 0, df["command"].to_numpy() != 0)
+    unc = np.zeros(len(df))
+    unc[33] = 0.2
+    assert np.argmax(criteria.score(df, "unc", unc)) == 33
+    with pytest.raises(UrbanDriveError, match="unknown criterion"):
+        criteria.score(df, "vibes")
+    df.loc[3, "learner_brake"] = np.nan
+    with pytest.raises(UrbanDriveError, match="learner's prediction"):
+        criteria.score(df, "ae_b")
+
+
+@pytest.mark.parametrize("share", [0.13, 0.05, 0.3])
+def test_the_threshold_calibration_hits_the_target_share(share):
+    h = np.random.default_rng(1).gamma(1.0, 1.0, 10_000)
+    alpha = criteria.calibrate(h, share)
+    assert abs(criteria.critical(h, alpha).mean() - share) < 0.005
+    # held fixed: a later iteration with smaller errors keeps a smaller share (Eq. 3 is relative to max)
+    later = np.concatenate([h[:9000] * 0.3, h[9000:]])
+    assert criteria.critical(later, alpha).mean() < share
+
+
+def test_the_replay_buffer_keeps_its_size_evicts_only_expert_frames_and_keeps_critical_ones():
+    d0 = pd.DataFrame({"root": "d0", "episode": "x", "frame": np.arange(1000)}).assign(source=buffer.EXPERT_SOURCE)
+    table = d0
+    rng = np.random.default_rng(0)
+    added = []
+    for i in range(1, 4):
+        new = pd.DataFrame({"root": f"r{i}", "episode": "y", "frame": np.arange(150)})
+        table = buffer.replay_buffer(table, new, f"iter{i}", 1000, rng)
+        added.append(new)
+        assert len(table) == 1000
+        assert (table["source"] == f"iter{i}").sum() == 150  # every critical frame is in
+        assert (table["source"] == buffer.EXPERT_SOURCE).sum() == 1000 - 150 * i
+    assert len(set(table.loc[table["source"] == buffer.EXPERT_SOURCE, "frame"])) == 550  # no duplicates
+
+    def run(seed):
+        t, r = d0, np.random.default_rng(seed)
+        for i, new in enumerate(added, 1):
+            t = buffer.replay_buffer(t, new, f"iter{i}", 1000, r)
+        return t
+    assert run(0).equals(table) and not run(1).equals(table)  # seeded
+    assert len(buffer.aggregate(d0, added[0], "iter1")) == 1150
+
+
+def test_dart_covariance_from_known_errors():
+    rng = np.random.default_rng(0)
+    true = np.array([[0.02, 0.005, 0.0], [0.005, 0.01, 0.0], [0.0, 0.0, 0.004]])
+    deltas = [rng.multivariate_normal(np.zeros(3), true, 4000) for _ in range(5)]
+    assert np.allclose(dart.fit_covariance(deltas), true, atol=1.5e-3)
+    single = [np.array([[1.0, 0.0, 2.0], [1.0, 0.0, 0.0]])]
+    assert np.allclose(dart.fit_covariance(single), [[1, 0, 1], [0, 0, 0], [1, 0, 2]])
+    assert np.isclose(np.trace(dart.fit_covariance(deltas, scale_to=0.1)), 0.1)
+
+
+def test_smile_mixture_weights_and_final_renormalisation():
+    expert, learners = smile.mixture_weights(3, 0.3)
+    assert np.isclose(expert, 0.7 ** 3)
+    assert np.allclose(learners, [0.3 * 0.7 ** 2, 0.3 * 0.7, 0.3])
+    assert np.isclose(expert + learners.sum(), 1.0)
+    final = smile.final_weights(3, 0.3)
+    assert np.isclose(final.sum(), 1.0) and np.allclose(final / final[-1], learners / learners[-1])
+    with pytest.raises(UrbanDriveError):
+        smile.mixture_weights(2, 0.0)
+
+
+def test_variant_names_and_presets_are_validated(tmp_path):
+    v = parse_variant("DA-RB+(E)")
+    assert (v.name, v.kind, v.plus, v.buffer, v.ensemble, v.trained) == ("da-rb+(e)", "critical", True, True, True, "da-rb+")
+    assert parse_variant("da-cs/unc").criterion == "unc" and not parse_variant("dagger").plus
+    for bad in ("dagger/unc", "cilrs(e)", "da-rb+/vibes", "bc"):
+        with pytest.raises(UrbanDriveError):
+            parse_variant(bad)
+    quick = load_preset("quick")
+    assert {"cilrs+", "dagger+", "da-rb+", "da-rb+(e)"} <= set(quick.variants) and quick.iterations == 3
+    assert len(load_preset("paper").criteria()) == 5
+    with pytest.raises(UrbanDriveError, match="with a key from name, description, variants"):
+        load_preset("smoke", ["iterationz=2"])
+    (tmp_path / "mine.toml").write_text('variants = ["cilrs+"]\nitterations = 2\n')
+    with pytest.raises(UrbanDriveError, match="unknown key.*itterations.*valid keys are"):
+        load_preset(str(tmp_path / "mine.toml"))
+    with pytest.raises(UrbanDriveError, match="unknown variant 'magic'"):
+        load_preset("smoke", ["variants=cilrs+,magic"])
+    with pytest.raises(UrbanDriveError, match="unknown preset 'fast'"):
+        load_preset("fast")
+    assert load_preset("smoke", ["iterations=1", "routes=2"]).routes == 2

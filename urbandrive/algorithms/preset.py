@@ -1,0 +1,114 @@
+"""Study presets: typed configs from ``scenarios/presets/<name>.toml`` with CLI overrides (``--set k=v``)."""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+from urbandrive.algorithms.criteria import CRITERIA
+from urbandrive.algorithms.variants import parse_variant
+from urbandrive.benchmark.protocol import CONDITIONS, ROUTES_PER_TOWN
+from urbandrive.config import from_dict
+from urbandrive.errors import UrbanDriveError
+from urbandrive.paths import SCENARIOS
+
+PRESETS = SCENARIOS / "presets"
+
+
+@dataclass(frozen=True)
+class StudyConfig:
+    name: str
+    description: str = ""
+    variants: tuple = ("cilrs+", "dagger+", "da-rb+", "da-rb+(e)")
+    iterations: int = 3
+    seeds: int = 1  # training seeds (each its own chain of iterations; D0 is shared)
+    seed: int = 0  # master seed of data collection and evaluation
+    # data
+    expert_frames: int = 10_000  # |D0| (10 frames per second of driving) and the buffer size
+    onpolicy_frames: int = 15_000  # frames driven per iteration (the paper: 15 h against 10 h of D0)
+    town: str = "town01"  # where data is collected (the training town)
+    weathers: str = "train"
+    density: str = "dense"
+    min_route: float = 250.0  # [m] random routes of data collection
+    max_route: float = 600.0  # [m]
+    image_size: int = 64  # [px]
+    # training
+    backbone: str = "resnet18"
+    iter0_epochs: int = 10  # BC on D0
+    iter_steps: int = 500  # optimiser steps per later iteration, from the previous policy
+    batch_size: int = 120
+    lr: float = 2e-4
+    device: str = "auto"
+    # sampling
+    target_share: float = 0.13  # kept share of on-policy frames in iteration 1 (2 h of 15 h)
+    floor_share: float = 0.03  # stop when the kept share falls below this (0.5 h of 15 h)
+    unc_passes: int = 100  # dropout passes of the unc criterion
+    beta: float = 0.0  # DAgger's expert share of control (0: the learner drives, as the paper's code)
+    smile_rate: float = 0.3  # SMILe's mixing rate a (our choice; the paper does not give it)
+    dart_trace: float = 0.0  # > 0: rescale DART's covariance to this trace (its prior); 0: as fitted
+    # benchmark
+    conditions: tuple = ("train", "nw", "nt", "ntw")
+    eval_density: str = "dense"
+    routes: int = 25  # per condition
+    repetitions: int = 1
+    timeout_cap: float = 0.0  # [s] > 0 shortens every episode (smoke runs only)
+    workers: int = 2
+
+    def __post_init__(self):
+        for v in self.variants:
+            parse_variant(v)
+        bad = [c for c in self.conditions if c not in CONDITIONS]
+        if bad:
+            raise UrbanDriveError(f"preset {self.name}: unknown condition(s) {bad}; choose from {', '.join(CONDITIONS)}")
+        if not 1 <= self.routes <= ROUTES_PER_TOWN:
+            raise UrbanDriveError(f"preset {self.name}: routes must be 1..{ROUTES_PER_TOWN}")
+        if not 0 < self.floor_share < self.target_share < 1:
+            raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
+        for key in ("iterations", "seeds", "expert_frames", "onpolicy_frames", "workers", "repetitions"):
+            if getattr(self, key) < 1:
+                raise UrbanDriveError(f"preset {self.name}: {key} must be at least 1")
+
+    def criteria(self) -> list[str]:
+        return sorted({parse_variant(v).criterion for v in self.variants} - {""}, key=CRITERIA.index)
+
+
+def preset_names() -> list[str]:
+    return sorted(p.stem for p in PRESETS.glob("*.toml"))
+
+
+def _coerce(field: dataclasses.Field, text: str):
+    kind = field.type if isinstance(field.type, type) else {"int": int, "float": float, "str": str,
+                                                             "tuple": tuple}.get(str(field.type), str)
+    if kind is tuple:
+        return tuple(x.strip() for x in text.split(",") if x.strip())
+    try:
+        return kind(text)
+    except ValueError as exc:
+        raise UrbanDriveError(f"--set {field.name}={text}: not a {kind.__name__}") from exc
+
+
+def load_preset(name_or_path: str, overrides: list[str] = ()) -> StudyConfig:
+    """A preset by name (``scenarios/presets``) or path, with ``key=value`` overrides."""
+    path = Path(name_or_path)
+    if path.suffix != ".toml":
+        path = PRESETS / f"{name_or_path}.toml"
+    if not path.is_file():
+        raise UrbanDriveError(f"unknown preset {name_or_path!r}; presets are {', '.join(preset_names())} "
+                              "(or give a .toml path)")
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise UrbanDriveError(f"{path}: {exc}") from exc
+    data.setdefault("name", path.stem)
+    by_name = {f.name: f for f in fields(StudyConfig)}
+    for item in overrides:
+        key, eq, value = item.partition("=")
+        if not eq or key not in by_name:
+            raise UrbanDriveError(f"--set {item!r}: give key=value with a key from {', '.join(by_name)}")
+        data[key] = _coerce(by_name[key], value)
+    for key in ("variants", "conditions"):
+        if key in data:
+            data[key] = tuple(data[key])
+    return from_dict(StudyConfig, data, str(path))

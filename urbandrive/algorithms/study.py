@@ -1,0 +1,310 @@
+"""Running a study: shared expert data and iteration-0 policies, each variant's iterations, the benchmark.
+
+Folder of a study run ``RUN`` (every stage is a folder with a ``done.json`` written last, so a stage is
+either finished or redone; stores, training runs and evaluations also resume from inside)::
+
+    study.json                      the resolved preset
+    data/expert, data/expert+       D0: expert data, plain and with triangular perturbations
+    policies/cilrs[+]-s<seed>       iteration 0: BC on D0 (shared by every variant of that D0)
+    rollouts/<policy>-<how>         on-policy (or expert / noisy) driving of a policy, shared by variants
+    variants/<v>/s<seed>/iter<i>/   table.parquet (the training set), selection.json, policy/
+    evals/<policy>/                 benchmark episodes of a policy (episodes.parquet, summary.json)
+    results.parquet                 one row per benchmark episode with variant, seed, iteration
+    iterations.parquet              one row per variant iteration (frames, kept share, alpha, stop)
+
+Iteration i of a variant (Algorithm 1 and the baselines of Table 1): drive with policy i-1 (its
+rollouts are labelled by the expert), choose frames by the variant's rule, update the training set,
+train policy i from policy i-1, then benchmark it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from tqdm import tqdm
+
+from urbandrive.algorithms import buffer, criteria, dart, scoring, smile
+from urbandrive.algorithms.preset import StudyConfig
+from urbandrive.algorithms.variants import Variant, parse_variant
+from urbandrive.benchmark.evaluate import evaluate
+from urbandrive.benchmark.protocol import episodes
+from urbandrive.data.collect import CollectConfig, collect, resolve_weathers
+from urbandrive.data.frames import frame_table
+from urbandrive.errors import UrbanDriveError
+from urbandrive.files import atomic_write
+from urbandrive.policy.driver import PolicyFactory
+from urbandrive.policy.model import PolicyConfig
+from urbandrive.policy.train import CAMERA_KEYS, TrainConfig, split_episodes, train
+from urbandrive.rollouts.drivers import ExpertFactory
+
+DONE = "done.json"
+
+
+def _done(folder: Path) -> dict | None:
+    f = folder / DONE
+    return json.loads(f.read_text()) if f.is_file() else None
+
+
+def _finish(folder: Path, result: dict) -> dict:
+    folder.mkdir(parents=True, exist_ok=True)
+    atomic_write(folder / DONE, lambda p: p.write_text(json.dumps(result, indent=2, default=str)))
+    return result
+
+
+class Study:
+    def __init__(self, config: StudyConfig, root: Path, *, resume: bool = False, progress: bool = True):
+        self.config, self.root, self.progress = config, Path(root), progress
+        self.log_file = self.root / "study.log"
+        saved = self.root / "study.json"
+        wanted = dataclasses.asdict(config)
+        if saved.is_file():
+            have = json.loads(saved.read_text())
+            if not resume:
+                raise UrbanDriveError(f"{self.root} holds a study; pass --resume to continue it or choose another --out")
+            wanted_json = json.loads(json.dumps(wanted))
+            diff = sorted(k for k in set(have) | set(wanted_json) if have.get(k) != wanted_json.get(k))
+            if diff:
+                raise UrbanDriveError(f"{self.root} was run with other settings ({', '.join(diff)} differ); "
+                                      "resume with the same preset and overrides or choose another --out")
+        elif self.root.is_dir() and any(self.root.iterdir()):
+            raise UrbanDriveError(f"{self.root} holds other files; choose an empty or new --out")
+        self.root.mkdir(parents=True, exist_ok=True)
+        atomic_write(saved, lambda p: p.write_text(json.dumps(wanted, indent=2)))
+        self.t0 = time.time()
+        self.stages_done = 0
+
+    # ------------------------------------------------------------------------------------ helpers
+    def log(self, msg: str) -> None:
+        line = f"[{time.strftime('%H:%M:%S')} +{(time.time() - self.t0) / 60:5.1f} min] {msg}"
+        with self.log_file.open("a") as f:
+            f.write(line + "\n")
+        if self.progress:
+            tqdm.write(line)
+
+    def _stage(self, folder: Path, what: str, run) -> dict:
+        done = _done(folder)
+        if done is not None:
+            return done
+        self.log(f"start {what}")
+        result = _finish(folder, run())
+        self.stages_done += 1
+        self.log(f"done  {what}")
+        return result
+
+    def _collect_config(self, frames: int, seed: int, keep_failed: bool) -> CollectConfig:
+        """Expert data (``keep_failed`` False) runs to the NoCrash timeout; kept on-policy episodes are
+        capped like the benchmark's (``timeout_cap``)."""
+        c = self.config
+        return CollectConfig(town=c.town, weathers=resolve_weathers(c.weathers), density=c.density, frames=frames,
+                             seed=seed, keep_failed=keep_failed, image_size=c.image_size, min_route=c.min_route,
+                             max_route=c.max_route, timeout_cap=c.timeout_cap if keep_failed else 0.0)
+
+    def _seed(self, *parts) -> int:
+        text = "/".join(map(str, (self.config.seed, *parts)))
+        return int(np.random.SeedSequence([ord(ch) for ch in text]).generate_state(1)[0] % (2**31))
+
+    def _train(self, folder: Path, table: pd.DataFrame, seed: int, init: Path | None, what: str) -> Path:
+        c = self.config
+        store_env = json.loads((Path(table["root"].iloc[0]) / "store.json").read_text())["env"]
+        env = {k: store_env[k] for k in CAMERA_KEYS}
+        common = dict(batch_size=c.batch_size, lr=c.lr, seed=seed, split_seed=c.seed, device=c.device)
+        cfg = TrainConfig(epochs=c.iter0_epochs, **common) if init is None else TrainConfig(steps=c.iter_steps, **common)
+        policy = PolicyConfig(backbone=c.backbone, image_size=c.image_size)
+
+        def run() -> dict:
+            result = train(table, folder, config=cfg, policy=policy, env=env, init=init, resume=True,
+                           progress=self.progress)
+            return {"policy": str(folder), **{k: result[k] for k in ("epoch", "step", "best", "frames")}}
+
+        self._stage(folder, what, run)
+        return folder
+
+    # ---------------------------------------------------------------------------------- shared stages
+    def expert_data(self, plus: bool) -> Path:
+        folder = self.root / "data" / ("expert+" if plus else "expert")
+        kind = "expert+triangular" if plus else "expert"
+
+        def run() -> dict:
+            return collect(self._collect_config(self.config.expert_frames, self._seed("d0"), False),
+                           ExpertFactory(kind), folder, workers=self.config.workers, resume=True,
+                           progress=self.progress, driver_spec=kind)
+        self._stage(folder, f"D0 ({kind}, {self.config.expert_frames} frames)", run)
+        return folder
+
+    def d0_table(self, plus: bool) -> pd.DataFrame:
+        return frame_table([self.expert_data(plus)]).assign(source=buffer.EXPERT_SOURCE)
+
+    def iter0(self, plus: bool, seed: int) -> Path:
+        name = f"cilrs{'+' if plus else ''}-s{seed}"
+        table = self.d0_table(plus)
+        return self._train(self.root / "policies" / name, table, self._seed("train", name), None,
+                           f"iteration 0 policy {name}")
+
+    def rollouts(self, key: str, factory, frames: int, keep_failed: bool) -> pd.DataFrame:
+        folder = self.root / "rollouts" / key
+
+        def run() -> dict:
+            return collect(self._collect_config(frames, self._seed("rollouts", key), keep_failed), factory, folder,
+                           workers=self.config.workers, resume=True, progress=self.progress, driver_spec=key)
+        self._stage(folder, f"rollouts {key}", run)
+        return frame_table([folder])
+
+    def evaluation(self, key: str, factory) -> Path:
+        c = self.config
+        folder = self.root / "evals" / key
+
+        def run() -> dict:
+            specs = episodes(list(c.conditions), routes=c.routes, repetitions=c.repetitions, seed=c.seed)
+            return evaluate(factory, specs, density=c.eval_density, out=folder, resume=True,
+                            image_size=c.image_size, workers=c.workers, timeout_cap=c.timeout_cap,
+                            progress=self.progress)
+        self._stage(folder, f"benchmark {key}", run)
+        return folder
+
+    # ---------------------------------------------------------------------------------- one variant
+    def run_variant(self, v: Variant, seed: int) -> list[dict]:
+        """Train (and benchmark) every iteration of ``v`` for training seed ``seed``; the iteration records."""
+        c = self.config
+        prev = self.iter0(v.plus, seed)
+        records = [{"variant": v.name, "seed": seed, "iteration": 0, "policy": str(prev), "frames": None,
+                    "kept_share": None, "alpha": None, "stopped": False, "train_frames": len(self.d0_table(v.plus))}]
+        if not v.iterative:
+            return records
+        d0 = self.d0_table(v.plus)
+        table, alpha, learners = d0, None, [prev]
+        for i in range(1, c.iterations + 1):
+            folder = self.root / "variants" / v.name / f"s{seed}" / f"iter{i}"
+            tag = f"iter{i}"
+            prev_key = Path(prev).name if i == 1 else f"{v.name}-s{seed}-i{i - 1}"
+            saved = _done(folder / "selection")
+            if saved is None:
+                new, sel = self._select(v, i, seed, prev, prev_key, table, d0, learners, alpha)
+                if sel["stopped"]:
+                    _finish(folder / "selection", sel)
+                    records.append({"variant": v.name, "seed": seed, "iteration": i, "policy": None, **sel})
+                    self.log(f"{v.name} s{seed}: kept share {sel['kept_share']:.1%} < floor; stops before iteration {i}")
+                    break
+                table = self._update(v, table, new, tag, seed, i)
+                folder.mkdir(parents=True, exist_ok=True)
+                atomic_write(folder / "table.parquet", lambda p, t=table: t.to_parquet(p, index=False))
+                sel["train_frames"] = len(table)
+                _finish(folder / "selection", sel)
+                saved = sel
+            elif saved["stopped"]:
+                records.append({"variant": v.name, "seed": seed, "iteration": i, "policy": None, **saved})
+                break
+            table = pd.read_parquet(folder / "table.parquet")
+            alpha = saved["alpha"] if alpha is None else alpha
+            prev = self._train(folder / "policy", table, self._seed("train", v.name, seed, i), prev,
+                               f"{v.name} s{seed} iteration {i}")
+            learners.append(prev)
+            records.append({"variant": v.name, "seed": seed, "iteration": i, "policy": str(prev), **saved})
+        return records
+
+    def _select(self, v: Variant, i: int, seed: int, prev: Path, prev_key: str, table: pd.DataFrame,
+                d0: pd.DataFrame, learners: list[Path], alpha: float | None) -> tuple[pd.DataFrame, dict]:
+        """The new frames of iteration i and what was decided about them."""
+        c = self.config
+        n = c.onpolicy_frames
+        sel = {"frames": None, "kept_share": 1.0, "alpha": None, "stopped": False}
+        if v.kind == "dart":
+            val = d0[split_episodes(d0, TrainConfig.val_share, c.seed)]  # D0's held-out episodes
+            pred = scoring.predict(prev, val, "cpu")
+            labels = val[["expert_steer", "expert_throttle", "expert_brake"]].to_numpy()
+            deltas = [labels[m] - pred[m] for m in (val["episode"] == e for e in val["episode"].unique())]
+            cov = dart.fit_covariance(deltas, c.dart_trace or None)
+            new = self.rollouts(f"{v.name}-s{seed}-i{i}-dart", ExpertFactory("expert+gaussian", tuple(map(tuple, cov))),
+                                n, keep_failed=False)
+            sel.update(frames=len(new), covariance=cov.tolist())
+            return new, sel
+        if v.kind == "smile":
+            expert_w, weights = smile.mixture_weights(len(learners), c.smile_rate)
+            factory = PolicyFactory(tuple((str(p),) for p in learners), tuple(map(float, weights)), float(expert_w),
+                                    per="episode", label=True)
+            new = self.rollouts(f"{v.name}-s{seed}-i{i}-mixture", factory, n, keep_failed=True)
+            sel.update(frames=len(new), expert_weight=float(expert_w))
+            return new, sel
+        if v.kind == "critical" and v.criterion == "rank":  # expert states, scored by the policy
+            factory = PolicyFactory(((str(prev),),), (0.0,), 1.0, label=True)
+            candidates = self.rollouts(f"{prev_key}-expert-states", factory, n, keep_failed=False)
+        else:
+            factory = PolicyFactory(((str(prev),),), expert_weight=c.beta, per="step", label=True)
+            candidates = self.rollouts(f"{prev_key}-onpolicy" + (f"-beta{c.beta}" if c.beta else ""), factory, n,
+                                       keep_failed=True)
+        sel["frames"] = len(candidates)
+        if v.kind == "dagger":
+            return candidates, sel
+        unc = scoring.dropout_variance(prev, candidates, c.unc_passes) if v.criterion == "unc" else None
+        h = criteria.score(candidates, v.criterion, unc)
+        if alpha is None:
+            alpha = criteria.calibrate(h, c.target_share)
+        mask = criteria.critical(h, alpha)
+        sel.update(alpha=float(alpha), kept_share=float(mask.mean()) if len(mask) else 0.0, kept=int(mask.sum()))
+        if i > 1 and sel["kept_share"] < c.floor_share:
+            sel["stopped"] = True
+        return candidates[mask], sel
+
+    def _update(self, v: Variant, table, new, tag: str, seed: int, i: int) -> pd.DataFrame:
+        if v.kind == "smile":
+            return new.assign(source=tag)  # SMILe trains each learner on its iteration's data only
+        if v.buffer:
+            rng = np.random.default_rng(self._seed("buffer", v.name, seed, i))
+            return buffer.replay_buffer(table, new, tag, self.config.expert_frames, rng)
+        return buffer.aggregate(table, new, tag)
+
+    # ----------------------------------------------------------------------------------- benchmark
+    def policy_factory(self, v: Variant, records: list[dict]) -> list[tuple[int, str, object]]:
+        """(iteration, eval key, driver factory) of every policy of ``v`` to benchmark."""
+        trained = [r for r in records if r["policy"]]
+        if v.ensemble:
+            last = trained[-1]
+            return [(last["iteration"], f"{v.name}-s{last['seed']}",
+                     PolicyFactory((tuple(r["policy"] for r in trained),)))]
+        out = []
+        for r in trained:
+            if v.kind == "smile" and r["iteration"] > 0:
+                members = [t["policy"] for t in trained if t["iteration"] <= r["iteration"]]
+                factory = PolicyFactory(tuple((p,) for p in members),
+                                        tuple(map(float, smile.final_weights(len(members), self.config.smile_rate))))
+            else:
+                factory = PolicyFactory(((r["policy"],),))
+            key = Path(r["policy"]).name if r["iteration"] == 0 else f"{v.name}-s{r['seed']}-i{r['iteration']}"
+            out.append((r["iteration"], key, factory))
+        return out
+
+    def run(self, variants: list[str] | None = None) -> dict:
+        """Run (or resume) the study, or only ``variants`` of it; writes results and iterations tables."""
+        c = self.config
+        chosen = [parse_variant(v) for v in (variants or c.variants)]
+        for v in list(chosen):  # an (E) variant needs its base trained
+            if v.ensemble and v.trained not in {x.name for x in chosen}:
+                chosen.insert(0, parse_variant(v.trained))
+        iterations, results = [], []
+        expert = self.evaluation("expert", ExpertFactory())
+        results.append(self._rows(expert, "expert", -1, -1))
+        for seed in range(c.seeds):
+            done_records: dict[str, list[dict]] = {}
+            for v in chosen:
+                records = done_records.get(v.trained) or self.run_variant(parse_variant(v.trained), seed)
+                done_records[v.trained] = records
+                if not v.ensemble:
+                    iterations += records
+                for it, key, factory in self.policy_factory(v, records):
+                    results.append(self._rows(self.evaluation(key, factory), v.name, seed, it))
+        res = pd.concat(results, ignore_index=True)
+        its = pd.DataFrame(iterations).drop(columns=["covariance"], errors="ignore")
+        atomic_write(self.root / "results.parquet", lambda p: res.to_parquet(p, index=False))
+        atomic_write(self.root / "iterations.parquet", lambda p: its.astype({"policy": str}).to_parquet(p, index=False))
+        self.log(f"study finished: {len(res)} benchmark episodes, {self.stages_done} stages run now")
+        return {"out": str(self.root), "episodes": len(res), "stages_run": self.stages_done,
+                "minutes": (time.time() - self.t0) / 60}
+
+    @staticmethod
+    def _rows(folder: Path, variant: str, seed: int, iteration: int) -> pd.DataFrame:
+        return pd.read_parquet(folder / "episodes.parquet").assign(variant=variant, seed=seed, iteration=iteration,
+                                                                   policy=folder.name)

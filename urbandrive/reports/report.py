@@ -1,0 +1,187 @@
+"""`urbandrive report RUN`: the study's tables and figures, side by side with the paper's numbers.
+
+Writes ``reports/<name>/``: ``report.md``, every table as CSV, ``results.parquet`` (one row per
+benchmark episode) and ``iterations.parquet``, and the PNG figures.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pandas as pd
+
+from urbandrive.algorithms.variants import parse_variant
+from urbandrive.errors import UrbanDriveError
+from urbandrive.files import atomic_write
+from urbandrive.reports import plots
+from urbandrive.reports.tables import cells, final_iterations, percent_of_expert, pivot, two_proportion_p
+
+#: success % on dense, Prakash et al. 2020 (FACTS.md): Table 3 (Train / NW / NT / NTW) and Table 2.
+PAPER_TABLE3 = {"expert": (71, 72, 41, 43), "cilrs+": (45, 39, 23, 26), "dart": (50, 37, 26, 21),
+                "da-rb+": (62, 60, 34, 25), "da-rb+(e)": (66, 56, 36, 35)}
+PAPER_TABLE2 = {("dagger", "train"): (46, 46, 36), ("da-rb+", "train"): (47, 63, 63), ("da-rb+", "nw"): (31, 48, 60)}
+PAPER_CONDITIONS = ("train", "nw", "nt", "ntw")
+
+
+def _md(table: pd.DataFrame) -> str:
+    table = table.reset_index()
+    head = "| " + " | ".join(str(c) for c in table.columns) + " |"
+    rule = "|" + "---|" * len(table.columns)
+    rows = ["| " + " | ".join("" if pd.isna(v) else str(v) for v in row) + " |" for row in table.itertuples(index=False)]
+    return "\n".join([head, rule, *rows])
+
+
+def _rate(results: pd.DataFrame, variant: str, condition: str, iteration: int | None = None) -> tuple[int, int]:
+    r = results[(results["variant"] == variant) & (results["condition"] == condition)]
+    if iteration is not None:
+        r = r[r["iteration"] == iteration]
+    return int(r["success"].sum()), int(len(r))
+
+
+def _supported(final: pd.DataFrame, a: str, b: str, conditions: list[str]) -> list[str]:
+    lines = []
+    for cond in conditions:
+        (sa, na), (sb, nb) = _rate(final, a, cond), _rate(final, b, cond)
+        if not na or not nb:
+            continue
+        p = two_proportion_p(sa, na, sb, nb)
+        verdict = "a real difference (p < 0.05)" if p < 0.05 else "not distinguishable from noise"
+        lines.append(f"- {cond.upper()}: {a} {sa}/{na} vs {b} {sb}/{nb} -> {verdict} (p = {p:.2f})")
+    return lines
+
+
+def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]) -> list[str]:
+    out = []
+    variants = set(results["variant"])
+    for dagger in ("dagger", "dagger+"):
+        if dagger in variants:
+            rates = results[(results["variant"] == dagger) & (results["condition"] == "train")] \
+                .groupby("iteration")["success"].mean()
+            if len(rates) >= 3:
+                declines = rates.iloc[-1] < rates.iloc[1:-1].max()
+                out.append(f"- Does {dagger} decline after iteration 2 (paper: DAgger 46 / 46 / 36 on Train)? "
+                           f"Ours on Train by iteration: {' / '.join(f'{100 * v:.0f}' for v in rates.values)} -> "
+                           f"{'yes' if declines else 'no'}.")
+    if "da-rb+" in variants:
+        for other in ("dagger+", "cilrs+"):
+            if other in variants:
+                for cond in ("nw", "nt"):
+                    if cond in conditions:
+                        (s1, n1), (s2, n2) = _rate(final, "da-rb+", cond), _rate(final, other, cond)
+                        p = two_proportion_p(s1, n1, s2, n2)
+                        beats = s1 / max(n1, 1) > s2 / max(n2, 1)
+                        out.append(f"- Does DA-RB+ beat {other} on {cond.upper()} (paper: yes)? Ours: {s1}/{n1} vs "
+                                   f"{s2}/{n2} -> {'yes' if beats else 'no'}"
+                                   f"{'' if p < 0.05 else ', but the difference is within noise'} (p = {p:.2f}).")
+    ratio = percent_of_expert(final)
+    if "da-rb+(e)" in ratio.index:
+        out.append(f"- What share of the expert does DA-RB+(E) reach (paper: ~87 %)? Ours: "
+                   f"{100 * ratio.loc['da-rb+(e)', 'overall']:.0f} % over {', '.join(c.upper() for c in conditions)}.")
+    return out
+
+
+def write_report(run: Path, out: Path | None = None) -> Path:
+    run = Path(run)
+    if not (run / "results.parquet").is_file():
+        raise UrbanDriveError(f"{run} has no results.parquet: run `urbandrive study --out {run}` (or --resume it) first")
+    config = json.loads((run / "study.json").read_text())
+    out = Path(out) if out else Path("reports") / config["name"]
+    out.mkdir(parents=True, exist_ok=True)
+    results = pd.read_parquet(run / "results.parquet")
+    iterations = pd.read_parquet(run / "iterations.parquet")
+    conditions = [c for c in config["conditions"] if c in set(results["condition"])]
+    final = final_iterations(results)
+
+    t2 = cells(results[results["variant"] != "expert"], ["variant", "iteration"])
+    t3 = cells(final, ["variant"])
+    ratio = percent_of_expert(final)
+    files = {"table2_success_by_iteration.csv": t2, "table3_final.csv": t3,
+             "table3_percent_of_expert.csv": ratio.reset_index()}
+    seeds = results.loc[results["variant"] != "expert", "seed"].nunique()
+    t4 = None
+    if seeds > 1:
+        per_seed = (results[results["variant"] != "expert"].groupby(["variant", "iteration", "condition", "seed"])
+                    ["success"].mean().groupby(["variant", "iteration", "condition"]).agg(["mean", "std"]).reset_index())
+        t4 = per_seed
+        files["table4_seed_variance.csv"] = t4
+    critical = [v for v in config["variants"] if parse_variant(v).kind == "critical" and not parse_variant(v).ensemble]
+    criteria_run = {parse_variant(v).criterion for v in critical}
+    t5 = cells(final[final["variant"].isin(critical)], ["variant"]) if len(criteria_run) > 1 else None
+    if t5 is not None:
+        files["table5_criteria.csv"] = t5
+    for name, table in files.items():
+        atomic_write(out / name, lambda p, t=table: t.to_csv(p, index=False))
+    for name in ("results.parquet", "iterations.parquet"):
+        shutil.copy(run / name, out / name)
+
+    figs = [plots.success_vs_iteration(results, conditions, out / "fig2_success_vs_iteration.png"),
+            plots.failure_causes(final, "ntw" if "ntw" in conditions else conditions[-1], out / "fig3_failures.png"),
+            plots.kept_share(iterations, out / "kept_share.png")]
+    figs += [plots.infraction_map(final, town, out / f"map_{town}.png") for town in sorted(set(results["town"]))]
+
+    n_per_cell = int(t3["n"].median()) if len(t3) else 0
+    paper = pd.DataFrame({k: v for k, v in PAPER_TABLE3.items()}, index=list(PAPER_CONDITIONS)).T
+    ours = t3.pivot_table(index="variant", columns="condition", values="mean", sort=False) * 100
+    side = pd.DataFrame({f"{c} ours / paper": [
+        f"{ours.loc[v, c]:.0f} / {paper.loc[v, c] if v in paper.index else '-'}" if c in ours.columns and v in ours.index
+        else "" for v in ours.index] for c in conditions}, index=ours.index)
+    lines = [
+        f"# Study report: {config['name']}",
+        "",
+        f"{config.get('description', '')}",
+        "",
+        f"Variants: {', '.join(config['variants'])}; {config['iterations']} iterations; {config['seeds']} training "
+        f"seed(s); D0 = {config['expert_frames']} frames ({config['expert_frames'] / 36000:.2f} h at 10 fps), "
+        f"{config['onpolicy_frames']} on-policy frames per iteration; {config['image_size']} px images, "
+        f"{config['backbone']}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
+        f"with {config['routes']} routes x {config['repetitions']} repetition(s) per condition.",
+        "",
+        "Cells are success % as mean ± std over evaluation repetitions (and seeds) with the 95 % Wilson interval "
+        f"in brackets. With about {n_per_cell} episodes per cell an interval is roughly "
+        f"±{100 * 1.96 * (0.25 / max(n_per_cell, 1)) ** 0.5:.0f} points wide: only large differences are real.",
+        "",
+        "## Success per iteration (Table 2)",
+        "",
+        _md(pivot(t2, ["variant", "iteration"], conditions)),
+        "",
+        "## Final comparison with the expert (Table 3)",
+        "",
+        _md(pivot(t3, ["variant"], conditions)),
+        "",
+        "Share of the expert's success (mean success of the method / the expert's):",
+        "",
+        _md((ratio * 100).round(0)) if len(ratio) else "(no expert results)",
+        "",
+        "Side by side with the paper (CARLA 0.8.4, Table 3; '-' where the paper has no such row):",
+        "",
+        _md(side),
+        "",
+    ]
+    if t4 is not None:
+        t4f = t4.assign(cell=(100 * t4["mean"]).round(0).astype(int).astype(str) + " ± " +
+                        (100 * t4["std"]).round(1).astype(str))
+        lines += ["## Seed variance (Table 4)", "", _md(t4f.pivot_table(index=["variant", "iteration"], columns="condition",
+                                                                      values="cell", aggfunc="first")), ""]
+    if t5 is not None:
+        lines += ["## Critical-state variants and criteria (Table 5)", "", _md(pivot(t5, ["variant"], conditions)), ""]
+    its = iterations[iterations["iteration"] > 0]
+    if len(its):
+        cols = [c for c in ("variant", "seed", "iteration", "frames", "kept_share", "alpha", "train_frames", "stopped")
+                if c in its]
+        lines += ["## Iterations (frames driven, kept share, threshold, training-set size)", "",
+                  _md(its[cols].round(4).set_index("variant")), ""]
+    lines += ["## The paper's questions, answered by this run", "", *_questions(results, final, conditions), ""]
+    lines += ["## Which differences the data supports", "",
+              "Two-proportion z-tests of the final policies against CILRS+ (the paper's baseline) and the expert:", ""]
+    for other in ("cilrs+", "expert"):
+        for v in [v for v in final["variant"].unique() if v not in ("expert", other)]:
+            lines += _supported(final, v, other, conditions)
+    lines += ["", "## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figs] + [""]
+    discussion = run / "discussion.md"
+    if discussion.is_file():
+        lines += ["## Discussion", "", discussion.read_text().strip(), ""]
+    report = out / "report.md"
+    atomic_write(report, lambda p: p.write_text("\n".join(lines)))
+    return report

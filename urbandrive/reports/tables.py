@@ -1,0 +1,81 @@
+"""The numbers of a study report: success rates with their spread and confidence, per table of the paper.
+
+Every cell is computed from the per-episode results of a study (``results.parquet``): the success rate
+of each evaluation repetition, their mean and standard deviation (the paper's "mean and standard
+deviation over 3 evaluation runs"), and a 95 % Wilson interval over all the episodes behind the cell
+(routes are few, so the interval is what tells a real difference from noise).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+Z95 = 1.959964
+
+
+def wilson(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
+    """95 % Wilson score interval of a proportion."""
+    if n == 0:
+        return (float("nan"), float("nan"))
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return (max(0.0, centre - half), min(1.0, centre + half))
+
+
+def two_proportion_p(s1: int, n1: int, s2: int, n2: int) -> float:
+    """Two-sided p-value of a pooled two-proportion z-test (1.0 when it cannot be computed)."""
+    if not n1 or not n2:
+        return 1.0
+    p = (s1 + s2) / (n1 + n2)
+    se = math.sqrt(p * (1 - p) * (1 / n1 + 1 / n2))
+    if se == 0:
+        return 1.0
+    z = abs(s1 / n1 - s2 / n2) / se
+    return math.erfc(z / math.sqrt(2))
+
+
+def cells(results: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
+    """One row per ``keys`` + condition: mean / std over repetitions (and seeds), Wilson CI, n, successes."""
+    per_rep = (results.groupby([*keys, "condition", "seed", "repetition"], sort=False)["success"]
+               .mean().rename("rate").reset_index())
+    spread = per_rep.groupby([*keys, "condition"], sort=False)["rate"].agg(["mean", "std"]).reset_index()
+    counts = (results.groupby([*keys, "condition"], sort=False)["success"].agg(["sum", "count"])
+              .rename(columns={"sum": "successes", "count": "n"}).reset_index())
+    out = spread.merge(counts, on=[*keys, "condition"])
+    ci = [wilson(int(s), int(n)) for s, n in zip(out["successes"], out["n"])]
+    out["ci_low"], out["ci_high"] = [c[0] for c in ci], [c[1] for c in ci]
+    return out
+
+
+def fmt(row) -> str:
+    """'62 +- 3 [45, 77]' in percent; the +- part only when there is a spread to show."""
+    mean = f"{100 * row['mean']:.0f}"
+    std = "" if pd.isna(row["std"]) else f" ± {100 * row['std']:.0f}"
+    return f"{mean}{std} [{100 * row['ci_low']:.0f}, {100 * row['ci_high']:.0f}]"
+
+
+def pivot(c: pd.DataFrame, index: list[str], conditions: list[str]) -> pd.DataFrame:
+    table = c.assign(cell=c.apply(fmt, axis=1)).pivot_table(index=index, columns="condition", values="cell",
+                                                            aggfunc="first", sort=False)
+    return table.reindex(columns=[x for x in conditions if x in table.columns])
+
+
+def final_iterations(results: pd.DataFrame) -> pd.DataFrame:
+    """Each variant's last benchmarked iteration (per seed)."""
+    last = results.groupby(["variant", "seed"], sort=False)["iteration"].transform("max")
+    return results[results["iteration"] == last]
+
+
+def percent_of_expert(final: pd.DataFrame) -> pd.DataFrame:
+    """Mean success of each variant divided by the expert's, per condition and overall."""
+    rates = final.groupby(["variant", "condition"], sort=False)["success"].mean().unstack()
+    if "expert" not in rates.index:
+        return pd.DataFrame()
+    ratio = rates / rates.loc["expert"].replace(0, np.nan)
+    overall = final.groupby("variant", sort=False)["success"].mean()
+    ratio["overall"] = overall / overall["expert"] if overall["expert"] else np.nan
+    return ratio
