@@ -19,7 +19,7 @@ from urbandrive.cli import main
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import FrameDataset, frame_table
 from urbandrive.data.inspect import check, info
-from urbandrive.data.store import EpisodeStore
+from urbandrive.data.store import EpisodeStore, open_shard
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.pool import LocalPool
@@ -61,7 +61,7 @@ def test_index_and_shards_agree(store):
     summary = info(store)
     assert summary["frames"] == len(index) and summary["episodes"] == index["episode"].nunique()
     ep = index["episode"].iloc[0]
-    images = np.load(store / "shards" / f"{ep}.npy")
+    images = open_shard(EpisodeStore.open(store).shard_path(ep)).read_all()
     ds = FrameDataset(frame_table([store]))
     assert np.array_equal(ds.image(5), images[5]) and ds[5]["image"].dtype == torch.uint8
 
@@ -87,7 +87,7 @@ def test_a_corrupt_shard_is_found_and_repair_drops_only_it(store, tmp_path, caps
     copy = tmp_path / "copy"
     shutil.copytree(store, copy)
     episodes = EpisodeStore.open(copy).episodes()
-    victim = copy / "shards" / f"{episodes[1]}.npy"
+    victim = EpisodeStore.open(copy).shard_path(episodes[1])
     data = bytearray(victim.read_bytes())
     data[-100] ^= 0xFF
     victim.write_bytes(bytes(data))
@@ -97,8 +97,9 @@ def test_a_corrupt_shard_is_found_and_repair_drops_only_it(store, tmp_path, caps
     assert main(["data", "check", str(copy), "--repair"]) == 0
     assert EpisodeStore.open(copy).episodes() == [e for e in episodes if e != episodes[1]]
     assert check(copy)["ok"]
-    (copy / "shards" / f"{episodes[0]}.npy").write_bytes(b"\x93NUMPY garbage")  # a truncated shard
-    assert check(copy)["bad_shards"] == [str(copy / "shards" / f"{episodes[0]}.npy")]
+    first = EpisodeStore.open(copy).shard_path(episodes[0])
+    first.write_bytes(first.read_bytes()[:-10])  # a truncated shard
+    assert check(copy)["bad_shards"] == [str(first)] and "truncated" in check(copy)["problems"][episodes[0]]
 
 
 def test_datasets_compose_and_load_lazily_with_weights(store, tmp_path):

@@ -111,11 +111,14 @@ def test_drive_rules():
 def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, tmp_path, capsys):
     run = tmp_path / "run"
     assert main(["train", "--data", str(store), "--out", str(run), "--steps", "3", "--no-progress"]) == 0
-    out = tmp_path / "eval"
-    assert main(["evaluate", "--driver", f"policy:{run}", "--conditions", "train", "--routes", "1",
-                 "--density", "empty", "--out", str(out), "--no-progress", "--json"]) == 0
-    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
-    assert summary["episodes"] == 1 and summary["driver"] == f"policy:{run}"
+    for envs, routes in ((2, 3), (1, 1)):  # batched over 2 env processes; in this process
+        out = tmp_path / f"eval{envs}"
+        assert main(["evaluate", "--driver", f"policy:{run}", "--conditions", "train", "--routes", str(routes),
+                     "--envs", str(envs), "--density", "empty", "--out", str(out), "--no-progress", "--json"]) == 0
+        summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+        assert summary["episodes"] == routes and summary["driver"] == f"policy:{run}"
+        rows = pd.read_parquet(out / "episodes.parquet")
+        assert rows["route"].tolist() == list(range(routes)) and (rows["duration"] > 0).all()
     # another image size
     from urbandrive.env import UrbanDriveEnv
     from urbandrive.rollouts.episode import run_episode

@@ -40,7 +40,7 @@ def _evaluate(args) -> dict:
                      town=args.town)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{args.density}")
     summary = evaluate(args.driver, specs, density=args.density, out=out, resume=args.resume,
-                       workers=args.workers, progress=not args.no_progress)
+                       workers=args.workers, envs=args.envs, progress=not args.no_progress)
     summary["out"] = str(out)
     if not args.json:
         for cond, block in summary["conditions"].items():
@@ -91,7 +91,7 @@ def _data_info(args) -> dict:
         print(f"{result['store']}: {result['frames']} frames ({result['hours']:.2f} h) in {result['episodes']} "
               f"episodes ({result['dropped_episodes']} dropped), driver {result['driver']}")
         for key in ("by_town", "by_weather", "by_command", "outcomes"):
-            print(f"  {key[3:] if key.startswith('by_') else key}: {result[key]}")
+            print(f"  {key.removeprefix('by_')}: {result[key]}")
     return result
 
 
@@ -128,9 +128,9 @@ def _train(args) -> dict:
 
 
 def _study_list() -> dict:
+    from urbandrive.algorithms.criteria import CRITERIA
     from urbandrive.algorithms.preset import load_preset, preset_names
     from urbandrive.algorithms.variants import BASES
-    from urbandrive.algorithms.criteria import CRITERIA
 
     presets = {n: load_preset(n) for n in preset_names()}
     print("presets:")
@@ -177,6 +177,19 @@ def _bench_collect(args) -> dict:
     return bench_collect(args.frames, args.town, args.density, args.read_gb)
 
 
+def _bench_train(args) -> dict:
+    from urbandrive.bench.train_bench import bench_train
+
+    return bench_train(args.steps, args.frames, args.backbone, args.image_size, args.batch_size, args.device,
+                       args.loader_workers)
+
+
+def _bench_drive(args) -> dict:
+    from urbandrive.bench.drive_bench import bench_drive
+
+    return bench_drive(args.steps, args.town, args.density, args.image_size, args.backbone)
+
+
 def _bench_env(args) -> dict:
     from urbandrive.bench.env_bench import bench_env
 
@@ -198,8 +211,9 @@ def parser() -> argparse.ArgumentParser:
     r.set_defaults(run=_routes_make)
 
     e = sub.add_parser("evaluate", help="drive the NoCrash-like benchmark")
-    e.add_argument("--driver", default="expert", help="expert, expert+triangular, policy:RUN or policy:RUN1+RUN2")
+    e.add_argument("--driver", default="expert", help="expert, expert+triangular, policy:RUN or policy:RUN1,RUN2")
     e.add_argument("--workers", type=int, default=1, help="episodes driven in parallel processes")
+    e.add_argument("--envs", type=int, default=8, help="a policy drives this many envs with one batched forward pass")
     e.add_argument("--conditions", default="train,nw,nt,ntw", help="comma list of train, nw, nt, ntw")
     e.add_argument("--density", default="dense", help="empty, regular or dense")
     e.add_argument("--town", default=None, help="replace the town of every condition (name or .net.xml)")
@@ -307,6 +321,22 @@ def parser() -> argparse.ArgumentParser:
     bc.add_argument("--density", default="dense")
     bc.add_argument("--read-gb", type=float, default=10.0, help="size of the store the memory test reads")
     bc.set_defaults(run=_bench_collect, json=True)
+    bt = bench.add_parser("train", help="training samples/s from the store against the model alone")
+    bt.add_argument("--steps", type=int, default=30)
+    bt.add_argument("--frames", type=int, default=3000, help="size of the store collected for the loop")
+    bt.add_argument("--backbone", default="resnet18")
+    bt.add_argument("--image-size", type=int, default=64)
+    bt.add_argument("--batch-size", type=int, default=120)
+    bt.add_argument("--device", default="auto")
+    bt.add_argument("--loader-workers", type=int, default=0)
+    bt.set_defaults(run=_bench_train, json=True)
+    bd = bench.add_parser("drive", help="policy steps/s driving 1 and 8 envs with one batched policy")
+    bd.add_argument("--steps", type=int, default=1600, help="env steps per measurement")
+    bd.add_argument("--town", default="town01")
+    bd.add_argument("--density", default="dense")
+    bd.add_argument("--image-size", type=int, default=64)
+    bd.add_argument("--backbone", default="resnet18")
+    bd.set_defaults(run=_bench_drive, json=True)
     return p
 
 

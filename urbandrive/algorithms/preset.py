@@ -54,7 +54,8 @@ class StudyConfig:
     routes: int = 25  # per condition
     repetitions: int = 1
     timeout_cap: float = 0.0  # [s] > 0 shortens every episode (smoke runs only)
-    workers: int = 2
+    workers: int = 2  # rollout / expert-benchmark processes
+    eval_envs: int = 8  # envs a learned policy drives at once (one batched forward pass) in the benchmark
 
     def __post_init__(self):
         for v in self.variants:

@@ -63,7 +63,9 @@ class Study:
         saved = self.root / "study.json"
         wanted = dataclasses.asdict(config)
         if saved.is_file():
-            have = json.loads(saved.read_text())
+            defaults = {f.name: f.default for f in dataclasses.fields(StudyConfig)
+                        if f.default is not dataclasses.MISSING}  # keys added since the study began
+            have = {**json.loads(json.dumps(defaults)), **json.loads(saved.read_text())}
             if not resume:
                 raise UrbanDriveError(f"{self.root} holds a study; pass --resume to continue it or choose another --out")
             wanted_json = json.loads(json.dumps(wanted))
@@ -161,7 +163,7 @@ class Study:
         def run() -> dict:
             specs = episodes(list(c.conditions), routes=c.routes, repetitions=c.repetitions, seed=c.seed)
             return evaluate(factory, specs, density=c.eval_density, out=folder, resume=True,
-                            image_size=c.image_size, workers=c.workers, timeout_cap=c.timeout_cap,
+                            image_size=c.image_size, workers=c.workers, envs=c.eval_envs, timeout_cap=c.timeout_cap,
                             progress=self.progress)
         self._stage(folder, f"benchmark {key}", run)
         return folder
@@ -189,7 +191,7 @@ class Study:
                     records.append({"variant": v.name, "seed": seed, "iteration": i, "policy": None, **sel})
                     self.log(f"{v.name} s{seed}: kept share {sel['kept_share']:.1%} < floor; stops before iteration {i}")
                     break
-                table = self._update(v, table, new, tag, seed, i)
+                table = self._update(v, table, new, tag, seed, i, capacity=len(d0))
                 folder.mkdir(parents=True, exist_ok=True)
                 atomic_write(folder / "table.parquet", lambda p, t=table: t.to_parquet(p, index=False))
                 sel["train_frames"] = len(table)
@@ -249,12 +251,12 @@ class Study:
             sel["stopped"] = True
         return candidates[mask], sel
 
-    def _update(self, v: Variant, table, new, tag: str, seed: int, i: int) -> pd.DataFrame:
+    def _update(self, v: Variant, table, new, tag: str, seed: int, i: int, capacity: int) -> pd.DataFrame:
         if v.kind == "smile":
             return new.assign(source=tag)  # SMILe trains each learner on its iteration's data only
         if v.buffer:
             rng = np.random.default_rng(self._seed("buffer", v.name, seed, i))
-            return buffer.replay_buffer(table, new, tag, self.config.expert_frames, rng)
+            return buffer.replay_buffer(table, new, tag, capacity, rng)  # |D0|
         return buffer.aggregate(table, new, tag)
 
     # ----------------------------------------------------------------------------------- benchmark

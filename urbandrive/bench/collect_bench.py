@@ -3,9 +3,9 @@
 Both collections run in this call, one after the other, with the same plan (so the 2-worker store
 is the 1-worker store, only faster). Reading is measured twice: random batches of 128 through
 ``FrameDataset`` + ``DataLoader`` on the collected store, and the peak memory of a child process that
-reads random frames from a store larger than ``read_gb`` GB. That large store repeats the collected
-shards under new episode names as hard links: the reader sees (and indexes) ``read_gb`` GB of episodes
-while the disk holds one copy.
+reads random frames from a store holding more than ``read_gb`` GB of images (decoded; 10 GB is about
+820,000 frames of 64 px, 23 h of driving). That large store repeats the collected shards under new
+episode names as hard links: the reader sees and indexes every episode while the disk holds one copy.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ import torch
 
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import FrameDataset, frame_table
-from urbandrive.data.store import EpisodeStore
+from urbandrive.data.store import SHARD_SUFFIX, EpisodeStore
 from urbandrive.rollouts.drivers import ExpertFactory
 
 BATCH = 128
@@ -49,24 +49,29 @@ def read_rate(roots: list[Path], batches: int, seed: int = 0, workers: int = 0) 
     return n / (time.perf_counter() - t0)
 
 
-def make_large_store(source: Path, dest: Path, gigabytes: float) -> int:
-    """A store at ``dest`` of at least ``gigabytes`` GB made of ``source``'s episodes repeated (hard links)."""
+def make_large_store(source: Path, dest: Path, gigabytes: float) -> tuple[int, int]:
+    """A store at ``dest`` of at least ``gigabytes`` GB of decoded images made of ``source``'s episodes
+    repeated (shards as hard links); returns its decoded and its on-disk (compressed) size [bytes]."""
     src = EpisodeStore.open(source)
     dest.mkdir(parents=True)
     shutil.copy(source / "store.json", dest / "store.json")
     (dest / "shards").mkdir()
     (dest / "index").mkdir()
     episodes = src.episodes()
-    total, copy = 0, 0
+    index = src.index()
+    frame_bytes = int(src.meta["env"]["image_size"]) ** 2 * 3
+    sizes = (index.groupby("episode").size() * frame_bytes).to_dict()
+    total, disk, copy = 0, 0, 0
     while total < gigabytes * 1e9:
         for ep in episodes:
             new = f"{copy:04d}{ep}"
-            os.link(src.shard_path(ep), dest / "shards" / f"{new}.npy")
+            os.link(src.shard_path(ep), dest / "shards" / f"{new}{SHARD_SUFFIX}")
             rows = pd.read_parquet(src.index_path(ep)).assign(episode=new)
             rows.to_parquet(dest / "index" / f"{new}.parquet", index=False)
-            total += src.shard_path(ep).stat().st_size
+            total += sizes[ep]
+            disk += src.shard_path(ep).stat().st_size
         copy += 1
-    return total
+    return total, disk
 
 
 def _read_child(root: str, frames: int) -> None:
@@ -88,7 +93,7 @@ def bench_collect(frames: int, town: str = "town01", density: str = "dense", rea
         one = _collect_rate(config, tmp / "w1", 1)
         two = _collect_rate(config, tmp / "w2", 2)
         read = read_rate([tmp / "w1"], batches=max(4, frames // BATCH))
-        large_bytes = make_large_store(tmp / "w1", tmp / "large", read_gb)
+        large_bytes, disk_bytes = make_large_store(tmp / "w1", tmp / "large", read_gb)
         child = subprocess.run([sys.executable, "-c", "import sys; from urbandrive.bench.collect_bench import "
                                 "_read_child; _read_child(sys.argv[1], int(sys.argv[2]))",
                                 str(tmp / "large"), str(read_frames)], capture_output=True, text=True, check=True)
@@ -96,5 +101,6 @@ def bench_collect(frames: int, town: str = "town01", density: str = "dense", rea
     return {"frames": frames, "town": town, "density": density,
             "frames_per_s_1_worker": round(one, 1), "frames_per_s_2_workers": round(two, 1),
             "speedup_2_workers": round(two / one, 2), "read_frames_per_s": round(read, 1),
-            "read_store_gb": round(large_bytes / 1e9, 2), "read_frames_indexed": large["frames_indexed"],
+            "read_store_gb": round(large_bytes / 1e9, 2),
+            "read_store_disk_gb": round(disk_bytes / 1e9, 2), "read_frames_indexed": large["frames_indexed"],
             "read_peak_rss_mb": round(large["peak_rss_mb"], 1)}

@@ -11,7 +11,7 @@ import dataclasses
 import json
 import os
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import lru_cache, partial
 from pathlib import Path
 
 import pandas as pd
@@ -21,7 +21,9 @@ from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
 from urbandrive.env.driving_env import FAILURES, EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
-from urbandrive.policy.driver import driver_factory
+from urbandrive.policy.driver import PolicyFactory, driver_factory, load_ensemble
+from urbandrive.policy.train import pick_device
+from urbandrive.policy.vector import VectorDriving, VectorJob
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.rollouts.pool import LocalPool, reset_worker, worker_driver, worker_env
@@ -48,7 +50,7 @@ def summarize(rows: pd.DataFrame) -> dict:
     """Success rate, episode count, infraction and failure counts, overall and per condition."""
     def block(df: pd.DataFrame) -> dict:
         return {"success_rate": float(df["success"].mean()) if len(df) else 0.0,
-                "episodes": int(len(df)),
+                "episodes": len(df),
                 "infractions": {k: int(df[k].sum()) for k in INFRACTIONS},
                 "failures": {k: int((df["failure"] == k).sum()) for k in FAILURES},
                 "route_completion": float(df["route_completion"].mean()) if len(df) else 0.0}
@@ -72,29 +74,34 @@ def _routes(town: str) -> list:
     return town_routes(load_town(town))
 
 
+def benchmark_options(spec: EpisodeSpec) -> dict:
+    """Reset options of a benchmark episode (built where the env runs)."""
+    return {"route": _routes(spec.town)[spec.route], "weather": spec.weather}
+
+
 def drive_benchmark_episode(job: BenchmarkJob) -> dict:
     """Drive one benchmark episode (in this process's env for the job's config); its table row."""
     env = worker_env(job.env)
-    info = run_episode(env, worker_driver(job.driver), seed=job.spec.seed,
-                       options={"route": _routes(job.spec.town)[job.spec.route], "weather": job.spec.weather})
+    info = run_episode(env, worker_driver(job.driver), seed=job.spec.seed, options=benchmark_options(job.spec))
     return _row(job.spec, info)
 
 
 def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: str, out: Path,
-             resume: bool = False, image_size: int = 64, workers: int = 1, timeout_cap: float = 0.0,
-             progress: bool = True) -> dict:
-    """Drive every episode of ``specs`` (in ``workers`` processes; 1 = in this process); returns the
-    summary (also written to ``out``)."""
+             resume: bool = False, image_size: int = 64, workers: int = 1, envs: int = 8,
+             timeout_cap: float = 0.0, progress: bool = True) -> dict:
+    """Drive every episode of ``specs``; returns the summary (also written to ``out``). A learned
+    driver alone at the wheel drives ``envs`` envs at once with one batched policy (``envs`` > 1);
+    other drivers run in ``workers`` processes (1 = in this process)."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
     name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
     out.mkdir(parents=True, exist_ok=True)
-    partial = out / PARTIAL
+    partial_log = out / PARTIAL
     done: dict[tuple, dict] = {}
-    if partial.exists():
+    if partial_log.exists():
         if not resume:
             raise UrbanDriveError(f"{out} holds an unfinished evaluation; pass --resume to continue it, "
                                   "or choose another --out")
-        for line in partial.read_text().splitlines():
+        for line in partial_log.read_text().splitlines():
             try:
                 row = json.loads(line)
             except json.JSONDecodeError:
@@ -106,12 +113,19 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
             for s in specs if _key(s) not in done]
     if workers < 1:
         raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
-    pool = LocalPool(workers, log=tqdm.write) if workers > 1 else None
-    results = (pool.map_unordered(drive_benchmark_episode, jobs) if pool
-               else ((job, drive_benchmark_episode(job)) for job in jobs))
+    pool = vector = None
+    if isinstance(factory, PolicyFactory) and factory.batchable and envs > 1:
+        vector = VectorDriving(load_ensemble(factory.members[0], pick_device("auto")), min(envs, max(len(jobs), 1)))
+        results = ((vj.tag, _row(vj.tag.spec, info)) for vj, info in vector.run(
+            VectorJob(j.env, j.spec.seed, partial(benchmark_options, j.spec), tag=j) for j in jobs))
+    elif workers > 1:
+        pool = LocalPool(workers, log=tqdm.write)
+        results = pool.map_unordered(drive_benchmark_episode, jobs)
+    else:
+        results = ((job, drive_benchmark_episode(job)) for job in jobs)
     bar = tqdm(total=len(specs), initial=len(rows), desc=f"evaluate {name}", unit="ep", disable=not progress)
     try:
-        with partial.open("a") as log:
+        with partial_log.open("a") as log:
             for _, row in results:
                 log.write(json.dumps(row) + "\n")
                 log.flush()
@@ -123,6 +137,8 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
         bar.close()
         if pool:
             pool.close()
+        elif vector:
+            vector.close()
         else:
             reset_worker()
     order = {_key(s): i for i, s in enumerate(specs)}
@@ -130,5 +146,5 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     summary = {"driver": name, "density": density, **summarize(table)}
     atomic_write(out / "episodes.parquet", lambda p: table.to_parquet(p, index=False))
     atomic_write(out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2)))
-    partial.unlink()
+    partial_log.unlink()
     return summary

@@ -13,7 +13,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 from dataclasses import dataclass
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 
 import numpy as np
@@ -27,7 +27,6 @@ from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.pool import LocalPool, WorkerPool, worker_driver, worker_env
 from urbandrive.rollouts.record import record_episode
 from urbandrive.sim.town import load_town
-
 
 GIVE_UP = 20  # episodes: when this many finished and none was kept, the collection stops with an error
 
@@ -111,7 +110,7 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
 
     def log(msg: str) -> None:
         with log_file.open("a") as f:
-            f.write(f"{datetime.now(timezone.utc).isoformat(timespec='seconds')} {msg}\n")
+            f.write(f"{datetime.now(UTC).isoformat(timespec='seconds')} {msg}\n")
         tqdm.write(f"urbandrive collect: {msg}")
 
     def prefix_end() -> int | None:
@@ -166,5 +165,5 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     store.remove_debris()
     store = EpisodeStore.open(out)
     index = store.index()
-    return {"out": str(out), "frames": int(len(index)), "episodes": int(index["episode"].nunique()),
+    return {"out": str(out), "frames": len(index), "episodes": int(index["episode"].nunique()),
             "dropped": len(store.dropped()), "hours": len(index) / FPS / 3600}

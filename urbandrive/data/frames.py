@@ -3,8 +3,8 @@
 A *frame table* is a DataFrame with one row per frame: ``root`` (the store folder), ``episode``,
 ``frame`` and any label columns of the store's index (``FRAME_COLUMNS``), plus an optional ``weight``.
 It can span several stores (the replay buffer is one) and never holds images. ``FrameDataset`` reads
-each image with one ``os.pread`` at its offset in the shard, so the memory of training does not grow
-with the size of the data.
+each image with one ``os.pread`` of its compressed bytes, so the memory of training does not grow with
+the size of the data.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import pandas as pd
 import torch
 from torch.utils.data import Dataset
 
-from urbandrive.data.store import EpisodeStore, Shard, open_shard
+from urbandrive.data.store import SHARD_SUFFIX, EpisodeStore, Shard, open_shard
 from urbandrive.errors import UrbanDriveError
 
 LABELS = ("expert_steer", "expert_throttle", "expert_brake")
@@ -68,7 +68,7 @@ class FrameDataset(Dataset):
         key = (self.roots[i], self.episodes[i])
         shard = self._shards.get(key)
         if shard is None:
-            shard = self._shards[key] = open_shard(Path(self.roots[i]) / "shards" / f"{self.episodes[i]}.npy")
+            shard = self._shards[key] = open_shard(Path(self.roots[i]) / "shards" / f"{self.episodes[i]}{SHARD_SUFFIX}")
         return shard
 
     def image(self, i: int) -> np.ndarray:
@@ -80,9 +80,7 @@ class FrameDataset(Dataset):
             if len(self._fds) >= MAX_OPEN:
                 self._close_files()
             fd = self._fds[shard.path] = os.open(shard.path, os.O_RDONLY)
-        n = shard.frame_bytes
-        data = os.pread(fd, n, shard.offset + int(self.frame[i]) * n)
-        return np.frombuffer(data, np.uint8).reshape(shard.shape)
+        return shard.read(fd, int(self.frame[i]))
 
     def __getitem__(self, i: int) -> dict:
         return {"image": torch.from_numpy(self.image(i).copy()), "speed": self.speed[i],

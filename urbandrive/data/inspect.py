@@ -18,7 +18,7 @@ def info(root: Path) -> dict:
     episodes = index.drop_duplicates("episode")
     return {
         "store": str(store.root), "driver": store.meta.get("driver"),
-        "frames": int(len(index)), "episodes": int(len(episodes)), "hours": len(index) / FPS / 3600,
+        "frames": len(index), "episodes": len(episodes), "hours": len(index) / FPS / 3600,
         "dropped_episodes": len(store.dropped()),
         "by_town": index["town"].value_counts().to_dict(),
         "by_weather": index["weather"].value_counts().to_dict(),

@@ -4,7 +4,9 @@
 a stochastic mixture, each an ensemble of checkpoints whose controls are averaged (the (E) variants);
 ``weights`` their shares and ``expert_weight`` the expert's share (DAgger's beta, SMILe's mixture).
 One member is drawn per episode or per step. With ``label`` the expert labels every frame (on-policy
-data); the learner's prediction is recorded on every frame, also when the expert executed.
+data); the learner's prediction is recorded on every frame, also when the expert executed: the
+network's output clipped to the action box, before the drive-time rules (so the error criteria see
+the brake the network predicted, not one the rules zeroed).
 
 Drive-time rules of CILRS's agent: brake < 0.05 -> 0; if throttle > brake, brake = 0.
 """
@@ -81,11 +83,11 @@ class PolicyDriver:
         pick = self._draw() if self.per == "step" else self.pick
         member = self.members[pick - 1] if pick > 0 else self.members[-1]
         raw = member.predict(obs["image"][None], obs["speed"][:1], np.array([obs["command"]]))[0]
-        learner = drive_rules(raw)
+        predicted = np.clip(raw, [-1.0, 0.0, 0.0], [1.0, 1.0, 1.0])  # what the network said (criteria use it)
         expert = self.expert.label(view) if self.expert is not None else None
         if pick == 0:
-            return Decision(expert, expert=expert, learner=learner, by_expert=True)
-        return Decision(learner, expert=expert, learner=learner, by_expert=False)
+            return Decision(expert, expert=expert, learner=predicted, by_expert=True)
+        return Decision(drive_rules(raw), expert=expert, learner=predicted, by_expert=False)
 
 
 @dataclass(frozen=True)
@@ -111,8 +113,13 @@ class PolicyFactory:
             raise UrbanDriveError("mixture weights must be >= 0 and not all zero")
 
     @property
+    def batchable(self) -> bool:
+        """One learner (or ensemble) alone at the wheel: envs can share one batched forward pass."""
+        return len(self.members) == 1 and self.expert_weight == 0 and not self.label
+
+    @property
     def spec(self) -> str:
-        return "policy:" + ",".join("+".join(m) for m in self.members)
+        return "policy:" + " | ".join(",".join(m) for m in self.members)
 
     def __call__(self) -> PolicyDriver:
         members = [load_ensemble(m, self.device) for m in self.members]
@@ -122,12 +129,12 @@ class PolicyFactory:
 
 
 def driver_factory(spec: str):
-    """Any driver by spec: the expert kinds, or ``policy:RUN`` (``policy:RUN1+RUN2`` averages an ensemble)."""
+    """Any driver by spec: the expert kinds, or ``policy:RUN`` (``policy:RUN1,RUN2`` averages an ensemble)."""
     name, _, arg = spec.partition(":")
     if name == "policy":
         if not arg:
-            raise UrbanDriveError("policy needs a run folder or checkpoint: policy:RUN (policy:RUN1+RUN2 for an ensemble)")
-        runs = tuple(arg.split("+"))
+            raise UrbanDriveError("policy needs a run folder or checkpoint: policy:RUN (policy:RUN1,RUN2 for an ensemble)")
+        runs = tuple(r for r in arg.split(",") if r)
         for r in runs:
             load_policy(Path(r))  # fail here, with the path, rather than in a worker
         return PolicyFactory((runs,))

@@ -7,12 +7,12 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after choosing the headless backend)
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import pandas as pd
 
-from urbandrive.env.driving_env import FAILURES  # noqa: E402
-from urbandrive.files import atomic_write  # noqa: E402
-from urbandrive.sim.town import load_town  # noqa: E402
+from urbandrive.env.driving_env import FAILURES
+from urbandrive.files import atomic_write
+from urbandrive.sim.town import load_town
 
 COLOURS = {"collision_vehicle": "tab:red", "collision_pedestrian": "tab:orange", "collision_other": "tab:purple",
            "timeout": "tab:gray"}
@@ -24,22 +24,23 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
-def success_vs_iteration(results: pd.DataFrame, conditions: list[str], path: Path) -> Path:
-    """Fig. 2 of the paper: success rate per iteration, one panel per condition, one line per variant."""
+def success_vs_iteration(results: pd.DataFrame, conditions: list[str], path: Path, metric: str = "success") -> Path:
+    """Fig. 2 of the paper: success rate (or another per-episode ``metric`` in [0, 1]) per iteration, one
+    panel per condition, one line per variant."""
     iterative = results[(results["variant"] != "expert") & ~results["variant"].str.endswith("(e)")]
     fig, axes = plt.subplots(1, len(conditions), figsize=(3.2 * len(conditions), 3.0), sharey=True, squeeze=False)
-    expert = results[results["variant"] == "expert"].groupby("condition")["success"].mean()
+    expert = results[results["variant"] == "expert"].groupby("condition")[metric].mean()
     for ax, cond in zip(axes[0], conditions):
         data = iterative[iterative["condition"] == cond]
         for variant, g in data.groupby("variant", sort=False):
-            rate = g.groupby("iteration")["success"].mean() * 100
+            rate = g.groupby("iteration")[metric].mean() * 100
             ax.plot(rate.index, rate.values, marker="o", label=variant)
         if cond in expert:
             ax.axhline(expert[cond] * 100, color="k", ls="--", lw=1, label="expert")
         ax.set_title(cond.upper())
         ax.set_xlabel("iteration")
         ax.set_ylim(-5, 105)
-    axes[0][0].set_ylabel("success [%]")
+    axes[0][0].set_ylabel(f"{metric.replace('_', ' ')} [%]")
     axes[0][-1].legend(fontsize=7, loc="best")
     return _save(fig, path)
 

@@ -16,7 +16,13 @@ from urbandrive.algorithms.variants import parse_variant
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.reports import plots
-from urbandrive.reports.tables import cells, final_iterations, percent_of_expert, pivot, two_proportion_p
+from urbandrive.reports.tables import (
+    cells,
+    final_iterations,
+    percent_of_expert,
+    pivot,
+    two_proportion_p,
+)
 
 #: success % on dense, Prakash et al. 2020 (FACTS.md): Table 3 (Train / NW / NT / NTW) and Table 2.
 PAPER_TABLE3 = {"expert": (71, 72, 41, 43), "cilrs+": (45, 39, 23, 26), "dart": (50, 37, 26, 21),
@@ -37,7 +43,7 @@ def _rate(results: pd.DataFrame, variant: str, condition: str, iteration: int | 
     r = results[(results["variant"] == variant) & (results["condition"] == condition)]
     if iteration is not None:
         r = r[r["iteration"] == iteration]
-    return int(r["success"].sum()), int(len(r))
+    return int(r["success"].sum()), len(r)
 
 
 def _supported(final: pd.DataFrame, a: str, b: str, conditions: list[str]) -> list[str]:
@@ -61,9 +67,10 @@ def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]
                 .groupby("iteration")["success"].mean()
             if len(rates) >= 3:
                 declines = rates.iloc[-1] < rates.iloc[1:-1].max()
+                verdict = "cannot tell (all equal)" if rates.nunique() == 1 else ("yes" if declines else "no")
                 out.append(f"- Does {dagger} decline after iteration 2 (paper: DAgger 46 / 46 / 36 on Train)? "
                            f"Ours on Train by iteration: {' / '.join(f'{100 * v:.0f}' for v in rates.values)} -> "
-                           f"{'yes' if declines else 'no'}.")
+                           f"{verdict}.")
     if "da-rb+" in variants:
         for other in ("dagger+", "cilrs+"):
             if other in variants:
@@ -72,8 +79,9 @@ def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]
                         (s1, n1), (s2, n2) = _rate(final, "da-rb+", cond), _rate(final, other, cond)
                         p = two_proportion_p(s1, n1, s2, n2)
                         beats = s1 / max(n1, 1) > s2 / max(n2, 1)
+                        verdict = "cannot tell (equal)" if s1 * n2 == s2 * n1 else ("yes" if beats else "no")
                         out.append(f"- Does DA-RB+ beat {other} on {cond.upper()} (paper: yes)? Ours: {s1}/{n1} vs "
-                                   f"{s2}/{n2} -> {'yes' if beats else 'no'}"
+                                   f"{s2}/{n2} -> {verdict}"
                                    f"{'' if p < 0.05 else ', but the difference is within noise'} (p = {p:.2f}).")
     ratio = percent_of_expert(final)
     if "da-rb+(e)" in ratio.index:
@@ -97,7 +105,10 @@ def write_report(run: Path, out: Path | None = None) -> Path:
     t2 = cells(results[results["variant"] != "expert"], ["variant", "iteration"])
     t3 = cells(final, ["variant"])
     ratio = percent_of_expert(final)
+    completion = (results.groupby(["variant", "iteration", "condition"], sort=False)["route_completion"].mean()
+                  .unstack().reindex(columns=conditions) * 100).round(1)
     files = {"table2_success_by_iteration.csv": t2, "table3_final.csv": t3,
+             "route_completion_by_iteration.csv": completion.reset_index(),
              "table3_percent_of_expert.csv": ratio.reset_index()}
     seeds = results.loc[results["variant"] != "expert", "seed"].nunique()
     t4 = None
@@ -117,6 +128,8 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         shutil.copy(run / name, out / name)
 
     figs = [plots.success_vs_iteration(results, conditions, out / "fig2_success_vs_iteration.png"),
+            plots.success_vs_iteration(results, conditions, out / "route_completion_vs_iteration.png",
+                                       metric="route_completion"),
             plots.failure_causes(final, "ntw" if "ntw" in conditions else conditions[-1], out / "fig3_failures.png"),
             plots.kept_share(iterations, out / "kept_share.png")]
     figs += [plots.infraction_map(final, town, out / f"map_{town}.png") for town in sorted(set(results["town"]))]
@@ -146,6 +159,11 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         "",
         _md(pivot(t2, ["variant", "iteration"], conditions)),
         "",
+        "Route completion (mean % of the route driven before the episode ended; not a table of the paper, but it",
+        "shows progress where success rates are all near zero):",
+        "",
+        _md(completion),
+        "",
         "## Final comparison with the expert (Table 3)",
         "",
         _md(pivot(t3, ["variant"], conditions)),
@@ -174,7 +192,8 @@ def write_report(run: Path, out: Path | None = None) -> Path:
                   _md(its[cols].round(4).set_index("variant")), ""]
     lines += ["## The paper's questions, answered by this run", "", *_questions(results, final, conditions), ""]
     lines += ["## Which differences the data supports", "",
-              "Two-proportion z-tests of the final policies against CILRS+ (the paper's baseline) and the expert:", ""]
+              "Two-proportion z-tests (normal approximation, rough with a handful of episodes) of the final "
+              "policies against CILRS+ (the paper's baseline) and the expert:", ""]
     for other in ("cilrs+", "expert"):
         for v in [v for v in final["variant"].unique() if v not in ("expert", other)]:
             lines += _supported(final, v, other, conditions)

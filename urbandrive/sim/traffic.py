@@ -44,7 +44,9 @@ def density_for(town: Town, name: str) -> Density:
     if town.name in table:
         vehicles, walkers = table[town.name][name]
         return Density(vehicles, walkers)
-    from urbandrive.sim.town import load_town  # a scaled copy of the training town's preset
+    from urbandrive.sim.town import (
+        load_town,  # a scaled copy of the training town's preset
+    )
 
     scale = town.road_length / load_town("town01").road_length
     vehicles, walkers = table["town01"][name]

@@ -1,0 +1,76 @@
+"""A study end to end at smoke scale: killed mid-way, resumed without redoing stages, reported."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pandas as pd
+
+from urbandrive.cli import main
+
+
+def test_smoke_study_killed_resumed_and_reported(tmp_path, capsys):
+    out, report = tmp_path / "smoke", tmp_path / "report"
+    args = ["study", "--preset", "smoke", "--out", str(out), "--report-dir", str(report), "--no-progress"]
+    proc = subprocess.Popen([sys.executable, "-m", "urbandrive.cli", *args], start_new_session=True,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    marker = out / "rollouts" / "cilrs+-s0-onpolicy" / "done.json"
+    deadline = time.time() + 400
+    while not marker.exists() and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.5)
+    os.killpg(proc.pid, signal.SIGKILL)  # the study and its workers, somewhere after its first stages
+    proc.wait()
+    assert marker.exists()
+    finished = {p: p.stat().st_mtime_ns for p in out.rglob("done.json")}
+    assert main(args) == 2  # an existing study needs --resume
+    assert "pass --resume" in capsys.readouterr().err
+    assert main([*args, "--resume", "--set", "iterations=3"]) == 2
+    assert "iterations differ" in capsys.readouterr().err
+    assert main([*args, "--resume"]) == 0
+    assert all(p.stat().st_mtime_ns == t for p, t in finished.items())  # nothing finished was redone
+    log = (out / "study.log").read_text()
+    assert log.count("start D0") == 1 and log.count("start iteration 0 policy") == 1
+
+    t2 = pd.read_csv(report / "table2_success_by_iteration.csv")
+    rows = set(zip(t2["variant"], t2["iteration"]))
+    assert {("cilrs+", 0), ("dagger+", 0), ("dagger+", 1), ("dagger+", 2), ("da-rb+", 0), ("da-rb+", 1)} <= rows
+    assert set(t2["condition"]) == {"train", "ntw"}
+    t3 = pd.read_csv(report / "table3_final.csv")
+    assert set(t3["variant"]) == {"expert", "cilrs+", "dagger+", "da-rb+", "da-rb+(e)"}
+    assert (t3.groupby("variant")["n"].sum() == 2).all()  # 1 route x 2 conditions each
+    text = (report / "report.md").read_text()
+    assert "Table 2" in text and "Table 3" in text and "DA-RB+(E) reach" in text
+    for png in ("fig2_success_vs_iteration.png", "fig3_failures.png", "kept_share.png", "map_town01.png"):
+        assert (report / png).stat().st_size > 1000
+    results = pd.read_parquet(report / "results.parquet")
+    assert len(results) == 2 * (1 + 1 + 3 + results[results["variant"] == "da-rb+"]["iteration"].nunique() + 1)
+
+
+def test_study_list_shows_presets_and_variants(capsys):
+    assert main(["study", "--list"]) == 0
+    text = capsys.readouterr().out
+    assert all(name in text for name in ("quick", "smoke", "paper", "da-rb", "smile", "ae_b"))
+
+
+def test_every_other_variant_kind_runs_an_iteration(tmp_path):
+    variants = "dart+,smile+,da-cs+/unc,da-rb+/rank,da-rb+/it"
+    out = tmp_path / "kinds"
+    assert main(["study", "--preset", "smoke", "--set", f"variants={variants}", "--set", "iterations=1",
+                 "--set", "conditions=train", "--out", str(out), "--report-dir", str(tmp_path / "r"),
+                 "--no-progress"]) == 0
+    its = pd.read_parquet(out / "iterations.parquet").set_index(["variant", "iteration"])
+    assert its.loc[("dart+", 1), "frames"] > 0  # noisy expert data with the fitted covariance
+    assert {"dart+", "smile+", "da-cs+/unc", "da-rb+/rank", "da-rb+/it"} <= set(its.index.get_level_values(0))
+    assert its.loc[("smile+", 1), "expert_weight"] == 0.7  # (1 - a) with a = 0.3 after one learner
+    assert 0 < its.loc[("da-cs+/unc", 1), "kept_share"] < 0.5
+    assert its.loc[("da-rb+/rank", 1), "train_frames"] <= its.loc[("da-rb+/rank", 0), "train_frames"] + 1
+    rollouts = {p.name for p in (out / "rollouts").iterdir()}
+    assert {"cilrs+-s0-onpolicy", "cilrs+-s0-expert-states", "dart+-s0-i1-dart", "smile+-s0-i1-mixture"} <= rollouts
+    results = pd.read_parquet(out / "results.parquet")
+    assert set(results["variant"]) == {"expert", *variants.split(",")}
+    text = (tmp_path / "r" / "report.md").read_text()
+    assert "Table 5" in text  # four criteria were run
