@@ -82,7 +82,8 @@ def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]
                         verdict = "cannot tell (equal)" if s1 * n2 == s2 * n1 else ("yes" if beats else "no")
                         out.append(f"- Does DA-RB+ beat {other} on {cond.upper()} (paper: yes)? Ours: {s1}/{n1} vs "
                                    f"{s2}/{n2} -> {verdict}"
-                                   f"{'' if p < 0.05 else ', but the difference is within noise'} (p = {p:.2f}).")
+                                   f"{'' if p < 0.05 or s1 * n2 == s2 * n1 else ', but the difference is within noise'}"
+                                   f" (p = {p:.2f}).")
     ratio = percent_of_expert(final)
     if "da-rb+(e)" in ratio.index:
         out.append(f"- What share of the expert does DA-RB+(E) reach (paper: ~87 %)? Ours: "
