@@ -111,15 +111,11 @@ def _data_check(args) -> dict:
 
 def _train(args) -> dict:
     from urbandrive.data.frames import frame_table
-    from urbandrive.data.store import EpisodeStore
     from urbandrive.policy.model import PolicyConfig
-    from urbandrive.policy.train import CAMERA_KEYS, TrainConfig, train
+    from urbandrive.policy.train import TrainConfig, camera_config, train
 
     roots = [Path(d) for d in args.data.split(",") if d]
-    cameras = {json.dumps({k: EpisodeStore.open(r).meta["env"][k] for k in CAMERA_KEYS}) for r in roots}
-    if len(cameras) > 1:
-        raise UrbanDriveError(f"the stores of --data were collected with different cameras: {sorted(cameras)}")
-    env = json.loads(cameras.pop())
+    env = camera_config(roots)
     config = TrainConfig(epochs=args.epochs, steps=args.steps, batch_size=args.batch_size, lr=args.lr,
                          seed=args.seed, device=args.device)
     policy = PolicyConfig(backbone=args.backbone, image_size=int(env["image_size"]), pretrained=args.pretrained or "")

@@ -39,7 +39,7 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.model import PolicyConfig
-from urbandrive.policy.train import CAMERA_KEYS, TrainConfig, split_episodes, train
+from urbandrive.policy.train import TrainConfig, camera_config, split_episodes, train
 from urbandrive.rollouts.drivers import ExpertFactory
 
 DONE = "done.json"
@@ -112,8 +112,7 @@ class Study:
 
     def _train(self, folder: Path, table: pd.DataFrame, seed: int, init: Path | None, what: str) -> Path:
         c = self.config
-        store_env = json.loads((Path(table["root"].iloc[0]) / "store.json").read_text())["env"]
-        env = {k: store_env[k] for k in CAMERA_KEYS}
+        env = camera_config(table["root"].unique())
         common = dict(batch_size=c.batch_size, lr=c.lr, seed=seed, split_seed=c.seed, device=c.device)
         cfg = TrainConfig(epochs=c.iter0_epochs, **common) if init is None else TrainConfig(steps=c.iter_steps, **common)
         policy = PolicyConfig(backbone=c.backbone, image_size=c.image_size)
@@ -173,11 +172,11 @@ class Study:
         """Train (and benchmark) every iteration of ``v`` for training seed ``seed``; the iteration records."""
         c = self.config
         prev = self.iter0(v.plus, seed)
+        d0 = self.d0_table(v.plus)
         records = [{"variant": v.name, "seed": seed, "iteration": 0, "policy": str(prev), "frames": None,
-                    "kept_share": None, "alpha": None, "stopped": False, "train_frames": len(self.d0_table(v.plus))}]
+                    "kept_share": None, "alpha": None, "stopped": False, "train_frames": len(d0)}]
         if not v.iterative:
             return records
-        d0 = self.d0_table(v.plus)
         table, alpha, learners = d0, None, [prev]
         for i in range(1, c.iterations + 1):
             folder = self.root / "variants" / v.name / f"s{seed}" / f"iter{i}"

@@ -18,7 +18,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
-from urbandrive.env.driving_env import FAILURES, EnvConfig
+from urbandrive.env.driving_env import FAILURES, INFRACTIONS, EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.driver import PolicyFactory, driver_factory, load_ensemble
@@ -29,7 +29,6 @@ from urbandrive.rollouts.episode import run_episode
 from urbandrive.rollouts.pool import LocalPool, reset_worker, worker_driver, worker_env
 from urbandrive.sim.town import load_town
 
-INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light")
 PARTIAL = "episodes.partial.jsonl"
 
 

@@ -40,6 +40,7 @@ NPC_LENGTH, NPC_WIDTH = 4.5, 1.8  # [m] matches urbandrive.sim.traffic's NPC typ
 # are the simulator's, not the driver's, so a pedestrian collision needs the ego to be moving.
 STANDING = 0.2  # [m/s]
 FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout")
+INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light")  # counters in info
 
 
 @dataclass(frozen=True)
@@ -144,8 +145,7 @@ class UrbanDriveEnv(gym.Env):
         self.s, self.lateral = self.route.project(self.car.position, s0)
         self.max_s = self.s
         self.distance = 0.0  # [m] driven
-        self.counts = {"collision_vehicle": 0, "collision_pedestrian": 0, "collision_other": 0,
-                       "red_light": 0}
+        self.counts = dict.fromkeys(INFRACTIONS, 0)
         self.failure = ""
         self.success = False
         self._tls_cache: dict[str, str] = {}

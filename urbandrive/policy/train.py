@@ -53,6 +53,16 @@ class TrainConfig:
     device: str = "auto"  # auto / cpu / cuda
 
 
+def camera_config(roots) -> dict:
+    """The camera settings (CAMERA_KEYS) of the stores at ``roots``; they must agree."""
+    from urbandrive.data.store import EpisodeStore
+
+    cameras = {json.dumps({k: EpisodeStore.open(Path(r)).meta["env"][k] for k in CAMERA_KEYS}) for r in set(roots)}
+    if len(cameras) > 1:
+        raise UrbanDriveError(f"the training stores were collected with different cameras: {sorted(cameras)}")
+    return json.loads(cameras.pop())
+
+
 def pick_device(name: str) -> torch.device:
     if name == "auto":
         return torch.device("cuda" if torch.cuda.is_available() else "cpu")

@@ -68,7 +68,7 @@ class ExpertDriver:
         return self.expert.act(view)
 
     def act(self, obs: dict, view: WorldView) -> Decision:
-        label = self.expert.act(view)
+        label = self.label(view)
         if self.noise is None:
             return Decision(label, expert=label)
         executed, noisy = self.noise.apply(label, view.ego_speed, view.dt)

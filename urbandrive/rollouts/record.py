@@ -7,11 +7,10 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from urbandrive.env.driving_env import UrbanDriveEnv
+from urbandrive.env.driving_env import INFRACTIONS, UrbanDriveEnv
 from urbandrive.rollouts.drivers import Driver
 from urbandrive.rollouts.episode import driver_rng
 
-INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light")
 _NAN3 = np.full(3, np.nan)
 COLUMNS = ["command", "speed", "expert_steer", "expert_throttle", "expert_brake", "steer", "throttle", "brake",
            "learner_steer", "learner_throttle", "learner_brake", "noise", "by_expert", *INFRACTIONS,
