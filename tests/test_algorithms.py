@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -9,6 +11,7 @@ import pytest
 from urbandrive.algorithms import buffer, criteria, dart, smile
 from urbandrive.algorithms.preset import load_preset
 from urbandrive.algorithms.variants import parse_variant
+from urbandrive.cli import main
 from urbandrive.errors import UrbanDriveError
 
 
@@ -116,3 +119,22 @@ def test_variant_names_and_presets_are_validated(tmp_path):
     with pytest.raises(UrbanDriveError, match="unknown preset 'fast'"):
         load_preset("fast")
     assert load_preset("smoke", ["iterations=1", "routes=2"]).routes == 2
+
+
+def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
+    from urbandrive.algorithms.cost import Rates, estimate, work
+
+    quick = load_preset("quick")
+    w = work(quick)
+    # one D0; iteration 1 rollouts shared by dagger+, da-cs+ and da-rb+; iterations 2-3 per variant
+    assert w["expert_frames"] == quick.expert_frames
+    assert w["policy_frames"] == (1 + 2 * 3) * quick.onpolicy_frames
+    assert w["policies_benchmarked"] == 1 + 3 * 3 + 1  # iteration 0, three variants x 3, one ensemble
+    two = work(load_preset("quick", ["seeds=2"]))
+    assert two["train_samples"] == 2 * w["train_samples"] and two["expert_frames"] == w["expert_frames"]
+    slow, fast = estimate(quick), estimate(quick, Rates(train_samples_per_s=1710.0))
+    assert fast["network_hours"] < slow["network_hours"] and fast["sim_core_hours"] == slow["sim_core_hours"]
+    assert main(["study", "--preset", "paper", "--estimate", "--cores", "64", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["cores"] == 64
+    assert main(["study", "--estimate", "--rate", "gpu=9"]) == 2
+    assert "unknown key(s) gpu" in capsys.readouterr().err

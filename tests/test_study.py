@@ -2,19 +2,28 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import os
 import signal
 import subprocess
 import sys
 import time
 
+import numpy as np
 import pandas as pd
+import pytest
 
 from urbandrive.cli import main
+from urbandrive.data.frames import frame_table
+from urbandrive.data.store import EpisodeStore
 
 
-def test_smoke_study_killed_resumed_and_reported(tmp_path, capsys):
-    out, report = tmp_path / "smoke", tmp_path / "report"
+@pytest.fixture(scope="module")
+def smoke(tmp_path_factory) -> dict:
+    """The smoke study killed with kill -9 after its first stages, then resumed by the CLI."""
+    tmp = tmp_path_factory.mktemp("study")
+    out, report = tmp / "smoke", tmp / "report"
     args = ["study", "--preset", "smoke", "--out", str(out), "--report-dir", str(report), "--no-progress"]
     proc = subprocess.Popen([sys.executable, "-m", "urbandrive.cli", *args], start_new_session=True,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -24,14 +33,23 @@ def test_smoke_study_killed_resumed_and_reported(tmp_path, capsys):
         time.sleep(0.5)
     os.killpg(proc.pid, signal.SIGKILL)  # the study and its workers, somewhere after its first stages
     proc.wait()
-    assert marker.exists()
-    finished = {p: p.stat().st_mtime_ns for p in out.rglob("done.json")}
-    assert main(args) == 2  # an existing study needs --resume
-    assert "pass --resume" in capsys.readouterr().err
-    assert main([*args, "--resume", "--set", "iterations=3"]) == 2
-    assert "iterations differ" in capsys.readouterr().err
-    assert main([*args, "--resume"]) == 0
-    assert all(p.stat().st_mtime_ns == t for p, t in finished.items())  # nothing finished was redone
+    killed = {"marker": marker.exists(), "finished": {p: p.stat().st_mtime_ns for p in out.rglob("done.json")}}
+    calls = []
+    for extra in ([], ["--resume", "--set", "iterations=3"], ["--resume"]):
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            calls.append((main([*args, *extra]), err.getvalue()))
+    return {"out": out, "report": report, **killed, "calls": calls}
+
+
+def test_smoke_study_killed_resumed_and_reported(smoke):
+    out, report = smoke["out"], smoke["report"]
+    assert smoke["marker"]
+    (rc, err), (rc_changed, err_changed), (rc_resumed, _) = smoke["calls"]
+    assert rc == 2 and "pass --resume" in err  # an existing study needs --resume
+    assert rc_changed == 2 and "iterations differ" in err_changed
+    assert rc_resumed == 0
+    assert all(p.stat().st_mtime_ns == t for p, t in smoke["finished"].items())  # nothing finished was redone
     log = (out / "study.log").read_text()
     assert log.count("start D0") == 1 and log.count("start iteration 0 policy") == 1
 
@@ -74,3 +92,26 @@ def test_every_other_variant_kind_runs_an_iteration(tmp_path):
     assert set(results["variant"]) == {"expert", *variants.split(",")}
     text = (tmp_path / "r" / "report.md").read_text()
     assert "Table 5" in text  # four criteria were run
+
+
+def test_the_smoke_study_on_a_local_ray_cluster_gives_the_local_numbers(smoke, tmp_path):
+    pytest.importorskip("ray", reason="the cluster extra is not installed")
+    out = tmp_path / "ray"
+    assert main(["study", "--preset", "smoke", "--set", "variants=dagger+", "--set", "iterations=1", "--backend",
+                 "ray", "--out", str(out), "--report-dir", str(tmp_path / "r"), "--no-progress"]) == 0
+    # the same stages as the local study: D0, its policy, the on-policy rollouts, iteration 1, benchmarks
+    local, ray = EpisodeStore.open(smoke["out"] / "data" / "expert+"), EpisodeStore.open(out / "data" / "expert+")
+    assert local.index().drop(columns="dataset").equals(ray.index().drop(columns="dataset"))
+    rollouts = "rollouts/cilrs+-s0-onpolicy"  # driven by the iteration-0 policy, shipped to the actors
+    assert frame_table([smoke["out"] / rollouts]).drop(columns="root").equals(
+        frame_table([out / rollouts]).drop(columns="root"))
+    for key in ("expert", "cilrs+-s0", "dagger+-s0-i1"):
+        a = pd.read_parquet(smoke["out"] / "evals" / key / "episodes.parquet")
+        b = pd.read_parquet(out / "evals" / key / "episodes.parquet")
+        assert a["success"].tolist() == b["success"].tolist() and a["failure"].tolist() == b["failure"].tolist()
+        # a local benchmark batches the policy over envs (float sums in another order: ~1e-8)
+        np.testing.assert_allclose(a["route_completion"], b["route_completion"], atol=1e-3)
+    t2 = pd.read_csv(tmp_path / "r" / "table2_success_by_iteration.csv")
+    ref = pd.read_csv(smoke["report"] / "table2_success_by_iteration.csv")
+    ref = ref[ref["variant"].isin(t2["variant"]) & (ref["iteration"] <= 1)]
+    pd.testing.assert_frame_equal(t2.reset_index(drop=True), ref.reset_index(drop=True))

@@ -40,7 +40,8 @@ def _evaluate(args) -> dict:
                      town=args.town)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{args.density}")
     summary = evaluate(args.driver, specs, density=args.density, out=out, resume=args.resume,
-                       workers=args.workers, envs=args.envs, progress=not args.no_progress)
+                       workers=args.workers, envs=args.envs, backend=args.backend, address=args.ray_address,
+                       progress=not args.no_progress)
     summary["out"] = str(out)
     if not args.json:
         for cond, block in summary["conditions"].items():
@@ -80,7 +81,8 @@ def _collect(args) -> dict:
                            image_size=args.image_size, min_route=args.min_route, max_route=args.max_route)
     factory = ExpertFactory.parse(args.driver)
     return collect(config, factory, Path(args.out), workers=args.workers, resume=args.resume,
-                   progress=not args.no_progress, driver_spec=args.driver)
+                   backend=args.backend, address=args.ray_address, progress=not args.no_progress,
+                   driver_spec=args.driver)
 
 
 def _data_info(args) -> dict:
@@ -139,6 +141,27 @@ def _study_list() -> dict:
     return {"presets": list(presets), "variants": list(BASES), "criteria": list(CRITERIA)}
 
 
+def _study_estimate(config, args) -> dict:
+    from urbandrive.algorithms.cost import Rates, estimate
+    from urbandrive.config import from_dict
+
+    rates = {}
+    for item in args.rate:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise UrbanDriveError(f"--rate {item!r}: write KEY=VALUE")
+        try:
+            rates[key.strip()] = float(value)
+        except ValueError:
+            raise UrbanDriveError(f"--rate {item!r}: {value!r} is not a number") from None
+    result = estimate(config, from_dict(Rates, rates, "--rate"), cores=args.cores)
+    if not args.json:
+        print(f"{config.name}: {result['sim_core_hours']} simulation core-hours, {result['network_hours']} hours of "
+              f"network work (training + inference; a GPU shortens these), about {result['wall_hours_on_cores']} h "
+              f"on {args.cores} cores at {result['rates']}")
+    return result
+
+
 def _study(args, variants=None) -> dict:
     from urbandrive.algorithms.preset import load_preset
     from urbandrive.algorithms.study import Study
@@ -147,8 +170,15 @@ def _study(args, variants=None) -> dict:
     if getattr(args, "list", False):
         return _study_list()
     config = load_preset(args.preset, args.set)
+    if getattr(args, "estimate", False):
+        return _study_estimate(config, args)
     root = Path(args.out or f"runs/study/{config.name}")
-    result = Study(config, root, resume=args.resume, progress=not args.no_progress).run(variants)
+    study = Study(config, root, resume=args.resume, progress=not args.no_progress, backend=args.backend,
+                  address=args.ray_address)
+    try:
+        result = study.run(variants)
+    finally:
+        study.close()
     if variants is None:
         result["report"] = str(write_report(root, args.report_dir))
         print(f"report: {result['report']}")
@@ -170,7 +200,8 @@ def _report(args) -> dict:
 def _bench_collect(args) -> dict:
     from urbandrive.bench.collect_bench import bench_collect
 
-    return bench_collect(args.frames, args.town, args.density, args.read_gb)
+    return bench_collect(args.frames, args.town, args.density, args.read_gb, backend=args.backend,
+                         address=args.ray_address)
 
 
 def _bench_train(args) -> dict:
@@ -190,6 +221,13 @@ def _bench_env(args) -> dict:
     from urbandrive.bench.env_bench import bench_env
 
     return bench_env(args.town, args.density, args.steps, args.image_size)
+
+
+def _backend_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--backend", default="local",
+                   help="local (processes on this machine) or ray (actors on a Ray cluster; pip install -e '.[cluster]')")
+    p.add_argument("--ray-address", default=None,
+                   help="Ray cluster to join: auto or HOST:PORT (default: start a local one)")
 
 
 def parser() -> argparse.ArgumentParser:
@@ -220,6 +258,7 @@ def parser() -> argparse.ArgumentParser:
     e.add_argument("--resume", action="store_true", help="continue an interrupted evaluation in --out")
     e.add_argument("--no-progress", action="store_true")
     e.add_argument("--json", action="store_true", help="end with one JSON line of the summary")
+    _backend_args(e)
     e.set_defaults(run=_evaluate)
 
     d = sub.add_parser("drive", help="drive one episode and write a video (.gif / .mp4)")
@@ -251,6 +290,7 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("--resume", action="store_true", help="continue an interrupted collection in --out")
     c.add_argument("--no-progress", action="store_true")
     c.add_argument("--json", action="store_true", help="end with one JSON line of the summary")
+    _backend_args(c)
     c.set_defaults(run=_collect)
 
     data = sub.add_parser("data", help="inspect episode stores").add_subparsers(dest="what", required=True)
@@ -290,8 +330,14 @@ def parser() -> argparse.ArgumentParser:
         st.add_argument("--resume", action="store_true", help="continue the study in --out; finished stages are kept")
         st.add_argument("--no-progress", action="store_true")
         st.add_argument("--json", action="store_true")
+        _backend_args(st)
         if name == "study":
             st.add_argument("--list", action="store_true", help="show presets, variants and criteria")
+            st.add_argument("--estimate", action="store_true",
+                            help="print the preset's work and machine-hours (measured rates) instead of running it")
+            st.add_argument("--rate", action="append", default=[], metavar="KEY=VALUE",
+                            help="with --estimate: a throughput of your machine (see urbandrive/algorithms/cost.py)")
+            st.add_argument("--cores", type=int, default=2, help="with --estimate: CPU cores running simulations")
             st.add_argument("--report-dir", default=None, help="where the report goes (default reports/PRESET)")
             st.set_defaults(run=_study)
         else:
@@ -311,11 +357,13 @@ def parser() -> argparse.ArgumentParser:
     be.add_argument("--steps", type=int, default=3000)
     be.add_argument("--image-size", type=int, default=64)
     be.set_defaults(run=_bench_env, json=True)
-    bc = bench.add_parser("collect", help="collection frames/s with 1 and 2 workers; Dataset read rate and memory")
+    bc = bench.add_parser("collect", help="collection frames/s with 1 and 2 workers; Dataset read rate and memory; "
+                                            "--backend ray: the same on Ray, beside local")
     bc.add_argument("--frames", type=int, default=6000)
     bc.add_argument("--town", default="town01")
     bc.add_argument("--density", default="dense")
     bc.add_argument("--read-gb", type=float, default=10.0, help="size of the store the memory test reads")
+    _backend_args(bc)
     bc.set_defaults(run=_bench_collect, json=True)
     bt = bench.add_parser("train", help="training samples/s from the store against the model alone")
     bt.add_argument("--steps", type=int, default=30)

@@ -15,3 +15,17 @@ def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
     write(tmp)
     os.replace(tmp, path)
     return path
+
+
+# Files shipped to a worker that cannot read the driver's disk (a Ray actor on another node): the pool
+# puts their bytes here, keyed by the driver's absolute path, and readers look here before the disk.
+_shipped: dict[str, bytes] = {}
+
+
+def ship(path: Path, data: bytes) -> None:
+    _shipped[str(Path(path).absolute())] = data
+
+
+def shipped(path: Path) -> bytes | None:
+    """The bytes shipped for ``path`` in this process, or None (then read the disk)."""
+    return _shipped.get(str(Path(path).absolute()))

@@ -41,6 +41,7 @@ from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.model import PolicyConfig
 from urbandrive.policy.train import TrainConfig, camera_config, split_episodes, train
 from urbandrive.rollouts.drivers import ExpertFactory
+from urbandrive.rollouts.pool import make_pool
 
 DONE = "done.json"
 
@@ -57,8 +58,13 @@ def _finish(folder: Path, result: dict) -> dict:
 
 
 class Study:
-    def __init__(self, config: StudyConfig, root: Path, *, resume: bool = False, progress: bool = True):
+    def __init__(self, config: StudyConfig, root: Path, *, resume: bool = False, progress: bool = True,
+                 backend: str = "local", address: str | None = None):
+        """``backend`` / ``address``: where rollouts run (``make_pool``); not a setting of the study, so a
+        study begun on one backend resumes on another with the same results."""
         self.config, self.root, self.progress = config, Path(root), progress
+        self.backend, self.address = backend, address
+        self._pool = None
         self.log_file = self.root / "study.log"
         saved = self.root / "study.json"
         wanted = dataclasses.asdict(config)
@@ -87,6 +93,18 @@ class Study:
             f.write(line + "\n")
         if self.progress:
             tqdm.write(line)
+
+    def pool(self):
+        """The study's worker pool on a non-local backend (its actors live across stages); None on the
+        local backend, where each stage starts its own processes (and benchmarks batch the policy)."""
+        if self._pool is None and (self.backend != "local" or self.address):
+            self._pool = make_pool(self.backend, self.config.workers, address=self.address, log=self.log)
+        return self._pool
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.close()
+            self._pool = None
 
     def _stage(self, folder: Path, what: str, run) -> dict:
         done = _done(folder)
@@ -133,7 +151,7 @@ class Study:
         def run() -> dict:
             return collect(self._collect_config(self.config.expert_frames, self._seed("d0"), False),
                            ExpertFactory(kind), folder, workers=self.config.workers, resume=True,
-                           progress=self.progress, driver_spec=kind)
+                           pool=self.pool(), progress=self.progress, driver_spec=kind)
         self._stage(folder, f"D0 ({kind}, {self.config.expert_frames} frames)", run)
         return folder
 
@@ -151,7 +169,8 @@ class Study:
 
         def run() -> dict:
             return collect(self._collect_config(frames, self._seed("rollouts", key), keep_failed), factory, folder,
-                           workers=self.config.workers, resume=True, progress=self.progress, driver_spec=key)
+                           workers=self.config.workers, resume=True, pool=self.pool(), progress=self.progress,
+                           driver_spec=key)
         self._stage(folder, f"rollouts {key}", run)
         return frame_table([folder])
 
@@ -163,7 +182,7 @@ class Study:
             specs = episodes(list(c.conditions), routes=c.routes, repetitions=c.repetitions, seed=c.seed)
             return evaluate(factory, specs, density=c.eval_density, out=folder, resume=True,
                             image_size=c.image_size, workers=c.workers, envs=c.eval_envs, timeout_cap=c.timeout_cap,
-                            progress=self.progress)
+                            pool=self.pool(), progress=self.progress)
         self._stage(folder, f"benchmark {key}", run)
         return folder
 

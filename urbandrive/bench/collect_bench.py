@@ -6,6 +6,10 @@ is the 1-worker store, only faster). Reading is measured twice: random batches o
 reads random frames from a store holding more than ``read_gb`` GB of images (decoded; 10 GB is about
 820,000 frames of 64 px, 23 h of driving). That large store repeats the collected shards under new
 episode names as hard links: the reader sees and indexes every episode while the disk holds one copy.
+
+With ``--backend ray`` both collections run on Ray actors (a local cluster unless ``--ray-address``),
+and a third, local, 2-worker collection runs beside them: ``ray_vs_local_2_workers`` is the engine's
+overhead, and ``same_dataset`` says whether Ray's store equals the local one frame by frame.
 """
 
 from __future__ import annotations
@@ -28,14 +32,24 @@ from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import FrameDataset, frame_table
 from urbandrive.data.store import SHARD_SUFFIX, EpisodeStore
 from urbandrive.rollouts.drivers import ExpertFactory
+from urbandrive.rollouts.pool import make_pool
 
 BATCH = 128
 
 
-def _collect_rate(config: CollectConfig, out: Path, workers: int) -> float:
-    t0 = time.perf_counter()
-    summary = collect(config, ExpertFactory(), out, workers=workers, progress=False, driver_spec="expert")
-    return summary["frames"] / (time.perf_counter() - t0)
+def _collect_rate(config: CollectConfig, out: Path, workers: int, backend: str = "local",
+                  address: str | None = None) -> float:
+    pool = make_pool(backend, workers, address=address)  # Ray itself starts here, outside the timing
+    try:
+        t0 = time.perf_counter()
+        summary = collect(config, ExpertFactory(), out, pool=pool, progress=False, driver_spec="expert")
+        return summary["frames"] / (time.perf_counter() - t0)
+    finally:
+        pool.close()
+
+
+def _same_dataset(a: Path, b: Path) -> bool:
+    return EpisodeStore.open(a).index().drop(columns="dataset").equals(EpisodeStore.open(b).index().drop(columns="dataset"))
 
 
 def read_rate(roots: list[Path], batches: int, seed: int = 0, workers: int = 0) -> float:
@@ -86,19 +100,24 @@ def _read_child(root: str, frames: int) -> None:
 
 
 def bench_collect(frames: int, town: str = "town01", density: str = "dense", read_gb: float = 10.0,
-                  read_frames: int = 20000) -> dict:
+                  read_frames: int = 20000, backend: str = "local", address: str | None = None) -> dict:
     config = CollectConfig(town=town, weathers=("clear_noon", "wet_noon"), density=density, frames=frames)
     with tempfile.TemporaryDirectory(prefix="urbandrive-bench-", dir=os.environ.get("URBANDRIVE_BENCH_DIR")) as tmp:
         tmp = Path(tmp)
-        one = _collect_rate(config, tmp / "w1", 1)
-        two = _collect_rate(config, tmp / "w2", 2)
+        one = _collect_rate(config, tmp / "w1", 1, backend, address)
+        two = _collect_rate(config, tmp / "w2", 2, backend, address)
+        beside = {}
+        if backend != "local":
+            local = _collect_rate(config, tmp / "local", 2)
+            beside = {"local_frames_per_s_2_workers": round(local, 1), f"{backend}_vs_local_2_workers":
+                      round(two / local, 2), "same_dataset": _same_dataset(tmp / "w2", tmp / "local")}
         read = read_rate([tmp / "w1"], batches=max(4, frames // BATCH))
         large_bytes, disk_bytes = make_large_store(tmp / "w1", tmp / "large", read_gb)
         child = subprocess.run([sys.executable, "-c", "import sys; from urbandrive.bench.collect_bench import "
                                 "_read_child; _read_child(sys.argv[1], int(sys.argv[2]))",
                                 str(tmp / "large"), str(read_frames)], capture_output=True, text=True, check=True)
         large = json.loads(child.stdout.strip().splitlines()[-1])
-    return {"frames": frames, "town": town, "density": density,
+    return {"frames": frames, "town": town, "density": density, "backend": backend, **beside,
             "frames_per_s_1_worker": round(one, 1), "frames_per_s_2_workers": round(two, 1),
             "speedup_2_workers": round(two / one, 2), "read_frames_per_s": round(read, 1),
             "read_store_gb": round(large_bytes / 1e9, 2),

@@ -26,7 +26,7 @@ from urbandrive.policy.train import pick_device
 from urbandrive.policy.vector import VectorDriving, VectorJob
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
-from urbandrive.rollouts.pool import LocalPool, reset_worker, worker_driver, worker_env
+from urbandrive.rollouts.pool import WorkerPool, make_pool, reset_worker, worker_driver, worker_env
 from urbandrive.sim.town import load_town
 
 PARTIAL = "episodes.partial.jsonl"
@@ -67,6 +67,9 @@ class BenchmarkJob:
     def __str__(self) -> str:
         return f"{self.spec.condition} route {self.spec.route} repetition {self.spec.repetition}"
 
+    def files(self) -> tuple:
+        return getattr(self.driver, "files", tuple)()
+
 
 @lru_cache(maxsize=8)
 def _routes(town: str) -> list:
@@ -87,10 +90,12 @@ def drive_benchmark_episode(job: BenchmarkJob) -> dict:
 
 def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: str, out: Path,
              resume: bool = False, image_size: int = 64, workers: int = 1, envs: int = 8,
-             timeout_cap: float = 0.0, progress: bool = True) -> dict:
-    """Drive every episode of ``specs``; returns the summary (also written to ``out``). A learned
-    driver alone at the wheel drives ``envs`` envs at once with one batched policy (``envs`` > 1);
-    other drivers run in ``workers`` processes (1 = in this process)."""
+             timeout_cap: float = 0.0, backend: str = "local", address: str | None = None,
+             pool: WorkerPool | None = None, progress: bool = True) -> dict:
+    """Drive every episode of ``specs``; returns the summary (also written to ``out``). On ``pool``, or
+    on a pool of ``workers`` on a backend other than local, every episode is a job of that pool. On the
+    local backend, a learned driver alone at the wheel drives ``envs`` envs at once with one batched
+    policy (``envs`` > 1); other drivers run in ``workers`` processes (1 = in this process)."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
     name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
     out.mkdir(parents=True, exist_ok=True)
@@ -112,14 +117,16 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
             for s in specs if _key(s) not in done]
     if workers < 1:
         raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
-    pool = vector = None
-    if isinstance(factory, PolicyFactory) and factory.batchable and envs > 1:
+    own_pool, vector = pool is None, None
+    batched = isinstance(factory, PolicyFactory) and factory.batchable and envs > 1
+    if pool is None and (backend != "local" or address or (workers > 1 and not batched)):
+        pool = make_pool(backend, workers, address=address, log=tqdm.write)
+    if pool is not None:
+        results = pool.map_unordered(drive_benchmark_episode, jobs)
+    elif batched:
         vector = VectorDriving(load_ensemble(factory.members[0], pick_device("auto")), min(envs, max(len(jobs), 1)))
         results = ((vj.tag, _row(vj.tag.spec, info)) for vj, info in vector.run(
             VectorJob(j.env, j.spec.seed, partial(benchmark_options, j.spec), tag=j) for j in jobs))
-    elif workers > 1:
-        pool = LocalPool(workers, log=tqdm.write)
-        results = pool.map_unordered(drive_benchmark_episode, jobs)
     else:
         results = ((job, drive_benchmark_episode(job)) for job in jobs)
     bar = tqdm(total=len(specs), initial=len(rows), desc=f"evaluate {name}", unit="ep", disable=not progress)
@@ -134,8 +141,9 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
                 bar.set_postfix(success=f"{sum(r['success'] for r in rows) / len(rows):.0%}")
     finally:
         bar.close()
-        if pool:
-            pool.close()
+        if pool is not None:
+            if own_pool:
+                pool.close()
         elif vector:
             vector.close()
         else:

@@ -19,12 +19,12 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from urbandrive.data.store import FPS, EpisodeStore
+from urbandrive.data.store import FPS, EpisodeStore, encode_shard
 from urbandrive.env.driving_env import EnvConfig
 from urbandrive.env.weather import load_weather, weather_names
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts.drivers import DriverFactory
-from urbandrive.rollouts.pool import LocalPool, WorkerPool, worker_driver, worker_env
+from urbandrive.rollouts.pool import WorkerPool, make_pool, worker_driver, worker_env
 from urbandrive.rollouts.record import record_episode
 from urbandrive.sim.town import load_town
 
@@ -68,9 +68,13 @@ class EpisodeJob:
     env: EnvConfig
     driver: DriverFactory
     keep_failed: bool
+    write: bool = True  # False: the worker does not share the store's disk and returns the episode
 
     def __str__(self) -> str:
         return f"episode {self.episode}"
+
+    def files(self) -> tuple:
+        return getattr(self.driver, "files", tuple)()
 
 
 def episode_seed(seed: int, i: int) -> int:
@@ -78,21 +82,38 @@ def episode_seed(seed: int, i: int) -> int:
 
 
 def drive_and_store(job: EpisodeJob) -> dict:
-    """Worker side: drive the episode and write it (or its drop note) into the store."""
-    store = EpisodeStore.open(job.store)
+    """Worker side: drive the episode and write it (or its drop note) into the store, or, with
+    ``job.write`` False, return it encoded for the caller to write (see ``store_result``)."""
     env = worker_env(job.env)
     rec = record_episode(env, worker_driver(job.driver), seed=job.seed, options={"weather": job.weather})
     outcome = {"success": bool(rec.info["success"]), "failure": rec.info["failure"], "frames": len(rec.frames)}
-    if rec.info["success"] or job.keep_failed:
+    keep = bool(rec.info["success"] or job.keep_failed)
+    result = {**outcome, "kept": len(rec.frames) if keep else 0}
+    if not job.write:
+        return {**result, "shard": encode_shard(rec.images), "table": rec.frames} if keep else result
+    store = EpisodeStore.open(job.store)
+    if keep:
         store.write_episode(job.episode, rec.images, rec.frames)
-        return {**outcome, "kept": len(rec.frames)}
-    store.write_dropped(job.episode, outcome)
-    return {**outcome, "kept": 0}
+    else:
+        store.write_dropped(job.episode, outcome)
+    return result
+
+
+def store_result(store: EpisodeStore, job: EpisodeJob, result: dict) -> None:
+    """Caller side: write what a worker that does not share the disk returned."""
+    if job.write:
+        return
+    if result["kept"]:
+        store.write_encoded(job.episode, result.pop("shard"), result.pop("table"))
+    else:
+        store.write_dropped(job.episode, {k: result[k] for k in ("success", "failure", "frames")})
 
 
 def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers: int = 1, resume: bool = False,
-            pool: WorkerPool | None = None, progress: bool = True, driver_spec: str | None = None) -> dict:
-    """Fill the store at ``out`` up to ``config.frames`` kept frames; returns a summary."""
+            pool: WorkerPool | None = None, backend: str = "local", address: str | None = None,
+            progress: bool = True, driver_spec: str | None = None) -> dict:
+    """Fill the store at ``out`` up to ``config.frames`` kept frames; returns a summary. The episodes
+    are driven by ``pool``, or by a pool of ``workers`` on ``backend`` (see ``make_pool``)."""
     if config.frames < 1:
         raise UrbanDriveError(f"--frames must be at least 1, got {config.frames}")
     load_town(config.town)  # fail early on a bad town
@@ -124,6 +145,8 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
                 return i
 
     in_flight: set[int] = set()
+    own_pool = pool is None
+    pool = pool or make_pool(backend, workers, address=address, log=log)
 
     def jobs():
         """Next unfinished episodes, while the frames expected from what is finished and in flight
@@ -135,15 +158,15 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
                 return
             in_flight.add(i)
             yield EpisodeJob(store.root, f"{i:06d}", episode_seed(config.seed, i),
-                             config.weathers[i % len(config.weathers)], env_config, driver, config.keep_failed)
+                             config.weathers[i % len(config.weathers)], env_config, driver, config.keep_failed,
+                             write=pool.shares_disk)
 
-    own_pool = pool is None
-    pool = pool or LocalPool(workers, log=log)
     bar = tqdm(total=config.frames, initial=min(sum(finished.values()), config.frames), unit="frame",
                desc=f"collect {store.name}", disable=not progress)
     try:
         while prefix_end() is None:
             for job, result in pool.map_unordered(drive_and_store, jobs()):
+                store_result(store, job, result)
                 in_flight.discard(int(job.episode))
                 finished[int(job.episode)] = result["kept"]
                 bar.update(min(result["kept"], max(config.frames - bar.n, 0)))

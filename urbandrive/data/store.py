@@ -90,15 +90,12 @@ def sha256(path: Path) -> str:
     return h.hexdigest()
 
 
-def write_shard(path: Path, images: np.ndarray) -> None:
-    """Write ``images`` (uint8 (N, H, W, 3)) as a shard (see the module docstring)."""
+def encode_shard(images: np.ndarray) -> bytes:
+    """The bytes of a shard holding ``images`` (uint8 (N, H, W, 3); see the module docstring)."""
     chunks = [zlib.compress(np.ascontiguousarray(f).tobytes(), 1) for f in images]
     offsets = np.concatenate([[0], np.cumsum([len(c) for c in chunks])]).tolist()
     header = json.dumps({"shape": list(images.shape[1:]), "offsets": offsets}).encode()
-    with open(path, "wb") as f:
-        f.write(MAGIC + struct.pack("<I", len(header)) + header)
-        for c in chunks:
-            f.write(c)
+    return b"".join([MAGIC, struct.pack("<I", len(header)), header, *chunks])
 
 
 def open_shard(path: Path) -> Shard:
@@ -189,9 +186,13 @@ class EpisodeStore:
         """Add one episode: shard first, then its index file (which makes it part of the store)."""
         if images.dtype != np.uint8 or images.ndim != 4 or len(images) != len(frames) or not len(frames):
             raise UrbanDriveError(f"episode {episode}: {len(frames)} frames and images of shape {images.shape}")
-        shard = atomic_write(self.shard_path(episode), lambda p: write_shard(p, images))
+        self.write_encoded(episode, encode_shard(images), frames)
+
+    def write_encoded(self, episode: str, shard: bytes, frames: pd.DataFrame) -> None:
+        """``write_episode`` for a shard encoded elsewhere (by a worker that does not share this disk)."""
+        atomic_write(self.shard_path(episode), lambda p: p.write_bytes(shard))
         frames = frames.assign(dataset=self.name, episode=episode, frame=np.arange(len(frames)),
-                               shard_sha256=sha256(shard))
+                               shard_sha256=hashlib.sha256(shard).hexdigest())
         table = frames[list(FRAME_COLUMNS)]
         atomic_write(self.index_path(episode), lambda p: table.to_parquet(p, index=False))
 

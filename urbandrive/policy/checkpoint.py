@@ -7,12 +7,13 @@ resuming), ``metrics.csv`` and TensorBoard events. ``load_policy`` accepts a run
 from __future__ import annotations
 
 import dataclasses
+import io
 from pathlib import Path
 
 import torch
 
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write
+from urbandrive.files import atomic_write, shipped
 from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig
 
 FORMAT = "urbandrive-policy"
@@ -27,13 +28,12 @@ def save_policy(path: Path, model: CILRS, *, env: dict, train: dict, extra: dict
 
 
 def read_checkpoint(path: Path) -> dict:
-    path = Path(path)
-    if path.is_dir():
-        path = path / POLICY_FILE
-    if not path.is_file():
+    path = checkpoint_file(path)
+    data = shipped(path)  # a worker on another machine gets the checkpoint's bytes from the pool
+    if data is None and not path.is_file():
         raise UrbanDriveError(f"no policy at {path}; train one with `urbandrive train --out RUN`")
     try:
-        payload = torch.load(path, map_location="cpu", weights_only=False)
+        payload = torch.load(io.BytesIO(data) if data is not None else path, map_location="cpu", weights_only=False)
     except Exception as exc:  # torch raises several types for a damaged file
         raise UrbanDriveError(f"{path} is not a readable policy checkpoint ({exc})") from exc
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
@@ -43,6 +43,13 @@ def read_checkpoint(path: Path) -> dict:
             raise UrbanDriveError(f"{path} lacks its {key!r} config; it cannot be loaded without guessing")
     payload["path"] = str(path)
     return payload
+
+
+def checkpoint_file(path: Path) -> Path:
+    """The file ``read_checkpoint(path)`` reads (a run folder's ``policy.pt``)."""
+    path = Path(path)
+    in_folder = path / POLICY_FILE
+    return in_folder if path.is_dir() or shipped(in_folder) is not None else path
 
 
 def load_policy(path: Path, device: str | torch.device = "cpu") -> tuple[CILRS, dict]:

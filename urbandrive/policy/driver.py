@@ -20,7 +20,7 @@ import numpy as np
 import torch
 
 from urbandrive.errors import UrbanDriveError
-from urbandrive.policy.checkpoint import load_policy
+from urbandrive.policy.checkpoint import checkpoint_file, load_policy
 from urbandrive.policy.model import CILRS
 from urbandrive.rollouts.drivers import Decision, ExpertDriver, ExpertFactory
 
@@ -120,6 +120,10 @@ class PolicyFactory:
     @property
     def spec(self) -> str:
         return "policy:" + " | ".join(",".join(m) for m in self.members)
+
+    def files(self) -> tuple[Path, ...]:
+        """The checkpoint files a worker reads (shipped to workers that do not share this disk)."""
+        return tuple(dict.fromkeys(checkpoint_file(Path(p)) for m in self.members for p in m))
 
     def __call__(self) -> PolicyDriver:
         members = [load_ensemble(m, self.device) for m in self.members]

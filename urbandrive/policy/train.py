@@ -74,10 +74,11 @@ def pick_device(name: str) -> torch.device:
 
 
 def split_episodes(table: pd.DataFrame, share: float, seed: int) -> np.ndarray:
-    """Boolean mask of validation rows: whole episodes, chosen by a seeded hash of (store, episode)."""
+    """Boolean mask of validation rows: whole episodes, chosen by a seeded hash of (store name, episode),
+    so the split does not depend on where the stores are (a study run in another folder splits alike)."""
     if share <= 0:
         return np.zeros(len(table), bool)
-    keys = (table["root"].astype(str) + "/" + table["episode"].astype(str)).to_numpy()
+    keys = (table["dataset"].astype(str) + "/" + table["episode"].astype(str)).to_numpy()
     uniq, inverse = np.unique(keys, return_inverse=True)
     score = np.array([zlib.crc32(f"{seed}:{k}".encode()) / 2**32 for k in uniq])
     val = score < share
@@ -180,7 +181,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         torch.manual_seed(config.seed * 100003 + epoch)  # dropout and shuffling of this epoch
         sampler = RandomSampler(Subset(dataset, train_idx), generator=torch.Generator().manual_seed(config.seed + epoch))
         loader = DataLoader(Subset(dataset, train_idx), batch_size=config.batch_size, sampler=sampler,
-                            num_workers=workers, pin_memory=amp, drop_last=len(train_idx) > config.batch_size)
+                            num_workers=workers, pin_memory=amp, prefetch_factor=4 if workers else None,
+                            drop_last=len(train_idx) > config.batch_size)
         model.train()
         t0, seen, running = time.perf_counter(), 0, 0.0
         for batch in loader:
@@ -194,11 +196,12 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             scaler.update()
             state["step"] += 1
             seen += len(batch["command"])
-            running += loss.item() * len(batch["command"])
+            running += loss.detach() * len(batch["command"])  # summed on the device: no sync per step
             bar.update(1)
             if 0 < config.steps <= state["step"]:
                 state["done"] = True
                 break
+        running = float(running)
         rate = seen / (time.perf_counter() - t0)
         val_loss, val_l1 = _evaluate(model, val_loader, config, device) if len(val_idx) else (running / max(seen, 1), float("nan"))
         scheduler.step(val_loss)

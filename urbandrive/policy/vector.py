@@ -17,7 +17,7 @@ import numpy as np
 from urbandrive.env.driving_env import EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.driver import Ensemble, drive_rules
-from urbandrive.rollouts.pool import _init_worker, reset_worker, worker_env
+from urbandrive.rollouts.pool import init_worker, reset_worker, worker_env
 
 
 @dataclass(frozen=True)
@@ -33,7 +33,7 @@ class VectorJob:
 
 def _serve(conn) -> None:
     """An env process: reset / step on request, until told to close."""
-    _init_worker()
+    init_worker()
     try:
         while True:
             cmd, arg = conn.recv()

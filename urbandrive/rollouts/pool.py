@@ -5,7 +5,13 @@ every job in a worker process and yield ``(job, result)`` as they finish; ``clos
 workers. ``LocalPool`` implements it with ``concurrent.futures.ProcessPoolExecutor`` (spawned processes:
 a forked child would inherit the parent's simulation). A job that raises anything but UrbanDriveError
 (a SUMO failure, say) is logged and retried on a fresh simulation; a worker that dies is replaced (the
-executor is rebuilt) and its jobs retried. A distributed backend implements the same two methods.
+executor is rebuilt) and its jobs retried. ``RayPool`` (``urbandrive.rollouts.ray_pool``) implements the
+same two methods with Ray actors; ``make_pool`` picks the backend.
+
+A pool tells its caller whether the workers write into the caller's folders (``shares_disk``): local
+workers do; Ray actors may run on other machines, so they return what they made and the caller writes
+it. A job may name the files its worker reads (``job.files()``, e.g. policy checkpoints); a pool
+whose workers do not share the disk ships their bytes (see ``urbandrive.files.ship``).
 
 Inside a worker, ``worker_env`` and ``worker_driver`` keep one env and one driver per factory alive
 between jobs, so a worker pays for SUMO start-up and model loading once.
@@ -27,8 +33,13 @@ from urbandrive.rollouts.drivers import Driver, DriverFactory
 Log = Callable[[str], None]
 
 
+BACKENDS = ("local", "ray")
+MAX_DRIVERS = 4  # drivers (loaded policies) a worker keeps; older ones are dropped
+
+
 class WorkerPool(Protocol):
     workers: int
+    shares_disk: bool
 
     def map_unordered(self, fn: Callable[[Any], Any], jobs: Iterable[Any]) -> Iterator[tuple[Any, Any]]:
         """``(job, fn(job))`` for every job, in the order they finish."""
@@ -54,6 +65,8 @@ def worker_env(config: EnvConfig) -> UrbanDriveEnv:
 def worker_driver(factory: DriverFactory) -> Driver:
     """This process's driver made by ``factory`` (made once per factory)."""
     if factory not in _drivers:
+        while len(_drivers) >= MAX_DRIVERS:  # a long-lived worker sees a new policy every iteration
+            del _drivers[next(iter(_drivers))]
         _drivers[factory] = factory()
     return _drivers[factory]
 
@@ -66,13 +79,19 @@ def reset_worker() -> None:
         _env = None
 
 
-def _init_worker() -> None:
+def job_files(job: Any) -> tuple:
+    """The files ``job``'s worker reads (``job.files()`` where the job names them)."""
+    files = getattr(job, "files", None)
+    return tuple(files()) if files else ()
+
+
+def init_worker() -> None:
     # each worker is one of `workers` processes sharing the machine's cores: one thread each
     for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ[var] = "1"
 
 
-def _guarded(fn: Callable[[Any], Any], job: Any) -> Any:
+def guarded(fn: Callable[[Any], Any], job: Any) -> Any:
     try:
         return fn(job)
     except UrbanDriveError:
@@ -87,6 +106,8 @@ class LocalPool:
     """``workers`` processes on this machine, one job in flight each (the next job is drawn from the
     iterator only when a worker is free, so the caller can decide late whether more are needed)."""
 
+    shares_disk = True
+
     def __init__(self, workers: int, *, retries: int = 2, log: Log | None = None):
         if workers < 1:
             raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
@@ -98,7 +119,7 @@ class LocalPool:
     def _pool(self) -> ProcessPoolExecutor:
         if self._executor is None:
             self._executor = ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"),
-                                                 initializer=_init_worker)
+                                                 initializer=init_worker)
         return self._executor
 
     def map_unordered(self, fn, jobs):
@@ -112,7 +133,7 @@ class LocalPool:
                     if job is None:
                         exhausted = True
                         break
-                    flight[self._pool().submit(_guarded, fn, job)] = (job, 0)
+                    flight[self._pool().submit(guarded, fn, job)] = (job, 0)
                 if not flight:
                     return
                 done, _ = wait(flight, return_when=FIRST_COMPLETED)
@@ -144,7 +165,7 @@ class LocalPool:
         if defer:  # resubmitted by _restart once the broken executor is replaced
             flight[Future()] = (job, attempt + 1)
         else:
-            flight[self._pool().submit(_guarded, fn, job)] = (job, attempt + 1)
+            flight[self._pool().submit(guarded, fn, job)] = (job, attempt + 1)
 
     def _restart(self, flight, fn) -> None:
         """Replace a broken executor and resubmit everything that was in flight on it."""
@@ -154,9 +175,22 @@ class LocalPool:
         pending = list(flight.values())
         flight.clear()
         for job, attempt in pending:
-            flight[self._pool().submit(_guarded, fn, job)] = (job, attempt)
+            flight[self._pool().submit(guarded, fn, job)] = (job, attempt)
 
     def close(self) -> None:
         if self._executor is not None:
             self._executor.shutdown(wait=True, cancel_futures=True)
             self._executor = None
+
+
+def make_pool(backend: str, workers: int, *, address: str | None = None, log: Log | None = None) -> WorkerPool:
+    """A pool of ``workers`` on ``backend``: ``local`` (processes here) or ``ray`` (actors on the Ray
+    cluster at ``address``: ``auto``, ``HOST:PORT``, or None to start one on this machine)."""
+    if backend == "local":
+        if address:
+            raise UrbanDriveError("--ray-address needs --backend ray")
+        return LocalPool(workers, log=log)
+    if backend == "ray":
+        from urbandrive.rollouts.ray_pool import RayPool  # Ray is an optional extra
+        return RayPool(workers, address=address, log=log)
+    raise UrbanDriveError(f"unknown backend {backend!r}; choose from {', '.join(BACKENDS)}")

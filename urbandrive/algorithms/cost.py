@@ -1,0 +1,67 @@
+"""What a study costs: the work a preset asks for, turned into machine-hours with measured throughputs.
+
+The work is counted from the preset the way ``Study`` runs it: D0 once per kind (plain / perturbed);
+per training seed, iteration 0 (BC on D0) once per D0, iteration 1's on-policy rollouts of that policy
+shared by the DAgger-family variants, every later iteration driven and trained per variant; every
+policy (and the expert) benchmarked on ``conditions x routes x repetitions`` episodes. It is an upper
+bound: critical-state variants that stop early do less.
+
+Rates (``Rates``) default to this project's measurements on a 2-core CPU (README, "Measured"); pass
+your own for other machines. Simulation (SUMO, the env, the expert) runs on CPU cores whatever the
+machine; network work (training, policy inference while driving) is what a GPU speeds up, so the two
+are reported apart.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+from urbandrive.algorithms.preset import StudyConfig
+from urbandrive.algorithms.variants import parse_variant
+from urbandrive.data.store import FPS
+
+EPISODE_S = 205.0  # [s] mean dense benchmark episode of the expert (the quick study's 12; learners end sooner)
+
+
+@dataclass(frozen=True)
+class Rates:
+    """Throughputs per CPU core (sim) or per machine (network). Defaults: measured on 2 CPU cores."""
+
+    sim_steps_per_s_per_core: float = 280.0  # env + expert + image: `bench collect` 560 frames/s, 2 workers
+    inference_steps_per_s: float = 189.0  # policy forward per image, batched by 8: 5.3 ms (`bench drive`)
+    train_samples_per_s: float = 171.0  # `bench train`, ResNet18 64 px, CPU
+
+
+def work(config: StudyConfig) -> dict:
+    """Frames driven by the expert and by policies, training samples and policies benchmarked."""
+    c = config
+    variants = [parse_variant(v) for v in c.variants]
+    trained = {v.trained: parse_variant(v.trained) for v in variants}.values()
+    d0s = {v.plus for v in trained}
+    iterative = [v for v in trained if v.iterative]
+    later = max(c.iterations - 1, 0)
+    shared_first = {(v.plus, v.kind in ("dagger", "critical")) for v in iterative}
+    first = sum(1 for plus, shared in shared_first if shared) + sum(1 for v in iterative if v.kind in ("dart", "smile"))
+    episode_steps = (min(EPISODE_S, c.timeout_cap) if c.timeout_cap > 0 else EPISODE_S) * FPS
+    policies = c.seeds * (len(d0s) + sum(1 if v.ensemble else c.iterations for v in variants if v.iterative))
+    return {
+        "expert_frames": c.expert_frames * len(d0s)
+        + c.seeds * sum(c.iterations for v in iterative if v.kind == "dart") * c.onpolicy_frames,
+        "policy_frames": c.seeds * (first + later * len(iterative)) * c.onpolicy_frames,
+        "train_samples": c.seeds * (len(d0s) * c.iter0_epochs * c.expert_frames
+                                    + len(iterative) * c.iterations * c.iter_steps * c.batch_size),
+        "benchmark_steps": (1 + policies) * len(c.conditions) * c.routes * c.repetitions * episode_steps,
+        "policies_benchmarked": policies,
+    }
+
+
+def estimate(config: StudyConfig, rates: Rates = Rates(), cores: int = 2) -> dict:
+    """Machine-hours of the study: simulation core-hours, network hours, and wall hours on ``cores``."""
+    w = work(config)
+    sim_steps = w["expert_frames"] + w["policy_frames"] + w["benchmark_steps"]
+    sim_core_h = sim_steps / rates.sim_steps_per_s_per_core / 3600
+    net_h = ((w["policy_frames"] + w["benchmark_steps"]) / rates.inference_steps_per_s
+             + w["train_samples"] / rates.train_samples_per_s) / 3600
+    return {"preset": config.name, **{k: int(v) for k, v in w.items()}, "rates": asdict(rates),
+            "sim_core_hours": round(sim_core_h, 1), "network_hours": round(net_h, 1),
+            "wall_hours_on_cores": round(sim_core_h / cores + net_h, 1), "cores": cores}
