@@ -7,6 +7,7 @@ import subprocess
 import sys
 import threading
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
@@ -38,7 +39,7 @@ def test_without_ray_the_backend_names_the_extra_to_install(tmp_path):
     code = ("import sys; sys.modules['ray'] = None\n"  # as if Ray were not installed
             "from urbandrive.cli import main\n"
             f"sys.exit(main(['collect', '--backend', 'ray', '--frames', '10', '--out', {str(tmp_path / 'a')!r}]))")
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
     assert proc.returncode == 2
     assert "pip install -e '.[cluster]'" in proc.stderr and "--backend local" in proc.stderr
     assert not (tmp_path / "a").exists() or not any((tmp_path / "a" / "shards").iterdir())
@@ -83,3 +84,43 @@ def test_killing_an_actor_mid_collection_loses_no_episode(local_store, tmp_path)
         pool.close()
     assert killed and any("died" in m for m in log)
     pd.testing.assert_frame_equal(_frames(tmp_path / "ray"), _frames(local_store))
+
+
+@dataclass(frozen=True)
+class _ReadsCheckpoint:
+    path: str
+
+    def files(self) -> tuple:
+        return (Path(self.path),)
+
+
+def _read_in_actor(job: _ReadsCheckpoint) -> tuple:
+    from urbandrive.files import shipped
+    from urbandrive.policy.checkpoint import read_checkpoint
+
+    return shipped(Path(job.path)) is not None, read_checkpoint(Path(job.path))["policy"]["backbone"]
+
+
+def test_checkpoints_reach_the_actors_through_the_object_store(tmp_path):
+    ray = pytest.importorskip("ray", reason="the cluster extra is not installed")
+    import ray.cloudpickle
+    ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])  # actors cannot import tests/
+    from urbandrive.policy.checkpoint import save_policy
+    from urbandrive.policy.model import CILRS, PolicyConfig
+    from urbandrive.rollouts.ray_pool import RayPool
+
+    path = save_policy(tmp_path / "policy.pt", CILRS(PolicyConfig()), env={"image_size": 64}, train={})
+    pool = RayPool(2)
+    try:
+        results = [r for _, r in pool.map_unordered(_read_in_actor, [_ReadsCheckpoint(str(path))] * 3)]
+        assert results == [(True, "resnet18")] * 3 and len(pool._objects) == 1  # put once, read from it
+    finally:
+        pool.close()
+
+
+def test_more_workers_than_the_cluster_holds_is_refused_not_left_waiting():
+    pytest.importorskip("ray", reason="the cluster extra is not installed")
+    from urbandrive.rollouts.ray_pool import RayPool
+
+    with pytest.raises(UrbanDriveError, match="CPUs but 1000 workers were asked for"):
+        RayPool(1000)

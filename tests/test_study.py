@@ -10,7 +10,6 @@ import subprocess
 import sys
 import time
 
-import numpy as np
 import pandas as pd
 import pytest
 
@@ -106,11 +105,8 @@ def test_the_smoke_study_on_a_local_ray_cluster_gives_the_local_numbers(smoke, t
     assert frame_table([smoke["out"] / rollouts]).drop(columns="root").equals(
         frame_table([out / rollouts]).drop(columns="root"))
     for key in ("expert", "cilrs+-s0", "dagger+-s0-i1"):
-        a = pd.read_parquet(smoke["out"] / "evals" / key / "episodes.parquet")
-        b = pd.read_parquet(out / "evals" / key / "episodes.parquet")
-        assert a["success"].tolist() == b["success"].tolist() and a["failure"].tolist() == b["failure"].tolist()
-        # a local benchmark batches the policy over envs (float sums in another order: ~1e-8)
-        np.testing.assert_allclose(a["route_completion"], b["route_completion"], atol=1e-3)
+        pd.testing.assert_frame_equal(pd.read_parquet(smoke["out"] / "evals" / key / "episodes.parquet"),
+                                      pd.read_parquet(out / "evals" / key / "episodes.parquet"))
     t2 = pd.read_csv(tmp_path / "r" / "table2_success_by_iteration.csv")
     ref = pd.read_csv(smoke["report"] / "table2_success_by_iteration.csv")
     ref = ref[ref["variant"].isin(t2["variant"]) & (ref["iteration"] <= 1)]

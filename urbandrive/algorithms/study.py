@@ -37,6 +37,7 @@ from urbandrive.data.collect import CollectConfig, collect, resolve_weathers
 from urbandrive.data.frames import frame_table
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
+from urbandrive.policy.batched import policy_pool
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.model import PolicyConfig
 from urbandrive.policy.train import TrainConfig, camera_config, split_episodes, train
@@ -64,7 +65,7 @@ class Study:
         study begun on one backend resumes on another with the same results."""
         self.config, self.root, self.progress = config, Path(root), progress
         self.backend, self.address = backend, address
-        self._pool = None
+        self._pool = self._policy_pool = None
         self.log_file = self.root / "study.log"
         saved = self.root / "study.json"
         wanted = dataclasses.asdict(config)
@@ -94,17 +95,26 @@ class Study:
         if self.progress:
             tqdm.write(line)
 
-    def pool(self):
-        """The study's worker pool on a non-local backend (its actors live across stages); None on the
-        local backend, where each stage starts its own processes (and benchmarks batch the policy)."""
+    def pool(self, factory):
+        """The workers that drive ``factory``'s episodes; they live across stages. Learned drivers get
+        a lockstep pool with their policies batched here; the expert's on the local backend get None
+        (each stage starts its own processes), on Ray the study's actors."""
+        if isinstance(factory, PolicyFactory):
+            if self._policy_pool is None:
+                self.close()  # one set of workers at a time: a cluster's CPUs hold `workers` actors
+                self._policy_pool = policy_pool(self.config.workers, backend=self.backend, address=self.address,
+                                                log=self.log, device=self.config.device)
+            return self._policy_pool
         if self._pool is None and (self.backend != "local" or self.address):
+            self.close()
             self._pool = make_pool(self.backend, self.config.workers, address=self.address, log=self.log)
         return self._pool
 
     def close(self) -> None:
-        if self._pool is not None:
-            self._pool.close()
-            self._pool = None
+        for pool in (self._pool, self._policy_pool):
+            if pool is not None:
+                pool.close()
+        self._pool = self._policy_pool = None
 
     def _stage(self, folder: Path, what: str, run) -> dict:
         done = _done(folder)
@@ -151,7 +161,7 @@ class Study:
         def run() -> dict:
             return collect(self._collect_config(self.config.expert_frames, self._seed("d0"), False),
                            ExpertFactory(kind), folder, workers=self.config.workers, resume=True,
-                           pool=self.pool(), progress=self.progress, driver_spec=kind)
+                           pool=self.pool(ExpertFactory(kind)), progress=self.progress, driver_spec=kind)
         self._stage(folder, f"D0 ({kind}, {self.config.expert_frames} frames)", run)
         return folder
 
@@ -169,7 +179,7 @@ class Study:
 
         def run() -> dict:
             return collect(self._collect_config(frames, self._seed("rollouts", key), keep_failed), factory, folder,
-                           workers=self.config.workers, resume=True, pool=self.pool(), progress=self.progress,
+                           workers=self.config.workers, resume=True, pool=self.pool(factory), progress=self.progress,
                            driver_spec=key)
         self._stage(folder, f"rollouts {key}", run)
         return frame_table([folder])
@@ -180,9 +190,14 @@ class Study:
 
         def run() -> dict:
             specs = episodes(list(c.conditions), routes=c.routes, repetitions=c.repetitions, seed=c.seed)
+            learned = isinstance(factory, PolicyFactory)
+            if learned:
+                self.close()  # the benchmark starts its own `eval_envs` workers
             return evaluate(factory, specs, density=c.eval_density, out=folder, resume=True,
                             image_size=c.image_size, workers=c.workers, envs=c.eval_envs, timeout_cap=c.timeout_cap,
-                            pool=self.pool(), progress=self.progress)
+                            backend=self.backend, address=self.address,
+                            pool=None if learned else self.pool(factory),
+                            progress=self.progress)
         self._stage(folder, f"benchmark {key}", run)
         return folder
 

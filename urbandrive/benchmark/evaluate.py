@@ -11,7 +11,7 @@ import dataclasses
 import json
 import os
 from dataclasses import dataclass
-from functools import lru_cache, partial
+from functools import lru_cache
 from pathlib import Path
 
 import pandas as pd
@@ -21,12 +21,17 @@ from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
 from urbandrive.env.driving_env import FAILURES, INFRACTIONS, EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
-from urbandrive.policy.driver import PolicyFactory, driver_factory, load_ensemble
-from urbandrive.policy.train import pick_device
-from urbandrive.policy.vector import VectorDriving, VectorJob
+from urbandrive.policy.batched import policy_pool
+from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
-from urbandrive.rollouts.pool import WorkerPool, make_pool, reset_worker, worker_driver, worker_env
+from urbandrive.rollouts.pool import (
+    WorkerPool,
+    make_pool,
+    reset_worker,
+    worker_driver,
+    worker_env,
+)
 from urbandrive.sim.town import load_town
 
 PARTIAL = "episodes.partial.jsonl"
@@ -92,10 +97,10 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
              resume: bool = False, image_size: int = 64, workers: int = 1, envs: int = 8,
              timeout_cap: float = 0.0, backend: str = "local", address: str | None = None,
              pool: WorkerPool | None = None, progress: bool = True) -> dict:
-    """Drive every episode of ``specs``; returns the summary (also written to ``out``). On ``pool``, or
-    on a pool of ``workers`` on a backend other than local, every episode is a job of that pool. On the
-    local backend, a learned driver alone at the wheel drives ``envs`` envs at once with one batched
-    policy (``envs`` > 1); other drivers run in ``workers`` processes (1 = in this process)."""
+    """Drive every episode of ``specs``; returns the summary (also written to ``out``). Episodes are
+    jobs of ``pool`` if given; else a learned driver drives ``envs`` simulations at once with one
+    batched policy here (``envs`` > 1, see ``policy_pool``), and other drivers run in ``workers``
+    processes (1 = in this process), on ``backend``."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
     name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
     out.mkdir(parents=True, exist_ok=True)
@@ -117,16 +122,13 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
             for s in specs if _key(s) not in done]
     if workers < 1:
         raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
-    own_pool, vector = pool is None, None
-    batched = isinstance(factory, PolicyFactory) and factory.batchable and envs > 1
-    if pool is None and (backend != "local" or address or (workers > 1 and not batched)):
+    own_pool = pool is None
+    if pool is None and isinstance(factory, PolicyFactory) and envs > 1:
+        pool = policy_pool(min(envs, max(len(jobs), 1)), backend=backend, address=address, log=tqdm.write)
+    elif pool is None and (backend != "local" or address or workers > 1):
         pool = make_pool(backend, workers, address=address, log=tqdm.write)
     if pool is not None:
         results = pool.map_unordered(drive_benchmark_episode, jobs)
-    elif batched:
-        vector = VectorDriving(load_ensemble(factory.members[0], pick_device("auto")), min(envs, max(len(jobs), 1)))
-        results = ((vj.tag, _row(vj.tag.spec, info)) for vj, info in vector.run(
-            VectorJob(j.env, j.spec.seed, partial(benchmark_options, j.spec), tag=j) for j in jobs))
     else:
         results = ((job, drive_benchmark_episode(job)) for job in jobs)
     bar = tqdm(total=len(specs), initial=len(rows), desc=f"evaluate {name}", unit="ep", disable=not progress)
@@ -141,13 +143,10 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
                 bar.set_postfix(success=f"{sum(r['success'] for r in rows) / len(rows):.0%}")
     finally:
         bar.close()
-        if pool is not None:
-            if own_pool:
-                pool.close()
-        elif vector:
-            vector.close()
-        else:
+        if pool is None:
             reset_worker()
+        elif own_pool:
+            pool.close()
     order = {_key(s): i for i, s in enumerate(specs)}
     table = pd.DataFrame(sorted(rows, key=lambda r: order[(r["condition"], r["route"], r["repetition"])]))
     summary = {"driver": name, "density": density, **summarize(table)}

@@ -9,6 +9,10 @@ network's output clipped to the action box, before the drive-time rules (so the 
 the brake the network predicted, not one the rules zeroed).
 
 Drive-time rules of CILRS's agent: brake < 0.05 -> 0; if throttle > brake, brake = 0.
+
+Inside a lockstep worker (``urbandrive/policy/batched.py``) a factory builds drivers whose members
+ask the caller's process for their predictions (``RemoteEnsemble``): the caller batches the
+questions of all workers into one forward pass.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.checkpoint import checkpoint_file, load_policy
 from urbandrive.policy.model import CILRS
 from urbandrive.rollouts.drivers import Decision, ExpertDriver, ExpertFactory
+from urbandrive.rollouts.pool import ask_caller, in_lockstep_worker
 
 PER = ("episode", "step")
 
@@ -60,6 +65,16 @@ class Ensemble:
 
 def load_ensemble(runs: tuple[str, ...], device: str | torch.device = "cpu") -> Ensemble:
     return Ensemble([load_policy(Path(r), device)[0] for r in runs], torch.device(device))
+
+
+class RemoteEnsemble:
+    """An ensemble that lives in the caller's process: ``predict`` asks it (in a lockstep worker)."""
+
+    def __init__(self, runs: tuple[str, ...]):
+        self.runs = tuple(runs)
+
+    def predict(self, images: np.ndarray, speeds: np.ndarray, commands: np.ndarray) -> np.ndarray:
+        return ask_caller(("predict", self.runs, images, speeds, commands))
 
 
 class PolicyDriver:
@@ -113,11 +128,6 @@ class PolicyFactory:
             raise UrbanDriveError("mixture weights must be >= 0 and not all zero")
 
     @property
-    def batchable(self) -> bool:
-        """One learner (or ensemble) alone at the wheel: envs can share one batched forward pass."""
-        return len(self.members) == 1 and self.expert_weight == 0 and not self.label
-
-    @property
     def spec(self) -> str:
         return "policy:" + " | ".join(",".join(m) for m in self.members)
 
@@ -126,7 +136,8 @@ class PolicyFactory:
         return tuple(dict.fromkeys(checkpoint_file(Path(p)) for m in self.members for p in m))
 
     def __call__(self) -> PolicyDriver:
-        members = [load_ensemble(m, self.device) for m in self.members]
+        remote = in_lockstep_worker()
+        members = [RemoteEnsemble(m) if remote else load_ensemble(m, self.device) for m in self.members]
         weights = list(self.weights) or [1.0] * len(members)
         return PolicyDriver(members, weights, self.expert_weight, self.per, self.label,
                             name="mixture" if self.expert_weight or len(members) > 1 else "policy")

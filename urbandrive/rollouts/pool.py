@@ -71,6 +71,26 @@ def worker_driver(factory: DriverFactory) -> Driver:
     return _drivers[factory]
 
 
+_caller: Callable[[Any], Any] | None = None
+
+
+def set_caller(ask: Callable[[Any], Any]) -> None:
+    """Inside a lockstep worker (``urbandrive.rollouts.lockstep``): how to ask the caller's process."""
+    global _caller
+    _caller = ask
+
+
+def ask_caller(question: Any) -> Any:
+    """The caller's answer to ``question`` (only inside a lockstep worker)."""
+    if _caller is None:
+        raise UrbanDriveError("ask_caller outside a lockstep worker")
+    return _caller(question)
+
+
+def in_lockstep_worker() -> bool:
+    return _caller is not None
+
+
 def reset_worker() -> None:
     """Drop the env (its simulation is closed) so that the next job starts a fresh one."""
     global _env

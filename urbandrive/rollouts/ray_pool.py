@@ -5,8 +5,9 @@ like ``LocalPool``. An actor that dies (its node lost, the process killed) is re
 retried on the new one; a job that fails inside SUMO is retried on a fresh simulation; an
 ``UrbanDriveError`` (bad input) stops the run. Files a job reads (``job.files()``: policy checkpoints)
 go into Ray's object store once per version of the file and each actor fetches them once, so a new
-policy is shipped once per iteration, not once per episode. Actors may run on other machines, so the
-pool says ``shares_disk = False``: workers return what they make and the caller writes it.
+policy is shipped once per iteration, not once per episode (learned drivers usually run in lockstep
+instead, ``lockstep.py``, with the policy in the caller's process). Actors may run on other machines,
+so the pool says ``shares_disk = False``: workers return what they make and the caller writes it.
 
 Ray is an optional extra (``pip install -e .[cluster]``). Every node of a cluster needs urbandrive
 installed the same way (the towns and weathers ship inside it).
@@ -32,6 +33,30 @@ def _ray():
     except ImportError as exc:
         raise UrbanDriveError(f"--backend ray needs Ray, which is not installed; install the cluster extra: "
                               f"{INSTALL} (or use --backend local)") from exc
+    return ray
+
+
+LOCAL_CPUS = 16  # Ray's scheduling units on a local cluster: as many actors as the local backend's processes
+
+
+def connect(address: str | None, workers: int):
+    """Ray, joined to the cluster at ``address`` (``auto`` or HOST:PORT), or to a new local one; checks
+    that the cluster can hold ``workers`` actors of one CPU each (else they would wait forever)."""
+    ray = _ray()
+    if not ray.is_initialized():
+        try:
+            if address:
+                ray.init(address=address, logging_level="ERROR", log_to_driver=False)
+            else:  # a local cluster: the machine's cores, oversubscribed like local processes
+                ray.init(num_cpus=max(os.cpu_count() or 1, LOCAL_CPUS), include_dashboard=False,
+                         logging_level="ERROR", log_to_driver=False)
+        except ConnectionError as exc:
+            raise UrbanDriveError(f"no Ray cluster at --ray-address {address} ({exc}); start one with "
+                                  "`ray start --head` or leave --ray-address out for a local one") from exc
+    cpus = ray.cluster_resources().get("CPU", 0)
+    if cpus < workers:
+        raise UrbanDriveError(f"the Ray cluster has {cpus:g} CPUs but {workers} workers were asked for (one CPU "
+                              "each); lower --workers (or the preset's workers / eval_envs) or add nodes")
     return ray
 
 
@@ -62,17 +87,7 @@ class RayPool:
     def __init__(self, workers: int, *, address: str | None = None, retries: int = 2, log: Log | None = None):
         if workers < 1:
             raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
-        ray = self.ray = _ray()
-        if not ray.is_initialized():
-            try:
-                if address:  # an existing cluster: "auto" or HOST:PORT
-                    ray.init(address=address, logging_level="ERROR", log_to_driver=False)
-                else:  # a local cluster on this machine's cores
-                    ray.init(num_cpus=max(workers, os.cpu_count() or 1), include_dashboard=False,
-                             logging_level="ERROR", log_to_driver=False)
-            except ConnectionError as exc:
-                raise UrbanDriveError(f"no Ray cluster at --ray-address {address} ({exc}); start one with "
-                                      "`ray start --head` or leave --ray-address out for a local one") from exc
+        ray = self.ray = connect(address, workers)
         self.workers, self.retries = workers, retries
         self.log = log or (lambda msg: None)
         self._remote = ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)(_Actor)
