@@ -6,7 +6,9 @@ workers. ``LocalPool`` implements it with ``concurrent.futures.ProcessPoolExecut
 a forked child would inherit the parent's simulation). A job that raises anything but UrbanDriveError
 (a SUMO failure, say) is logged and retried on a fresh simulation; a worker that dies is replaced (the
 executor is rebuilt) and its jobs retried. ``RayPool`` (``urbandrive.rollouts.ray_pool``) implements the
-same two methods with Ray actors; ``make_pool`` picks the backend.
+same two methods with Ray actors; ``make_pool`` picks the backend. ``LockstepPool``
+(``urbandrive.rollouts.lockstep``) is the pool for learned drivers: its workers ask the caller's
+process for the policy's answers (``ask_caller``), which batches them.
 
 A pool tells its caller whether the workers write into the caller's folders (``shares_disk``): local
 workers do; Ray actors may run on other machines, so they return what they made and the caller writes
