@@ -140,3 +140,30 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
     assert main(["evaluate", "--driver", f"policy:{tmp_path / 'nope'}", "--out", str(tmp_path / "e2")]) == 2
     assert "no policy at" in capsys.readouterr().err
     assert EpisodeStore.open(store).frames() >= 300
+
+
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA GPU")
+def test_on_cuda_mixed_precision_training_learns_and_batched_inference_agrees_with_cpu(store, tmp_path):
+    from urbandrive.policy.batched import InferenceServer
+
+    table = frame_table([store]).iloc[:64]
+    cfg = TrainConfig(epochs=15, batch_size=16, lr=1e-3, val_share=0.0, early_stop=99, plateau_patience=99,
+                      device="cuda")
+    train(table, tmp_path / "run", config=cfg, policy=PolicyConfig(dropout=0.0), env=ENV, progress=False)
+    losses = pd.read_csv(tmp_path / "run" / "metrics.csv")["train_loss"].to_numpy()
+    assert losses[-3:].mean() < 0.5 * losses[0], losses
+    image, speed, command = (t.numpy() for t in _batch(4))
+    question = ("predict", (str(tmp_path / "run"),), image, speed, command)
+    on_gpu, on_cpu = InferenceServer("cuda")([question])[0], InferenceServer("cpu")([question])[0]
+    np.testing.assert_allclose(on_gpu, on_cpu, atol=1e-3)
+
+
+def test_keep_last_makes_the_final_epoch_the_policy(store, tmp_path):
+    table = frame_table([store])
+    cfg = TrainConfig(epochs=3, batch_size=32, val_share=0.3, keep="last")
+    train(table, tmp_path / "run", config=cfg, env=ENV, progress=False)
+    payload = read_checkpoint(tmp_path / "run")
+    last = torch.load(tmp_path / "run" / "last.pt", weights_only=False)["model"]
+    assert payload["epoch"] == 3 and all(torch.equal(payload["state_dict"][k], last[k]) for k in last)
+    with pytest.raises(UrbanDriveError, match="keep 'middle'"):
+        TrainConfig(keep="middle")

@@ -118,7 +118,7 @@ def _train(args) -> dict:
 
     roots = [Path(d) for d in args.data.split(",") if d]
     env = camera_config(roots)
-    config = TrainConfig(epochs=args.epochs, steps=args.steps, batch_size=args.batch_size, lr=args.lr,
+    config = TrainConfig(epochs=args.epochs, steps=args.steps, batch_size=args.batch_size, lr=args.lr, keep=args.keep,
                          seed=args.seed, device=args.device)
     policy = PolicyConfig(backbone=args.backbone, image_size=int(env["image_size"]), pretrained=args.pretrained or "")
     return train(frame_table(roots), Path(args.out), config=config, policy=policy, env=env,
@@ -314,6 +314,7 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--steps", type=int, default=0, help="stop after N optimiser steps (overrides --epochs)")
     t.add_argument("--batch-size", type=int, default=120)
     t.add_argument("--lr", type=float, default=2e-4)
+    t.add_argument("--keep", default="best", help="policy.pt: best (validation loss, early stopping) or last epoch")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--device", default="auto", help="auto (CUDA when present), cpu or cuda")
     t.add_argument("--resume", action="store_true", help="continue an interrupted run in --out")

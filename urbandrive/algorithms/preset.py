@@ -37,6 +37,8 @@ class StudyConfig:
     # training
     backbone: str = "resnet18"
     iter0_epochs: int = 10  # BC on D0
+    keep: str = "last"  # which epoch becomes the policy: "last", or "best" on D0's held-out episodes (their
+    # loss stopped the quick preset's BC at epoch 1 while driving kept improving to epoch 12)
     iter_steps: int = 500  # optimiser steps per later iteration, from the previous policy
     batch_size: int = 120
     lr: float = 2e-4

@@ -47,10 +47,16 @@ class TrainConfig:
     plateau_patience: int = 1  # [epochs] without improvement before lr x plateau_factor
     plateau_factor: float = 0.1
     early_stop: int = 3  # [epochs] without improvement before stopping
+    keep: str = "best"  # policy.pt: "best" validation epoch, or "last" epoch (no early stop; lr plateau on
+    # the training loss): on small data the validation loss of a few episodes says little about driving
     seed: int = 0  # initialisation, shuffling, dropout
     split_seed: int = 0  # which episodes are held out (a study keeps it fixed, so D0's held-out stay held out)
     loader_workers: int = -1  # -1: 0 on CPU (reads are cheap), 4 on CUDA
     device: str = "auto"  # auto / cpu / cuda
+
+    def __post_init__(self):
+        if self.keep not in ("best", "last"):
+            raise UrbanDriveError(f"keep {self.keep!r}: choose best (validation) or last (final epoch)")
 
 
 def camera_config(roots) -> dict:
@@ -204,12 +210,15 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         running = float(running)
         rate = seen / (time.perf_counter() - t0)
         val_loss, val_l1 = _evaluate(model, val_loader, config, device) if len(val_idx) else (running / max(seen, 1), float("nan"))
-        scheduler.step(val_loss)
+        scheduler.step(running / max(seen, 1) if config.keep == "last" else val_loss)
         state["epoch"] = epoch + 1
         row = {"epoch": epoch + 1, "step": state["step"], "lr": optimiser.param_groups[0]["lr"],
                "train_loss": running / max(seen, 1), "val_loss": val_loss, "val_control_l1": val_l1,
                "samples_per_s": rate}
-        if val_loss < state["best"]:
+        if config.keep == "last":
+            state["best"] = val_loss
+            save_policy(out / POLICY_FILE, model, env=env, train=meta["train"], extra={"epoch": epoch + 1})
+        elif val_loss < state["best"]:
             state["best"], state["bad_epochs"] = val_loss, 0
             save_policy(out / POLICY_FILE, model, env=env, train=meta["train"], extra={"epoch": epoch + 1})
         else:
