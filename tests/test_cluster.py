@@ -87,11 +87,20 @@ def test_killing_an_actor_mid_collection_loses_no_episode(local_store, tmp_path)
 
 
 @dataclass(frozen=True)
-class _ReadsCheckpoint:
+class _Checkpoint:
     path: str
 
     def files(self) -> tuple:
         return (Path(self.path),)
+
+
+@dataclass(frozen=True)
+class _ReadsCheckpoint:
+    driver: _Checkpoint
+
+    @property
+    def path(self) -> str:
+        return self.driver.path
 
 
 def _read_in_actor(job: _ReadsCheckpoint) -> tuple:
@@ -102,7 +111,7 @@ def _read_in_actor(job: _ReadsCheckpoint) -> tuple:
 
 
 def test_checkpoints_reach_the_actors_through_the_object_store(tmp_path):
-    ray = pytest.importorskip("ray", reason="the cluster extra is not installed")
+    pytest.importorskip("ray", reason="the cluster extra is not installed")
     import ray.cloudpickle
     ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])  # actors cannot import tests/
     from urbandrive.policy.checkpoint import save_policy
@@ -112,7 +121,7 @@ def test_checkpoints_reach_the_actors_through_the_object_store(tmp_path):
     path = save_policy(tmp_path / "policy.pt", CILRS(PolicyConfig()), env={"image_size": 64}, train={})
     pool = RayPool(2)
     try:
-        results = [r for _, r in pool.map_unordered(_read_in_actor, [_ReadsCheckpoint(str(path))] * 3)]
+        results = [r for _, r in pool.map_unordered(_read_in_actor, [_ReadsCheckpoint(_Checkpoint(str(path)))] * 3)]
         assert results == [(True, "resnet18")] * 3 and len(pool._objects) == 1  # put once, read from it
     finally:
         pool.close()

@@ -22,6 +22,7 @@ from urbandrive.policy.batched import InferenceServer
 from urbandrive.policy.checkpoint import save_policy
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.model import CILRS, PolicyConfig
+from urbandrive.policy.train import pick_device
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.rollouts.lockstep import LockstepPool
 from urbandrive.rollouts.pool import worker_driver, worker_env
@@ -44,16 +45,14 @@ def _drive(job: _Drive) -> dict:
 
 def _rate(run: Path, envs: int, steps: int, config: EnvConfig) -> float:
     server = InferenceServer("auto")
-    done, t0 = 0, None
+    t0, first = None, 0  # the clock starts at the first answered step (its images are not counted)
 
     def answer(questions: list) -> list:
-        nonlocal done, t0
+        nonlocal t0, first
         if t0 is None:
-            t0 = time.perf_counter()
-        else:
-            done += len(questions)
-            if done >= steps:
-                raise _Enough
+            t0, first = time.perf_counter(), len(questions)
+        elif server.images - first >= steps:
+            raise _Enough
         return server(questions)
 
     pool = LockstepPool(envs, answer)
@@ -65,7 +64,7 @@ def _rate(run: Path, envs: int, steps: int, config: EnvConfig) -> float:
         pass
     finally:
         pool.close()
-    return done / (time.perf_counter() - t0)
+    return (server.images - first) / (time.perf_counter() - t0)
 
 
 def bench_drive(steps: int = 1600, town: str = "town01", density: str = "dense", image_size: int = 64,
@@ -77,6 +76,6 @@ def bench_drive(steps: int = 1600, town: str = "town01", density: str = "dense",
         run = save_policy(Path(tmp) / "policy.pt", model, env={"image_size": image_size}, train={})
         one = _rate(run, 1, steps // 4, config)
         eight = _rate(run, 8, steps, config)
-    return {"device": str(InferenceServer("auto").device), "backbone": backbone, "town": town, "density": density,
+    return {"device": str(pick_device("auto")), "backbone": backbone, "town": town, "density": density,
             "policy_steps_per_s_1_env": round(one, 1), "policy_steps_per_s_8_envs": round(eight, 1),
             "speedup_8_envs": round(eight / one, 2)}

@@ -72,9 +72,6 @@ class BenchmarkJob:
     def __str__(self) -> str:
         return f"{self.spec.condition} route {self.spec.route} repetition {self.spec.repetition}"
 
-    def files(self) -> tuple:
-        return getattr(self.driver, "files", tuple)()
-
 
 @lru_cache(maxsize=8)
 def _routes(town: str) -> list:

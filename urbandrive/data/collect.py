@@ -73,9 +73,6 @@ class EpisodeJob:
     def __str__(self) -> str:
         return f"episode {self.episode}"
 
-    def files(self) -> tuple:
-        return getattr(self.driver, "files", tuple)()
-
 
 def episode_seed(seed: int, i: int) -> int:
     return int(np.random.SeedSequence([seed, i]).generate_state(1)[0])

@@ -27,7 +27,7 @@ class InferenceServer:
     def __init__(self, device: str | torch.device = "auto"):
         self.device = pick_device(device) if isinstance(device, str) else device
         self.ensembles: OrderedDict[tuple, Ensemble] = OrderedDict()
-        self.images = 0  # images answered, for benchmarks
+        self.images = 0  # images answered (`bench drive` counts steps with it)
 
     def ensemble(self, runs: tuple) -> Ensemble:
         if runs not in self.ensembles:

@@ -16,7 +16,6 @@ retried, an ``UrbanDriveError`` stops the run.
 from __future__ import annotations
 
 import multiprocessing
-import os
 import queue
 import threading
 from collections.abc import Callable, Iterable, Iterator
@@ -118,12 +117,10 @@ class _RayServer:
         self.answers.put(answer)
         return self.out.get()
 
-    def pid(self) -> int:
-        return os.getpid()
-
 
 class _RayWorker:
-    def __init__(self, remote):
+    def __init__(self, remote, ray):
+        self.ray = ray
         self.actor = remote.remote()
         self.ref = None
 
@@ -134,8 +131,7 @@ class _RayWorker:
         self.ref = self.actor.reply.remote(answer)
 
     def message(self) -> tuple:
-        from urbandrive.rollouts.ray_pool import _ray
-        ray = _ray()
+        ray = self.ray
         try:
             return ray.get(self.ref)
         except ray.exceptions.RayActorError as exc:
@@ -144,8 +140,7 @@ class _RayWorker:
             return ("failed", f"{type(exc).__name__}: {str(exc).splitlines()[-1]}")
 
     def close(self) -> None:
-        from urbandrive.rollouts.ray_pool import _ray
-        _ray().kill(self.actor)
+        self.ray.kill(self.actor)
 
     kill = close
 
@@ -166,8 +161,9 @@ class LockstepPool:
             self._new = _LocalWorker
         else:
             from urbandrive.rollouts.ray_pool import connect
-            remote = connect(address, workers).remote(num_cpus=1, max_restarts=0, max_task_retries=0)(_RayServer)
-            self._new = lambda: _RayWorker(remote)
+            ray = connect(address, workers)
+            remote = ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)(_RayServer)
+            self._new = lambda: _RayWorker(remote, ray)
         self.workers, self.answer, self.retries = workers, answer, retries
         self.shares_disk = backend == "local"
         self.log = log or (lambda msg: None)

@@ -12,7 +12,8 @@ process for the policy's answers (``ask_caller``), which batches them.
 
 A pool tells its caller whether the workers write into the caller's folders (``shares_disk``): local
 workers do; Ray actors may run on other machines, so they return what they made and the caller writes
-it. A job may name the files its worker reads (``job.files()``, e.g. policy checkpoints); a pool
+it. A job's driver factory may name the files its worker reads (``job.driver.files()``, policy
+checkpoints); a pool
 whose workers do not share the disk ships their bytes (see ``urbandrive.files.ship``).
 
 Inside a worker, ``worker_env`` and ``worker_driver`` keep one env and one driver per factory alive
@@ -102,8 +103,8 @@ def reset_worker() -> None:
 
 
 def job_files(job: Any) -> tuple:
-    """The files ``job``'s worker reads (``job.files()`` where the job names them)."""
-    files = getattr(job, "files", None)
+    """The files ``job``'s worker reads: those its driver factory names (``job.driver.files()``)."""
+    files = getattr(getattr(job, "driver", None), "files", None)
     return tuple(files()) if files else ()
 
 

@@ -3,7 +3,7 @@
 ``RayPool`` keeps ``workers`` actors, each with one job in flight, and yields results as they finish,
 like ``LocalPool``. An actor that dies (its node lost, the process killed) is replaced and its job
 retried on the new one; a job that fails inside SUMO is retried on a fresh simulation; an
-``UrbanDriveError`` (bad input) stops the run. Files a job reads (``job.files()``: policy checkpoints)
+``UrbanDriveError`` (bad input) stops the run. Files a job reads (``job.driver.files()``: checkpoints)
 go into Ray's object store once per version of the file and each actor fetches them once, so a new
 policy is shipped once per iteration, not once per episode (learned drivers usually run in lockstep
 instead, ``lockstep.py``, with the policy in the caller's process). Actors may run on other machines,
@@ -74,9 +74,6 @@ class _Actor:
                 ship(Path(path), ray.get(ref))
                 self.files[path] = ref.hex()
         return guarded(fn, job)
-
-    def pid(self) -> int:
-        return os.getpid()
 
 
 class RayPool:
