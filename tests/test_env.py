@@ -147,3 +147,18 @@ def test_one_simulation_per_process(make_env):
     other.close()
     env.reset(seed=0)
     env.step([0.0, 0.0, 0.0])
+
+
+def test_a_turn_command_spans_the_approach_the_junction_and_a_little_past_it():
+    from urbandrive.env.route import COMMAND_AFTER, COMMAND_AHEAD, FOLLOW, random_route
+    from urbandrive.sim.town import load_town
+
+    route = random_route(load_town("town01"), np.random.default_rng(3), 250.0, 600.0)
+    first = route.junctions[0]
+    assert route.command_at(first.s_enter - COMMAND_AHEAD - 1.0) == FOLLOW
+    for s in (first.s_enter - COMMAND_AHEAD + 1.0, (first.s_enter + first.s_exit) / 2,
+              first.s_exit + COMMAND_AFTER - 1.0):
+        assert route.command_at(s) == first.command
+    after = first.s_exit + COMMAND_AFTER + 1.0  # town01's blocks are long: the next approach is further
+    assert len(route.junctions) == 1 or route.junctions[1].s_enter - COMMAND_AHEAD > after
+    assert route.command_at(after) == FOLLOW

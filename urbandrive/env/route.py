@@ -18,6 +18,9 @@ FOLLOW, LEFT, RIGHT, STRAIGHT = 0, 1, 2, 3
 COMMAND_NAMES = ("follow", "left", "right", "straight")
 _DIRECTION = {"s": STRAIGHT, "l": LEFT, "L": LEFT, "t": LEFT, "r": RIGHT, "R": RIGHT}
 COMMAND_AHEAD = 20.0  # [m] the planner announces a junction's command this far before it
+# [m] ... and holds it this far past the junction's exit, so a wide or late turn is not cut short by
+# "follow lane" while the car is still turning (our choice, not a number from CARLA).
+COMMAND_AFTER = 5.0
 
 
 @dataclass(frozen=True)
@@ -63,9 +66,10 @@ class Route:
         return float(np.arctan2(d[1], d[0]))
 
     def command_at(self, s: float) -> int:
-        """The planner's command at progress ``s``: a junction's turn within COMMAND_AHEAD of it."""
+        """The planner's command at progress ``s``: a junction's turn from COMMAND_AHEAD before it to
+        COMMAND_AFTER past its exit."""
         for j in self.junctions:
-            if j.s_enter - COMMAND_AHEAD <= s <= j.s_exit:
+            if j.s_enter - COMMAND_AHEAD <= s <= j.s_exit + COMMAND_AFTER:
                 return j.command
         return FOLLOW
 
