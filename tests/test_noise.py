@@ -70,7 +70,10 @@ def test_gaussian_noise_matches_its_covariance():
 
 
 def test_noise_specs_are_checked():
-    assert ExpertFactory.parse("expert+gaussian:0.01,0.02,0.03").covariance == (0.01, 0.02, 0.03)
+    gaussian = ExpertFactory.parse("expert+gaussian:0.01,0.02,0.03")
+    assert gaussian.covariance == (0.01, 0.02, 0.03)
+    assert gaussian.spec == "expert+gaussian:[0.01, 0.02, 0.03]"  # results name the covariance they used
+    assert ExpertFactory.parse("expert+triangular").spec == "expert+triangular"
     for bad in ("expert+gaussian", "expert+gaussian:1,2", "expert+gaussian:-1,0,0", "expert:3", "learner"):
         with pytest.raises(UrbanDriveError):
             ExpertFactory.parse(bad)

@@ -126,7 +126,10 @@ class ExpertFactory:
 
     @property
     def spec(self) -> str:
-        return self.kind
+        """The driver's name as results record it; the Gaussian kind carries its covariance."""
+        if self.kind != "expert+gaussian":
+            return self.kind
+        return f"{self.kind}:{json.dumps(np.asarray(self.covariance).tolist())}"
 
     def __call__(self) -> ExpertDriver:
         if self.kind == "expert+triangular":
