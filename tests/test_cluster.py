@@ -98,16 +98,13 @@ class _Checkpoint:
 class _ReadsCheckpoint:
     driver: _Checkpoint
 
-    @property
-    def path(self) -> str:
-        return self.driver.path
-
 
 def _read_in_actor(job: _ReadsCheckpoint) -> tuple:
     from urbandrive.files import shipped
     from urbandrive.policy.checkpoint import read_checkpoint
 
-    return shipped(Path(job.path)) is not None, read_checkpoint(Path(job.path))["policy"]["backbone"]
+    path = Path(job.driver.path)
+    return shipped(path) is not None, read_checkpoint(path)["policy"]["backbone"]
 
 
 def test_checkpoints_reach_the_actors_through_the_object_store(tmp_path):

@@ -13,8 +13,8 @@ process for the policy's answers (``ask_caller``), which batches them.
 A pool tells its caller whether the workers write into the caller's folders (``shares_disk``): local
 workers do; Ray actors may run on other machines, so they return what they made and the caller writes
 it. A job's driver factory may name the files its worker reads (``job.driver.files()``, policy
-checkpoints); a pool
-whose workers do not share the disk ships their bytes (see ``urbandrive.files.ship``).
+checkpoints); a pool whose workers do not share the disk ships their bytes (see
+``urbandrive.files.ship``).
 
 Inside a worker, ``worker_env`` and ``worker_driver`` keep one env and one driver per factory alive
 between jobs, so a worker pays for SUMO start-up and model loading once.
