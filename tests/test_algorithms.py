@@ -127,7 +127,7 @@ def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
     quick = load_preset("quick")
     w = work(quick)
     # one D0; iteration 1 rollouts shared by dagger+, da-cs+ and da-rb+; iterations 2-3 per variant
-    assert w["expert_frames"] == quick.expert_frames
+    assert w["expert_frames"] == quick.expert_frames * quick.expert_every  # driven, not stored
     assert w["policy_frames"] == (1 + 2 * 3) * quick.onpolicy_frames
     assert w["policies_benchmarked"] == 1 + 3 * 3 + 1  # iteration 0, three variants x 3, one ensemble
     two = work(load_preset("quick", ["seeds=2"]))

@@ -66,6 +66,22 @@ def test_index_and_shards_agree(store):
     assert np.array_equal(ds.image(5), images[5]) and ds[5]["image"].dtype == torch.uint8
 
 
+def test_every_nth_step_stores_the_same_episodes_thinned(store, tmp_path):
+    out = tmp_path / "every3"
+    collect(CollectConfig(**{**CONFIG.__dict__, "frames": 300, "every": 3}), ExpertFactory("expert+triangular"), out,
+            workers=1, progress=False)
+    ref, thin = _frames(store), _frames(out)
+    ep = thin["episode"].iloc[0]
+    a, b = ref[ref["episode"] == ep].iloc[::3].reset_index(drop=True), thin[thin["episode"] == ep]
+    assert len(b) == len(a) and np.array_equal(b["frame"], np.arange(len(b)))  # shard positions are dense
+    assert np.allclose(a[["expert_steer", "speed", "x", "y"]], b[["expert_steer", "speed", "x", "y"]])
+    images = open_shard(EpisodeStore.open(out).shard_path(ep)).read_all()
+    assert np.array_equal(images, open_shard(EpisodeStore.open(store).shard_path(ep)).read_all()[::3])
+    assert info(out)["hours"] == pytest.approx(len(thin) * 3 / 36000) and info(out)["every"] == 3
+    with pytest.raises(UrbanDriveError, match="--every must be at least 1"):
+        collect(CollectConfig(every=0), ExpertFactory(), tmp_path / "bad", progress=False)
+
+
 def test_kill_9_then_resume_gives_the_uninterrupted_dataset_with_two_workers(store, tmp_path):
     out = tmp_path / "killed"
     cmd = [sys.executable, "-m", "urbandrive.cli", "collect", *CLI, "--workers", "2", "--out", str(out)]

@@ -17,7 +17,13 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.checkpoint import load_policy, read_checkpoint, save_policy
 from urbandrive.policy.driver import Ensemble, PolicyFactory, drive_rules
 from urbandrive.policy.model import CILRS, PolicyConfig
-from urbandrive.policy.train import TrainConfig, loss_fn, train
+from urbandrive.policy.train import (
+    STANDSTILL,
+    TrainConfig,
+    epoch_frames,
+    loss_fn,
+    train,
+)
 from urbandrive.rollouts.drivers import ExpertFactory
 
 ENV = {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}
@@ -167,3 +173,17 @@ def test_keep_last_makes_the_final_epoch_the_policy(store, tmp_path):
     assert payload["epoch"] == 3 and all(torch.equal(payload["state_dict"][k], last[k]) for k in last)
     with pytest.raises(UrbanDriveError, match="keep 'middle'"):
         TrainConfig(keep="middle")
+
+
+def test_standstill_thinning_draws_a_share_of_the_standing_frames_anew_each_epoch():
+    speed = np.array([0.0, 5.0, 0.05, 3.0, 0.0, 0.0, 0.0, 7.0, 0.0, 0.0] * 10)
+    idx = np.arange(0, 100, dtype=np.int64)
+    standing = set(np.flatnonzero(speed < STANDSTILL))
+    a, b = epoch_frames(idx, speed, 0.25, seed=1), epoch_frames(idx, speed, 0.25, seed=2)
+    for e in (a, b):
+        assert set(np.flatnonzero(speed >= STANDSTILL)) <= set(e)  # every moving frame
+        assert len(set(e) & standing) == round(0.25 * len(standing))
+    assert set(a) != set(b) and np.array_equal(a, epoch_frames(idx, speed, 0.25, seed=1))
+    assert epoch_frames(idx, speed, 1.0, seed=1) is idx
+    with pytest.raises(UrbanDriveError, match="standstill_keep 0"):
+        TrainConfig(standstill_keep=0.0)

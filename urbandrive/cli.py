@@ -75,9 +75,9 @@ def _collect(args) -> dict:
 
     if (args.frames is None) == (args.hours is None):
         raise UrbanDriveError("give exactly one of --frames N or --hours H")
-    frames = args.frames if args.frames is not None else round(args.hours * 3600 * FPS)
+    frames = args.frames if args.frames is not None else round(args.hours * 3600 * FPS / max(args.every, 1))
     config = CollectConfig(town=args.town, weathers=resolve_weathers(args.weathers), density=args.density,
-                           frames=frames, seed=args.seed, keep_failed=args.keep_failed,
+                           frames=frames, every=args.every, seed=args.seed, keep_failed=args.keep_failed,
                            image_size=args.image_size, min_route=args.min_route, max_route=args.max_route)
     factory = ExpertFactory.parse(args.driver)
     return collect(config, factory, Path(args.out), workers=args.workers, resume=args.resume,
@@ -119,7 +119,7 @@ def _train(args) -> dict:
     roots = [Path(d) for d in args.data.split(",") if d]
     env = camera_config(roots)
     config = TrainConfig(epochs=args.epochs, steps=args.steps, batch_size=args.batch_size, lr=args.lr, keep=args.keep,
-                         seed=args.seed, device=args.device)
+                         standstill_keep=args.standstill_keep, seed=args.seed, device=args.device)
     policy = PolicyConfig(backbone=args.backbone, image_size=int(env["image_size"]), pretrained=args.pretrained or "")
     return train(frame_table(roots), Path(args.out), config=config, policy=policy, env=env,
                  init=Path(args.init) if args.init else None, resume=args.resume, progress=not args.no_progress)
@@ -278,8 +278,9 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("--town", default="town01", help="town name or .net.xml")
     c.add_argument("--weathers", default="train", help="train, new, all or a comma list of weather names")
     c.add_argument("--density", default="dense", help="empty, regular or dense")
-    c.add_argument("--frames", type=int, default=None, help="kept frames to collect (10 per second of driving)")
+    c.add_argument("--frames", type=int, default=None, help="kept frames to collect (10 per second of driving / --every)")
     c.add_argument("--hours", type=float, default=None, help="... or hours of driving")
+    c.add_argument("--every", type=int, default=1, help="store every N-th step (N x the driving per frame)")
     c.add_argument("--workers", type=int, default=2, help="rollout processes (one SUMO each)")
     c.add_argument("--seed", type=int, default=0)
     c.add_argument("--image-size", type=int, default=64, help="[px] square camera image")
@@ -315,6 +316,8 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--batch-size", type=int, default=120)
     t.add_argument("--lr", type=float, default=2e-4)
     t.add_argument("--keep", default="best", help="policy.pt: best (validation loss, early stopping) or last epoch")
+    t.add_argument("--standstill-keep", type=float, default=1.0,
+                   help="share of standing frames drawn into each epoch (0.25: a quarter, fewer 'stay stopped' frames)")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--device", default="auto", help="auto (CUDA when present), cpu or cuda")
     t.add_argument("--resume", action="store_true", help="continue an interrupted run in --out")

@@ -45,7 +45,7 @@ def work(config: StudyConfig) -> dict:
     episode_steps = (min(EPISODE_S, c.timeout_cap) if c.timeout_cap > 0 else EPISODE_S) * FPS
     policies = c.seeds * (len(d0s) + sum(1 if v.ensemble else c.iterations for v in variants if v.iterative))
     return {
-        "expert_frames": c.expert_frames * len(d0s)
+        "expert_frames": c.expert_frames * c.expert_every * len(d0s)  # steps driven (D0 stores every N-th)
         + c.seeds * sum(c.iterations for v in iterative if v.kind == "dart") * c.onpolicy_frames,
         "policy_frames": c.seeds * (first + later * len(iterative)) * c.onpolicy_frames,
         "train_samples": c.seeds * (len(d0s) * c.iter0_epochs * c.expert_frames

@@ -26,7 +26,8 @@ class StudyConfig:
     seeds: int = 1  # training seeds (each its own chain of iterations; D0 is shared)
     seed: int = 0  # master seed of data collection and evaluation
     # data
-    expert_frames: int = 10_000  # |D0| (10 frames per second of driving) and the buffer size
+    expert_frames: int = 10_000  # |D0| (10 frames per second of driving / expert_every) and the buffer size
+    expert_every: int = 1  # D0 stores every N-th step: the same frames span N x the driving
     onpolicy_frames: int = 15_000  # frames driven per iteration (the paper: 15 h against 10 h of D0)
     town: str = "town01"  # where data is collected (the training town)
     weathers: str = "train"
@@ -39,6 +40,7 @@ class StudyConfig:
     iter0_epochs: int = 10  # BC on D0
     keep: str = "last"  # which epoch becomes the policy: "last", or "best" on D0's held-out episodes (their
     # loss stopped the quick preset's BC at epoch 1 while driving kept improving to epoch 12)
+    standstill_keep: float = 1.0  # share of standing frames in each epoch (TrainConfig.standstill_keep)
     iter_steps: int = 500  # optimiser steps per later iteration, from the previous policy
     batch_size: int = 120
     lr: float = 2e-4
@@ -69,7 +71,7 @@ class StudyConfig:
             raise UrbanDriveError(f"preset {self.name}: routes must be 1..{ROUTES_PER_TOWN}")
         if not 0 < self.floor_share < self.target_share < 1:
             raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
-        for key in ("iterations", "seeds", "expert_frames", "onpolicy_frames", "workers", "repetitions"):
+        for key in ("iterations", "seeds", "expert_frames", "expert_every", "onpolicy_frames", "workers", "repetitions"):
             if getattr(self, key) < 1:
                 raise UrbanDriveError(f"preset {self.name}: {key} must be at least 1")
 

@@ -126,12 +126,12 @@ class Study:
         self.log(f"done  {what}")
         return result
 
-    def _collect_config(self, frames: int, seed: int, keep_failed: bool) -> CollectConfig:
+    def _collect_config(self, frames: int, seed: int, keep_failed: bool, every: int = 1) -> CollectConfig:
         """Expert data (``keep_failed`` False) runs to the NoCrash timeout; kept on-policy episodes are
         capped like the benchmark's (``timeout_cap``)."""
         c = self.config
         return CollectConfig(town=c.town, weathers=resolve_weathers(c.weathers), density=c.density, frames=frames,
-                             seed=seed, keep_failed=keep_failed, image_size=c.image_size, min_route=c.min_route,
+                             every=every, seed=seed, keep_failed=keep_failed, image_size=c.image_size, min_route=c.min_route,
                              max_route=c.max_route, timeout_cap=c.timeout_cap if keep_failed else 0.0)
 
     def _seed(self, *parts) -> int:
@@ -141,7 +141,8 @@ class Study:
     def _train(self, folder: Path, table: pd.DataFrame, seed: int, init: Path | None, what: str) -> Path:
         c = self.config
         env = camera_config(table["root"].unique())
-        common = dict(batch_size=c.batch_size, lr=c.lr, seed=seed, split_seed=c.seed, device=c.device, keep=c.keep)
+        common = dict(batch_size=c.batch_size, lr=c.lr, seed=seed, split_seed=c.seed, device=c.device, keep=c.keep,
+                      standstill_keep=c.standstill_keep)
         cfg = TrainConfig(epochs=c.iter0_epochs, **common) if init is None else TrainConfig(steps=c.iter_steps, **common)
         policy = PolicyConfig(backbone=c.backbone, image_size=c.image_size)
 
@@ -159,7 +160,8 @@ class Study:
         kind = "expert+triangular" if plus else "expert"
 
         def run() -> dict:
-            return collect(self._collect_config(self.config.expert_frames, self._seed("d0"), False),
+            return collect(self._collect_config(self.config.expert_frames, self._seed("d0"), False,
+                                                self.config.expert_every),
                            ExpertFactory(kind), folder, workers=self.config.workers, resume=True,
                            pool=self.pool(ExpertFactory(kind)), progress=self.progress, driver_spec=kind)
         self._stage(folder, f"D0 ({kind}, {self.config.expert_frames} frames)", run)

@@ -6,6 +6,8 @@ prefix of that plan whose kept frames reach the target, so the same seed gives t
 whatever the number of workers, and an interrupted collection resumes (``resume=True``) with the
 episodes it has not yet finished. Failed episodes are dropped (``keep_failed=False``, the rule for
 expert data) or kept (the rule for on-policy data); a dropped episode is remembered, not driven again.
+With ``every`` > 1 only every N-th step of an episode is stored: the same number of frames then spans
+N times the driving (more routes, turns and weathers; neighbouring 10 Hz frames are near-duplicates).
 """
 
 from __future__ import annotations
@@ -36,7 +38,8 @@ class CollectConfig:
     town: str = "town01"
     weathers: tuple = ("clear_noon",)
     density: str = "dense"
-    frames: int = 10_000  # target of kept frames (10 per second of driving)
+    frames: int = 10_000  # target of kept frames (10 per second of driving, divided by ``every``)
+    every: int = 1  # store every N-th step of an episode (1: all of them, 10 Hz)
     seed: int = 0
     keep_failed: bool = False  # False for expert data (as the paper's code), True for on-policy data
     image_size: int = 64  # [px]
@@ -68,6 +71,7 @@ class EpisodeJob:
     env: EnvConfig
     driver: DriverFactory
     keep_failed: bool
+    every: int = 1  # store every N-th step
     write: bool = True  # False: the worker does not share the store's disk and returns the episode
 
     def __str__(self) -> str:
@@ -83,6 +87,9 @@ def drive_and_store(job: EpisodeJob) -> dict:
     ``job.write`` False, return it encoded for the caller to write (see ``store_result``)."""
     env = worker_env(job.env)
     rec = record_episode(env, worker_driver(job.driver), seed=job.seed, options={"weather": job.weather})
+    if job.every > 1:
+        rec = dataclasses.replace(rec, images=rec.images[::job.every],
+                                  frames=rec.frames.iloc[::job.every].reset_index(drop=True))
     outcome = {"success": bool(rec.info["success"]), "failure": rec.info["failure"], "frames": len(rec.frames)}
     keep = bool(rec.info["success"] or job.keep_failed)
     result = {**outcome, "kept": len(rec.frames) if keep else 0}
@@ -113,6 +120,8 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     are driven by ``pool``, or by a pool of ``workers`` on ``backend`` (see ``make_pool``)."""
     if config.frames < 1:
         raise UrbanDriveError(f"--frames must be at least 1, got {config.frames}")
+    if config.every < 1:
+        raise UrbanDriveError(f"--every must be at least 1 (store every N-th step), got {config.every}")
     load_town(config.town)  # fail early on a bad town
     for w in config.weathers:
         load_weather(w)
@@ -156,7 +165,7 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
             in_flight.add(i)
             yield EpisodeJob(store.root, f"{i:06d}", episode_seed(config.seed, i),
                              config.weathers[i % len(config.weathers)], env_config, driver, config.keep_failed,
-                             write=pool.shares_disk)
+                             every=config.every, write=pool.shares_disk)
 
     bar = tqdm(total=config.frames, initial=min(sum(finished.values()), config.frames), unit="frame",
                desc=f"collect {store.name}", disable=not progress)
@@ -186,4 +195,4 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     store = EpisodeStore.open(out)
     index = store.index()
     return {"out": str(out), "frames": len(index), "episodes": int(index["episode"].nunique()),
-            "dropped": len(store.dropped()), "hours": len(index) / FPS / 3600}
+            "dropped": len(store.dropped()), "hours": len(index) * config.every / FPS / 3600}

@@ -31,6 +31,7 @@ from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig
 
 LAST_FILE = "last.pt"
 CAMERA_KEYS = ("image_size", "view_ahead", "view_behind")  # the env settings a policy depends on
+STANDSTILL = 0.1  # [m/s] below this a frame counts as standing
 METRICS = ("epoch", "step", "lr", "train_loss", "val_loss", "val_control_l1", "samples_per_s")
 
 
@@ -47,6 +48,8 @@ class TrainConfig:
     plateau_patience: int = 1  # [epochs] without improvement before lr x plateau_factor
     plateau_factor: float = 0.1
     early_stop: int = 3  # [epochs] without improvement before stopping
+    standstill_keep: float = 1.0  # share of standing frames (speed < STANDSTILL) drawn into each epoch:
+    # most of them say "keep braking", which teaches a policy that a stopped car stays stopped
     keep: str = "best"  # policy.pt: "best" validation epoch, or "last" epoch (no early stop; lr plateau on
     # the training loss): on small data the validation loss of a few episodes says little about driving
     seed: int = 0  # initialisation, shuffling, dropout
@@ -55,6 +58,8 @@ class TrainConfig:
     device: str = "auto"  # auto / cpu / cuda
 
     def __post_init__(self):
+        if not 0.0 < self.standstill_keep <= 1.0:
+            raise UrbanDriveError(f"standstill_keep {self.standstill_keep}: a share in (0, 1]")
         if self.keep not in ("best", "last"):
             raise UrbanDriveError(f"keep {self.keep!r}: choose best (validation) or last (final epoch)")
 
@@ -94,6 +99,17 @@ def split_episodes(table: pd.DataFrame, share: float, seed: int) -> np.ndarray:
     if len(uniq) == 1:
         val[:] = False
     return val[inverse]
+
+
+def epoch_frames(train_idx: np.ndarray, speed: np.ndarray, keep: float, seed: int) -> np.ndarray:
+    """The frames of one epoch: every moving frame of ``train_idx`` and a seeded draw of ``keep`` of
+    its standing ones (a new draw each epoch, so all of them are seen over a run)."""
+    if keep >= 1.0:
+        return train_idx
+    standing = speed[train_idx] < STANDSTILL
+    still = train_idx[standing]
+    drawn = np.random.default_rng(seed).choice(still, size=round(keep * len(still)), replace=False)
+    return np.sort(np.concatenate([train_idx[~standing], drawn]))
 
 
 def loss_fn(out: dict, batch: dict, cfg: TrainConfig, device) -> tuple[torch.Tensor, torch.Tensor]:
@@ -180,15 +196,18 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     writer = SummaryWriter(str(out / "tb"))
     metrics_file = out / "metrics.csv"
     max_epochs = config.epochs if config.steps <= 0 else 10**9
-    bar = tqdm(total=config.steps if config.steps > 0 else config.epochs * -(-len(train_idx) // config.batch_size),
+    per_epoch = len(epoch_frames(train_idx, dataset.speed, config.standstill_keep, 0))  # same size every epoch
+    bar = tqdm(total=config.steps if config.steps > 0 else config.epochs * -(-per_epoch // config.batch_size),
                initial=state["step"], unit="step", desc=f"train {out.name}", disable=not progress)
     while not state["done"] and state["epoch"] < max_epochs:
         epoch = state["epoch"]
         torch.manual_seed(config.seed * 100003 + epoch)  # dropout and shuffling of this epoch
-        sampler = RandomSampler(Subset(dataset, train_idx), generator=torch.Generator().manual_seed(config.seed + epoch))
-        loader = DataLoader(Subset(dataset, train_idx), batch_size=config.batch_size, sampler=sampler,
+        frames = Subset(dataset, epoch_frames(train_idx, dataset.speed, config.standstill_keep,
+                                              config.seed * 100003 + epoch))
+        sampler = RandomSampler(frames, generator=torch.Generator().manual_seed(config.seed + epoch))
+        loader = DataLoader(frames, batch_size=config.batch_size, sampler=sampler,
                             num_workers=workers, pin_memory=amp, prefetch_factor=4 if workers else None,
-                            drop_last=len(train_idx) > config.batch_size)
+                            drop_last=len(frames) > config.batch_size)
         model.train()
         t0, seen, running = time.perf_counter(), 0, 0.0
         for batch in loader:

@@ -31,6 +31,12 @@ PAPER_TABLE2 = {("dagger", "train"): (46, 46, 36), ("da-rb+", "train"): (47, 63,
 PAPER_CONDITIONS = ("train", "nw", "nt", "ntw")
 
 
+def _d0_hours(config: dict) -> str:
+    every = int(config.get("expert_every", 1))
+    hours = config["expert_frames"] * every / 36000
+    return f"{hours:.2f} h of driving at 10 fps" + (f", one step in {every} stored" if every > 1 else "")
+
+
 def _md(table: pd.DataFrame) -> str:
     table = table.reset_index()
     head = "| " + " | ".join(str(c) for c in table.columns) + " |"
@@ -147,7 +153,7 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         f"{config.get('description', '')}",
         "",
         f"Variants: {', '.join(config['variants'])}; {config['iterations']} iterations; {config['seeds']} training "
-        f"seed(s); D0 = {config['expert_frames']} frames ({config['expert_frames'] / 36000:.2f} h at 10 fps), "
+        f"seed(s); D0 = {config['expert_frames']} frames ({_d0_hours(config)}), "
         f"{config['onpolicy_frames']} on-policy frames per iteration; {config['image_size']} px images, "
         f"{config['backbone']}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
         f"with {config['routes']} routes x {config['repetitions']} repetition(s) per condition.",
