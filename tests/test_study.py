@@ -51,6 +51,8 @@ def test_smoke_study_killed_resumed_and_reported(smoke):
     assert all(p.stat().st_mtime_ns == t for p, t in smoke["finished"].items())  # nothing finished was redone
     log = (out / "study.log").read_text()
     assert log.count("start D0") == 1 and log.count("start iteration 0 policy") == 1
+    d0 = EpisodeStore.open(out / "data" / "expert+")
+    assert d0.meta["collect"]["every"] == 2 and len(d0.index()) >= 600  # every other step of the driving
 
     t2 = pd.read_csv(report / "table2_success_by_iteration.csv")
     rows = set(zip(t2["variant"], t2["iteration"]))
@@ -60,7 +62,7 @@ def test_smoke_study_killed_resumed_and_reported(smoke):
     assert set(t3["variant"]) == {"expert", "cilrs+", "dagger+", "da-rb+", "da-rb+(e)"}
     assert (t3.groupby("variant")["n"].sum() == 2).all()  # 1 route x 2 conditions each
     text = (report / "report.md").read_text()
-    assert "Table 2" in text and "Table 3" in text and "DA-RB+(E) reach" in text
+    assert "Table 2" in text and "Table 3" in text and "DA-RB+(E) reach" in text and "one step in 2 stored" in text
     for png in ("fig2_success_vs_iteration.png", "fig3_failures.png", "kept_share.png", "map_town01.png"):
         assert (report / png).stat().st_size > 1000
     results = pd.read_parquet(report / "results.parquet")
