@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from urbandrive.data.store import FPS, EpisodeStore, encode_shard
+from urbandrive.data.store import EpisodeStore, encode_shard
 from urbandrive.env.driving_env import EnvConfig
 from urbandrive.env.weather import load_weather, weather_names
 from urbandrive.errors import UrbanDriveError
@@ -195,4 +195,4 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     store = EpisodeStore.open(out)
     index = store.index()
     return {"out": str(out), "frames": len(index), "episodes": int(index["episode"].nunique()),
-            "dropped": len(store.dropped()), "hours": len(index) * config.every / FPS / 3600}
+            "dropped": len(store.dropped()), "hours": store.hours(len(index))}

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from urbandrive.data.store import FPS, EpisodeStore, open_shard, sha256
+from urbandrive.data.store import EpisodeStore, open_shard, sha256
 from urbandrive.errors import UrbanDriveError
 
 
@@ -16,11 +16,10 @@ def info(root: Path) -> dict:
     store = EpisodeStore.open(root)
     index = store.index()
     episodes = index.drop_duplicates("episode")
-    every = int(store.meta.get("collect", {}).get("every", 1))  # steps per stored frame
     return {
         "store": str(store.root), "driver": store.meta.get("driver"),
-        "frames": len(index), "episodes": len(episodes), "hours": len(index) * every / FPS / 3600,
-        "every": every,
+        "frames": len(index), "episodes": len(episodes), "hours": store.hours(len(index)),
+        "every": store.every,
         "dropped_episodes": len(store.dropped()),
         "by_town": index["town"].value_counts().to_dict(),
         "by_weather": index["weather"].value_counts().to_dict(),

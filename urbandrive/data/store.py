@@ -128,6 +128,15 @@ class EpisodeStore:
         self.meta = meta
         self.name = meta.get("name", self.root.name)
 
+    @property
+    def every(self) -> int:
+        """Steps of driving per stored frame (a collection may store every N-th step)."""
+        return int(self.meta.get("collect", {}).get("every", 1))
+
+    def hours(self, frames: int) -> float:
+        """Hours of driving behind ``frames`` stored frames."""
+        return frames * self.every / FPS / 3600
+
     # ------------------------------------------------------------------------------ open / create
     @classmethod
     def open(cls, root: Path) -> EpisodeStore:
