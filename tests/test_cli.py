@@ -11,7 +11,7 @@ import pandas as pd
 
 
 def urbandrive(*args: str, check: bool = True) -> subprocess.CompletedProcess:
-    done = subprocess.run([sys.executable, "-m", "urbandrive.cli", *args], capture_output=True, text=True,
+    done = subprocess.run([sys.executable, "-m", "urbandrive.cli", *args], check=False, capture_output=True, text=True,
                           timeout=600)
     if check:
         assert done.returncode == 0, done.stderr

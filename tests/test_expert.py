@@ -31,7 +31,7 @@ def test_expert_recovers_from_a_perturbed_start(make_env, offset):
     assert abs(info["lateral_offset"]) > 0.5
     expert = ExpertDriver()
     for _ in range(80):
-        obs, _, term, trunc, info = env.step(expert.act(obs, env.world_view()).action)
+        obs, _, term, _trunc, info = env.step(expert.act(obs, env.world_view()).action)
         assert not term, info
     assert abs(info["lateral_offset"]) < 0.3  # back on the centre-line within 8 s
 
@@ -43,7 +43,7 @@ def test_expert_stops_at_a_red_light(make_env, expert):
     for tls in load_town("town01").tls_ids:
         libsumo.trafficlight.setRedYellowGreenState(tls, "r" * len(libsumo.trafficlight.getRedYellowGreenState(tls)))
     for _ in range(400):
-        _, _, term, trunc, info = env.step(expert.act(env.world_view()))
+        _, _, term, _trunc, info = env.step(expert.act(env.world_view()))
         assert not term
     view = env.world_view()
     assert view.ego_speed < 0.1 and info["red_light"] == 0

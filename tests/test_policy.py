@@ -73,7 +73,7 @@ def test_a_small_model_overfits_a_small_dataset(store, tmp_path):
 
 def test_save_load_identical_and_resume_equals_an_uninterrupted_run(store, tmp_path):
     table = frame_table([store])
-    cfg = dict(batch_size=32, early_stop=99, plateau_patience=99, val_share=0.3)
+    cfg = {"batch_size": 32, "early_stop": 99, "plateau_patience": 99, "val_share": 0.3}
     train(table, tmp_path / "full", config=TrainConfig(epochs=3, **cfg), env=ENV, progress=False)
     train(table, tmp_path / "cut", config=TrainConfig(epochs=1, **cfg), env=ENV, progress=False)
     train(table, tmp_path / "cut", config=TrainConfig(epochs=3, **cfg), env=ENV, progress=False, resume=True)

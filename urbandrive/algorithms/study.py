@@ -141,8 +141,8 @@ class Study:
     def _train(self, folder: Path, table: pd.DataFrame, seed: int, init: Path | None, what: str) -> Path:
         c = self.config
         env = camera_config(table["root"].unique())
-        common = dict(batch_size=c.batch_size, lr=c.lr, seed=seed, split_seed=c.seed, device=c.device, keep=c.keep,
-                      standstill_keep=c.standstill_keep)
+        common = {"batch_size": c.batch_size, "lr": c.lr, "seed": seed, "split_seed": c.seed, "device": c.device,
+                  "keep": c.keep, "standstill_keep": c.standstill_keep}
         cfg = TrainConfig(epochs=c.iter0_epochs, **common) if init is None else TrainConfig(steps=c.iter_steps, **common)
         policy = PolicyConfig(backbone=c.backbone, image_size=c.image_size)
 

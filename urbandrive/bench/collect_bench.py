@@ -113,8 +113,8 @@ def bench_collect(frames: int, town: str = "town01", density: str = "dense", rea
                       round(two / local, 2), "same_dataset": _same_dataset(tmp / "w2", tmp / "local")}
         read = read_rate([tmp / "w1"], batches=max(4, frames // BATCH))
         large_bytes, disk_bytes = make_large_store(tmp / "w1", tmp / "large", read_gb)
-        child = subprocess.run([sys.executable, "-c", "import sys; from urbandrive.bench.collect_bench import "
-                                "_read_child; _read_child(sys.argv[1], int(sys.argv[2]))",
+        child = subprocess.run([sys.executable, "-c", ("import sys; from urbandrive.bench.collect_bench import "
+                                "_read_child; _read_child(sys.argv[1], int(sys.argv[2]))"),
                                 str(tmp / "large"), str(read_frames)], capture_output=True, text=True, check=True)
         large = json.loads(child.stdout.strip().splitlines()[-1])
     return {"frames": frames, "town": town, "density": density, "backend": backend, **beside,

@@ -49,8 +49,8 @@ def make_routes(town: Town, n: int = ROUTES_PER_TOWN, seed: int = ROUTE_SEED) ->
 
 def write_routes(town: Town, routes: list[Route], path: Path) -> None:
     """Save a route list as TOML (atomic)."""
-    lines = [f"# Benchmark routes of {town.name}: made by `urbandrive routes make {town.name}` "
-             f"(seed {ROUTE_SEED}); start / goal positions [m] along the first / last edge.\n"]
+    lines = [(f"# Benchmark routes of {town.name}: made by `urbandrive routes make {town.name}` "
+             f"(seed {ROUTE_SEED}); start / goal positions [m] along the first / last edge.\n")]
     for r in routes:
         edges = ", ".join(f'"{e}"' for e in r.edges)
         goal_pos = r.goal_s - (r.s[-1] - town.net.getEdge(r.edges[-1]).getLength())

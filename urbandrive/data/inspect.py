@@ -53,7 +53,7 @@ def check(root: Path, *, repair: bool = False) -> dict:
     for ep in store.episodes():
         try:
             rows = pd.read_parquet(store.index_path(ep), columns=["frame", "shard_sha256"])
-        except Exception as exc:  # a damaged parquet file raises pyarrow's own error types
+        except Exception as exc:  # noqa: BLE001  a damaged parquet file raises pyarrow's own error types
             bad[ep] = f"index file is corrupt ({type(exc).__name__})"
             continue
         if not np.array_equal(rows["frame"].to_numpy(), np.arange(len(rows))):

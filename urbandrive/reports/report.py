@@ -152,15 +152,15 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         "",
         f"{config.get('description', '')}",
         "",
-        f"Variants: {', '.join(config['variants'])}; {config['iterations']} iterations; {config['seeds']} training "
+        (f"Variants: {', '.join(config['variants'])}; {config['iterations']} iterations; {config['seeds']} training "
         f"seed(s); D0 = {config['expert_frames']} frames ({_d0_hours(config)}), "
         f"{config['onpolicy_frames']} on-policy frames per iteration; {config['image_size']} px images, "
         f"{config['backbone']}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
-        f"with {config['routes']} routes x {config['repetitions']} repetition(s) per condition.",
+        f"with {config['routes']} routes x {config['repetitions']} repetition(s) per condition."),
         "",
-        "Cells are success % as mean ± std over evaluation repetitions (and seeds) with the 95 % Wilson interval "
+        ("Cells are success % as mean ± std over evaluation repetitions (and seeds) with the 95 % Wilson interval "
         f"in brackets. With about {n_per_cell} episodes per cell an interval is roughly "
-        f"±{100 * 1.96 * (0.25 / max(n_per_cell, 1)) ** 0.5:.0f} points wide: only large differences are real.",
+        f"±{100 * 1.96 * (0.25 / max(n_per_cell, 1)) ** 0.5:.0f} points wide: only large differences are real."),
         "",
         "## Success per iteration (Table 2)",
         "",
@@ -199,8 +199,8 @@ def write_report(run: Path, out: Path | None = None) -> Path:
                   _md(its[cols].round(4).set_index("variant")), ""]
     lines += ["## The paper's questions, answered by this run", "", *_questions(results, final, conditions), ""]
     lines += ["## Which differences the data supports", "",
-              "Two-proportion z-tests (normal approximation, rough with a handful of episodes) of the final "
-              "policies against CILRS+ (the paper's baseline) and the expert:", ""]
+              ("Two-proportion z-tests (normal approximation, rough with a handful of episodes) of the final "
+              "policies against CILRS+ (the paper's baseline) and the expert:"), ""]
     for other in ("cilrs+", "expert"):
         for v in [v for v in final["variant"].unique() if v not in ("expert", other)]:
             lines += _supported(final, v, other, conditions)

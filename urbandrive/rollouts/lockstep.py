@@ -34,7 +34,7 @@ def _outcome(fn: Callable[[Any], Any], job: Any) -> tuple:
         return ("result", guarded(fn, job))
     except UrbanDriveError as exc:
         return ("fatal", str(exc))
-    except Exception as exc:  # a SUMO or driver failure: retried by the caller
+    except Exception as exc:  # noqa: BLE001  a SUMO or driver failure: retried by the caller
         return ("failed", f"{type(exc).__name__}: {exc}")
 
 

@@ -171,7 +171,7 @@ class LocalPool:
                         broken = True
                         self._retry(flight, fn, job, attempt, "a worker process died", defer=True)
                         continue
-                    except Exception as exc:  # a SUMO or driver failure inside the worker
+                    except Exception as exc:  # noqa: BLE001  a SUMO or driver failure inside the worker
                         self._retry(flight, fn, job, attempt, f"{type(exc).__name__}: {exc}")
                         continue
                     yield job, result

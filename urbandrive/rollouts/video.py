@@ -22,8 +22,8 @@ def overlay(frame: np.ndarray, info: dict, command: int) -> np.ndarray:
     """Write speed [km/h], command and the infraction counters onto a copy of ``frame``."""
     img = frame.copy()
     lines = [f"{info['speed'] * 3.6:5.1f} km/h  {COMMAND_NAMES[command]}",
-             f"veh {info['collision_vehicle']} ped {info['collision_pedestrian']} "
-             f"other {info['collision_other']} red {info['red_light']}",
+             (f"veh {info['collision_vehicle']} ped {info['collision_pedestrian']} "
+             f"other {info['collision_other']} red {info['red_light']}"),
              f"t {info['t']:.1f}s  route {info['route_completion']:.0%}"]
     if info["failure"] or info["success"]:
         lines.append("SUCCESS" if info["success"] else info["failure"].upper())

@@ -60,7 +60,7 @@ def build_town(name: str, dest: Path | None = None) -> Path:
     def run(tmp: Path) -> None:
         # relative to the town folder, so the net's header records no machine's absolute path
         out = os.path.relpath(tmp.resolve(), folder)
-        done = subprocess.run([binary, *spec["args"], "-o", out], cwd=folder,
+        done = subprocess.run([binary, *spec["args"], "-o", out], check=False, cwd=folder,
                               capture_output=True, text=True)
         if done.returncode != 0:
             raise UrbanDriveError(f"{spec['tool']} failed for town {name}: {done.stderr.strip()[-500:]}")
