@@ -12,12 +12,20 @@ stop before it. Pedals come from inverting the ego's longitudinal model.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from urbandrive.env import vehicle as ego_model
 from urbandrive.env.world import WorldView
+
+_SOON = np.array([0.0, 0.5, 1.0])[:, None, None]  # [s] times a walker next to the car is predicted at
+
+
+def _clamp(x: float, lo: float, hi: float) -> float:
+    """``x`` limited to [lo, hi], as a plain float (np.clip costs microseconds on scalars)."""
+    return float(min(max(x, lo), hi))
 
 
 @dataclass(frozen=True)
@@ -58,12 +66,12 @@ class RuleBasedExpert:
     # ---------------------------------------------------------------------------------- lateral
     def _steer(self, view: WorldView) -> tuple[float, float]:
         cfg = self.config
-        look = float(np.clip(cfg.lookahead_min + cfg.lookahead_time * view.ego_speed, cfg.lookahead_min,
-                             cfg.lookahead_max))
+        look = _clamp(cfg.lookahead_min + cfg.lookahead_time * view.ego_speed, cfg.lookahead_min,
+                      cfg.lookahead_max)
         # aim further ahead when far off the line, so the car rejoins it at a shallow angle
         target = view.route.point_at(view.route_s + max(look, abs(view.lateral_offset)))
         d = target - view.ego_position
-        c, s = np.cos(view.ego_heading), np.sin(view.ego_heading)
+        c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
         fwd, left = d[0] * c + d[1] * s, -d[0] * s + d[1] * c
         alpha = float(np.arctan2(left, fwd))
         dist = max(float(np.hypot(fwd, left)), 1e-3)
@@ -71,9 +79,9 @@ class RuleBasedExpert:
         # circle of curvature 2 sin(beta) / length. The circle leaving along heading + beta through the
         # target has curvature 2 sin(alpha - beta) / dist; equal curvatures give beta in closed form.
         length = view.ego_length
-        beta = np.arctan2(length * np.sin(alpha), dist + length * np.cos(alpha))
+        beta = np.arctan2(length * math.sin(alpha), dist + length * math.cos(alpha))
         delta = np.arctan(2.0 * np.tan(beta))
-        return float(np.clip(-delta / view.max_steer, -1.0, 1.0)), alpha
+        return _clamp(float(-delta / view.max_steer), -1.0, 1.0), alpha
 
     # ---------------------------------------------------------------------------- longitudinal
     def _longitudinal(self, view: WorldView, heading_error: float) -> tuple[float, float]:
@@ -138,23 +146,28 @@ class RuleBasedExpert:
         committed = any(j.s_enter - front <= view.route_s <= j.s_exit for j in view.route.junctions)
         veh_horizon = cfg.horizon[:1] if committed else cfg.horizon
         veh_margin = cfg.junction_margin if committed else cfg.vehicle_margin
-        for agents, margin, gap in ((self._vehicle_points(view, veh_horizon),
-                                     view.ego_width / 2 + veh_margin, cfg.vehicle_gap),
-                                    (self._pedestrian_points(view, cfg.horizon),
-                                     view.ego_width / 2 + cfg.pedestrian_margin, cfg.pedestrian_gap)):
-            pts, times, extra = agents
-            if not len(pts):
-                continue
-            d2 = ((pts[:, None, :] - path[None, :, :]) ** 2).sum(-1)  # (P, K)
-            k = np.argmin(d2, axis=1)
-            lat = np.sqrt(d2[np.arange(len(pts)), k])
-            arc = arcs[k]
-            # in the corridor, ahead of the front bumper, and there by the time the ego could be
-            reach = np.minimum(v * times + 0.5 * cfg.reach_accel * times ** 2, cfg.cruise_speed * times)
-            hit = (lat < margin + extra) & (arc > front - 0.5) & (arc <= front + reach + 5.0)
-            hit &= k < len(path) - 1  # the nearest point is the path's end: the agent is beyond the scan
-            if hit.any():
-                out.append(float(np.min(arc[hit])) - front - gap)
+        # vehicles and pedestrians are tested in one pass: per point its lateral limit (clearance +
+        # the agent's half size) and its group (the gap kept differs)
+        v_pts, v_times, v_extra = self._vehicle_points(view, veh_horizon)
+        p_pts, p_times, p_extra = self._pedestrian_points(view, cfg.horizon)
+        n_veh = len(v_pts)
+        if not n_veh + len(p_pts):
+            return out
+        pts = np.concatenate([v_pts, p_pts])
+        times = np.concatenate([v_times, p_times])
+        limit = np.concatenate([v_extra + (view.ego_width / 2 + veh_margin),
+                                p_extra + (view.ego_width / 2 + cfg.pedestrian_margin)])
+        d2 = ((pts[:, None, :] - path[None, :, :]) ** 2).sum(-1)  # (P, K)
+        k = np.argmin(d2, axis=1)
+        lat = np.sqrt(d2.min(axis=1))
+        arc = arcs[k]
+        # in the corridor, ahead of the front bumper, and there by the time the ego could be
+        reach = np.minimum(v * times + 0.5 * cfg.reach_accel * times ** 2, cfg.cruise_speed * times)
+        hit = (lat < limit) & (arc > front - 0.5) & (arc <= front + reach + 5.0)
+        hit &= k < len(path) - 1  # the nearest point is the path's end: the agent is beyond the scan
+        for group, gap in ((slice(0, n_veh), cfg.vehicle_gap), (slice(n_veh, None), cfg.pedestrian_gap)):
+            if hit[group].any():
+                out.append(float(np.min(arc[group][hit[group]])) - front - gap)
         return out
 
     def _someone_at_the_car(self, view: WorldView) -> bool:
@@ -163,9 +176,9 @@ class RuleBasedExpert:
         ped = view.pedestrians
         if not len(ped):
             return False
-        c, s = np.cos(view.ego_heading), np.sin(view.ego_heading)
+        c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
         room = self.config.pedestrian_clearance
-        t = np.array([0.0, 0.5, 1.0])[:, None, None]
+        t = _SOON
         at = (ped[None, :, :2] + t * ped[None, :, 2:4]).reshape(-1, 2)
         d = at - view.ego_position
         fwd, lat = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
@@ -179,14 +192,12 @@ class RuleBasedExpert:
         if not len(veh):
             return np.zeros((0, 2)), np.zeros(0), np.zeros(0)
         t = np.asarray(horizon)
-        c, s = np.cos(veh[:, 2]), np.sin(veh[:, 2])
-        vel = np.stack([c, s], 1) * veh[:, 3:4]
-        centres = veh[None, :, :2] + t[:, None, None] * vel[None]  # (T, N, 2)
-        half_l = (veh[:, 4] / 2)[None, :, None] * np.stack([c, s], 1)[None]
+        along = np.stack([np.cos(veh[:, 2]), np.sin(veh[:, 2])], 1)  # (N, 2) unit heading
+        centres = veh[None, :, :2] + t[:, None, None] * (along * veh[:, 3:4])[None]  # (T, N, 2)
+        half_l = (veh[:, 4] / 2)[None, :, None] * along[None]
         pts = np.concatenate([centres, centres + half_l, centres - half_l]).reshape(-1, 2)
         times = np.tile(np.repeat(t, len(veh)), 3)
-        extra = np.tile(np.repeat(np.zeros_like(t), len(veh)), 3) + (veh[0, 5] / 2)
-        return pts, times, extra
+        return pts, times, np.full(len(pts), veh[0, 5] / 2)
 
     def _pedestrian_points(self, view: WorldView, horizon: tuple[float, ...]
                            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -206,5 +217,5 @@ class RuleBasedExpert:
         a = min(self.config.speed_gain * (target - v), accel_cap)
         if a >= -ego_model.ROLLING:
             room = ego_model.MAX_ACCEL * max(0.05, 1.0 - v / ego_model.TOP_SPEED)
-            return float(np.clip((a + ego_model.ROLLING) / room, 0.0, 1.0)), 0.0
-        return 0.0, float(np.clip((-a - ego_model.ROLLING) / (ego_model.MAX_BRAKE * view.friction), 0.0, 1.0))
+            return _clamp((a + ego_model.ROLLING) / room, 0.0, 1.0), 0.0
+        return 0.0, _clamp((-a - ego_model.ROLLING) / (ego_model.MAX_BRAKE * view.friction), 0.0, 1.0)

@@ -40,7 +40,7 @@ def test_driving_onto_the_sidewalk_is_an_other_collision(make_env):
 
 def test_red_light_is_counted_not_fatal(make_env, expert):
     env = make_env(density="empty")
-    obs, _ = env.reset(seed=0, options={"route": ROUTE})
+    _obs, _ = env.reset(seed=0, options={"route": ROUTE})
     for tls in load_town("town01").tls_ids:
         n = len(libsumo.trafficlight.getRedYellowGreenState(tls))
         libsumo.trafficlight.setRedYellowGreenState(tls, "r" * n)
@@ -74,3 +74,26 @@ def test_hitting_a_crossing_pedestrian_is_a_pedestrian_collision(make_env):
     jay.crossing[0] = True
     info, ended = drive(env, lambda e: [0.0, 0.7, 0.0])
     assert ended and info["failure"] == "collision_pedestrian"
+
+
+def test_the_town_map_is_offroad_outside_its_bounds_and_exact_inside():
+    from urbandrive.env.camera import MAP_RES, OFFROAD, ROAD, TownMap, town_map
+    from urbandrive.env.vehicle import box_corners
+
+    tmap = town_map(load_town("town01"))
+    rows, cols = np.nonzero(tmap.classes == ROAD)
+    inside = np.stack([tmap.x0 + (cols[::500] + 0.5) * MAP_RES, tmap.y1 - (rows[::500] + 0.5) * MAP_RES], 1)
+    assert (tmap.class_at(inside) == ROAD).all()
+    # a map that is road everywhere: any index that wraps or clips into it would read road
+    h, w = 10, 20
+    road = TownMap(np.full((h, w), ROAD, np.uint8), x0=0.0, y1=0.0)
+    x_mid, y_mid = w * MAP_RES / 2, -h * MAP_RES / 2
+    outside = np.array([[-0.01, y_mid], [w * MAP_RES + 0.01, y_mid], [x_mid, 0.01], [x_mid, -h * MAP_RES - 0.01],
+                        [-1e4, y_mid], [x_mid, -1e4], [1e4, 1e4]])
+    assert (road.class_at(outside) == OFFROAD).all()
+    assert (road.class_at(np.array([[0.01, -0.01], [w * MAP_RES - 0.01, -h * MAP_RES + 0.01]])) == ROAD).all()
+    # one box and a batch of boxes give the same corners
+    centres, heading = np.array([[3.0, -2.0], [10.5, 7.25]]), np.array([0.3, -2.9])
+    batch = box_corners(centres, heading, np.full(2, 4.5), np.full(2, 1.8))
+    for i in range(2):
+        assert np.array_equal(box_corners(centres[i], float(heading[i]), 4.5, 1.8), batch[i])

@@ -9,6 +9,7 @@ weather's effects. The ego sits near the bottom of the frame, looking up.
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import cv2
@@ -50,8 +51,8 @@ class TownMap:
         col = np.floor((xy[..., 0] - self.x0) / MAP_RES).astype(np.int64)
         row = np.floor((self.y1 - xy[..., 1]) / MAP_RES).astype(np.int64)
         h, w = self.classes.shape
-        inside = (col >= 0) & (col < w) & (row >= 0) & (row < h)
-        return np.where(inside, self.classes[np.clip(row, 0, h - 1), np.clip(col, 0, w - 1)], OFFROAD)
+        inside = (col.view(np.uint64) < w) & (row.view(np.uint64) < h)  # negative indices wrap to huge
+        return np.where(inside, self.classes[row * inside, col * inside], OFFROAD)  # outside reads (0, 0)
 
 
 @functools.lru_cache(maxsize=8)
@@ -161,7 +162,7 @@ class Camera:
         self.ahead = (fwd / (self.dist + 1e-6)).astype(np.float32)  # cos of the bearing
 
     def _world_to_px(self, xy: np.ndarray, pos: np.ndarray, heading: float) -> np.ndarray:
-        c, s = np.cos(heading), np.sin(heading)
+        c, s = math.cos(heading), math.sin(heading)
         dx, dy = xy[..., 0] - pos[0], xy[..., 1] - pos[1]
         out = np.empty(xy.shape)
         out[..., 0] = self.ego_px[0] + (dx * s - dy * c) * self.ppm  # right of the ego
@@ -174,30 +175,34 @@ class Camera:
         """One frame. ``corners``: 'ego' (4, 2) and 'vehicles' (N, 4, 2) [m]; ``pedestrians`` (M, 2)
         [m]; ``bars``: the stop bars in view (``bars_in_view``) with their state 'r' / 'y' / 'g'."""
         colours = weather.colours
-        c, s = np.cos(heading), np.sin(heading)
+        c, s = math.cos(heading), math.sin(heading)
         # output pixel (u, v) -> world pos + (c, s)(ego_v - v)/ppm + (s, -c)(u - ego_u)/ppm -> map px
         k = 1.0 / (self.ppm * MAP_RES)
         m = np.array([[s * k, -c * k, 0.0], [c * k, s * k, 0.0]])
         m[:, 2] = self.map.to_px(pos) - m[:, :2] @ self.ego_px
         classes = cv2.warpAffine(self.map.classes, m, (self.size, self.size), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
                                  borderMode=cv2.BORDER_CONSTANT, borderValue=OFFROAD)
-        img = colours[classes]
-        for bar, state in bars:
-            ends = np.round(self._world_to_px(np.stack([bar.a, bar.b]), pos, heading)).astype(int)
-            cv2.line(img, tuple(ends[0].tolist()), tuple(ends[1].tolist()),
-                     colours[_SIGNAL_COLOUR[state]].tolist(), max(1, round(0.8 * self.ppm)))
+        img = np.take(colours, classes, axis=0)
+        if bars:
+            ends = np.array([(bar.a, bar.b) for bar, _ in bars])  # (B, 2, 2) [m]
+            ends = np.round(self._world_to_px(ends, pos, heading)).astype(int).tolist()
+            width = max(1, round(0.8 * self.ppm))
+            for (a, b), (_, state) in zip(ends, bars, strict=True):
+                cv2.line(img, tuple(a), tuple(b), colours[_SIGNAL_COLOUR[state]].tolist(), width)
+        # every moving thing goes to pixels in one transform: the ego's corners, the vehicles', the walkers'
+        n_box = 4 + 4 * len(corners["vehicles"])
+        px = self._world_to_px(np.concatenate([corners["ego"], corners["vehicles"].reshape(-1, 2),
+                                               pedestrians.reshape(-1, 2)]), pos, heading)
+        boxes = np.round(px[:n_box] * 8).astype(np.int32).reshape(-1, 4, 2)  # 3 bits of sub-pixel
         shift = 3
-        if len(corners["vehicles"]):
-            polys = np.round(self._world_to_px(corners["vehicles"], pos, heading) * 8).astype(np.int32)
-            cv2.fillPoly(img, list(polys), colours[_COLOUR["vehicle"]].tolist(), shift=shift)
+        if n_box > 4:
+            cv2.fillPoly(img, list(boxes[1:]), colours[_COLOUR["vehicle"]].tolist(), shift=shift)
         if len(pedestrians):
             half = max(1.0, 0.35 * self.ppm)
-            centre = self._world_to_px(pedestrians, pos, heading)
             square = np.array([[-half, -half], [half, -half], [half, half], [-half, half]])
-            polys = np.round((centre[:, None, :] + square[None]) * 8).astype(np.int32)
+            polys = np.round((px[n_box:, None, :] + square[None]) * 8).astype(np.int32)
             cv2.fillPoly(img, list(polys), colours[_COLOUR["pedestrian"]].tolist(), shift=shift)
-        ego = np.round(self._world_to_px(corners["ego"], pos, heading) * 8).astype(np.int32)
-        cv2.fillPoly(img, [ego], colours[_COLOUR["ego"]].tolist(), shift=shift)
+        cv2.fillPoly(img, [boxes[0]], colours[_COLOUR["ego"]].tolist(), shift=shift)
         return weather.apply(img, self.dist, self.ahead, rng, colours[_COLOUR["fog"]])
 
     def bars_in_view(self, pos: np.ndarray) -> list[StopBar]:

@@ -11,7 +11,9 @@ state for experts.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import gymnasium as gym
 import libsumo
@@ -65,7 +67,7 @@ class EnvConfig:
 class UrbanDriveEnv(gym.Env):
     """See the module docstring. One per process (libsumo)."""
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+    metadata: ClassVar[dict] = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(self, config: EnvConfig | None = None, render_mode: str | None = None, **overrides):
         cfg = config or EnvConfig()
@@ -90,6 +92,7 @@ class UrbanDriveEnv(gym.Env):
             "command": gym.spaces.Discrete(4),
         })
         self.action_space = gym.spaces.Box(np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32))
+        self._bounds = (self.action_space.low.tolist(), self.action_space.high.tolist())
         self.dt = sumo.STEP_LENGTH
         self._live = False
 
@@ -208,15 +211,15 @@ class UrbanDriveEnv(gym.Env):
         a = np.asarray(action, dtype=np.float64).reshape(-1)
         if a.shape != (3,):
             raise UrbanDriveError(f"action must be [steer, throttle, brake], got shape {np.shape(action)}")
-        if not np.all(np.isfinite(a)):
-            raise UrbanDriveError(f"action {a.tolist()} contains NaN or inf; the driver produced invalid "
+        values = a.tolist()  # three plain floats: cheaper to test than a tiny array
+        if not all(map(math.isfinite, values)):
+            raise UrbanDriveError(f"action {values} contains NaN or inf; the driver produced invalid "
                                   "controls")
-        low, high = self.action_space.low, self.action_space.high
-        if np.any(a < low - 1e-5) or np.any(a > high + 1e-5):
-            raise UrbanDriveError(f"action {a.tolist()} is out of range: steer in [-1, 1], throttle and "
+        if any(v < lo - 1e-5 or v > hi + 1e-5 for v, lo, hi in zip(values, *self._bounds, strict=True)):
+            raise UrbanDriveError(f"action {values} is out of range: steer in [-1, 1], throttle and "
                                   "brake in [0, 1]")
-        a = np.clip(a, low, high)
-        return float(a[0]), float(a[1]), float(a[2])
+        steer, throttle, brake = (min(max(v, lo), hi) for v, lo, hi in zip(values, *self._bounds, strict=True))
+        return steer, throttle, brake
 
     def _place_ego(self) -> None:
         # SUMO positions vehicles by the front bumper and measures angles in degrees clockwise from north
@@ -226,22 +229,30 @@ class UrbanDriveEnv(gym.Env):
                                  float(90.0 - np.degrees(h)), 3)  # keepRoute 3: on the route, exact place
 
     def _sense(self) -> None:
-        # one context subscription per domain, but libsumo returns both in the ego's result dict
+        # one context subscription per domain, but libsumo returns both in the ego's result dict;
+        # rows (x, y, SUMO angle [deg], speed) are gathered first and converted as arrays
         vehicles, walkers, ids = [], [], []
+        removed = self.traffic.removed
         for oid, v in libsumo.vehicle.getContextSubscriptionResults(EGO).items():
-            h = np.radians(90.0 - v[tc.VAR_ANGLE])
-            (x, y), speed = v[tc.VAR_POSITION], v[tc.VAR_SPEED]
+            row = (*v[tc.VAR_POSITION], v[tc.VAR_ANGLE], v[tc.VAR_SPEED])
             if oid.startswith(PED_PREFIX):
-                walkers.append((x, y, speed * np.cos(h), speed * np.sin(h)))
-            elif oid != EGO and oid not in self.traffic.removed:  # SUMO gives the front bumper
+                walkers.append(row)
+            elif oid != EGO and oid not in removed:
                 ids.append(oid)
-                vehicles.append((x - NPC_LENGTH / 2 * np.cos(h), y - NPC_LENGTH / 2 * np.sin(h), h, speed,
-                                 NPC_LENGTH, NPC_WIDTH))
-        self._vehicles = np.array(vehicles, dtype=np.float64).reshape(-1, 6)
-        veh = self._vehicles
-        self._vehicle_corners = box_corners(veh[:, :2], veh[:, 2], veh[:, 4], veh[:, 5])
+                vehicles.append(row)
+        raw = np.array(vehicles, dtype=np.float64).reshape(-1, 4)
+        h = np.radians(90.0 - raw[:, 2])
+        c, s = np.cos(h), np.sin(h)
+        veh = np.empty((len(raw), 6))
+        veh[:, 0] = raw[:, 0] - NPC_LENGTH / 2 * c  # SUMO gives the front bumper
+        veh[:, 1] = raw[:, 1] - NPC_LENGTH / 2 * s
+        veh[:, 2], veh[:, 3], veh[:, 4], veh[:, 5] = h, raw[:, 3], NPC_LENGTH, NPC_WIDTH
+        self._vehicles = veh
+        self._vehicle_corners = box_corners(veh[:, :2], h, veh[:, 4], veh[:, 5])
         self._vehicle_ids = ids
-        peds = np.array(walkers, dtype=np.float64).reshape(-1, 4)
+        raw = np.array(walkers, dtype=np.float64).reshape(-1, 4)
+        h = np.radians(90.0 - raw[:, 2])
+        peds = np.stack([raw[:, 0], raw[:, 1], raw[:, 3] * np.cos(h), raw[:, 3] * np.sin(h)], axis=1)
         jay = self.traffic.jaywalkers
         if jay.count:
             near = np.hypot(*(jay.pos - self.car.position).T) < self.config.sense_radius

@@ -5,10 +5,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from urbandrive.env.camera import OFFROAD, SIDEWALK, TownMap
+from urbandrive.env.camera import MARKING, OFFROAD, SIDEWALK, TownMap
 
 PEDESTRIAN_RADIUS = 0.3  # [m]
 CURB_TOLERANCE = 0.25  # [m] the ego's footprint is shrunk by this before the off-road test
+_NOT_DRIVABLE = np.isin(np.arange(MARKING + 1), [OFFROAD, SIDEWALK])  # indexed by map class
 
 
 def boxes_overlap(ego: np.ndarray, others: np.ndarray) -> np.ndarray:
@@ -41,6 +42,5 @@ def off_road(tmap: TownMap, corners: np.ndarray) -> bool:
     """True when a corner of the (shrunk) ego footprint is on a sidewalk or off the road."""
     centre = corners.mean(axis=0)
     d = corners - centre
-    shrunk = corners - d / (np.linalg.norm(d, axis=1, keepdims=True) + 1e-9) * CURB_TOLERANCE
-    cls = tmap.class_at(shrunk)
-    return bool(np.any((cls == OFFROAD) | (cls == SIDEWALK)))
+    shrunk = corners - d / (np.sqrt((d * d).sum(axis=1, keepdims=True)) + 1e-9) * CURB_TOLERANCE
+    return bool(_NOT_DRIVABLE[tmap.class_at(shrunk)].any())

@@ -6,6 +6,8 @@ junction lanes SUMO connects them by, so pure pursuit and progress both use one 
 
 from __future__ import annotations
 
+import functools
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -51,8 +53,9 @@ class Route:
         """Distance from start to goal along the route [m]."""
         return self.goal_s - self.start_s
 
-    @property
+    @functools.cached_property
     def goal(self) -> np.ndarray:
+        """Position of the goal [m] (computed once; treat as read-only)."""
         return self.point_at(self.goal_s)
 
     def point_at(self, s: float) -> np.ndarray:
@@ -103,7 +106,7 @@ class Route:
 
 def _densify(points: np.ndarray, step: float = 1.0) -> np.ndarray:
     out = [points[:1]]
-    for a, b in zip(points[:-1], points[1:], strict=True):
+    for a, b in itertools.pairwise(points):
         n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
         out.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
     return np.concatenate(out)

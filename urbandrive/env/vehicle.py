@@ -11,6 +11,8 @@ Pedal and steering limits (documented once, used everywhere):
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from highway_env.vehicle.kinematics import Vehicle
 
@@ -64,7 +66,8 @@ class EgoCar:
         a = max(a, -self.speed / dt)  # brakes stop the car; they do not reverse it
         self._model.act({"steering": -steer * MAX_STEER, "acceleration": a})
         self._model.step(dt)
-        self._model.heading = float(np.arctan2(np.sin(self._model.heading), np.cos(self._model.heading)))
+        h = self._model.heading
+        self._model.heading = float(np.arctan2(math.sin(h), math.cos(h)))
 
     def corners(self) -> np.ndarray:
         """(4, 2) corners of the car's footprint [m]."""
@@ -74,6 +77,12 @@ class EgoCar:
 def box_corners(centre: np.ndarray, heading, length, width) -> np.ndarray:
     """Corners of rectangles: front-left, front-right, rear-right, rear-left [m]. One box: (4, 2);
     ``centre`` (N, 2) with (N,) heading / length / width: (N, 4, 2)."""
+    if np.ndim(heading) == 0:  # one box: plain floats, several times faster than tiny arrays
+        c, s = math.cos(heading), math.sin(heading)
+        fx, fy, lx, ly = c * (length / 2), s * (length / 2), -s * (width / 2), c * (width / 2)
+        x, y = float(centre[0]), float(centre[1])
+        return np.array([[x + fx + lx, y + fy + ly], [x + fx - lx, y + fy - ly],
+                         [x - fx - lx, y - fy - ly], [x - fx + lx, y - fy + ly]])
     c, s = np.cos(heading), np.sin(heading)
     fwd = np.stack([c, s], axis=-1) * (np.asarray(length) / 2)[..., None]
     left = np.stack([-s, c], axis=-1) * (np.asarray(width) / 2)[..., None]
