@@ -41,11 +41,13 @@ def env_steps_per_s(town: str, density: str, steps: int, image_size: int, seed: 
 
 
 def sumo_steps_per_s(town: str, density: str, steps: int, seed: int = 0) -> float:
-    """Bare SUMO stepping the same traffic (respawns included), no ego, no image."""
+    """Bare SUMO stepping the env's traffic (respawns and the env's share of jaywalkers included), no
+    ego, no image."""
     owner = _SimOwner()
     t = load_town(town)
     sumo.start(owner, t.net_file, seed)
-    traffic = Traffic(t, density_for(t, density), np.random.default_rng(seed), jaywalk_share=0.0)
+    traffic = Traffic(t, density_for(t, density), np.random.default_rng(seed),
+                      jaywalk_share=EnvConfig().jaywalk_share)
     traffic.populate()
     for _ in range(200):  # warm up as the env does
         libsumo.simulationStep()
