@@ -68,6 +68,10 @@ def _ask_then_die_once(marker: str) -> int:
     return answer
 
 
+def _fail(_job) -> None:
+    raise RuntimeError("stuck")
+
+
 def _refuse(_job) -> None:
     raise UrbanDriveError("no such town 'atlantis'")
 
@@ -86,5 +90,9 @@ def test_a_dead_lockstep_worker_is_replaced_and_its_job_retried(backend, tmp_pat
         assert sum("died" in m for m in log) == 2
         with pytest.raises(UrbanDriveError, match="atlantis"):
             list(pool.map_unordered(_refuse, [0]))
+        log.clear()
+        with pytest.raises(UrbanDriveError, match="failed 3 times; last error: RuntimeError: stuck"):
+            list(pool.map_unordered(_fail, [0]))
+        assert sum("retrying" in m for m in log) == 2  # the default 2 retries, then the error
     finally:
         pool.close()

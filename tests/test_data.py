@@ -148,6 +148,21 @@ def test_a_dead_worker_is_replaced_and_its_job_retried(tmp_path):
     assert len(results) == 1 and any("died" in m for m in log)
 
 
+def _always_fail(job: int) -> int:
+    raise RuntimeError(f"simulated SUMO failure {job}")
+
+
+def test_a_job_that_keeps_failing_stops_the_pool_after_its_retries():
+    log = []
+    pool = LocalPool(1, retries=1, log=log.append)
+    try:
+        with pytest.raises(UrbanDriveError, match="job 7 failed 2 times; last error: RuntimeError"):
+            list(pool.map_unordered(_always_fail, [7]))
+    finally:
+        pool.close()
+    assert log == ["job 7 failed (RuntimeError: simulated SUMO failure 7); retrying (attempt 2)"]
+
+
 def test_bad_collect_input_is_refused(tmp_path, capsys):
     assert main(["collect", "--driver", "pilot", "--frames", "10", "--out", str(tmp_path / "a")]) == 2
     assert "unknown driver 'pilot'" in capsys.readouterr().err

@@ -23,7 +23,7 @@ from typing import Any
 
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts import pool as pool_module
-from urbandrive.rollouts.pool import BACKENDS, Log, guarded, init_worker
+from urbandrive.rollouts.pool import BACKENDS, Log, check_retry, guarded, init_worker
 
 Answer = Callable[[list], list]
 
@@ -219,9 +219,7 @@ class LockstepPool:
                 if kind == "died":
                     self.log(f"the worker running {job} died ({payload}); starting a new one")
                     self._workers[i] = None
-                if attempt >= self.retries:
-                    raise UrbanDriveError(f"job {job} failed {attempt + 1} times; last error: {payload}")
-                self.log(f"job {job} failed ({payload}); retrying (attempt {attempt + 2})")
+                check_retry(job, attempt, self.retries, payload, self.log)
                 start(i, job, attempt + 1)
 
     def close(self) -> None:

@@ -114,6 +114,14 @@ def init_worker() -> None:
         os.environ[var] = "1"
 
 
+def check_retry(job: Any, attempt: int, retries: int, why: str, log: Log) -> None:
+    """Before retrying ``job`` after its attempt ``attempt`` (0-based) failed for ``why``: raise once
+    its ``retries`` are spent, else log the retry. Every pool backend retries through this."""
+    if attempt >= retries:
+        raise UrbanDriveError(f"job {job} failed {attempt + 1} times; last error: {why}")
+    log(f"job {job} failed ({why}); retrying (attempt {attempt + 2})")
+
+
 def guarded(fn: Callable[[Any], Any], job: Any) -> Any:
     try:
         return fn(job)
@@ -182,9 +190,7 @@ class LocalPool:
                 fut.cancel()
 
     def _retry(self, flight, fn, job, attempt: int, why: str, defer: bool = False) -> None:
-        if attempt >= self.retries:
-            raise UrbanDriveError(f"job {job} failed {attempt + 1} times; last error: {why}")
-        self.log(f"job {job} failed ({why}); retrying (attempt {attempt + 2})")
+        check_retry(job, attempt, self.retries, why, self.log)
         if defer:  # resubmitted by _restart once the broken executor is replaced
             flight[Future()] = (job, attempt + 1)
         else:

@@ -22,7 +22,7 @@ from typing import Any
 
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import ship
-from urbandrive.rollouts.pool import Log, guarded, init_worker, job_files
+from urbandrive.rollouts.pool import Log, check_retry, guarded, init_worker, job_files
 
 INSTALL = "pip install -e '.[cluster]'"
 
@@ -151,9 +151,7 @@ class RayPool:
                 ray.cancel(ref)
 
     def _retry(self, flight: dict, i: int, fn, job, attempt: int, why: str) -> None:
-        if attempt >= self.retries:
-            raise UrbanDriveError(f"job {job} failed {attempt + 1} times; last error: {why}")
-        self.log(f"job {job} failed ({why}); retrying (attempt {attempt + 2})")
+        check_retry(job, attempt, self.retries, why, self.log)
         self._submit(flight, i, fn, job, attempt + 1)
 
     def close(self) -> None:
