@@ -38,6 +38,8 @@ GOAL_RADIUS = 2.0  # [m] NoCrash success
 TIMEOUT_SPEED = 5.0 / 3.6  # [m/s] NoCrash: route length at 5 km/h ...
 TIMEOUT_EXTRA = 20.0  # [s] ... plus 20 s
 NPC_LENGTH, NPC_WIDTH = 4.5, 1.8  # [m] matches urbandrive.sim.traffic's NPC type
+# [m] centres farther apart than the two boxes' half diagonals (+ 0.1 m) cannot overlap
+CONTACT = (np.hypot(LENGTH, WIDTH) + np.hypot(NPC_LENGTH, NPC_WIDTH)) / 2 + 0.1
 # SUMO's walkers do not see the ego: they walk through a car that stands on a crossing. Such contacts
 # are the simulator's, not the driver's, so a pedestrian collision needs the ego to be moving.
 STANDING = 0.2  # [m/s]
@@ -190,7 +192,9 @@ class UrbanDriveEnv(gym.Env):
         corners = self._ego_corners = self.car.corners()
         self.traffic.yield_to_ego(self._vehicle_ids, self._vehicles, corners)
         hit = ""
-        if infractions.boxes_overlap(corners, self._vehicle_corners).any():
+        veh, (x, y) = self._vehicles, self.car.position
+        close = (veh[:, 0] - x) ** 2 + (veh[:, 1] - y) ** 2 < CONTACT ** 2  # the rest cannot touch the ego
+        if close.any() and infractions.boxes_overlap(corners, self._vehicle_corners[close]).any():
             hit = "collision_vehicle"
         elif self.car.speed > STANDING and infractions.pedestrians_hit(
                 self.car.position, self.car.heading, LENGTH, WIDTH, self._peds[:, :2]).any():
