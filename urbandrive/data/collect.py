@@ -7,7 +7,7 @@ whatever the number of workers, and an interrupted collection resumes (``resume=
 episodes it has not yet finished. Failed episodes are dropped (``keep_failed=False``, the rule for
 expert data) or kept (the rule for on-policy data); a dropped episode is remembered, not driven again.
 With ``every`` > 1 only every N-th step of an episode is stored: the same number of frames then spans
-N times the driving, on less disk (for BC, all frames of that driving trained better: README).
+N times the driving, on less disk (for BC it made no difference we could measure: README).
 """
 
 from __future__ import annotations
