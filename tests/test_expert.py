@@ -64,3 +64,34 @@ def test_expert_labels_states_a_learner_drifts_into(make_env, expert):
             assert a[2] > 0.0 and a[1] == 0.0  # far too fast: brake
     turned = dataclasses.replace(view, ego_heading=view.ego_heading + 0.6)  # pointing left of the route
     assert expert.act(turned)[0] > 0.3  # steers back right (steer > 0 is right)
+
+
+
+@pytest.mark.parametrize(("route_index", "seed"), [(0, 0), (2, 1)])
+def test_a_red_light_at_the_next_junction_does_not_hold_the_car_at_this_one(make_env, expert, route_index,
+                                                                          seed):
+    """SUMO places the ego by its front bumper, so once the bumper is past a stop line SUMO reports the
+    following junction's link. A red one there, with cross traffic coming, used to raise must_yield
+    and keep the car at a green light. The car starts at a stop line whose light is green for it
+    alone; the next junction is red for it and green for the cross traffic."""
+    env = make_env(density="dense")
+    route = [r for r in town_routes(load_town("town01"))
+             if sum(bool(j.tls) for j in r.junctions[:2]) == 2][route_index]
+    first, second = route.junctions[:2]
+    env.reset(seed=seed, options={"route": {"edges": route.edges, "start_pos": first.s_enter - 2.1}})
+
+    def hold(tls: str, link: int, ours: str, others: str) -> None:
+        n = len(libsumo.trafficlight.getRedYellowGreenState(tls))
+        libsumo.trafficlight.setRedYellowGreenState(tls, "".join(ours if i == link else others for i in range(n)))
+
+    hold(first.tls, first.link, "G", "r")
+    hold(second.tls, second.link, "r", "G")
+    for _ in range(150):  # 15 s
+        view = env.world_view()
+        if view.route_s > first.s_exit:
+            break
+        if view.route_s < first.s_enter:  # not yet in the first junction: nothing to yield to there
+            assert not view.must_yield
+        _, _, term, _trunc, info = env.step(expert.act(view))
+        assert not term, info
+    assert env.world_view().route_s > first.s_exit, "the car did not get through a green light in 15 s"

@@ -278,7 +278,12 @@ class UrbanDriveEnv(gym.Env):
     def _must_yield(self) -> bool:
         # (lane, has_priority, is_open, has_foe, via, state, direction, length), libsumo's order
         links = libsumo.vehicle.getNextLinks(EGO)
-        return bool(links) and not links[0][1] and bool(links[0][3])
+        if not links or links[0][1] or not links[0][3]:
+            return False
+        # SUMO places the ego by its front bumper: once the bumper is past a stop line, SUMO's next
+        # link is the following junction's, which must not hold the car at this one
+        ahead = next((j for j in self.route.junctions if j.s_enter > self.s), None)
+        return ahead is not None and links[0][4] == ahead.via
 
     def world_view(self) -> WorldView:
         """The privileged state of the current step (see ``urbandrive.env.world``)."""

@@ -44,7 +44,8 @@ class WorldView:
     vehicles: np.ndarray  # (N, 6) nearby NPC vehicles, VEHICLE_COLUMNS, centre positions
     pedestrians: np.ndarray  # (M, 4) nearby pedestrians (walkers and jaywalkers), PEDESTRIAN_COLUMNS
     signal: Signal | None  # next traffic light on the route, None if none ahead
-    must_yield: bool  # SUMO: the ego's next link is not a priority one and a foe is approaching it
+    must_yield: bool  # SUMO: the link of the route's next junction is not a priority one and a foe
+    # is approaching it (False once SUMO counts the ego inside that junction)
     dt: float  # [s] control period
     town_map: TownMap  # the static layout: road, sidewalk, crossings
 
