@@ -66,7 +66,6 @@ def test_expert_labels_states_a_learner_drifts_into(make_env, expert):
     assert expert.act(turned)[0] > 0.3  # steers back right (steer > 0 is right)
 
 
-
 @pytest.mark.parametrize(("route_index", "seed"), [(0, 0), (2, 1)])
 def test_a_red_light_at_the_next_junction_does_not_hold_the_car_at_this_one(make_env, expert, route_index,
                                                                           seed):

@@ -34,7 +34,7 @@ class Junction:
     command: int  # LEFT / RIGHT / STRAIGHT
     tls: str  # traffic light id, "" if unsignalised
     link: int  # index of the route's link in that light's state string, -1 if none
-    via: str = ""  # SUMO's first internal lane of the route's connection through the junction
+    via: str  # SUMO's first internal lane of the route's connection through the junction
 
 
 @dataclass(frozen=True)
