@@ -153,7 +153,7 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
                                   f"in town {town.name}")
         conn = conns[0]
         s_enter = length
-        via = first_via = conn.getViaLaneID()
+        via = conn.getViaLaneID()
         while via:  # a left turn may pass through an internal junction: follow the chain
             via_lane = net.getLane(via)
             add(via_lane.getShape())
@@ -161,7 +161,7 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
             via = nxt[0].getViaLaneID() if nxt else ""
         junctions.append(Junction(s_enter, length, _DIRECTION.get(conn.getDirection(), STRAIGHT),
                                   conn.getTLSID() or "", conn.getTLLinkIndex() if conn.getTLSID() else -1,
-                                  first_via or ""))
+                                  conn.getViaLaneID() or ""))
     points = _densify(np.concatenate(pieces))
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
     scale = length / s[-1] if s[-1] > 0 else 1.0  # densifying keeps vertices, so lengths agree
