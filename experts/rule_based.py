@@ -21,6 +21,7 @@ from urbandrive.env import vehicle as ego_model
 from urbandrive.env.world import WorldView
 
 _SOON = np.array([0.0, 0.5, 1.0])[:, None, None]  # [s] times a walker next to the car is predicted at
+_PEDESTRIAN_HALF = 0.3  # [m] a pedestrian's half size
 
 
 def _clamp(x: float, lo: float, hi: float) -> float:
@@ -56,6 +57,7 @@ class RuleBasedExpert:
 
     def __init__(self, config: ExpertConfig | None = None):
         self.config = config or ExpertConfig()
+        self._time_cache: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
 
     def act(self, view: WorldView) -> np.ndarray:
         steer, heading_error = self._steer(view)
@@ -149,23 +151,37 @@ class RuleBasedExpert:
         # vehicles and pedestrians are tested in one pass: per point its lateral limit (clearance +
         # the agent's half size) and its group (the gap kept differs)
         v_pts, v_times, v_extra = self._vehicle_points(view, veh_horizon)
-        p_pts, p_times, p_extra = self._pedestrian_points(view, cfg.horizon)
+        p_pts, p_times = self._pedestrian_points(view, cfg.horizon)
         n_veh = len(v_pts)
-        if not n_veh + len(p_pts):
-            return out
+        v_limit = v_extra + (view.ego_width / 2 + veh_margin)
+        p_limit = _PEDESTRIAN_HALF + view.ego_width / 2 + cfg.pedestrian_margin
+        # a point farther from the path's bounding box than the widest limit cannot be in the
+        # corridor: only the rest go into the (points x path) distance matrix
+        reach_out = max(v_limit, p_limit)
+        lo, hi = path.min(axis=0) - reach_out, path.max(axis=0) + reach_out
         pts = np.concatenate([v_pts, p_pts])
-        times = np.concatenate([v_times, p_times])
-        limit = np.concatenate([v_extra + (view.ego_width / 2 + veh_margin),
-                                p_extra + (view.ego_width / 2 + cfg.pedestrian_margin)])
-        d2 = ((pts[:, None, :] - path[None, :, :]) ** 2).sum(-1)  # (P, K)
+        near = ((pts[:, 0] > lo[0]) & (pts[:, 0] < hi[0]) & (pts[:, 1] > lo[1]) & (pts[:, 1] < hi[1])).nonzero()[0]
+        if not len(near):
+            return out
+        is_ped = near >= n_veh
+        if is_ped.any():  # people on the sidewalk are no obstacle, people on the road are
+            keep = ~is_ped
+            keep[is_ped] = view.on_road(pts[near[is_ped]])
+            near, is_ped = near[keep], is_ped[keep]
+        pts = pts[near]
+        times = np.concatenate([v_times, p_times])[near]
+        limit = np.where(is_ped, p_limit, v_limit)
+        dx = pts[:, 0:1] - path[None, :, 0]
+        dy = pts[:, 1:2] - path[None, :, 1]
+        d2 = dx * dx + dy * dy  # (P, K)
         k = np.argmin(d2, axis=1)
-        lat = np.sqrt(d2.min(axis=1))
+        lat = np.sqrt(d2[np.arange(len(k)), k])
         arc = arcs[k]
         # in the corridor, ahead of the front bumper, and there by the time the ego could be
         reach = np.minimum(v * times + 0.5 * cfg.reach_accel * times ** 2, cfg.cruise_speed * times)
         hit = (lat < limit) & (arc > front - 0.5) & (arc <= front + reach + 5.0)
         hit &= k < len(path) - 1  # the nearest point is the path's end: the agent is beyond the scan
-        for group, gap in ((slice(0, n_veh), cfg.vehicle_gap), (slice(n_veh, None), cfg.pedestrian_gap)):
+        for group, gap in ((~is_ped, cfg.vehicle_gap), (is_ped, cfg.pedestrian_gap)):
             if hit[group].any():
                 out.append(float(np.min(arc[group][hit[group]])) - front - gap)
         return out
@@ -185,30 +201,36 @@ class RuleBasedExpert:
         close = (np.abs(fwd) < view.ego_length / 2 + room) & (np.abs(lat) < view.ego_width / 2 + room)
         return bool(np.any(close) and np.any(view.on_road(at[close])))
 
-    def _vehicle_points(self, view: WorldView, horizon: tuple[float, ...]
-                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Centre and corner points of every vehicle at each prediction time, constant velocity."""
+    def _vehicle_points(self, view: WorldView, horizon: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray, float]:
+        """Centre and corner points of every vehicle at each prediction time (constant velocity),
+        their times [s], and the vehicles' half width [m]."""
         veh = view.vehicles
         if not len(veh):
-            return np.zeros((0, 2)), np.zeros(0), np.zeros(0)
-        t = np.asarray(horizon)
-        along = np.stack([np.cos(veh[:, 2]), np.sin(veh[:, 2])], 1)  # (N, 2) unit heading
+            return np.zeros((0, 2)), np.zeros(0), 0.0
+        t, times = self._times(horizon, len(veh), 3)
+        along = np.empty((len(veh), 2))  # (N, 2) unit heading
+        along[:, 0], along[:, 1] = np.cos(veh[:, 2]), np.sin(veh[:, 2])
         centres = veh[None, :, :2] + t[:, None, None] * (along * veh[:, 3:4])[None]  # (T, N, 2)
         half_l = (veh[:, 4] / 2)[None, :, None] * along[None]
         pts = np.concatenate([centres, centres + half_l, centres - half_l]).reshape(-1, 2)
-        times = np.tile(np.repeat(t, len(veh)), 3)
-        return pts, times, np.full(len(pts), veh[0, 5] / 2)
+        return pts, times, float(veh[0, 5] / 2)
 
-    def _pedestrian_points(self, view: WorldView, horizon: tuple[float, ...]
-                           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _pedestrian_points(self, view: WorldView, horizon: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+        """Every pedestrian at each prediction time (constant velocity) and the times [s]."""
         ped = view.pedestrians
         if not len(ped):
-            return np.zeros((0, 2)), np.zeros(0), np.zeros(0)
-        t = np.asarray(horizon)
-        pts = (ped[None, :, :2] + t[:, None, None] * ped[None, :, 2:4]).reshape(-1, 2)
-        times = np.repeat(t, len(ped))
-        keep = view.on_road(pts)  # people on the sidewalk are no obstacle, people on the road are
-        return pts[keep], times[keep], np.full(int(keep.sum()), 0.3)
+            return np.zeros((0, 2)), np.zeros(0)
+        t, times = self._times(horizon, len(ped), 1)
+        return (ped[None, :, :2] + t[:, None, None] * ped[None, :, 2:4]).reshape(-1, 2), times
+
+    def _times(self, horizon: tuple[float, ...], n: int, copies: int) -> tuple[np.ndarray, np.ndarray]:
+        """``horizon`` as an array, and per point the time of ``copies`` x (T, n) points [s] (cached:
+        the same few shapes recur every step)."""
+        key = (horizon, n, copies)
+        if key not in self._time_cache:
+            t = np.asarray(horizon)
+            self._time_cache[key] = (t, np.tile(np.repeat(t, n), copies))
+        return self._time_cache[key]
 
     def _pedals(self, view: WorldView, target: float, accel_cap: float) -> tuple[float, float]:
         v = view.ego_speed

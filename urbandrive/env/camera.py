@@ -54,6 +54,12 @@ class TownMap:
         inside = (col.view(np.uint64) < w) & (row.view(np.uint64) < h)  # negative indices wrap to huge
         return np.where(inside, self.classes[row * inside, col * inside], OFFROAD)  # outside reads (0, 0)
 
+    def class_of(self, x: float, y: float) -> int:
+        """``class_at`` for one point [m], in plain floats (a few points cost less this way)."""
+        col, row = math.floor((x - self.x0) / MAP_RES), math.floor((self.y1 - y) / MAP_RES)
+        h, w = self.classes.shape
+        return int(self.classes[row, col]) if 0 <= col < w and 0 <= row < h else OFFROAD
+
 
 @functools.lru_cache(maxsize=8)
 def town_map(town: Town) -> TownMap:
@@ -108,6 +114,11 @@ class StopBar:
     a: np.ndarray  # (2,) one end [m]
     b: np.ndarray  # (2,) other end [m]
     lane: str
+
+    @functools.cached_property
+    def ends(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        """``a`` and ``b`` as plain floats [m]."""
+        return (float(self.a[0]), float(self.a[1])), (float(self.b[0]), float(self.b[1]))
 
 
 @functools.lru_cache(maxsize=8)
@@ -178,17 +189,23 @@ class Camera:
         c, s = math.cos(heading), math.sin(heading)
         # output pixel (u, v) -> world pos + (c, s)(ego_v - v)/ppm + (s, -c)(u - ego_u)/ppm -> map px
         k = 1.0 / (self.ppm * MAP_RES)
-        m = np.array([[s * k, -c * k, 0.0], [c * k, s * k, 0.0]])
-        m[:, 2] = self.map.to_px(pos) - m[:, :2] @ self.ego_px
+        (a, b), (d, e) = (s * k, -c * k), (c * k, s * k)
+        u, v = self.ego_px.tolist()
+        x, y = float(pos[0]), float(pos[1])
+        m = np.array([[a, b, (x - self.map.x0) / MAP_RES - (a * u + b * v)],
+                      [d, e, (self.map.y1 - y) / MAP_RES - (d * u + e * v)]])
         classes = cv2.warpAffine(self.map.classes, m, (self.size, self.size), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
                                  borderMode=cv2.BORDER_CONSTANT, borderValue=OFFROAD)
         img = np.take(colours, classes, axis=0)
         if bars:
-            ends = np.array([(bar.a, bar.b) for bar, _ in bars])  # (B, 2, 2) [m]
-            ends = np.round(self._world_to_px(ends, pos, heading)).astype(int).tolist()
             width = max(1, round(0.8 * self.ppm))
-            for (a, b), (_, state) in zip(ends, bars, strict=True):
-                cv2.line(img, tuple(a), tuple(b), colours[_SIGNAL_COLOUR[state]].tolist(), width)
+            u, v = self.ego_px.tolist()
+            for bar, state in bars:  # a few bars: plain floats beat tiny arrays
+                ends = []
+                for ex, ey in bar.ends:
+                    dx, dy = ex - x, ey - y
+                    ends.append((round(u + (dx * s - dy * c) * self.ppm), round(v - (dx * c + dy * s) * self.ppm)))
+                cv2.line(img, ends[0], ends[1], colours[_SIGNAL_COLOUR[state]].tolist(), width)
         # every moving thing goes to pixels in one transform: the ego's corners, the vehicles', the walkers'
         n_box = 4 + 4 * len(corners["vehicles"])
         px = self._world_to_px(np.concatenate([corners["ego"], corners["vehicles"].reshape(-1, 2),
@@ -209,5 +226,5 @@ class Camera:
         """The stop bars close enough to the ego to be in its frame."""
         if not len(self.bars):
             return []
-        near = np.flatnonzero(np.hypot(*(self.bar_mid - pos).T) < self.radius)
+        near = (np.hypot(self.bar_mid[:, 0] - pos[0], self.bar_mid[:, 1] - pos[1]) < self.radius).nonzero()[0]
         return [self.bars[i] for i in near]

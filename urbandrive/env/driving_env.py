@@ -158,6 +158,7 @@ class UrbanDriveEnv(gym.Env):
                              for i, j in enumerate(self.route.junctions) if j.tls}
         self._sense()
         self._ego_corners = self.car.corners()
+        self._goal = self.route.goal.tolist()
         return self._observe(), self._info()
 
     def _route(self, spec, rng: np.random.Generator) -> Route:
@@ -204,7 +205,7 @@ class UrbanDriveEnv(gym.Env):
         if hit:
             self.counts[hit] += 1
             self.failure = hit
-        self.success = not hit and float(np.hypot(*(self.car.position - self.route.goal))) <= GOAL_RADIUS
+        self.success = not hit and math.hypot(x - self._goal[0], y - self._goal[1]) <= GOAL_RADIUS
         terminated = bool(hit) or self.success
         truncated = not terminated and self.t >= self.timeout
         if truncated:
@@ -228,9 +229,9 @@ class UrbanDriveEnv(gym.Env):
     def _place_ego(self) -> None:
         # SUMO positions vehicles by the front bumper and measures angles in degrees clockwise from north
         h = self.car.heading
-        front = self.car.position + LENGTH / 2 * np.array([np.cos(h), np.sin(h)])
-        libsumo.vehicle.moveToXY(EGO, "", -1, float(front[0]), float(front[1]),
-                                 float(90.0 - np.degrees(h)), 3)  # keepRoute 3: on the route, exact place
+        x, y = self.car.position.tolist()
+        libsumo.vehicle.moveToXY(EGO, "", -1, x + LENGTH / 2 * math.cos(h), y + LENGTH / 2 * math.sin(h),
+                                 90.0 - math.degrees(h), 3)  # keepRoute 3: on the route, exact place
 
     def _sense(self) -> None:
         # one context subscription per domain, but libsumo returns both in the ego's result dict;
@@ -256,11 +257,11 @@ class UrbanDriveEnv(gym.Env):
         self._vehicle_ids = ids
         raw = np.array(walkers, dtype=np.float64).reshape(-1, 4)
         h = np.radians(90.0 - raw[:, 2])
-        peds = np.stack([raw[:, 0], raw[:, 1], raw[:, 3] * np.cos(h), raw[:, 3] * np.sin(h)], axis=1)
+        peds = np.empty((len(raw), 4))
+        peds[:, :2], peds[:, 2], peds[:, 3] = raw[:, :2], raw[:, 3] * np.cos(h), raw[:, 3] * np.sin(h)
         jay = self.traffic.jaywalkers
         if jay.count:
-            near = np.hypot(*(jay.pos - self.car.position).T) < self.config.sense_radius
-            peds = np.concatenate([peds, np.hstack([jay.pos, jay.velocities()])[near]])
+            peds = np.concatenate([peds, jay.near(self.car.position, self.config.sense_radius)])
         self._peds = peds
 
     def _signal_state(self, tls: str, link: int) -> str:

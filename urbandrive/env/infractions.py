@@ -3,13 +3,15 @@ SUMO issues 6327 / 10952): vehicle boxes, pedestrian discs, and the drivable are
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from urbandrive.env.camera import MARKING, OFFROAD, SIDEWALK, TownMap
 
 PEDESTRIAN_RADIUS = 0.3  # [m]
 CURB_TOLERANCE = 0.25  # [m] the ego's footprint is shrunk by this before the off-road test
-_NOT_DRIVABLE = np.isin(np.arange(MARKING + 1), [OFFROAD, SIDEWALK])  # indexed by map class
+_NOT_DRIVABLE = np.isin(np.arange(MARKING + 1), [OFFROAD, SIDEWALK]).tolist()  # indexed by map class
 
 
 def boxes_overlap(ego: np.ndarray, others: np.ndarray) -> np.ndarray:
@@ -40,7 +42,12 @@ def pedestrians_hit(ego_pos: np.ndarray, heading: float, length: float, width: f
 
 def off_road(tmap: TownMap, corners: np.ndarray) -> bool:
     """True when a corner of the (shrunk) ego footprint is on a sidewalk or off the road."""
-    centre = corners.mean(axis=0)
-    d = corners - centre
-    shrunk = corners - d / (np.sqrt((d * d).sum(axis=1, keepdims=True)) + 1e-9) * CURB_TOLERANCE
-    return bool(_NOT_DRIVABLE[tmap.class_at(shrunk)].any())
+    pts = corners.tolist()  # four corners: plain floats beat tiny arrays
+    mx = (pts[0][0] + pts[1][0] + pts[2][0] + pts[3][0]) / 4
+    my = (pts[0][1] + pts[1][1] + pts[2][1] + pts[3][1]) / 4
+    for x, y in pts:
+        dx, dy = x - mx, y - my
+        n = math.sqrt(dx * dx + dy * dy) + 1e-9
+        if _NOT_DRIVABLE[tmap.class_of(x - dx / n * CURB_TOLERANCE, y - dy / n * CURB_TOLERANCE)]:
+            return True
+    return False

@@ -6,8 +6,10 @@ junction lanes SUMO connects them by, so pure pursuit and progress both use one 
 
 from __future__ import annotations
 
+import bisect
 import functools
 import itertools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -84,7 +86,7 @@ class Route:
         Searches the centre-line within ``window`` of the hint so a route that passes the same place
         twice is not confused; falls back to the whole route when the point is far from that piece.
         """
-        lo, hi = np.searchsorted(self.s, [s_hint + window[0], s_hint + window[1]])
+        lo, hi = bisect.bisect_left(self.s, s_hint + window[0]), bisect.bisect_left(self.s, s_hint + window[1])
         s, lat = self._project(pos, max(lo - 1, 0), min(hi + 1, len(self.s)))
         if abs(lat) > 10.0:
             s2, lat2 = self._project(pos, 0, len(self.s))
@@ -93,16 +95,17 @@ class Route:
         return s, lat
 
     def _project(self, pos: np.ndarray, lo: int, hi: int) -> tuple[float, float]:
-        a = self.points[lo:hi - 1]
-        d = self.points[lo + 1:hi] - a
-        seg2 = np.einsum("ij,ij->i", d, d) + 1e-12
-        t = np.clip(np.einsum("ij,ij->i", pos - a, d) / seg2, 0.0, 1.0)
-        foot = a + d * t[:, None]
-        dist2 = np.einsum("ij,ij->i", pos - foot, pos - foot)
+        ax, ay = self.points[lo:hi - 1, 0], self.points[lo:hi - 1, 1]
+        dx, dy = self.points[lo + 1:hi, 0] - ax, self.points[lo + 1:hi, 1] - ay
+        px, py = pos[0] - ax, pos[1] - ay
+        seg2 = dx * dx + dy * dy + 1e-12
+        t = np.minimum(np.maximum((px * dx + py * dy) / seg2, 0.0), 1.0)
+        ex, ey = pos[0] - (ax + dx * t), pos[1] - (ay + dy * t)  # foot of the perpendicular -> pos
+        dist2 = ex * ex + ey * ey
         k = int(np.argmin(dist2))
-        cross = d[k, 0] * (pos[1] - a[k, 1]) - d[k, 1] * (pos[0] - a[k, 0])
-        lat = float(np.sqrt(dist2[k])) * (1.0 if cross >= 0 else -1.0)
-        return float(self.s[lo + k] + t[k] * np.sqrt(seg2[k])), lat
+        cross = dx[k] * py[k] - dy[k] * px[k]
+        lat = math.sqrt(dist2[k]) * (1.0 if cross >= 0 else -1.0)
+        return float(self.s[lo + k] + t[k] * math.sqrt(seg2[k])), lat
 
 
 def _densify(points: np.ndarray, step: float = 1.0) -> np.ndarray:

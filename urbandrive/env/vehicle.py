@@ -23,6 +23,9 @@ MAX_ACCEL = 3.0  # [m/s^2]
 MAX_BRAKE = 8.0  # [m/s^2] on dry asphalt
 ROLLING = 0.3  # [m/s^2]
 TOP_SPEED = 20.0  # [m/s]
+# signs of the half length / half width for the corners, in box_corners' order
+_FWD = np.array([1.0, 1.0, -1.0, -1.0])
+_LEFT = np.array([1.0, -1.0, -1.0, 1.0])
 
 
 class _Bicycle(Vehicle):
@@ -84,6 +87,9 @@ def box_corners(centre: np.ndarray, heading, length, width) -> np.ndarray:
         return np.array([[x + fx + lx, y + fy + ly], [x + fx - lx, y + fy - ly],
                          [x - fx - lx, y - fy - ly], [x - fx + lx, y - fy + ly]])
     c, s = np.cos(heading), np.sin(heading)
-    fwd = np.stack([c, s], axis=-1) * (np.asarray(length) / 2)[..., None]
-    left = np.stack([-s, c], axis=-1) * (np.asarray(width) / 2)[..., None]
-    return np.stack([centre + fwd + left, centre + fwd - left, centre - fwd - left, centre - fwd + left], axis=-2)
+    half_l, half_w = np.asarray(length) / 2, np.asarray(width) / 2
+    fx, fy, lx, ly = (c * half_l)[..., None], (s * half_l)[..., None], (-s * half_w)[..., None], (c * half_w)[..., None]
+    out = np.empty((*np.shape(centre)[:-1], 4, 2))
+    out[..., 0] = centre[..., 0:1] + fx * _FWD + lx * _LEFT
+    out[..., 1] = centre[..., 1:2] + fy * _FWD + ly * _LEFT
+    return out

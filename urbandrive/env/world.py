@@ -57,5 +57,7 @@ class WorldView:
     def route_ahead(self, distance: float, step: float = 1.0) -> np.ndarray:
         """(k, 2) centre-line points from the ego's progress to ``distance`` [m] ahead."""
         s = np.arange(self.route_s, min(self.route_s + distance, self.route.s[-1]), step)
-        return np.stack([np.interp(s, self.route.s, self.route.points[:, 0]),
-                         np.interp(s, self.route.s, self.route.points[:, 1])], axis=1)
+        out = np.empty((len(s), 2))
+        out[:, 0] = np.interp(s, self.route.s, self.route.points[:, 0])
+        out[:, 1] = np.interp(s, self.route.s, self.route.points[:, 1])
+        return out

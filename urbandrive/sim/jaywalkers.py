@@ -104,9 +104,17 @@ class Jaywalkers:
 
     def velocities(self) -> np.ndarray:
         """(count, 2) velocity of each jaywalker [m/s]."""
-        out = np.zeros((self.count, 2))
-        if self.count:
-            delta = self.goal - self.pos
-            norm = np.linalg.norm(delta, axis=1, keepdims=True) + 1e-9
-            out = np.where(self.crossing[:, None], delta / norm * self.speed[:, None], 0.0)
+        return self._velocities(np.arange(self.count))
+
+    def near(self, point: np.ndarray, radius: float) -> np.ndarray:
+        """(M, 4) rows (x, y, vx, vy) [m, m/s] of the jaywalkers within ``radius`` [m] of ``point``."""
+        idx = (np.hypot(self.pos[:, 0] - point[0], self.pos[:, 1] - point[1]) < radius).nonzero()[0]
+        out = np.empty((len(idx), 4))
+        out[:, :2] = self.pos[idx]
+        out[:, 2:] = self._velocities(idx)
         return out
+
+    def _velocities(self, idx: np.ndarray) -> np.ndarray:
+        delta = self.goal[idx] - self.pos[idx]
+        norm = np.linalg.norm(delta, axis=1, keepdims=True) + 1e-9
+        return np.where(self.crossing[idx, None], delta / norm * self.speed[idx, None], 0.0)
