@@ -171,6 +171,7 @@ class Camera:
         fwd, right = (self.ego_px[1] - v) / self.ppm, (u - self.ego_px[0]) / self.ppm
         self.dist = np.hypot(fwd, right).astype(np.float32)  # [m] per pixel, for fog and night
         self.ahead = (fwd / (self.dist + 1e-6)).astype(np.float32)  # cos of the bearing
+        self._light_maps: dict[str, tuple[np.ndarray, np.ndarray] | None] = {}  # per weather name
 
     def _world_to_px(self, xy: np.ndarray, pos: np.ndarray, heading: float) -> np.ndarray:
         c, s = math.cos(heading), math.sin(heading)
@@ -220,7 +221,9 @@ class Camera:
             polys = np.round((px[n_box:, None, :] + square[None]) * 8).astype(np.int32)
             cv2.fillPoly(img, list(polys), colours[_COLOUR["pedestrian"]].tolist(), shift=shift)
         cv2.fillPoly(img, [boxes[0]], colours[_COLOUR["ego"]].tolist(), shift=shift)
-        return weather.apply(img, self.dist, self.ahead, rng, colours[_COLOUR["fog"]])
+        if weather.name not in self._light_maps:
+            self._light_maps[weather.name] = weather.light_maps(self.dist, self.ahead)
+        return weather.apply(img, self._light_maps[weather.name], rng)
 
     def bars_in_view(self, pos: np.ndarray) -> list[StopBar]:
         """The stop bars close enough to the ego to be in its frame."""

@@ -29,7 +29,7 @@ class Weather:
     palette: dict | None = None  # overrides of the base palette, name -> RGB
     brightness: float = 0.0  # [grey levels] added
     contrast: float = 1.0  # multiplier around mid-grey
-    noise: float = 0.0  # [grey levels] std of Gaussian sensor noise
+    noise: float = 0.0  # [grey levels] std of Gaussian sensor noise (per pixel, the same on R, G, B)
     rain: int = 0  # streaks per 64x64 frame
     fog: float = 0.0  # [m] visibility, 0 = none
     night: bool = False  # headlights only
@@ -37,27 +37,49 @@ class Weather:
     @functools.cached_property
     def colours(self) -> np.ndarray:
         """(len(PALETTE_KEYS), 3) uint8 colours: the base palette with this weather's overrides and
-        tint, index = PALETTE_KEYS order (computed once per weather)."""
+        tint, index = PALETTE_KEYS order (computed once per weather). Without fog or night the
+        contrast and brightness are applied here too: every pixel of a frame is a palette colour
+        before the effects, so that is the same as applying them to each frame."""
         merged = {**base_palette(), **(self.palette or {})}
         rgb = np.array([merged[k] for k in PALETTE_KEYS], dtype=np.float64) * np.asarray(self.tint)
+        if not self._per_pixel:
+            rgb = (rgb - 128.0) * self.contrast + 128.0 + self.brightness
         return np.clip(rgb, 0, 255).astype(np.uint8)
 
-    def apply(self, image: np.ndarray, dist: np.ndarray, ahead: np.ndarray, rng: np.random.Generator,
-              fog_rgb: np.ndarray) -> np.ndarray:
-        """Post-effects on a rendered frame. ``dist`` [m] from the ego and ``ahead`` (cosine of the
-        bearing from the ego's heading) are per-pixel maps of the frame."""
-        if not (self.fog or self.night or self.rain or self.noise or self.brightness or self.contrast != 1.0):
-            return image
-        img = image.astype(np.float32)
+    @property
+    def _per_pixel(self) -> bool:
+        """Fog and night change each pixel by its place in the frame; then contrast and brightness
+        come after them, per pixel."""
+        return bool(self.fog > 0 or self.night)
+
+    def light_maps(self, dist: np.ndarray, ahead: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        """(gain (H, W, 1), offset (H, W, 3)) float32 with ``frame * gain + offset`` = fog, night,
+        contrast and brightness, from the per-pixel maps ``dist`` [m] from the ego and ``ahead``
+        (cosine of the bearing from the ego's heading); None without fog or night. The same for
+        every frame of a camera: compute once per camera and weather."""
+        if not self._per_pixel:
+            return None
+        gain = np.ones(dist.shape, np.float64)
+        offset = np.zeros((*dist.shape, 3), np.float64)
         if self.fog > 0:
-            keep = np.exp(-dist / self.fog)[..., None]  # Koschmieder-like extinction
-            img = img * keep + fog_rgb.astype(np.float32) * (1 - keep)
+            keep = np.exp(-dist / self.fog)  # Koschmieder-like extinction
+            gain *= keep
+            offset += self.colours[PALETTE_KEYS.index("fog")].astype(np.float64) * (1 - keep)[..., None]
         if self.night:
             beam = np.clip((ahead - 0.75) / 0.25, 0, 1) * np.exp(-dist / 25.0)
             light = 0.12 + 0.88 * np.maximum(beam, np.exp(-dist / 4.0))
-            img *= light[..., None]
-        if self.contrast != 1.0 or self.brightness:
-            img = (img - 128.0) * self.contrast + 128.0 + self.brightness
+            gain *= light
+            offset *= light[..., None]
+        gain *= self.contrast
+        offset = (offset - 128.0) * self.contrast + 128.0 + self.brightness
+        return gain[..., None].astype(np.float32), offset.astype(np.float32)
+
+    def apply(self, image: np.ndarray, maps: tuple[np.ndarray, np.ndarray] | None,
+              rng: np.random.Generator) -> np.ndarray:
+        """Post-effects on a rendered frame; ``maps`` from ``light_maps`` for this frame's camera."""
+        if maps is None and not (self.rain or self.noise):
+            return image
+        img = image * maps[0] + maps[1] if maps is not None else image.astype(np.float32)
         if self.rain:
             h, w = img.shape[:2]
             n = max(1, round(self.rain * h * w / 4096))
@@ -68,9 +90,9 @@ class Weather:
             for a, b, ln in zip(x0, y0, length, strict=True):
                 cv2.line(overlay, (int(a), int(b)), (int(a - ln * 0.25), int(b + ln)), 255, 1)
             img = np.where(overlay[..., None] > 0, img * 0.5 + 110.0, img)
-        if self.noise:
-            img += rng.normal(0.0, self.noise, img.shape).astype(np.float32)
-        return np.clip(img, 0, 255).astype(np.uint8)
+        if self.noise:  # one draw per pixel for all three channels: the grain of a sensor's brightness
+            img += rng.standard_normal((*img.shape[:2], 1), dtype=np.float32) * np.float32(self.noise)
+        return np.clip(img, 0, 255, out=img).astype(np.uint8)
 
 
 @functools.lru_cache(maxsize=1)
