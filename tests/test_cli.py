@@ -66,6 +66,9 @@ def test_bench_env_prints_the_three_figures():
     figures = last_json(urbandrive("bench", "env", "--steps", "200"))
     for key in ("env_steps_per_s", "sumo_steps_per_s", "highway_env_steps_per_s"):
         assert figures[key] > 0
+    # whole episodes, the last one cut short at the step budget, each with its own floor run
+    assert figures["steps"] == 200
+    assert len(figures["env_vs_sumo_per_episode"]) == figures["episodes"] >= 1
 
 
 def test_same_seed_same_expert_benchmark_results(tmp_path):
