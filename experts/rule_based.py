@@ -12,6 +12,7 @@ stop before it. Pedals come from inverting the ego's longitudinal model.
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
@@ -101,24 +102,25 @@ class RuleBasedExpert:
         target = min(target, max(2.0, cfg.cruise_speed * (1.0 - abs(heading_error) / (np.pi / 2))))
         if abs(view.lateral_offset) > 1.5:
             target = min(target, 3.0)
-        dists, limits = [], []
         route = view.route
-        lo, hi = np.searchsorted(route.s, [view.route_s, view.route_s + 30.0])
-        if hi > lo:  # curves ahead: v^2 kappa <= lateral_accel
-            dists.append(route.s[lo:hi] - view.route_s - view.ego_length / 2)
-            limits.append(np.sqrt(cfg.lateral_accel / (route.curvature[lo:hi] + 1e-6)))
+        lo, hi = bisect.bisect_left(route.s, view.route_s), bisect.bisect_left(route.s, view.route_s + 30.0)
         stops = self._stops(view)
-        if stops:
-            dists.append(np.asarray(stops))
-            limits.append(np.zeros(len(stops)))
-        if not dists:
+        fastest, braking = [], []  # per limit group: the fastest speed now [m/s], the braking it needs [m/s^2]
+        if hi > lo:  # curves ahead: v^2 kappa <= lateral_accel
+            d = np.maximum(route.s[lo:hi] - view.route_s - view.ego_length / 2, 0.0)
+            lim = np.sqrt(cfg.lateral_accel / (route.curvature[lo:hi] + 1e-6))
+            fastest.append(float(np.min(np.sqrt(lim ** 2 + 2.0 * decel * d))))
+            braking.append(float(np.max((v * v - lim ** 2) / (2.0 * np.maximum(d, 0.1)))))
+        for stop in stops:  # a stop is a limit of 0 m/s
+            d = max(stop, 0.0)
+            fastest.append(math.sqrt(2.0 * decel * d))
+            braking.append(v * v / (2.0 * max(d, 0.1)))
+        if not fastest:
             return target, np.inf
-        d, lim = np.maximum(np.concatenate(dists), 0.0), np.concatenate(limits)
-        target = min(target, float(np.min(np.sqrt(lim ** 2 + 2.0 * decel * d))))
+        target = min(target, min(fastest))
         if stops and min(stops) <= 0.2:
             return 0.0, -np.inf
-        need = (v * v - lim ** 2) / (2.0 * np.maximum(d, 0.1))  # [m/s^2] of braking each limit needs
-        need = float(np.max(need))
+        need = max(braking)
         return target, (-need if need > 0.5 * decel else np.inf)
 
     def _stops(self, view: WorldView) -> list[float]:

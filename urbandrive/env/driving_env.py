@@ -316,7 +316,7 @@ class UrbanDriveEnv(gym.Env):
         return {
             **self.counts,
             "t": self.t, "success": self.success, "failure": self.failure,
-            "route_completion": float(np.clip((self.max_s - self.route.start_s) / self.route.length, 0, 1)),
+            "route_completion": min(max((self.max_s - self.route.start_s) / self.route.length, 0.0), 1.0),
             "route_length": self.route.length, "distance": self.distance, "timeout": self.timeout,
             "speed": self.car.speed, "lateral_offset": self.lateral,
             "x": float(self.car.position[0]), "y": float(self.car.position[1]),
