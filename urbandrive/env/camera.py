@@ -200,7 +200,6 @@ class Camera:
         img = np.take(colours, classes, axis=0)
         if bars:
             width = max(1, round(0.8 * self.ppm))
-            u, v = self.ego_px.tolist()
             for bar, state in bars:  # a few bars: plain floats beat tiny arrays
                 ends = []
                 for ex, ey in bar.ends:

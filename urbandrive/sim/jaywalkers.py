@@ -102,10 +102,6 @@ class Jaywalkers:
                     return False
         return True
 
-    def velocities(self) -> np.ndarray:
-        """(count, 2) velocity of each jaywalker [m/s]."""
-        return self._velocities(np.arange(self.count))
-
     def near(self, point: np.ndarray, radius: float) -> np.ndarray:
         """(M, 4) rows (x, y, vx, vy) [m, m/s] of the jaywalkers within ``radius`` [m] of ``point``."""
         idx = (np.hypot(self.pos[:, 0] - point[0], self.pos[:, 1] - point[1]) < radius).nonzero()[0]
@@ -115,6 +111,7 @@ class Jaywalkers:
         return out
 
     def _velocities(self, idx: np.ndarray) -> np.ndarray:
+        """(len(idx), 2) velocities [m/s] of jaywalkers ``idx``: towards their goal while crossing."""
         delta = self.goal[idx] - self.pos[idx]
         norm = np.linalg.norm(delta, axis=1, keepdims=True) + 1e-9
         return np.where(self.crossing[idx, None], delta / norm * self.speed[idx, None], 0.0)
