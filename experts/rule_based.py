@@ -19,10 +19,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from urbandrive.env import vehicle as ego_model
+from urbandrive.env.infractions import PEDESTRIAN_RADIUS
 from urbandrive.env.world import WorldView
 
 _SOON = np.array([0.0, 0.5, 1.0])[:, None, None]  # [s] times a walker next to the car is predicted at
-_PEDESTRIAN_HALF = 0.3  # [m] a pedestrian's half size
 
 
 def _clamp(x: float, lo: float, hi: float) -> float:
@@ -156,7 +156,7 @@ class RuleBasedExpert:
         p_pts, p_times = self._pedestrian_points(view, cfg.horizon)
         n_veh = len(v_pts)
         v_limit = v_extra + (view.ego_width / 2 + veh_margin)
-        p_limit = _PEDESTRIAN_HALF + view.ego_width / 2 + cfg.pedestrian_margin
+        p_limit = PEDESTRIAN_RADIUS + view.ego_width / 2 + cfg.pedestrian_margin
         # a point farther from the path's bounding box than the widest limit cannot be in the
         # corridor: only the rest go into the (points x path) distance matrix
         reach_out = max(v_limit, p_limit)

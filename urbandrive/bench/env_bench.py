@@ -106,9 +106,10 @@ def bench_env(town: str, density: str, steps: int, image_size: int = 64) -> dict
             s = sumo_seconds(town, density, n, seed=len(per_episode))
             busy["env"] += e
             busy["sumo"] += s
-            busy["highway_env"] += peer.seconds(max(1, n // 10))
+            peer_n = max(1, n // 10)
+            busy["highway_env"] += peer.seconds(peer_n)
             done += n
-            peer_steps += max(1, n // 10)
+            peer_steps += peer_n
             per_episode.append(s / e)
     finally:
         env.close()

@@ -63,22 +63,7 @@ class Route:
 
     def point_at(self, s: float) -> np.ndarray:
         """Position on the centre-line at arc length ``s`` [m] (clamped to the route)."""
-        return np.array(self.xy_at(s))
-
-    def xy_at(self, s: float) -> tuple[float, float]:
-        """``point_at`` as two plain floats: np.interp's arithmetic without its per-call cost."""
-        arc, xs, ys = self._columns
-        if s >= arc[-1]:
-            return xs[-1], ys[-1]
-        j = max(bisect.bisect_right(arc, s) - 1, 0)
-        if arc[j] >= s:  # on a vertex, or before the start
-            return xs[j], ys[j]
-        ds, t = arc[j + 1] - arc[j], s - arc[j]
-        return (xs[j + 1] - xs[j]) / ds * t + xs[j], (ys[j + 1] - ys[j]) / ds * t + ys[j]
-
-    @functools.cached_property
-    def _columns(self) -> tuple[list[float], list[float], list[float]]:
-        return self.s.tolist(), self.points[:, 0].tolist(), self.points[:, 1].tolist()
+        return np.array([np.interp(s, self.s, self.points[:, 0]), np.interp(s, self.s, self.points[:, 1])])
 
     def heading_at(self, s: float) -> float:
         """Direction of the centre-line at ``s`` [rad, counter-clockwise from +x]."""

@@ -103,15 +103,12 @@ class Jaywalkers:
         return True
 
     def near(self, point: np.ndarray, radius: float) -> np.ndarray:
-        """(M, 4) rows (x, y, vx, vy) [m, m/s] of the jaywalkers within ``radius`` [m] of ``point``."""
+        """(M, 4) rows (x, y, vx, vy) [m, m/s] of the jaywalkers within ``radius`` [m] of ``point``;
+        a jaywalker moves towards its goal while crossing and stands otherwise."""
         idx = (np.hypot(self.pos[:, 0] - point[0], self.pos[:, 1] - point[1]) < radius).nonzero()[0]
-        out = np.empty((len(idx), 4))
-        out[:, :2] = self.pos[idx]
-        out[:, 2:] = self._velocities(idx)
-        return out
-
-    def _velocities(self, idx: np.ndarray) -> np.ndarray:
-        """(len(idx), 2) velocities [m/s] of jaywalkers ``idx``: towards their goal while crossing."""
         delta = self.goal[idx] - self.pos[idx]
         norm = np.linalg.norm(delta, axis=1, keepdims=True) + 1e-9
-        return np.where(self.crossing[idx, None], delta / norm * self.speed[idx, None], 0.0)
+        out = np.empty((len(idx), 4))
+        out[:, :2] = self.pos[idx]
+        out[:, 2:] = np.where(self.crossing[idx, None], delta / norm * self.speed[idx, None], 0.0)
+        return out
