@@ -37,9 +37,16 @@ def test_evaluate_writes_rows_and_a_summary_and_resumes(tmp_path):
                                        "night", "snow")
     # an interrupted run: one finished episode in the log, the other not yet driven
     (out / "episodes.partial.jsonl").write_text(json.dumps(rows.iloc[0].to_dict()) + "\n{\"cut")
-    again = last_json(urbandrive(*args, "--resume"))
+    again = last_json(urbandrive(*args, "--resume", "--trace"))
     assert again["episodes"] == 2 and again["success_rate"] == summary["success_rate"]
     assert not (out / "episodes.partial.jsonl").exists()  # a finished evaluation leaves no log behind
+    # --trace: the one episode driven again has its per-step trace; the plain expert's label is its action
+    assert [p.name for p in (out / "traces").iterdir()] == ["ntw-route00-rep0.parquet"]
+    steps = pd.read_parquet(out / "traces" / "ntw-route00-rep0.parquet")
+    assert len(steps) == round(rows["duration"].iloc[1] / 0.1) and steps["learner_steer"].isna().all()
+    assert (steps[["steer", "throttle", "brake"]].to_numpy() == steps[["expert_steer", "expert_throttle",
+                                                                      "expert_brake"]].to_numpy()).all()
+    assert steps["speed"].max() > 3.0 and steps["route_s"].is_monotonic_increasing
 
 
 def test_evaluate_bad_input_exits_2_with_the_fix(tmp_path):

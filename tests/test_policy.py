@@ -123,13 +123,21 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
         out = tmp_path / f"eval{envs}"
         assert main(["evaluate", "--driver", f"policy:{run}", "--conditions", "train", "--routes", str(routes),
                      "--envs", str(envs), "--density", "empty", "--timeout-cap", "20", "--out", str(out),
-                     "--no-progress", "--json"]) == 0
+                     "--trace", "--no-progress", "--json"]) == 0
         summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
         assert summary["episodes"] == routes and summary["driver"] == f"policy:{run}"
         assert summary["timeout_cap"] == 20.0
         rows = pd.read_parquet(out / "episodes.parquet")
         assert rows["route"].tolist() == list(range(routes)) and (rows["duration"] > 0).all()
         assert (rows["duration"] <= 20.0 + 1e-6).all()  # the cap ends every episode
+        assert "_trace" not in rows
+        for row in rows.itertuples():  # one trace per episode, one row per 0.1 s step, labelled by the expert
+            steps = pd.read_parquet(out / "traces" / f"train-route{row.route:02d}-rep0.parquet")
+            assert len(steps) == round(row.duration / 0.1) and np.allclose(steps["t"].iloc[-1], row.duration)
+            assert steps[["learner_steer", "expert_steer", "expert_throttle", "expert_brake"]].notna().all().all()
+            np.testing.assert_allclose(steps["steer"], steps["learner_steer"], atol=1e-6)  # drive rules keep steer
+            assert not np.allclose(steps["expert_steer"], steps["learner_steer"])  # two drivers, not one column twice
+            assert set(steps["signal"]) <= {"r", "y", "g", ""} and steps["failure"].iloc[-1] == row.failure
     # another image size
     from urbandrive.env import UrbanDriveEnv
     from urbandrive.rollouts.episode import run_episode

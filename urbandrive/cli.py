@@ -41,7 +41,7 @@ def _evaluate(args) -> dict:
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{args.density}")
     summary = evaluate(args.driver, specs, density=args.density, out=out, resume=args.resume,
                        workers=args.workers, envs=args.envs, timeout_cap=args.timeout_cap, backend=args.backend,
-                       address=args.ray_address, progress=not args.no_progress)
+                       address=args.ray_address, progress=not args.no_progress, trace=args.trace)
     summary["out"] = str(out)
     if not args.json:
         for cond, block in summary["conditions"].items():
@@ -259,6 +259,8 @@ def parser() -> argparse.ArgumentParser:
     e.add_argument("--timeout-cap", type=float, default=0.0,
                    help="[s] > 0: end every episode after this long at most (quick checks, not NoCrash's timeout)")
     e.add_argument("--out", default=None, help="output folder (default runs/evaluate/DRIVER-DENSITY)")
+    e.add_argument("--trace", action="store_true",
+                   help="also write each episode's per-step trace to OUT/traces/ (a policy's with the expert's labels)")
     e.add_argument("--resume", action="store_true", help="continue an interrupted evaluation in --out")
     e.add_argument("--no-progress", action="store_true")
     e.add_argument("--json", action="store_true", help="end with one JSON line of the summary")

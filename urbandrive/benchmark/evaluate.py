@@ -2,7 +2,9 @@
 
 Output folder: ``episodes.parquet`` (one row per episode) and ``summary.json``, both written
 atomically at the end; while running, finished episodes are appended to ``episodes.partial.jsonl`` so
-an interrupted evaluation resumes (``resume=True``) without driving them again.
+an interrupted evaluation resumes (``resume=True``) without driving them again. With ``trace=True``
+each episode's per-step trace (``urbandrive.benchmark.trace``) goes to ``traces/``, written before the
+episode is logged as done.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
+from urbandrive.benchmark.trace import Trace, trace_path
 from urbandrive.env.driving_env import FAILURES, INFRACTIONS, EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
@@ -35,6 +38,7 @@ from urbandrive.rollouts.pool import (
 from urbandrive.sim.town import load_town
 
 PARTIAL = "episodes.partial.jsonl"
+TRACE_KEY = "_trace"  # a row's trace on its way from the worker; never written to the table
 
 
 def _key(spec: EpisodeSpec) -> tuple:
@@ -68,6 +72,7 @@ class BenchmarkJob:
     spec: EpisodeSpec
     env: EnvConfig
     driver: DriverFactory
+    trace: bool = False  # also return the episode's per-step trace (as rows under TRACE_KEY)
 
     def __str__(self) -> str:
         return f"{self.spec.condition} route {self.spec.route} repetition {self.spec.repetition}"
@@ -86,19 +91,27 @@ def benchmark_options(spec: EpisodeSpec) -> dict:
 def drive_benchmark_episode(job: BenchmarkJob) -> dict:
     """Drive one benchmark episode (in this process's env for the job's config); its table row."""
     env = worker_env(job.env)
-    info = run_episode(env, worker_driver(job.driver), seed=job.spec.seed, options=benchmark_options(job.spec))
-    return _row(job.spec, info)
+    trace = Trace() if job.trace else None
+    info = run_episode(env, worker_driver(job.driver), seed=job.spec.seed, options=benchmark_options(job.spec),
+                       on_step=trace.hook if trace else None)
+    row = _row(job.spec, info)
+    if trace:
+        row[TRACE_KEY] = trace.rows
+    return row
 
 
 def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: str, out: Path,
              resume: bool = False, image_size: int = 64, workers: int = 1, envs: int = 8,
              timeout_cap: float = 0.0, backend: str = "local", address: str | None = None,
-             pool: WorkerPool | None = None, progress: bool = True) -> dict:
+             pool: WorkerPool | None = None, progress: bool = True, trace: bool = False) -> dict:
     """Drive every episode of ``specs``; returns the summary (also written to ``out``). Episodes are
     jobs of ``pool`` if given; else a learned driver drives ``envs`` simulations at once with one
     batched policy here (``envs`` > 1, see ``policy_pool``), and other drivers run in ``workers``
-    processes (1 = in this process), on ``backend``."""
+    processes (1 = in this process), on ``backend``. ``trace``: write each episode's per-step trace,
+    a learned driver's with the expert's label of every step."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
+    if trace and isinstance(factory, PolicyFactory):
+        factory = dataclasses.replace(factory, label=True)  # labelling does not change what it drives
     name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
     out.mkdir(parents=True, exist_ok=True)
     partial_log = out / PARTIAL
@@ -115,7 +128,7 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
             done[(row["condition"], row["route"], row["repetition"])] = row  # the fields of _key
     rows = [done[_key(s)] for s in specs if _key(s) in done]
     jobs = [BenchmarkJob(s, EnvConfig(town=s.town, density=density, image_size=image_size,
-                                      timeout_cap=timeout_cap), factory)
+                                      timeout_cap=timeout_cap), factory, trace)
             for s in specs if _key(s) not in done]
     if workers < 1:
         raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
@@ -131,7 +144,12 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     bar = tqdm(total=len(specs), initial=len(rows), desc=f"evaluate {name}", unit="ep", disable=not progress)
     try:
         with partial_log.open("a") as log:
-            for _, row in results:
+            for job, row in results:
+                if TRACE_KEY in row:
+                    steps = pd.DataFrame(row.pop(TRACE_KEY))
+                    path = trace_path(out, job.spec)
+                    path.parent.mkdir(exist_ok=True)
+                    atomic_write(path, lambda p, steps=steps: steps.to_parquet(p, index=False))
                 log.write(json.dumps(row) + "\n")
                 log.flush()
                 os.fsync(log.fileno())

@@ -7,9 +7,10 @@ from collections.abc import Callable
 import numpy as np
 
 from urbandrive.env.driving_env import UrbanDriveEnv
+from urbandrive.env.world import WorldView
 from urbandrive.rollouts.drivers import Decision, Driver
 
-StepHook = Callable[[dict, Decision, dict], None]
+StepHook = Callable[[dict, WorldView, Decision, dict], None]
 
 
 def driver_rng(seed: int) -> np.random.Generator:
@@ -19,15 +20,17 @@ def driver_rng(seed: int) -> np.random.Generator:
 
 def run_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: dict | None = None,
                 on_step: StepHook | None = None) -> dict:
-    """Drive until the episode ends; returns the final ``info``. ``on_step(obs, decision, info)`` sees
-    every step (the observation the decision was made from and the info that followed)."""
+    """Drive until the episode ends; returns the final ``info``. ``on_step(obs, view, decision, info)``
+    sees every step (the observation and world view the decision was made from, and the info that
+    followed)."""
     obs, info = env.reset(seed=seed, options=options)
     driver.reset(driver_rng(seed))
     while True:
-        decision = driver.act(obs, env.world_view())
+        view = env.world_view()
+        decision = driver.act(obs, view)
         next_obs, _, terminated, truncated, info = env.step(decision.action)
         if on_step is not None:
-            on_step(obs, decision, info)
+            on_step(obs, view, decision, info)
         obs = next_obs
         if terminated or truncated:
             return info

@@ -45,7 +45,7 @@ def record(env: UrbanDriveEnv, driver: Driver, out: Path, *, seed: int, options:
     frames = []
     step = 0
 
-    def keep(obs: dict, decision, info: dict) -> None:
+    def keep(obs: dict, view, decision, info: dict) -> None:
         nonlocal step
         if step % every == 0 or info["failure"] or info["success"]:
             frames.append(overlay(env.render(), info, obs["command"]))
