@@ -32,6 +32,7 @@ class Trace:
         self.rows: list[dict] = []
 
     def hook(self, obs: dict, view: WorldView, decision: Decision, info: dict) -> None:
+        # [s] at the end of the step; the rest as the step began: [m], [m/s], [m] along / left of the route
         row = {"t": info["t"], "x": float(view.ego_position[0]), "y": float(view.ego_position[1]),
                "speed": float(obs["speed"][0]), "command": int(obs["command"]),
                "route_s": view.route_s, "lateral_offset": view.lateral_offset,
