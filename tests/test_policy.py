@@ -9,6 +9,8 @@ import pandas as pd
 import pytest
 import torch
 
+from urbandrive.benchmark.evaluate import evaluate
+from urbandrive.benchmark.protocol import episodes
 from urbandrive.cli import main
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import FrameDataset, frame_table
@@ -148,6 +150,17 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
             run_episode(env, PolicyFactory(((str(run),),))(), seed=0)
     finally:
         env.close()
+    # ... but the benchmark builds a policy's env from the camera it was trained with
+    small = save_policy(tmp_path / "small.pt", CILRS(PolicyConfig(image_size=48)),
+                        env={"image_size": 48, "view_ahead": 28.0, "view_behind": 4.0}, train={})
+    assert main(["evaluate", "--driver", f"policy:{small}", "--conditions", "train", "--routes", "1", "--envs", "1",
+                 "--density", "empty", "--timeout-cap", "2", "--out", str(tmp_path / "e48"), "--no-progress"]) == 0
+    assert len(pd.read_parquet(tmp_path / "e48" / "episodes.parquet")) == 1
+    with pytest.raises(UrbanDriveError, match="trained on 48 px images, not 64"):
+        evaluate(PolicyFactory(((str(small),),)), episodes(["train"], routes=1), density="empty",
+                 out=tmp_path / "e64", image_size=64)
+    with pytest.raises(UrbanDriveError, match="different cameras"):
+        PolicyFactory(((str(run), str(small)),)).camera()
     # a checkpoint without its config, an empty dataset, a missing run
     payload = torch.load(run / "policy.pt", weights_only=False)
     del payload["env"]

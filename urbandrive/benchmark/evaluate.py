@@ -101,15 +101,23 @@ def drive_benchmark_episode(job: BenchmarkJob) -> dict:
 
 
 def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: str, out: Path,
-             resume: bool = False, image_size: int = 64, workers: int = 1, envs: int = 8,
+             resume: bool = False, image_size: int | None = None, workers: int = 1, envs: int = 8,
              timeout_cap: float = 0.0, backend: str = "local", address: str | None = None,
              pool: WorkerPool | None = None, progress: bool = True, trace: bool = False) -> dict:
     """Drive every episode of ``specs``; returns the summary (also written to ``out``). Episodes are
     jobs of ``pool`` if given; else a learned driver drives ``envs`` simulations at once with one
     batched policy here (``envs`` > 1, see ``policy_pool``), and other drivers run in ``workers``
     processes (1 = in this process), on ``backend``. ``trace``: write each episode's per-step trace,
-    a learned driver's with the expert's label of every step."""
+    a learned driver's with the expert's label of every step. A learned driver sees the camera it was
+    trained with (``image_size``, if given, must match it); other drivers ``image_size`` px (default 64)."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
+    if isinstance(factory, PolicyFactory):
+        camera = factory.camera()
+        if image_size is not None and image_size != camera["image_size"]:
+            raise UrbanDriveError(f"the policy was trained on {camera['image_size']} px images, not {image_size}; "
+                                  "evaluate it at its own size")
+    else:
+        camera = {"image_size": image_size or EnvConfig.image_size}
     if trace and isinstance(factory, PolicyFactory):
         factory = dataclasses.replace(factory, label=True)  # labelling does not change what it drives
     name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
@@ -127,8 +135,8 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
                 continue  # a line cut short by a crash: that episode is driven again
             done[(row["condition"], row["route"], row["repetition"])] = row  # the fields of _key
     rows = [done[_key(s)] for s in specs if _key(s) in done]
-    jobs = [BenchmarkJob(s, EnvConfig(town=s.town, density=density, image_size=image_size,
-                                      timeout_cap=timeout_cap), factory, trace)
+    jobs = [BenchmarkJob(s, EnvConfig(town=s.town, density=density, timeout_cap=timeout_cap, **camera),
+                         factory, trace)
             for s in specs if _key(s) not in done]
     if workers < 1:
         raise UrbanDriveError(f"--workers must be at least 1, got {workers}")

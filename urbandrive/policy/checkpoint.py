@@ -18,6 +18,7 @@ from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig
 
 FORMAT = "urbandrive-policy"
 POLICY_FILE = "policy.pt"
+CAMERA_KEYS = ("image_size", "view_ahead", "view_behind")  # the env settings a policy depends on
 
 
 def save_policy(path: Path, model: CILRS, *, env: dict, train: dict, extra: dict | None = None) -> Path:
@@ -59,3 +60,20 @@ def load_policy(path: Path, device: str | torch.device = "cpu") -> tuple[CILRS, 
     model = CILRS(config)
     model.load_state_dict(payload["state_dict"])
     return model.to(device).eval(), payload
+
+
+def policy_camera(paths) -> dict:
+    """The camera settings (CAMERA_KEYS) the checkpoints at ``paths`` were trained with; they must agree
+    (an env for them is built with these, never with a default)."""
+    cameras = {}
+    for path in paths:
+        env = read_checkpoint(path)["env"]
+        missing = [k for k in CAMERA_KEYS if k not in env]
+        if missing:
+            raise UrbanDriveError(f"{checkpoint_file(path)} lacks the camera settings {missing} in its 'env' "
+                                  "config; train it again with this version")
+        cameras[checkpoint_file(path)] = {k: env[k] for k in CAMERA_KEYS}
+    if len({tuple(c.values()) for c in cameras.values()}) > 1:
+        raise UrbanDriveError(f"these policies were trained with different cameras: {cameras}; "
+                              "drive them separately")
+    return next(iter(cameras.values()))

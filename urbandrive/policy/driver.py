@@ -24,7 +24,7 @@ import numpy as np
 import torch
 
 from urbandrive.errors import UrbanDriveError
-from urbandrive.policy.checkpoint import checkpoint_file, load_policy
+from urbandrive.policy.checkpoint import checkpoint_file, load_policy, policy_camera
 from urbandrive.policy.model import CILRS
 from urbandrive.rollouts.drivers import Decision, ExpertDriver, ExpertFactory
 from urbandrive.rollouts.pool import ask_caller, in_lockstep_worker
@@ -134,6 +134,10 @@ class PolicyFactory:
     def files(self) -> tuple[Path, ...]:
         """The checkpoint files a worker reads (shipped to workers that do not share this disk)."""
         return tuple(dict.fromkeys(checkpoint_file(Path(p)) for m in self.members for p in m))
+
+    def camera(self) -> dict:
+        """The camera settings every member was trained with (``policy_camera``)."""
+        return policy_camera(self.files())
 
     def __call__(self) -> PolicyDriver:
         remote = in_lockstep_worker()

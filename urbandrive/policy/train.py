@@ -28,11 +28,15 @@ from urbandrive.data.frames import FrameDataset
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.augment import Augment
-from urbandrive.policy.checkpoint import POLICY_FILE, load_policy, save_policy
+from urbandrive.policy.checkpoint import (
+    CAMERA_KEYS,
+    POLICY_FILE,
+    load_policy,
+    save_policy,
+)
 from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig
 
 LAST_FILE = "last.pt"
-CAMERA_KEYS = ("image_size", "view_ahead", "view_behind")  # the env settings a policy depends on
 STANDSTILL = 0.1  # [m/s] below this a frame counts as standing
 MOVING, BRAKING = 1.0, 0.05  # [m/s], brake label: a frame of braking while moving (braking_weight)
 AUGMENT = Augment()
