@@ -17,13 +17,19 @@ from urbandrive.data.frames import FrameDataset, frame_table
 from urbandrive.data.store import EpisodeStore
 from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.augment import Augment
-from urbandrive.policy.checkpoint import load_policy, read_checkpoint, save_policy
+from urbandrive.policy.checkpoint import (
+    agreed_camera,
+    load_policy,
+    read_checkpoint,
+    save_policy,
+)
 from urbandrive.policy.driver import Ensemble, PolicyFactory, drive_rules
 from urbandrive.policy.model import CILRS, PolicyConfig
 from urbandrive.policy.train import (
     STANDSTILL,
     TrainConfig,
     braking_weights,
+    camera_config,
     epoch_frames,
     loss_fn,
     train,
@@ -161,6 +167,9 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
                  out=tmp_path / "e64", image_size=64)
     with pytest.raises(UrbanDriveError, match="different cameras"):
         PolicyFactory(((str(run), str(small)),)).camera()
+    with pytest.raises(UrbanDriveError, match=r"old lacks the camera settings \['view_behind'\]"):
+        agreed_camera({"old": {"image_size": 64, "view_ahead": 28.0}}, "stores were collected")
+    assert camera_config([store, store]) == {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}
     # a checkpoint without its config, an empty dataset, a missing run
     payload = torch.load(run / "policy.pt", weights_only=False)
     del payload["env"]

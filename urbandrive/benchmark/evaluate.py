@@ -116,10 +116,10 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
         if image_size is not None and image_size != camera["image_size"]:
             raise UrbanDriveError(f"the policy was trained on {camera['image_size']} px images, not {image_size}; "
                                   "evaluate it at its own size")
+        if trace:
+            factory = dataclasses.replace(factory, label=True)  # labelling does not change what it drives
     else:
         camera = {"image_size": image_size or EnvConfig.image_size}
-    if trace and isinstance(factory, PolicyFactory):
-        factory = dataclasses.replace(factory, label=True)  # labelling does not change what it drives
     name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
     out.mkdir(parents=True, exist_ok=True)
     partial_log = out / PARTIAL

@@ -62,18 +62,22 @@ def load_policy(path: Path, device: str | torch.device = "cpu") -> tuple[CILRS, 
     return model.to(device).eval(), payload
 
 
-def policy_camera(paths) -> dict:
-    """The camera settings (CAMERA_KEYS) the checkpoints at ``paths`` were trained with; they must agree
-    (an env for them is built with these, never with a default)."""
+def agreed_camera(envs: dict, what: str) -> dict:
+    """The camera settings (CAMERA_KEYS) of the 'env' configs ``envs`` ({source name: env dict}); every
+    source must hold them and they must agree. ``what`` names the sources in the error."""
     cameras = {}
-    for path in paths:
-        env = read_checkpoint(path)["env"]
+    for name, env in envs.items():
         missing = [k for k in CAMERA_KEYS if k not in env]
         if missing:
-            raise UrbanDriveError(f"{checkpoint_file(path)} lacks the camera settings {missing} in its 'env' "
-                                  "config; train it again with this version")
-        cameras[checkpoint_file(path)] = {k: env[k] for k in CAMERA_KEYS}
+            raise UrbanDriveError(f"{name} lacks the camera settings {missing} in its 'env' config; make it "
+                                  "again with this version")
+        cameras[str(name)] = {k: env[k] for k in CAMERA_KEYS}
     if len({tuple(c.values()) for c in cameras.values()}) > 1:
-        raise UrbanDriveError(f"these policies were trained with different cameras: {cameras}; "
-                              "drive them separately")
+        raise UrbanDriveError(f"the {what} with different cameras: {cameras}; use them separately")
     return next(iter(cameras.values()))
+
+
+def policy_camera(paths) -> dict:
+    """The camera settings the checkpoints at ``paths`` were trained with (an env for them is built
+    with these, never with a default)."""
+    return agreed_camera({checkpoint_file(p): read_checkpoint(p)["env"] for p in paths}, "policies were trained")

@@ -29,8 +29,8 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.augment import Augment
 from urbandrive.policy.checkpoint import (
-    CAMERA_KEYS,
     POLICY_FILE,
+    agreed_camera,
     load_policy,
     save_policy,
 )
@@ -78,13 +78,11 @@ class TrainConfig:
 
 
 def camera_config(roots) -> dict:
-    """The camera settings (CAMERA_KEYS) of the stores at ``roots``; they must agree."""
+    """The camera settings (CAMERA_KEYS) of the stores at ``roots``; they must agree (``agreed_camera``)."""
     from urbandrive.data.store import EpisodeStore
 
-    cameras = {json.dumps({k: EpisodeStore.open(Path(r)).meta["env"][k] for k in CAMERA_KEYS}) for r in set(roots)}
-    if len(cameras) > 1:
-        raise UrbanDriveError(f"the training stores were collected with different cameras: {sorted(cameras)}")
-    return json.loads(cameras.pop())
+    return agreed_camera({r: EpisodeStore.open(Path(r)).meta["env"] for r in sorted(set(roots))},
+                         "training stores were collected")
 
 
 def pick_device(name: str) -> torch.device:
