@@ -61,6 +61,19 @@ def test_outputs_and_branch_selection():
     assert torch.equal(out["controls"], out["branches"][torch.arange(6), command])
 
 
+def test_a_withheld_speed_changes_nothing_and_the_choice_is_saved(store, tmp_path):
+    image, speed, command = _batch()
+    for speed_input in (True, False):
+        torch.manual_seed(0)
+        model = CILRS(PolicyConfig(speed_input=speed_input)).eval()
+        same = torch.equal(model(image, speed, command)["controls"], model(image, speed + 7.0, command)["controls"])
+        assert same is not speed_input  # with the input, the speed changes the controls; without, it cannot
+    run = tmp_path / "blind"
+    assert main(["train", "--data", str(store), "--out", str(run), "--steps", "2", "--batch-size", "16",
+                 "--no-speed-input", "--no-progress"]) == 0
+    assert load_policy(run)[0].config.speed_input is False
+
+
 def test_the_loss_uses_only_the_commanded_branch():
     model = CILRS(PolicyConfig())
     image, speed, _ = _batch(4)

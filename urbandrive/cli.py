@@ -122,7 +122,8 @@ def _train(args) -> dict:
                          standstill_keep=args.standstill_keep, augment=args.augment,
                          braking_weight=args.braking_weight, seed=args.seed,
                          device=args.device)
-    policy = PolicyConfig(backbone=args.backbone, image_size=int(env["image_size"]), pretrained=args.pretrained or "")
+    policy = PolicyConfig(backbone=args.backbone, image_size=int(env["image_size"]), pretrained=args.pretrained or "",
+                          speed_input=not args.no_speed_input)
     return train(frame_table(roots), Path(args.out), config=config, policy=policy, env=env,
                  init=Path(args.init) if args.init else None, resume=args.resume, progress=not args.no_progress)
 
@@ -326,6 +327,8 @@ def parser() -> argparse.ArgumentParser:
                    help="share of standing frames drawn into each epoch (0.25: a quarter, fewer 'stay stopped' frames)")
     t.add_argument("--braking-weight", type=float, default=1.0,
                    help="loss weight of frames in which the expert brakes while moving (1: as every frame)")
+    t.add_argument("--no-speed-input", action="store_true",
+                   help="withhold the measured speed from the policy (an ablation of CILRS's speed input)")
     t.add_argument("--augment", action="store_true",
                    help="photometric augmentation of the training images (brightness, contrast, tint, noise)")
     t.add_argument("--seed", type=int, default=0)

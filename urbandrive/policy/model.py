@@ -1,10 +1,10 @@
 """The CILRS-style conditional policy (Codevilla et al. 2019; sizes in FACTS.md).
 
-image -> torchvision ResNet (fc removed, 512 features); speed / 12 m/s -> 1-128-128 MLP; concat -> 512
-(the join); four command branches 512-256-256-3 (steer, throttle, brake) with dropout on their hidden
-layers; a speed branch 512-256-256-1 from the image features. Pixels are scaled to [0, 1], no mean/std
-(as CILRS). ``heads`` takes the join, so test-time dropout runs the backbone once and only the heads
-K times.
+image -> torchvision ResNet (fc removed, 512 features); speed / 12 m/s (or 0, see
+``PolicyConfig.speed_input``) -> 1-128-128 MLP; concat -> 512 (the join); four command branches
+512-256-256-3 (steer, throttle, brake) with dropout on their hidden layers; a speed branch
+512-256-256-1 from the image features. Pixels are scaled to [0, 1], no mean/std (as CILRS). ``heads``
+takes the join, so test-time dropout runs the backbone once and only the heads K times.
 """
 
 from __future__ import annotations
@@ -30,6 +30,8 @@ class PolicyConfig:
     image_size: int = 64  # [px] square input, the env's observation size
     dropout: float = 0.5  # on the branch hidden layers
     pretrained: str = ""  # path to a torchvision state dict of the backbone ("" = from scratch)
+    speed_input: bool = True  # False: the measured speed is withheld (its MLP sees 0); the speed branch
+    # still predicts it. An ablation of CILRS's inertia: a stopped car's speed says "stay stopped"
 
     def __post_init__(self):
         if self.backbone not in BACKBONES:
@@ -77,7 +79,10 @@ class CILRS(nn.Module):
             raise UrbanDriveError(f"images are {tuple(image.shape[1:3])} px but the policy was made for "
                                   f"{self.config.image_size} px; use an env with image_size {self.config.image_size}")
         feats = self.backbone(self.prepare(image))
-        joint = self.join(torch.cat([feats, self.speed_in(speed.float().view(-1, 1) / SPEED_NORM)], dim=1))
+        measured = speed.float().view(-1, 1) / SPEED_NORM
+        if not self.config.speed_input:
+            measured = torch.zeros_like(measured)
+        joint = self.join(torch.cat([feats, self.speed_in(measured)], dim=1))
         return joint, feats
 
     def heads(self, joint: torch.Tensor) -> torch.Tensor:
