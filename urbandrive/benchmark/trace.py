@@ -16,7 +16,6 @@ from urbandrive.benchmark.protocol import EpisodeSpec
 from urbandrive.env.world import WorldView
 from urbandrive.rollouts.drivers import Decision
 
-CONTROLS = ("steer", "throttle", "brake")
 TRACE_DIR = "traces"
 
 
@@ -38,10 +37,5 @@ class Trace:
                "route_s": view.route_s, "lateral_offset": view.lateral_offset,
                "signal": view.signal.state if view.signal else "",
                "signal_distance": view.signal.distance if view.signal else math.nan,  # [m] to its stop line
-               "noise": decision.noise, "by_expert": decision.by_expert}
-        for prefix, controls in (("", decision.action), ("learner_", decision.learner),
-                                 ("expert_", decision.expert)):
-            for i, name in enumerate(CONTROLS):
-                row[prefix + name] = math.nan if controls is None else float(controls[i])
-        row["failure"] = info["failure"]
+               **decision.columns(), "failure": info["failure"]}
         self.rows.append(row)

@@ -14,6 +14,7 @@ layer adds learners and mixtures of them without this module knowing it.
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -26,6 +27,8 @@ from urbandrive.env.world import WorldView
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts.noise import GaussianNoise, TriangularNoise
 
+CONTROLS = ("steer", "throttle", "brake")  # the order of every control vector
+
 
 @dataclass
 class Decision:
@@ -36,6 +39,15 @@ class Decision:
     learner: np.ndarray | None = None  # learner prediction (None when no learner ran)
     noise: bool = False  # the executed control was perturbed
     by_expert: bool = True  # the expert (possibly perturbed) chose the executed control
+
+    def columns(self) -> dict:
+        """The decision as table columns (the store's frames, the benchmark's traces): the flags, then
+        the executed control, the learner's and the expert's (NaN where none ran)."""
+        row = {"noise": bool(self.noise), "by_expert": bool(self.by_expert)}
+        for prefix, controls in (("", self.action), ("learner_", self.learner), ("expert_", self.expert)):
+            for i, name in enumerate(CONTROLS):
+                row[prefix + name] = math.nan if controls is None else float(controls[i])
+        return row
 
 
 class Driver(Protocol):

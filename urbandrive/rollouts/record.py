@@ -8,10 +8,10 @@ import numpy as np
 import pandas as pd
 
 from urbandrive.env.driving_env import INFRACTIONS, UrbanDriveEnv
-from urbandrive.rollouts.drivers import Driver
-from urbandrive.rollouts.episode import driver_rng
+from urbandrive.env.world import WorldView
+from urbandrive.rollouts.drivers import Decision, Driver
+from urbandrive.rollouts.episode import run_episode
 
-_NAN3 = np.full(3, np.nan)
 COLUMNS = ["command", "speed", "expert_steer", "expert_throttle", "expert_brake", "steer", "throttle", "brake",
            "learner_steer", "learner_throttle", "learner_brake", "noise", "by_expert", *INFRACTIONS,
            "x", "y", "heading", "route_s"]
@@ -28,22 +28,17 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
     """Drive one episode with ``driver`` and keep every frame: its observation, the pose it was seen
     from, the decision made on it and the infractions the executed control led to."""
     images, rows = [], []
-    obs, info = env.reset(seed=seed, options=options)
-    driver.reset(driver_rng(seed))
-    while True:
-        pose = (float(env.car.position[0]), float(env.car.position[1]), float(env.car.heading), float(env.s))
-        d = driver.act(obs, env.world_view())
-        before = [info[k] for k in INFRACTIONS]
-        next_obs, _, terminated, truncated, info = env.step(d.action)
+    before = dict.fromkeys(INFRACTIONS, 0)  # reset() starts every counter at 0
+
+    def keep(obs: dict, view: WorldView, d: Decision, info: dict) -> None:
         images.append(obs["image"])
-        expert = _NAN3 if d.expert is None else d.expert
-        learner = _NAN3 if d.learner is None else d.learner
-        rows.append((int(obs["command"]), float(obs["speed"][0]), *map(float, expert), *map(float, d.action),
-                     *map(float, learner), bool(d.noise), bool(d.by_expert),
-                     *(info[k] > b for k, b in zip(INFRACTIONS, before)), *pose))
-        obs = next_obs
-        if terminated or truncated:
-            break
+        rows.append({"command": int(obs["command"]), "speed": float(obs["speed"][0]), **d.columns(),
+                     **{k: info[k] > before[k] for k in INFRACTIONS},
+                     "x": float(view.ego_position[0]), "y": float(view.ego_position[1]),
+                     "heading": float(view.ego_heading), "route_s": float(view.route_s)})
+        before.update((k, info[k]) for k in INFRACTIONS)
+
+    info = run_episode(env, driver, seed=seed, options=options, on_step=keep)
     frames = pd.DataFrame(rows, columns=COLUMNS)
     for name, value in (("town", env.town.name), ("weather", env.weather.name),
                         ("density", env.config.density), ("driver", driver.name)):
