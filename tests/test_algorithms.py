@@ -119,6 +119,12 @@ def test_variant_names_and_presets_are_validated(tmp_path):
     with pytest.raises(UrbanDriveError, match="unknown preset 'fast'"):
         load_preset("fast")
     assert load_preset("smoke", ["iterations=1", "routes=2"]).routes == 2
+    ablation = load_preset("smoke", ["pool=flatten", "speed_input=false"])
+    assert ablation.pool == "flatten" and ablation.speed_input is False
+    with pytest.raises(UrbanDriveError, match="preset smoke: unknown pool 'max'"):
+        load_preset("smoke", ["pool=max"])
+    with pytest.raises(UrbanDriveError, match="speed_input=no: give true or false"):
+        load_preset("smoke", ["speed_input=no"])
 
 
 def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):

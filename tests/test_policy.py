@@ -74,6 +74,31 @@ def test_a_withheld_speed_changes_nothing_and_the_choice_is_saved(store, tmp_pat
     assert load_policy(run)[0].config.speed_input is False
 
 
+def test_a_flattened_feature_map_is_saved_and_old_checkpoints_load_as_averaged(store, tmp_path):
+    run = tmp_path / "flat"
+    assert main(["train", "--data", str(store), "--out", str(run), "--steps", "2", "--batch-size", "16",
+                 "--pool", "flatten", "--no-progress"]) == 0
+    model, _ = load_policy(run)
+    assert model.config.pool == "flatten" and model.join[0].in_features == 512 * 2 * 2 + 128  # 64 px -> 2 x 2
+    image, speed, command = _batch()
+    with torch.no_grad():
+        before = model(image, speed, command)["controls"]
+    # a checkpoint written before the option existed has no 'pool' key: it was averaged
+    old = CILRS(PolicyConfig())
+    legacy = tmp_path / "legacy.pt"
+    save_policy(legacy, old, env=ENV, train={})
+    data = torch.load(legacy, weights_only=False)
+    del data["policy"]["pool"]
+    torch.save(data, legacy)
+    assert load_policy(legacy)[0].config.pool == "avg"
+    with torch.no_grad():  # the flattened run reloads to the same outputs
+        assert torch.equal(load_policy(run)[0](image, speed, command)["controls"], before)
+    with pytest.raises(UrbanDriveError, match="unknown pool 'max'"):
+        PolicyConfig(pool="max")
+    with pytest.raises(UrbanDriveError, match="with flatten pooling; this run trains .* with avg pooling"):
+        train(frame_table([store]), tmp_path / "next", config=TrainConfig(steps=1), env=ENV, init=run)
+
+
 def test_the_loss_uses_only_the_commanded_branch():
     model = CILRS(PolicyConfig())
     image, speed, _ = _batch(4)

@@ -13,6 +13,7 @@ from urbandrive.benchmark.protocol import CONDITIONS, ROUTES_PER_TOWN
 from urbandrive.config import from_dict
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
+from urbandrive.policy.model import PolicyConfig
 
 PRESETS = SCENARIOS / "presets"
 
@@ -37,6 +38,8 @@ class StudyConfig:
     image_size: int = 64  # [px]
     # training
     backbone: str = "resnet18"
+    pool: str = "avg"  # PolicyConfig.pool: "avg" (CILRS) or "flatten"
+    speed_input: bool = True  # False: the policies never see the measured speed (PolicyConfig.speed_input)
     iter0_epochs: int = 10  # BC on D0
     keep: str = "last"  # which epoch becomes the policy: "last", or "best" on D0's held-out episodes (their
     # loss stopped the quick preset's BC at epoch 1 while driving kept improving to epoch 12)
@@ -71,6 +74,10 @@ class StudyConfig:
             raise UrbanDriveError(f"preset {self.name}: routes must be 1..{ROUTES_PER_TOWN}")
         if not 0 < self.floor_share < self.target_share < 1:
             raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
+        try:
+            PolicyConfig(backbone=self.backbone, image_size=self.image_size, pool=self.pool)
+        except UrbanDriveError as exc:
+            raise UrbanDriveError(f"preset {self.name}: {exc}") from None
         for key in ("iterations", "seeds", "expert_frames", "expert_every", "onpolicy_frames", "workers", "repetitions"):
             if getattr(self, key) < 1:
                 raise UrbanDriveError(f"preset {self.name}: {key} must be at least 1")
@@ -88,6 +95,10 @@ def _coerce(field: dataclasses.Field, text: str):
                                                              "tuple": tuple}.get(str(field.type), str)
     if kind is tuple:
         return tuple(x.strip() for x in text.split(",") if x.strip())
+    if str(field.type) == "bool":
+        if text.lower() not in ("true", "false"):
+            raise UrbanDriveError(f"--set {field.name}={text}: give true or false")
+        return text.lower() == "true"
     try:
         return kind(text)
     except ValueError as exc:

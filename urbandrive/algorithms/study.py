@@ -144,7 +144,7 @@ class Study:
         common = {"batch_size": c.batch_size, "lr": c.lr, "seed": seed, "split_seed": c.seed, "device": c.device,
                   "keep": c.keep, "standstill_keep": c.standstill_keep}
         cfg = TrainConfig(epochs=c.iter0_epochs, **common) if init is None else TrainConfig(steps=c.iter_steps, **common)
-        policy = PolicyConfig(backbone=c.backbone, image_size=c.image_size)
+        policy = PolicyConfig(backbone=c.backbone, image_size=c.image_size, pool=c.pool, speed_input=c.speed_input)
 
         def run() -> dict:
             result = train(table, folder, config=cfg, policy=policy, env=env, init=init, resume=True,

@@ -56,7 +56,8 @@ def checkpoint_file(path: Path) -> Path:
 def load_policy(path: Path, device: str | torch.device = "cpu") -> tuple[CILRS, dict]:
     """The model (eval mode) and the checkpoint's payload (configs) of ``path``."""
     payload = read_checkpoint(path)
-    config = PolicyConfig(**{**payload["policy"], "pretrained": ""})  # the weights are in the state dict
+    # the weights are in the state dict; checkpoints from before PolicyConfig.pool all averaged
+    config = PolicyConfig(**{"pool": "avg", **payload["policy"], "pretrained": ""})
     model = CILRS(config)
     model.load_state_dict(payload["state_dict"])
     return model.to(device).eval(), payload

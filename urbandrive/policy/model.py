@@ -1,9 +1,10 @@
 """The CILRS-style conditional policy (Codevilla et al. 2019; sizes in FACTS.md).
 
-image -> torchvision ResNet (fc removed, 512 features); speed / 12 m/s (or 0, see
-``PolicyConfig.speed_input``) -> 1-128-128 MLP; concat -> 512 (the join); four command branches
+image -> torchvision ResNet (fc removed; F = 512 features from the global average pool, or the last
+feature map flattened, see ``PolicyConfig.pool``); speed / 12 m/s (or 0, see
+``PolicyConfig.speed_input``) -> 1-128-128 MLP; concat (F + 128) -> 512 (the join); four command branches
 512-256-256-3 (steer, throttle, brake) with dropout on their hidden layers; a speed branch
-512-256-256-1 from the image features. Pixels are scaled to [0, 1], no mean/std (as CILRS). ``heads``
+F-256-256-1 from the F image features. Pixels are scaled to [0, 1], no mean/std (as CILRS). ``heads``
 takes the join, so test-time dropout runs the backbone once and only the heads K times.
 """
 
@@ -20,6 +21,7 @@ from torch import nn
 from urbandrive.errors import UrbanDriveError
 
 BACKBONES = ("resnet18", "resnet34")
+POOLS = ("avg", "flatten")
 COMMANDS = 4
 SPEED_NORM = 12.0  # [m/s] CILRS
 
@@ -32,10 +34,14 @@ class PolicyConfig:
     pretrained: str = ""  # path to a torchvision state dict of the backbone ("" = from scratch)
     speed_input: bool = True  # False: the measured speed is withheld (its MLP sees 0); the speed branch
     # still predicts it. An ablation of CILRS's inertia: a stopped car's speed says "stay stopped"
+    pool: str = "avg"  # "avg": CILRS's global average pool (512 features); "flatten": the last feature
+    # map kept whole (512 x 2 x 2 at 64 px), so the heads know where in the frame a thing is
 
     def __post_init__(self):
         if self.backbone not in BACKBONES:
             raise UrbanDriveError(f"unknown backbone {self.backbone!r}; choose from {', '.join(BACKBONES)}")
+        if self.pool not in POOLS:
+            raise UrbanDriveError(f"unknown pool {self.pool!r}; choose from {', '.join(POOLS)}")
 
 
 def _mlp(sizes: list[int], dropout: float = 0.0) -> nn.Sequential:
@@ -62,11 +68,15 @@ class CILRS(nn.Module):
             if [k for k in missing if not k.startswith("fc.")]:
                 raise UrbanDriveError(f"{path} is not a {config.backbone} state dict (missing {missing[:3]} ...)")
         resnet.fc = nn.Identity()
+        if config.pool == "flatten":
+            resnet.avgpool = nn.Identity()  # torchvision flattens the (512, h, w) map itself
         self.backbone = resnet
+        with torch.no_grad():
+            width = resnet(torch.zeros(1, 3, config.image_size, config.image_size)).shape[1]
         self.speed_in = nn.Sequential(_mlp([1, 128, 128]), nn.ReLU())
-        self.join = nn.Sequential(nn.Linear(512 + 128, 512), nn.ReLU())
+        self.join = nn.Sequential(nn.Linear(width + 128, 512), nn.ReLU())
         self.branches = nn.ModuleList(_mlp([512, 256, 256, 3], config.dropout) for _ in range(COMMANDS))
-        self.speed_out = _mlp([512, 256, 256, 1], config.dropout)
+        self.speed_out = _mlp([width, 256, 256, 1], config.dropout)
 
     @staticmethod
     def prepare(image: torch.Tensor) -> torch.Tensor:

@@ -189,9 +189,11 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     model = CILRS(policy)
     if init is not None:
         prev, _ = load_policy(init)
-        if prev.config.backbone != policy.backbone or prev.config.image_size != policy.image_size:
-            raise UrbanDriveError(f"--init {init} is a {prev.config.backbone} for {prev.config.image_size} px; "
-                                  f"this run trains a {policy.backbone} for {policy.image_size} px")
+        def shape(c: PolicyConfig) -> str:
+            return f"a {c.backbone} for {c.image_size} px with {c.pool} pooling"
+
+        if shape(prev.config) != shape(policy):
+            raise UrbanDriveError(f"--init {init} is {shape(prev.config)}; this run trains {shape(policy)}")
         model.load_state_dict(prev.state_dict())
     model.to(device)
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)
