@@ -125,6 +125,8 @@ def test_variant_names_and_presets_are_validated(tmp_path):
         load_preset("smoke", ["pool=max"])
     with pytest.raises(UrbanDriveError, match="speed_input=no: give true or false"):
         load_preset("smoke", ["speed_input=no"])
+    with pytest.raises(UrbanDriveError, match="preset smoke: onpolicy_cap and timeout_cap are seconds >= 0"):
+        load_preset("smoke", ["onpolicy_cap=-5"])
 
 
 def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):

@@ -79,14 +79,18 @@ def test_every_other_variant_kind_runs_an_iteration(tmp_path):
     variants = "dart+,smile+,da-cs+/unc,da-rb+/rank,da-rb+/it"
     out = tmp_path / "kinds"
     assert main(["study", "--preset", "smoke", "--set", f"variants={variants}", "--set", "iterations=1",
-                 "--set", "conditions=train", "--out", str(out), "--report-dir", str(tmp_path / "r"),
-                 "--no-progress"]) == 0
+                 "--set", "conditions=train", "--set", "onpolicy_cap=5", "--out", str(out),
+                 "--report-dir", str(tmp_path / "r"), "--no-progress"]) == 0
     its = pd.read_parquet(out / "iterations.parquet").set_index(["variant", "iteration"])
     assert its.loc[("dart+", 1), "frames"] > 0  # noisy expert data with the fitted covariance
     assert {"dart+", "smile+", "da-cs+/unc", "da-rb+/rank", "da-rb+/it"} <= set(its.index.get_level_values(0))
     assert its.loc[("smile+", 1), "expert_weight"] == 0.7  # (1 - a) with a = 0.3 after one learner
     assert 0 < its.loc[("da-cs+/unc", 1), "kept_share"] < 0.5
     assert its.loc[("da-rb+/rank", 1), "train_frames"] <= its.loc[("da-rb+/rank", 0), "train_frames"] + 1
+    onpolicy = frame_table([out / "rollouts" / "cilrs+-s0-onpolicy"]).groupby("episode")
+    assert onpolicy.size().max() <= 51  # onpolicy_cap=5 s at 10 Hz, not the smoke preset's 15 s
+    assert (onpolicy["failure"].last().isin(["timeout", "collision_vehicle", "collision_pedestrian",
+                                              "collision_other"])).all()
     rollouts = {p.name for p in (out / "rollouts").iterdir()}
     assert {"cilrs+-s0-onpolicy", "cilrs+-s0-expert-states", "dart+-s0-i1-dart", "smile+-s0-i1-mixture"} <= rollouts
     results = pd.read_parquet(out / "results.parquet")

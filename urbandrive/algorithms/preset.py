@@ -30,6 +30,8 @@ class StudyConfig:
     expert_frames: int = 10_000  # |D0| (10 frames per second of driving / expert_every) and the buffer size
     expert_every: int = 1  # D0 stores every N-th step: the same frames span N x the driving
     onpolicy_frames: int = 15_000  # frames driven per iteration (the paper: 15 h against 10 h of D0)
+    onpolicy_cap: float = 0.0  # [s] > 0: on-policy episodes end after this long, so a learner that stalls
+    # spends the iteration's frames on more starts and junctions, not one long wait; 0: NoCrash's timeout
     town: str = "town01"  # where data is collected (the training town)
     weathers: str = "train"
     density: str = "dense"
@@ -72,6 +74,8 @@ class StudyConfig:
             raise UrbanDriveError(f"preset {self.name}: unknown condition(s) {bad}; choose from {', '.join(CONDITIONS)}")
         if not 1 <= self.routes <= ROUTES_PER_TOWN:
             raise UrbanDriveError(f"preset {self.name}: routes must be 1..{ROUTES_PER_TOWN}")
+        if self.onpolicy_cap < 0 or self.timeout_cap < 0:
+            raise UrbanDriveError(f"preset {self.name}: onpolicy_cap and timeout_cap are seconds >= 0 (0: no cap)")
         if not 0 < self.floor_share < self.target_share < 1:
             raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
         try:

@@ -127,12 +127,13 @@ class Study:
         return result
 
     def _collect_config(self, frames: int, seed: int, keep_failed: bool, every: int = 1) -> CollectConfig:
-        """Expert data (``keep_failed`` False) runs to the NoCrash timeout; kept on-policy episodes are
-        capped like the benchmark's (``timeout_cap``)."""
+        """Expert data (``keep_failed`` False) runs to the NoCrash timeout; kept on-policy episodes end
+        at the shorter of ``onpolicy_cap`` and the benchmark's ``timeout_cap`` (each 0 = no cap)."""
         c = self.config
+        caps = [cap for cap in (c.onpolicy_cap, c.timeout_cap) if cap > 0]
         return CollectConfig(town=c.town, weathers=resolve_weathers(c.weathers), density=c.density, frames=frames,
                              every=every, seed=seed, keep_failed=keep_failed, image_size=c.image_size, min_route=c.min_route,
-                             max_route=c.max_route, timeout_cap=c.timeout_cap if keep_failed else 0.0)
+                             max_route=c.max_route, timeout_cap=min(caps) if keep_failed and caps else 0.0)
 
     def _seed(self, *parts) -> int:
         text = "/".join(map(str, (self.config.seed, *parts)))
