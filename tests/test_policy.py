@@ -95,6 +95,12 @@ def test_a_flattened_feature_map_is_saved_and_old_checkpoints_load_as_averaged(s
         assert torch.equal(load_policy(run)[0](image, speed, command)["controls"], before)
     with pytest.raises(UrbanDriveError, match="unknown pool 'max'"):
         PolicyConfig(pool="max")
+    for size, side in ((16, 1), (88, 3)):  # the join's width matches what the backbone gives
+        small = CILRS(PolicyConfig(image_size=size, pool="flatten")).eval()
+        assert small.join[0].in_features == 512 * side * side + 128
+        assert small.backbone.bn1.num_batches_tracked == 0  # building the model ran nothing through it
+        with torch.no_grad():
+            assert small(*_batch(2, size))["controls"].shape == (2, 3)
     with pytest.raises(UrbanDriveError, match="with flatten pooling; this run trains .* with avg pooling"):
         train(frame_table([store]), tmp_path / "next", config=TrainConfig(steps=1), env=ENV, init=run)
 

@@ -55,6 +55,14 @@ def _mlp(sizes: list[int], dropout: float = 0.0) -> nn.Sequential:
     return nn.Sequential(*layers)
 
 
+def _feature_side(size: int) -> int:
+    """Side [px] of a torchvision ResNet's last feature map for ``size`` px images: the stem's conv
+    and max pool and layers 2-4 each halve it, rounding up (64 -> 2, 88 -> 3)."""
+    for _ in range(5):
+        size = (size - 1) // 2 + 1
+    return size
+
+
 class CILRS(nn.Module):
     def __init__(self, config: PolicyConfig):
         super().__init__()
@@ -67,12 +75,12 @@ class CILRS(nn.Module):
             missing, _ = resnet.load_state_dict(torch.load(path, map_location="cpu"), strict=False)
             if [k for k in missing if not k.startswith("fc.")]:
                 raise UrbanDriveError(f"{path} is not a {config.backbone} state dict (missing {missing[:3]} ...)")
+        width = resnet.fc.in_features  # channels of the last feature map (512)
         resnet.fc = nn.Identity()
         if config.pool == "flatten":
             resnet.avgpool = nn.Identity()  # torchvision flattens the (512, h, w) map itself
+            width *= _feature_side(config.image_size) ** 2
         self.backbone = resnet
-        with torch.no_grad():
-            width = resnet(torch.zeros(1, 3, config.image_size, config.image_size)).shape[1]
         self.speed_in = nn.Sequential(_mlp([1, 128, 128]), nn.ReLU())
         self.join = nn.Sequential(nn.Linear(width + 128, 512), nn.ReLU())
         self.branches = nn.ModuleList(_mlp([512, 256, 256, 3], config.dropout) for _ in range(COMMANDS))
