@@ -123,7 +123,7 @@ def _train(args) -> dict:
                          braking_weight=args.braking_weight, seed=args.seed,
                          device=args.device)
     policy = PolicyConfig(backbone=args.backbone, image_size=int(env["image_size"]), pretrained=args.pretrained or "",
-                          speed_input=not args.no_speed_input, **({"pool": args.pool} if args.pool else {}))
+                          speed_input=not args.no_speed_input, pool=args.pool)
     return train(frame_table(roots), Path(args.out), config=config, policy=policy, env=env,
                  init=Path(args.init) if args.init else None, resume=args.resume, progress=not args.no_progress)
 
@@ -327,7 +327,7 @@ def parser() -> argparse.ArgumentParser:
                    help="share of standing frames drawn into each epoch (0.25: a quarter, fewer 'stay stopped' frames)")
     t.add_argument("--braking-weight", type=float, default=1.0,
                    help="loss weight of frames in which the expert brakes while moving (1: as every frame)")
-    t.add_argument("--pool", default=None,
+    t.add_argument("--pool", default="avg",
                    help="how the backbone's last feature map reaches the heads: avg (CILRS's global "
                         "average) or flatten (kept whole, so the heads know where a thing is in the frame)")
     t.add_argument("--no-speed-input", action="store_true",
