@@ -22,6 +22,7 @@ from urbandrive.data.inspect import check, info
 from urbandrive.data.store import EpisodeStore, open_shard
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts.drivers import ExpertFactory
+from urbandrive.rollouts.lockstep import LockstepPool
 from urbandrive.rollouts.pool import LocalPool
 
 # small and quick: short routes in an empty town (the store does not care about traffic)
@@ -148,6 +149,27 @@ def test_a_dead_worker_is_replaced_and_its_job_retried(tmp_path):
     finally:
         pool.close()
     assert len(results) == 1 and any("died" in m for m in log)
+
+
+def _where(_job) -> tuple[str, int, int]:
+    return os.getcwd(), torch.get_num_threads(), os.getppid()
+
+
+def _run(pool, jobs) -> list:
+    try:
+        return [r for _, r in pool.map_unordered(_where, jobs)]
+    finally:
+        pool.close()
+
+
+def test_workers_fork_from_the_server_into_the_callers_folder_with_one_thread(tmp_path, monkeypatch):
+    _run(LocalPool(1), [0])  # the fork server runs (started here or by an earlier test) in the old folder
+    monkeypatch.chdir(tmp_path)
+    for pool in (LocalPool(2), LockstepPool(2, lambda questions: questions)):
+        out = _run(pool, [0, 1])
+        assert {os.path.realpath(cwd) for cwd, _, _ in out} == {os.path.realpath(tmp_path)}
+        assert {threads for _, threads, _ in out} == {1}
+        assert os.getpid() not in {parent for _, _, parent in out}  # forked by the server, not by us
 
 
 def _always_fail(job: int) -> int:

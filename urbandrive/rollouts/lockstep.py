@@ -15,7 +15,6 @@ retried, an ``UrbanDriveError`` stops the run.
 
 from __future__ import annotations
 
-import multiprocessing
 import queue
 import threading
 from collections.abc import Callable, Iterable, Iterator
@@ -23,7 +22,14 @@ from typing import Any
 
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts import pool as pool_module
-from urbandrive.rollouts.pool import BACKENDS, Log, check_retry, guarded, init_worker
+from urbandrive.rollouts.pool import (
+    BACKENDS,
+    Log,
+    check_retry,
+    guarded,
+    init_worker,
+    worker_context,
+)
 
 Answer = Callable[[list], list]
 
@@ -62,8 +68,9 @@ def _serve(conn) -> None:
 
 class _LocalWorker:
     def __init__(self):
-        parent, child = multiprocessing.get_context("spawn").Pipe()
-        self.proc = multiprocessing.get_context("spawn").Process(target=_serve, args=(child,), daemon=True)
+        ctx = worker_context()
+        parent, child = ctx.Pipe()
+        self.proc = ctx.Process(target=_serve, args=(child,), daemon=True)
         self.proc.start()
         child.close()
         self.conn = parent

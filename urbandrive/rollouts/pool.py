@@ -2,8 +2,11 @@
 
 The interface the algorithms use is ``WorkerPool.map_unordered(fn, jobs)``: call the picklable ``fn`` on
 every job in a worker process and yield ``(job, result)`` as they finish; ``close()`` ends the
-workers. ``LocalPool`` implements it with ``concurrent.futures.ProcessPoolExecutor`` (spawned processes:
-a forked child would inherit the parent's simulation). A job that raises anything but UrbanDriveError
+workers. ``LocalPool`` implements it with ``concurrent.futures.ProcessPoolExecutor``. Local workers are
+forked from multiprocessing's fork server (``worker_context``): one process per caller that imported
+the workers' libraries once (torch, torchvision, the simulator stack: about 10 s of CPU on a slow
+core) and never runs a simulation, so a new worker starts in a fraction of a second and inherits no
+simulation (a child forked from the caller would inherit the caller's). A job that raises anything but UrbanDriveError
 (a SUMO failure, say) is logged and retried on a fresh simulation; a worker that dies is replaced (the
 executor is rebuilt) and its jobs retried. ``RayPool`` (``urbandrive.rollouts.ray_pool``) implements the
 same two methods with Ray actors; ``make_pool`` picks the backend. ``LockstepPool``
@@ -24,6 +27,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import sys
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -37,6 +41,9 @@ Log = Callable[[str], None]
 
 
 BACKENDS = ("local", "ray")
+# what the fork server imports before it forks workers: the heavy libraries and the rollouts layer
+# (the modules jobs come from, higher up, then import in under 0.1 s)
+PRELOAD = ("torch", "torchvision", "pandas", "urbandrive.rollouts.lockstep")
 MAX_DRIVERS = 4  # drivers (loaded policies) a worker keeps; older ones are dropped
 
 
@@ -108,10 +115,25 @@ def job_files(job: Any) -> tuple:
     return tuple(files()) if files else ()
 
 
+def worker_context():
+    """The multiprocessing context local workers start from: the fork server, preloaded (see the
+    module docstring). The server starts with the first worker and lives as long as this process."""
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(list(PRELOAD))
+    return ctx
+
+
 def init_worker() -> None:
-    # each worker is one of `workers` processes sharing the machine's cores: one thread each
+    """Set up a worker process (multiprocessing has already moved a forked one into the caller's
+    working directory and ``sys.path``)."""
+    # each worker is one of `workers` processes sharing the machine's cores: one thread each. A forked
+    # worker's torch read OMP_NUM_THREADS when the server imported it, so it is told directly; a worker
+    # without torch yet (a Ray actor) imports it, if ever, after this.
     for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ[var] = "1"
+    torch = sys.modules.get("torch")
+    if torch is not None:
+        torch.set_num_threads(1)
 
 
 def check_retry(job: Any, attempt: int, retries: int, why: str, log: Log) -> None:
@@ -149,7 +171,7 @@ class LocalPool:
 
     def _pool(self) -> ProcessPoolExecutor:
         if self._executor is None:
-            self._executor = ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"),
+            self._executor = ProcessPoolExecutor(self.workers, mp_context=worker_context(),
                                                  initializer=init_worker)
         return self._executor
 
