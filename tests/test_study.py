@@ -78,10 +78,8 @@ def test_study_list_shows_presets_and_variants(capsys):
 def test_every_other_variant_kind_runs_an_iteration(tmp_path):
     variants = "dart+,smile+,da-cs+/unc,da-rb+/rank,da-rb+/it"
     out = tmp_path / "kinds"
-    # all in this process (workers=1, eval_envs=1): the smoke fixture's study covers the worker pools,
-    # and six benchmarks of one episode each would spend most of their time starting a worker
     assert main(["study", "--preset", "smoke", "--set", f"variants={variants}", "--set", "iterations=1",
-                 "--set", "conditions=train", "--set", "onpolicy_cap=5", "--set", "workers=1", "--set", "eval_envs=1",
+                 "--set", "conditions=train", "--set", "onpolicy_cap=5",
                  "--out", str(out),
                  "--report-dir", str(tmp_path / "r"), "--no-progress"]) == 0
     its = pd.read_parquet(out / "iterations.parquet").set_index(["variant", "iteration"])
