@@ -32,7 +32,7 @@ from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import FrameDataset, frame_table
 from urbandrive.data.store import SHARD_SUFFIX, EpisodeStore
 from urbandrive.rollouts.drivers import ExpertFactory
-from urbandrive.rollouts.pool import make_pool
+from urbandrive.rollouts.pool import make_pool, start_fork_server
 
 BATCH = 128
 
@@ -104,6 +104,7 @@ def bench_collect(frames: int, town: str = "town01", density: str = "dense", rea
     config = CollectConfig(town=town, weathers=("clear_noon", "wet_noon"), density=density, frames=frames)
     with tempfile.TemporaryDirectory(prefix="urbandrive-bench-", dir=os.environ.get("URBANDRIVE_BENCH_DIR")) as tmp:
         tmp = Path(tmp)
+        start_fork_server()  # local workers fork from it: its one start is no collection's cost
         one = _collect_rate(config, tmp / "w1", 1, backend, address)
         two = _collect_rate(config, tmp / "w2", 2, backend, address)
         beside = {}

@@ -123,6 +123,14 @@ def worker_context():
     return ctx
 
 
+def start_fork_server() -> None:
+    """Start the fork server now and wait until it has imported ``PRELOAD`` (benchmarks call this
+    first, so that no timed figure pays for the server's one start)."""
+    proc = worker_context().Process(target=os.getpid)
+    proc.start()
+    proc.join()
+
+
 def init_worker() -> None:
     """Set up a worker process (multiprocessing has already moved a forked one into the caller's
     working directory and ``sys.path``)."""
