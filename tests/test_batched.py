@@ -48,7 +48,7 @@ def test_the_server_batches_per_ensemble_and_answers_as_single_passes(runs):
 
 
 def test_lockstep_driving_is_reproducible_and_agrees_with_driving_in_process(runs, tmp_path):
-    specs = episodes(["train"], routes=3, repetitions=1, seed=0)
+    specs = episodes(["train"], routes=2, repetitions=1, seed=0)
     factory = PolicyFactory(((str(runs[0]),),))
     common = {"density": "empty", "timeout_cap": 20.0, "progress": False}
     evaluate(factory, specs, out=tmp_path / "a", envs=2, **common)

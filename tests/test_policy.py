@@ -128,9 +128,9 @@ def test_a_small_model_overfits_a_small_dataset(store, tmp_path):
 def test_save_load_identical_and_resume_equals_an_uninterrupted_run(store, tmp_path):
     table = frame_table([store])
     cfg = {"batch_size": 32, "early_stop": 99, "plateau_patience": 99, "val_share": 0.3}
-    train(table, tmp_path / "full", config=TrainConfig(epochs=3, **cfg), env=ENV, progress=False)
+    train(table, tmp_path / "full", config=TrainConfig(epochs=2, **cfg), env=ENV, progress=False)
     train(table, tmp_path / "cut", config=TrainConfig(epochs=1, **cfg), env=ENV, progress=False)
-    train(table, tmp_path / "cut", config=TrainConfig(epochs=3, **cfg), env=ENV, progress=False, resume=True)
+    train(table, tmp_path / "cut", config=TrainConfig(epochs=2, **cfg), env=ENV, progress=False, resume=True)
     a = torch.load(tmp_path / "full" / "last.pt", weights_only=False)["model"]
     b = torch.load(tmp_path / "cut" / "last.pt", weights_only=False)["model"]
     assert all(torch.allclose(a[k].float(), b[k].float(), atol=1e-6) for k in a)

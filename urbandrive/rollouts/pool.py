@@ -6,7 +6,9 @@ workers. ``LocalPool`` implements it with ``concurrent.futures.ProcessPoolExecut
 forked from multiprocessing's fork server (``worker_context``): one process per caller that imported
 the workers' libraries once (torch, torchvision, the simulator stack: about 10 s of CPU on a slow
 core) and never runs a simulation, so a new worker starts in a fraction of a second and inherits no
-simulation (a child forked from the caller would inherit the caller's). A job that raises anything but UrbanDriveError
+simulation (a child forked from the caller would inherit the caller's). A worker gets the caller's
+working directory and ``sys.path``, but the environment variables the caller had when the server
+started (with its first local worker). A job that raises anything but UrbanDriveError
 (a SUMO failure, say) is logged and retried on a fresh simulation; a worker that dies is replaced (the
 executor is rebuilt) and its jobs retried. ``RayPool`` (``urbandrive.rollouts.ray_pool``) implements the
 same two methods with Ray actors; ``make_pool`` picks the backend. ``LockstepPool``
