@@ -172,6 +172,35 @@ def test_workers_fork_from_the_server_into_the_callers_folder_with_one_thread(tm
         assert os.getpid() not in {parent for _, _, parent in out}  # forked by the server, not by us
 
 
+_CLI_LAUNCH = """
+import os
+import sys
+from multiprocessing import forkserver
+
+from urbandrive.cli import main
+
+if __name__ == "__main__":
+    code = main(sys.argv[1:])
+    server = forkserver._forkserver._forkserver_pid  # CPython's record of the server this process started
+    print(code, server is not None and os.waitpid(server, os.WNOHANG) == (0, 0))  # (0, 0): still running
+"""
+
+
+def test_cli_commands_that_start_local_workers_launch_the_fork_server_first(tmp_path):
+    script = tmp_path / "launch.py"
+    script.write_text(_CLI_LAUNCH)
+
+    def run(*argv: str) -> list[str]:
+        return subprocess.run([sys.executable, str(script), *argv], capture_output=True, text=True, timeout=300,
+                              check=True).stdout.split()
+
+    # bad input ends both commands before any work: collect (which starts workers) has launched the server
+    # by then, train (which does not) has not; neither does a study's --estimate
+    assert run("collect", "--weathers", "tornado", "--frames", "10", "--out", str(tmp_path / "a")) == ["2", "True"]
+    assert run("train", "--data", str(tmp_path / "none"), "--out", str(tmp_path / "b")) == ["2", "False"]
+    assert run("study", "--preset", "smoke", "--estimate")[-2:] == ["0", "False"]
+
+
 def _always_fail(job: int) -> int:
     raise RuntimeError(f"simulated SUMO failure {job}")
 

@@ -266,7 +266,7 @@ def parser() -> argparse.ArgumentParser:
     e.add_argument("--no-progress", action="store_true")
     e.add_argument("--json", action="store_true", help="end with one JSON line of the summary")
     _backend_args(e)
-    e.set_defaults(run=_evaluate)
+    e.set_defaults(run=_evaluate, local_workers=True)
 
     d = sub.add_parser("drive", help="drive one episode and write a video (.gif / .mp4)")
     d.add_argument("--driver", default="expert", help="expert or policy:RUN")
@@ -299,7 +299,7 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("--no-progress", action="store_true")
     c.add_argument("--json", action="store_true", help="end with one JSON line of the summary")
     _backend_args(c)
-    c.set_defaults(run=_collect)
+    c.set_defaults(run=_collect, local_workers=True)
 
     data = sub.add_parser("data", help="inspect episode stores").add_subparsers(dest="what", required=True)
     di = data.add_parser("info", help="frames, hours, breakdown by town / weather / command, outcomes")
@@ -359,10 +359,10 @@ def parser() -> argparse.ArgumentParser:
                             help="with --estimate: a throughput of your machine (see urbandrive/algorithms/cost.py)")
             st.add_argument("--cores", type=int, default=2, help="with --estimate: CPU cores running simulations")
             st.add_argument("--report-dir", default=None, help="where the report goes (default reports/PRESET)")
-            st.set_defaults(run=_study)
+            st.set_defaults(run=_study, local_workers=True)
         else:
             st.add_argument("--variant", required=True, help="e.g. da-rb+, dagger, da-rb+/unc")
-            st.set_defaults(run=_iterate)
+            st.set_defaults(run=_iterate, local_workers=True)
     rp = sub.add_parser("report", help="write the report of a study folder")
     rp.add_argument("study_dir", metavar="RUN", help="study folder")
     rp.add_argument("--out", default=None, help="report folder (default reports/<preset name>)")
@@ -384,7 +384,7 @@ def parser() -> argparse.ArgumentParser:
     bc.add_argument("--density", default="dense")
     bc.add_argument("--read-gb", type=float, default=10.0, help="size of the store the memory test reads")
     _backend_args(bc)
-    bc.set_defaults(run=_bench_collect, json=True)
+    bc.set_defaults(run=_bench_collect, json=True, local_workers=True)
     bt = bench.add_parser("train", help="training samples/s from the store against the model alone")
     bt.add_argument("--steps", type=int, default=30)
     bt.add_argument("--frames", type=int, default=3000, help="size of the store collected for the loop")
@@ -393,19 +393,30 @@ def parser() -> argparse.ArgumentParser:
     bt.add_argument("--batch-size", type=int, default=120)
     bt.add_argument("--device", default="auto")
     bt.add_argument("--loader-workers", type=int, default=0)
-    bt.set_defaults(run=_bench_train, json=True)
+    bt.set_defaults(run=_bench_train, json=True, local_workers=True)
     bd = bench.add_parser("drive", help="policy steps/s driving 1 and 8 envs with one batched policy")
     bd.add_argument("--steps", type=int, default=1600, help="env steps per measurement")
     bd.add_argument("--town", default="town01")
     bd.add_argument("--density", default="dense")
     bd.add_argument("--image-size", type=int, default=64)
     bd.add_argument("--backbone", default="resnet18")
-    bd.set_defaults(run=_bench_drive, json=True)
+    bd.set_defaults(run=_bench_drive, json=True, local_workers=True)
     return p
+
+
+def _starts_local_workers(args) -> bool:
+    """Will this command start worker processes on this machine?"""
+    if not getattr(args, "local_workers", False) or getattr(args, "backend", "local") != "local":
+        return False
+    return not (getattr(args, "list", False) or getattr(args, "estimate", False))
 
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
+    if _starts_local_workers(args):
+        from urbandrive.rollouts.forkserver import launch_fork_server
+
+        launch_fork_server()  # it imports the workers' libraries on another core while this one imports its own
     try:
         result = args.run(args)
     except UrbanDriveError as exc:

@@ -32,7 +32,8 @@ from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import FrameDataset, frame_table
 from urbandrive.data.store import SHARD_SUFFIX, EpisodeStore
 from urbandrive.rollouts.drivers import ExpertFactory
-from urbandrive.rollouts.pool import make_pool, start_fork_server
+from urbandrive.rollouts.forkserver import start_fork_server
+from urbandrive.rollouts.pool import make_pool
 
 BATCH = 128
 

@@ -3,14 +3,14 @@
 The interface the algorithms use is ``WorkerPool.map_unordered(fn, jobs)``: call the picklable ``fn`` on
 every job in a worker process and yield ``(job, result)`` as they finish; ``close()`` ends the
 workers. ``LocalPool`` implements it with ``concurrent.futures.ProcessPoolExecutor``. Local workers are
-forked from multiprocessing's fork server (``worker_context``): one process per caller that imported
-the workers' libraries once (torch, torchvision, the simulator stack: about 10 s of CPU on a slow
-core) and never runs a simulation, so a new worker starts in a fraction of a second and inherits no
-simulation (a child forked from the caller would inherit the caller's). A worker gets the caller's
-working directory and ``sys.path``, but the environment variables the caller had when the server
-started (with its first local worker). A job that raises anything but UrbanDriveError
-(a SUMO failure, say) is logged and retried on a fresh simulation; a worker that dies is replaced (the
-executor is rebuilt) and its jobs retried. ``RayPool`` (``urbandrive.rollouts.ray_pool``) implements the
+forked from multiprocessing's fork server (``urbandrive.rollouts.forkserver``): one process per
+caller that imported the workers' libraries once (torch, torchvision, the simulator stack: about 10 s
+of CPU on a slow core) and never runs a simulation, so a new worker starts in a fraction of a second
+and inherits no simulation (a child forked from the caller would inherit the caller's). A worker gets
+the caller's working directory and ``sys.path``, but the environment variables the caller had when
+the server started (with its first local worker, or at the start of a CLI command that uses them).
+A job that raises anything but UrbanDriveError (a SUMO failure, say) is logged and retried on a fresh
+simulation; a worker that dies is replaced (the executor is rebuilt) and its jobs retried. ``RayPool`` (``urbandrive.rollouts.ray_pool``) implements the
 same two methods with Ray actors; ``make_pool`` picks the backend. ``LockstepPool``
 (``urbandrive.rollouts.lockstep``) is the pool for learned drivers: its workers ask the caller's
 process for the policy's answers (``ask_caller``), which batches them.
@@ -27,7 +27,6 @@ between jobs, so a worker pays for SUMO start-up and model loading once.
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 import sys
 from collections.abc import Callable, Iterable, Iterator
@@ -38,14 +37,12 @@ from typing import Any, Protocol
 from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts.drivers import Driver, DriverFactory
+from urbandrive.rollouts.forkserver import worker_context
 
 Log = Callable[[str], None]
 
 
 BACKENDS = ("local", "ray")
-# what the fork server imports before it forks workers: the heavy libraries and the rollouts layer
-# (the modules jobs come from, higher up, then import in under 0.1 s)
-PRELOAD = ("torch", "torchvision", "pandas", "urbandrive.rollouts.lockstep")
 MAX_DRIVERS = 4  # drivers (loaded policies) a worker keeps; older ones are dropped
 
 
@@ -115,22 +112,6 @@ def job_files(job: Any) -> tuple:
     """The files ``job``'s worker reads: those its driver factory names (``job.driver.files()``)."""
     files = getattr(getattr(job, "driver", None), "files", None)
     return tuple(files()) if files else ()
-
-
-def worker_context():
-    """The multiprocessing context local workers start from: the fork server, preloaded (see the
-    module docstring). The server starts with the first worker and lives as long as this process."""
-    ctx = multiprocessing.get_context("forkserver")
-    ctx.set_forkserver_preload(list(PRELOAD))
-    return ctx
-
-
-def start_fork_server() -> None:
-    """Start the fork server now and wait until it has imported ``PRELOAD`` (benchmarks call this
-    first, so that no timed figure pays for the server's one start)."""
-    proc = worker_context().Process(target=os.getpid)
-    proc.start()
-    proc.join()
 
 
 def init_worker() -> None:
