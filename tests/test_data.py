@@ -195,9 +195,9 @@ def test_cli_commands_that_start_local_workers_launch_the_fork_server_first(tmp_
                               check=True).stdout.split()
 
     # bad input ends both commands before any work: collect (which starts workers) has launched the server
-    # by then, train (which does not) has not; neither does a study's --estimate
+    # by then, data info (which does not) has not; neither does a study's --estimate
     assert run("collect", "--weathers", "tornado", "--frames", "10", "--out", str(tmp_path / "a")) == ["2", "True"]
-    assert run("train", "--data", str(tmp_path / "none"), "--out", str(tmp_path / "b")) == ["2", "False"]
+    assert run("data", "info", str(tmp_path / "none")) == ["2", "False"]
     assert run("study", "--preset", "smoke", "--estimate")[-2:] == ["0", "False"]
 
 

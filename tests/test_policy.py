@@ -28,9 +28,9 @@ from urbandrive.policy.model import CILRS, PolicyConfig
 from urbandrive.policy.train import (
     STANDSTILL,
     TrainConfig,
-    braking_weights,
     camera_config,
     epoch_frames,
+    frame_weights,
     loss_fn,
     train,
 )
@@ -268,13 +268,20 @@ def test_standstill_thinning_draws_a_share_of_the_standing_frames_anew_each_epoc
         TrainConfig(standstill_keep=0.0)
 
 
-def test_braking_frames_weigh_more_and_both_training_knobs_reach_training(store, tmp_path):
-    speed, brake = np.array([0.0, 5.0, 5.0, 0.5, 3.0]), np.array([1.0, 0.0, 0.6, 0.8, 0.04])
-    weight = np.array([1.0, 1.0, 0.5, 1.0, 1.0])
-    np.testing.assert_allclose(braking_weights(speed, brake, weight, 4.0), [1.0, 1.0, 2.0, 1.0, 1.0])  # moving, braking
-    np.testing.assert_allclose(braking_weights(speed, brake, np.ones(5), 3.0), [1, 1, 3, 1, 1])
-    with pytest.raises(UrbanDriveError, match="braking_weight 0"):
-        TrainConfig(braking_weight=0.0)
+def test_braking_and_turning_frames_weigh_more_and_the_training_knobs_reach_training(store, tmp_path):
+    speed = np.array([0.0, 5.0, 5.0, 0.5, 3.0, 4.0])
+    labels = np.array([[0.5, 0.0, 1.0], [0.0, 0.5, 0.0], [0.1, 0.0, 0.6], [0.9, 0.0, 0.8], [0.0, 0.3, 0.04],
+                       [-0.4, 0.0, 0.5]])  # [steer, throttle, brake]
+    weight = np.array([1.0, 1.0, 0.5, 1.0, 1.0, 1.0])
+    braking = frame_weights(speed, labels, weight, TrainConfig(braking_weight=4.0))
+    np.testing.assert_allclose(braking, [1.0, 1.0, 2.0, 1.0, 1.0, 4.0])  # moving and braking
+    turning = frame_weights(speed, labels, np.ones(6), TrainConfig(turning_weight=3.0))
+    np.testing.assert_allclose(turning, [1, 1, 1, 1, 1, 3])  # moving and |steer| > 0.3
+    both = frame_weights(speed, labels, weight, TrainConfig(braking_weight=4.0, turning_weight=3.0))
+    np.testing.assert_allclose(both, [1.0, 1.0, 2.0, 1.0, 1.0, 12.0])
+    for knob in ("braking_weight", "turning_weight"):
+        with pytest.raises(UrbanDriveError, match=f"{knob} 0"):
+            TrainConfig(**{knob: 0.0})
     frames = frame_table([store])
     cfg = {"epochs": 1, "batch_size": 32, "val_share": 0.3}
     plain = train(frames, tmp_path / "plain", config=TrainConfig(**cfg), env=ENV, progress=False)

@@ -120,7 +120,7 @@ def _train(args) -> dict:
     env = camera_config(roots)
     config = TrainConfig(epochs=args.epochs, steps=args.steps, batch_size=args.batch_size, lr=args.lr, keep=args.keep,
                          standstill_keep=args.standstill_keep, augment=args.augment,
-                         braking_weight=args.braking_weight, seed=args.seed,
+                         braking_weight=args.braking_weight, turning_weight=args.turning_weight, seed=args.seed,
                          device=args.device)
     policy = PolicyConfig(backbone=args.backbone, image_size=int(env["image_size"]), pretrained=args.pretrained or "",
                           speed_input=not args.no_speed_input, pool=args.pool)
@@ -327,6 +327,8 @@ def parser() -> argparse.ArgumentParser:
                    help="share of standing frames drawn into each epoch (0.25: a quarter, fewer 'stay stopped' frames)")
     t.add_argument("--braking-weight", type=float, default=1.0,
                    help="loss weight of frames in which the expert brakes while moving (1: as every frame)")
+    t.add_argument("--turning-weight", type=float, default=1.0,
+                   help="loss weight of frames in which the expert steers harder than 0.3 while moving")
     t.add_argument("--pool", default="avg",
                    help="how the backbone's last feature map reaches the heads: avg (CILRS's global "
                         "average) or flatten (kept whole, so the heads know where a thing is in the frame)")

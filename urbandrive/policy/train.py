@@ -1,8 +1,8 @@
 """Training the conditional policy on a frame table (CILRS loss and optimiser; numbers in FACTS.md).
 
 L1 on the commanded branch, per-control weights steer 0.5 / throttle 0.45 / brake 0.05, branch loss
-weight 0.95 and speed loss 0.05, optional per-frame weights (and a factor on frames where the expert
-brakes while moving), optional photometric augmentation; Adam (lr 2e-4) with the learning rate
+weight 0.95 and speed loss 0.05, optional per-frame weights (and factors on frames where the expert
+brakes, or steers hard, while moving), optional photometric augmentation; Adam (lr 2e-4) with the learning rate
 x0.1 when validation stalls; validation frames are whole episodes; early stopping. Every epoch writes
 ``last.pt`` (model, optimiser, scheduler, counters), so an interrupted run resumes at the epoch it
 was in and, epochs being seeded by (seed, epoch), ends where the uninterrupted run would.
@@ -39,6 +39,7 @@ from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig
 LAST_FILE = "last.pt"
 STANDSTILL = 0.1  # [m/s] below this a frame counts as standing
 MOVING, BRAKING = 1.0, 0.05  # [m/s], brake label: a frame of braking while moving (braking_weight)
+TURNING = 0.3  # |steer label| above this while moving: a frame of a turn (turning_weight)
 AUGMENT = Augment()
 METRICS = ("epoch", "step", "lr", "train_loss", "val_loss", "val_control_l1", "samples_per_s")
 
@@ -63,14 +64,17 @@ class TrainConfig:
     seed: int = 0  # initialisation, shuffling, dropout
     braking_weight: float = 1.0  # per-frame weight of frames in which the expert brakes while moving
     # (speed >= MOVING, brake label > BRAKING): few, and what BC gets most wrong (Prakash et al.)
+    turning_weight: float = 1.0  # per-frame weight factor of frames in which the expert steers harder than
+    # TURNING while moving: about 11 % of a D0, and a policy steers short of their labels
     augment: bool = False  # photometric augmentation of the training images (urbandrive/policy/augment.py)
     split_seed: int = 0  # which episodes are held out (a study keeps it fixed, so D0's held-out stay held out)
     loader_workers: int = -1  # -1: 0 on CPU (reads are cheap), 4 on CUDA
     device: str = "auto"  # auto / cpu / cuda
 
     def __post_init__(self):
-        if not self.braking_weight > 0.0:
-            raise UrbanDriveError(f"braking_weight {self.braking_weight}: a weight > 0")
+        for name in ("braking_weight", "turning_weight"):
+            if not getattr(self, name) > 0.0:
+                raise UrbanDriveError(f"{name} {getattr(self, name)}: a weight > 0")
         if not 0.0 < self.standstill_keep <= 1.0:
             raise UrbanDriveError(f"standstill_keep {self.standstill_keep}: a share in (0, 1]")
         if self.keep not in ("best", "last"):
@@ -123,9 +127,13 @@ def epoch_frames(train_idx: np.ndarray, speed: np.ndarray, keep: float, seed: in
     return np.sort(np.concatenate([train_idx[~standing], drawn]))
 
 
-def braking_weights(speed: np.ndarray, brake: np.ndarray, weight: np.ndarray, factor: float) -> np.ndarray:
-    """Frame weights ``weight`` times ``factor`` where the expert brakes (``brake`` label) while moving."""
-    return np.where((speed >= MOVING) & (brake > BRAKING), weight * factor, weight)
+def frame_weights(speed: np.ndarray, labels: np.ndarray, weight: np.ndarray, config: TrainConfig) -> np.ndarray:
+    """Per-frame loss weights: ``weight`` times ``braking_weight`` where the expert brakes while moving,
+    times ``turning_weight`` where it steers harder than TURNING while moving. ``speed`` [m/s] and
+    ``labels`` (N, 3) [steer, throttle, brake] per frame."""
+    moving = speed >= MOVING
+    out = np.where(moving & (labels[:, 2] > BRAKING), weight * config.braking_weight, weight)
+    return np.where(moving & (np.abs(labels[:, 0]) > TURNING), out * config.turning_weight, out)
 
 
 def loss_fn(out: dict, batch: dict, cfg: TrainConfig, device) -> tuple[torch.Tensor, torch.Tensor]:
@@ -177,9 +185,7 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         raise UrbanDriveError(f"{out} holds a training run; pass --resume to continue it or choose another --out")
     out.mkdir(parents=True, exist_ok=True)
     dataset = FrameDataset(table)
-    if config.braking_weight != 1.0:
-        dataset.weight = braking_weights(dataset.speed, dataset.target[:, 2].numpy(), dataset.weight,
-                                         config.braking_weight)
+    dataset.weight = frame_weights(dataset.speed, dataset.target.numpy(), dataset.weight, config)
     val_mask = split_episodes(table, config.val_share, config.split_seed)
     train_idx, val_idx = np.flatnonzero(~val_mask), np.flatnonzero(val_mask)
     workers = config.loader_workers if config.loader_workers >= 0 else (4 if device.type == "cuda" else 0)
