@@ -23,13 +23,7 @@ from typing import Any
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts import pool as pool_module
 from urbandrive.rollouts.forkserver import worker_context
-from urbandrive.rollouts.pool import (
-    BACKENDS,
-    Log,
-    check_retry,
-    guarded,
-    init_worker,
-)
+from urbandrive.rollouts.pool import BACKENDS, Log, check_retry, guarded, init_worker
 
 Answer = Callable[[list], list]
 

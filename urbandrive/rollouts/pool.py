@@ -10,10 +10,11 @@ and inherits no simulation (a child forked from the caller would inherit the cal
 the caller's working directory and ``sys.path``, but the environment variables the caller had when
 the server started (with its first local worker, or at the start of a CLI command that uses them).
 A job that raises anything but UrbanDriveError (a SUMO failure, say) is logged and retried on a fresh
-simulation; a worker that dies is replaced (the executor is rebuilt) and its jobs retried. ``RayPool`` (``urbandrive.rollouts.ray_pool``) implements the
-same two methods with Ray actors; ``make_pool`` picks the backend. ``LockstepPool``
-(``urbandrive.rollouts.lockstep``) is the pool for learned drivers: its workers ask the caller's
-process for the policy's answers (``ask_caller``), which batches them.
+simulation; a worker that dies is replaced (the executor is rebuilt) and its jobs retried.
+``RayPool`` (``urbandrive.rollouts.ray_pool``) implements the same two methods with Ray actors;
+``make_pool`` picks the backend. ``LockstepPool`` (``urbandrive.rollouts.lockstep``) is the pool
+for learned drivers: its workers ask the caller's process for the policy's answers (``ask_caller``),
+which batches them.
 
 A pool tells its caller whether the workers write into the caller's folders (``shares_disk``): local
 workers do; Ray actors may run on other machines, so they return what they made and the caller writes
