@@ -287,6 +287,10 @@ def test_braking_and_turning_frames_weigh_more_and_the_training_knobs_reach_trai
     plain = train(frames, tmp_path / "plain", config=TrainConfig(**cfg), env=ENV, progress=False)
     heavy = train(frames, tmp_path / "heavy", config=TrainConfig(braking_weight=5.0, **cfg), env=ENV, progress=False)
     assert json.loads((tmp_path / "heavy" / "train.json").read_text())["train"]["braking_weight"] == 5.0
+    assert main(["train", "--data", str(store), "--out", str(tmp_path / "cli"), "--steps", "2", "--batch-size", "16",
+                 "--braking-weight", "5", "--turning-weight", "3", "--no-progress"]) == 0
+    saved = read_checkpoint(tmp_path / "cli")["train"]
+    assert (saved["braking_weight"], saved["turning_weight"]) == (5.0, 3.0)
     augmented = train(frames, tmp_path / "aug", config=TrainConfig(augment=True, **cfg), env=ENV, progress=False)
     # same seed, same frames: only the weights (the augmentation) differ
     assert heavy["last"]["val_loss"] != plain["last"]["val_loss"]
