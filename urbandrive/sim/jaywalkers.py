@@ -31,7 +31,10 @@ class Jaywalkers:
         self.rng = rng
         self._net = town.net
         self.sites = self._sites(town)
-        self.pos = np.zeros((count, 2))  # [m]
+        # rows (x, y, vx, vy) [m, m/s]: position and velocity side by side, so ``near`` is one gather
+        self._rows = np.zeros((count, 4))
+        self.pos = self._rows[:, :2]  # [m] (views into _rows)
+        self.vel = self._rows[:, 2:]  # [m/s] towards the goal while crossing, zero while waiting
         self.goal = np.zeros((count, 2))  # [m]
         self.speed = np.zeros(count)  # [m/s]
         self.crossing = np.zeros(count, dtype=bool)
@@ -61,6 +64,7 @@ class Jaywalkers:
         self.edges[i] = site
         self.pos[i], self.goal[i] = self._crossing_points(site[0])
         self.speed[i] = self.rng.uniform(*SPEED)
+        self.vel[i] = 0.0
         self.crossing[i] = False
         self.timer[i] = self.rng.uniform(*WAIT_S)
 
@@ -84,12 +88,15 @@ class Jaywalkers:
         dist = np.hypot(delta[:, 0], delta[:, 1])
         walk = self.crossing & (dist > self.speed * STEP)
         self.pos[walk] += delta[walk] / dist[walk, None] * (self.speed[walk, None] * STEP)
+        self.vel[walk] = delta[walk] / dist[walk, None] * self.speed[walk, None]
         for i in np.flatnonzero(self.crossing & ~walk):  # arrived on the far sidewalk
             self._respawn(i)
         self.timer[~self.crossing] -= STEP
         for i in np.flatnonzero(~self.crossing & (self.timer <= 0)):
             if self._gap_clear(i):
                 self.crossing[i] = True
+                delta = self.goal[i] - self.pos[i]
+                self.vel[i] = delta / np.hypot(delta[0], delta[1]) * self.speed[i]
 
     def _gap_clear(self, i: int) -> bool:
         mid = (self.pos[i] + self.goal[i]) / 2
@@ -103,12 +110,6 @@ class Jaywalkers:
         return True
 
     def near(self, point: np.ndarray, radius: float) -> np.ndarray:
-        """(M, 4) rows (x, y, vx, vy) [m, m/s] of the jaywalkers within ``radius`` [m] of ``point``;
-        a jaywalker moves towards its goal while crossing and stands otherwise."""
-        idx = (np.hypot(self.pos[:, 0] - point[0], self.pos[:, 1] - point[1]) < radius).nonzero()[0]
-        delta = self.goal[idx] - self.pos[idx]
-        norm = np.linalg.norm(delta, axis=1, keepdims=True) + 1e-9
-        out = np.empty((len(idx), 4))
-        out[:, :2] = self.pos[idx]
-        out[:, 2:] = np.where(self.crossing[idx, None], delta / norm * self.speed[idx, None], 0.0)
-        return out
+        """(M, 4) rows (x, y, vx, vy) [m, m/s] of the jaywalkers within ``radius`` [m] of ``point``."""
+        pos = self.pos
+        return self._rows[np.hypot(pos[:, 0] - point[0], pos[:, 1] - point[1]) < radius]
