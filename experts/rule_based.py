@@ -20,9 +20,10 @@ import numpy as np
 
 from urbandrive.env import vehicle as ego_model
 from urbandrive.env.infractions import PEDESTRIAN_RADIUS
+from urbandrive.env.route import Route
 from urbandrive.env.world import WorldView
 
-_SOON = np.array([0.0, 0.5, 1.0])[:, None, None]  # [s] times a walker next to the car is predicted at
+_SOON = (0.0, 0.5, 1.0)  # [s] times a walker next to the car is predicted at
 
 
 def _clamp(x: float, lo: float, hi: float) -> float:
@@ -59,6 +60,7 @@ class RuleBasedExpert:
     def __init__(self, config: ExpertConfig | None = None):
         self.config = config or ExpertConfig()
         self._time_cache: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+        self._curves: tuple[Route, np.ndarray] | None = None
 
     def act(self, view: WorldView) -> np.ndarray:
         steer, heading_error = self._steer(view)
@@ -108,9 +110,9 @@ class RuleBasedExpert:
         fastest, braking = [], []  # per limit group: the fastest speed now [m/s], the braking it needs [m/s^2]
         if hi > lo:  # curves ahead: v^2 kappa <= lateral_accel
             d = np.maximum(route.s[lo:hi] - view.route_s - view.ego_length / 2, 0.0)
-            lim = np.sqrt(cfg.lateral_accel / (route.curvature[lo:hi] + 1e-6))
-            fastest.append(float(np.min(np.sqrt(lim ** 2 + 2.0 * decel * d))))
-            braking.append(float(np.max((v * v - lim ** 2) / (2.0 * np.maximum(d, 0.1)))))
+            lim2 = self._curve_limits(route)[lo:hi]  # squared speed limits [m^2/s^2]
+            fastest.append(float(np.min(np.sqrt(lim2 + 2.0 * decel * d))))
+            braking.append(float(np.max((v * v - lim2) / (2.0 * np.maximum(d, 0.1)))))
         for stop in stops:  # a stop is a limit of 0 m/s
             d = max(stop, 0.0)
             fastest.append(math.sqrt(2.0 * decel * d))
@@ -122,6 +124,14 @@ class RuleBasedExpert:
             return 0.0, -np.inf
         need = max(braking)
         return target, (-need if need > 0.5 * decel else np.inf)
+
+    def _curve_limits(self, route: Route) -> np.ndarray:
+        """Per route point the squared speed [m^2/s^2] that keeps the lateral acceleration within
+        ``lateral_accel`` (cached for the last route: it is the same every step of an episode)."""
+        if self._curves is None or self._curves[0] is not route:
+            lim = np.sqrt(self.config.lateral_accel / (route.curvature + 1e-6))
+            self._curves = (route, lim ** 2)
+        return self._curves[1]
 
     def _stops(self, view: WorldView) -> list[float]:
         """Distances [m] from the ego's front bumper to each point it should stop before."""
@@ -139,7 +149,11 @@ class RuleBasedExpert:
         ahead = [j for j in view.route.junctions if j.s_enter - front > view.route_s - 0.5]
         if view.must_yield and ahead:  # a minor link with a foe coming: wait at the line (SUMO's own
             out.append(ahead[0].s_enter - view.route_s - front - cfg.stop_margin)  # foes ignore a moved ego)
-        if self._someone_at_the_car(view):
+        p_pts, p_times = self._pedestrian_points(view, cfg.horizon)
+        # the walkers' points at the times _SOON: the first rows of p_pts when the horizon starts so
+        soon = (p_pts[:len(_SOON) * len(view.pedestrians)] if cfg.horizon[:len(_SOON)] == _SOON
+                else self._pedestrian_points(view, _SOON)[0])
+        if self._someone_at_the_car(view, soon):
             out.append(-1.0)  # a walker next to the car (SUMO's walkers do not avoid it): stay put
         path = view.route_ahead(cfg.scan, step=1.0)
         if len(path) < 2:
@@ -153,7 +167,6 @@ class RuleBasedExpert:
         # vehicles and pedestrians are tested in one pass: per point its lateral limit (clearance +
         # the agent's half size) and its group (the gap kept differs)
         v_pts, v_times, v_extra = self._vehicle_points(view, veh_horizon)
-        p_pts, p_times = self._pedestrian_points(view, cfg.horizon)
         n_veh = len(v_pts)
         v_limit = v_extra + (view.ego_width / 2 + veh_margin)
         p_limit = PEDESTRIAN_RADIUS + view.ego_width / 2 + cfg.pedestrian_margin
@@ -188,16 +201,14 @@ class RuleBasedExpert:
                 out.append(float(np.min(arc[group][hit[group]])) - front - gap)
         return out
 
-    def _someone_at_the_car(self, view: WorldView) -> bool:
+    def _someone_at_the_car(self, view: WorldView, at: np.ndarray) -> bool:
         """A pedestrian on the road within ``pedestrian_clearance`` of the ego's box, now or within a
-        second (people waiting on the sidewalk next to the car do not count)."""
-        ped = view.pedestrians
-        if not len(ped):
+        second (people waiting on the sidewalk next to the car do not count). ``at``: every
+        pedestrian at each of the times ``_SOON``."""
+        if not len(at):
             return False
         c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
         room = self.config.pedestrian_clearance
-        t = _SOON
-        at = (ped[None, :, :2] + t * ped[None, :, 2:4]).reshape(-1, 2)
         d = at - view.ego_position
         fwd, lat = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
         close = (np.abs(fwd) < view.ego_length / 2 + room) & (np.abs(lat) < view.ego_width / 2 + room)
