@@ -46,13 +46,21 @@ class TownMap:
     def to_px(self, xy: np.ndarray) -> np.ndarray:
         return np.stack([(xy[..., 0] - self.x0) / MAP_RES, (self.y1 - xy[..., 1]) / MAP_RES], axis=-1)
 
+    @functools.cached_property
+    def _index(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Constants of ``class_at``: origin [m], signed resolution [m/px], (width, height) [px],
+        and the flat-index weights (1, width)."""
+        h, w = self.classes.shape
+        return (np.array([self.x0, self.y1]), np.array([MAP_RES, -MAP_RES]), np.array([w, h], np.uintp),
+                np.array([1, w], np.intp))
+
     def class_at(self, xy: np.ndarray) -> np.ndarray:
         """Class of the map under each point of ``xy`` (..., 2) [m]; outside the map is OFFROAD."""
-        col = np.floor((xy[..., 0] - self.x0) / MAP_RES).astype(np.int64)
-        row = np.floor((self.y1 - xy[..., 1]) / MAP_RES).astype(np.int64)
-        h, w = self.classes.shape
-        inside = (col.view(np.uint64) < w) & (row.view(np.uint64) < h)  # negative indices wrap to huge
-        return np.where(inside, self.classes[row * inside, col * inside], OFFROAD)  # outside reads (0, 0)
+        origin, res, size, weights = self._index
+        idx = np.floor((xy - origin) / res).astype(np.intp)  # (col, row); (y - y1) / -res = (y1 - y) / res
+        inside = (idx.view(np.uintp) < size).all(axis=-1)  # negative indices wrap to huge
+        flat = (idx * inside[..., None]) @ weights  # outside points read pixel (0, 0) ...
+        return np.where(inside, self.classes.ravel().take(flat), OFFROAD)  # ... and get OFFROAD
 
     def class_of(self, x: float, y: float) -> int:
         """``class_at`` for one point [m], in plain floats (a few points cost less this way)."""
@@ -197,7 +205,7 @@ class Camera:
                       [d, e, (self.map.y1 - y) / MAP_RES - (d * u + e * v)]])
         classes = cv2.warpAffine(self.map.classes, m, (self.size, self.size), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
                                  borderMode=cv2.BORDER_CONSTANT, borderValue=OFFROAD)
-        img = np.take(colours, classes, axis=0)
+        img = cv2.applyColorMap(classes, weather.colour_lut)  # the palette lookup, RGB order kept
         if bars:
             width = max(1, round(0.8 * self.ppm))
             for bar, state in bars:  # a few bars: plain floats beat tiny arrays

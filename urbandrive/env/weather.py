@@ -46,6 +46,14 @@ class Weather:
             rgb = (rgb - 128.0) * self.contrast + 128.0 + self.brightness
         return np.clip(rgb, 0, 255).astype(np.uint8)
 
+    @functools.cached_property
+    def colour_lut(self) -> np.ndarray:
+        """(256, 1, 3) uint8: ``colours`` as a lookup table for ``cv2.applyColorMap`` (a class map
+        to an RGB frame in one call; rows past the palette are unused)."""
+        lut = np.zeros((256, 1, 3), np.uint8)
+        lut[:len(PALETTE_KEYS), 0] = self.colours
+        return lut
+
     @property
     def _per_pixel(self) -> bool:
         """Fog and night change each pixel by its place in the frame; then contrast and brightness
