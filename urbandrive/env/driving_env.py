@@ -245,20 +245,19 @@ class UrbanDriveEnv(gym.Env):
             elif oid != EGO and oid not in removed:
                 ids.append(oid)
                 vehicles.append(row)
-        raw = np.array(vehicles, dtype=np.float64).reshape(-1, 4)
+        n = len(vehicles)  # vehicles first, walkers after: one conversion for both
+        raw = np.array(vehicles + walkers, dtype=np.float64).reshape(-1, 4)
         h = np.radians(90.0 - raw[:, 2])
         c, s = np.cos(h), np.sin(h)
-        veh = np.empty((len(raw), 6))
-        veh[:, 0] = raw[:, 0] - NPC_LENGTH / 2 * c  # SUMO gives the front bumper
-        veh[:, 1] = raw[:, 1] - NPC_LENGTH / 2 * s
-        veh[:, 2], veh[:, 3], veh[:, 4], veh[:, 5] = h, raw[:, 3], NPC_LENGTH, NPC_WIDTH
+        veh = np.empty((n, 6))
+        veh[:, 0] = raw[:n, 0] - NPC_LENGTH / 2 * c[:n]  # SUMO gives the front bumper
+        veh[:, 1] = raw[:n, 1] - NPC_LENGTH / 2 * s[:n]
+        veh[:, 2], veh[:, 3], veh[:, 4], veh[:, 5] = h[:n], raw[:n, 3], NPC_LENGTH, NPC_WIDTH
         self._vehicles = veh
-        self._vehicle_corners = box_corners(veh[:, :2], h, veh[:, 4], veh[:, 5])
+        self._vehicle_corners = box_corners(veh[:, :2], h[:n], NPC_LENGTH, NPC_WIDTH)
         self._vehicle_ids = ids
-        raw = np.array(walkers, dtype=np.float64).reshape(-1, 4)
-        h = np.radians(90.0 - raw[:, 2])
-        peds = np.empty((len(raw), 4))
-        peds[:, :2], peds[:, 2], peds[:, 3] = raw[:, :2], raw[:, 3] * np.cos(h), raw[:, 3] * np.sin(h)
+        peds = np.empty((len(raw) - n, 4))
+        peds[:, :2], peds[:, 2], peds[:, 3] = raw[n:, :2], raw[n:, 3] * c[n:], raw[n:, 3] * s[n:]
         jay = self.traffic.jaywalkers
         if jay.count:
             peds = np.concatenate([peds, jay.near(self.car.position, self.config.sense_radius)])
