@@ -78,15 +78,15 @@ class RuleBasedExpert:
         d = target - view.ego_position
         c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
         fwd, left = d[0] * c + d[1] * s, -d[0] * s + d[1] * c
-        alpha = float(np.arctan2(left, fwd))
-        dist = max(float(np.hypot(fwd, left)), 1e-3)
+        alpha = math.atan2(left, fwd)
+        dist = max(math.hypot(fwd, left), 1e-3)
         # highway-env's bicycle moves its centre along heading + beta, beta = atan(tan(delta) / 2), on a
         # circle of curvature 2 sin(beta) / length. The circle leaving along heading + beta through the
         # target has curvature 2 sin(alpha - beta) / dist; equal curvatures give beta in closed form.
         length = view.ego_length
-        beta = np.arctan2(length * math.sin(alpha), dist + length * math.cos(alpha))
-        delta = np.arctan(2.0 * np.tan(beta))
-        return _clamp(float(-delta / view.max_steer), -1.0, 1.0), alpha
+        beta = math.atan2(length * math.sin(alpha), dist + length * math.cos(alpha))
+        delta = math.atan(2.0 * math.tan(beta))
+        return _clamp(-delta / view.max_steer, -1.0, 1.0), alpha
 
     # ---------------------------------------------------------------------------- longitudinal
     def _longitudinal(self, view: WorldView, heading_error: float) -> tuple[float, float]:
@@ -111,8 +111,8 @@ class RuleBasedExpert:
         if hi > lo:  # curves ahead: v^2 kappa <= lateral_accel
             d = np.maximum(route.s[lo:hi] - view.route_s - view.ego_length / 2, 0.0)
             lim2 = self._curve_limits(route)[lo:hi]  # squared speed limits [m^2/s^2]
-            fastest.append(float(np.min(np.sqrt(lim2 + 2.0 * decel * d))))
-            braking.append(float(np.max((v * v - lim2) / (2.0 * np.maximum(d, 0.1)))))
+            fastest.append(float(np.sqrt(lim2 + 2.0 * decel * d).min()))
+            braking.append(float(((v * v - lim2) / (2.0 * np.maximum(d, 0.1))).max()))
         for stop in stops:  # a stop is a limit of 0 m/s
             d = max(stop, 0.0)
             fastest.append(math.sqrt(2.0 * decel * d))
@@ -189,7 +189,7 @@ class RuleBasedExpert:
         dx = pts[:, 0:1] - path[None, :, 0]
         dy = pts[:, 1:2] - path[None, :, 1]
         d2 = dx * dx + dy * dy  # (P, K)
-        k = np.argmin(d2, axis=1)
+        k = d2.argmin(axis=1)
         lat = np.sqrt(d2[np.arange(len(k)), k])
         arc = arcs[k]
         # in the corridor, ahead of the front bumper, and there by the time the ego could be
@@ -198,7 +198,7 @@ class RuleBasedExpert:
         hit &= k < len(path) - 1  # the nearest point is the path's end: the agent is beyond the scan
         for group, gap in ((~is_ped, cfg.vehicle_gap), (is_ped, cfg.pedestrian_gap)):
             if hit[group].any():
-                out.append(float(np.min(arc[group][hit[group]])) - front - gap)
+                out.append(float(arc[group][hit[group]].min()) - front - gap)
         return out
 
     def _someone_at_the_car(self, view: WorldView, at: np.ndarray) -> bool:
@@ -212,7 +212,7 @@ class RuleBasedExpert:
         d = at - view.ego_position
         fwd, lat = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
         close = (np.abs(fwd) < view.ego_length / 2 + room) & (np.abs(lat) < view.ego_width / 2 + room)
-        return bool(np.any(close) and np.any(view.on_road(at[close])))
+        return bool(close.any() and view.on_road(at[close]).any())
 
     def _vehicle_points(self, view: WorldView, horizon: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray, float]:
         """Centre and corner points of every vehicle at each prediction time (constant velocity),

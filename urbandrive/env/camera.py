@@ -180,6 +180,8 @@ class Camera:
         self.dist = np.hypot(fwd, right).astype(np.float32)  # [m] per pixel, for fog and night
         self.ahead = (fwd / (self.dist + 1e-6)).astype(np.float32)  # cos of the bearing
         self._light_maps: dict[str, tuple[np.ndarray, np.ndarray] | None] = {}  # per weather name
+        half = max(1.0, 0.35 * self.ppm)  # [px] half side of a walker's square
+        self._walker_square = np.array([[-half, -half], [half, -half], [half, half], [-half, half]])
 
     def _world_to_px(self, xy: np.ndarray, pos: np.ndarray, heading: float) -> np.ndarray:
         c, s = math.cos(heading), math.sin(heading)
@@ -218,16 +220,16 @@ class Camera:
         n_box = 4 + 4 * len(corners["vehicles"])
         px = self._world_to_px(np.concatenate([corners["ego"], corners["vehicles"].reshape(-1, 2),
                                                pedestrians.reshape(-1, 2)]), pos, heading)
-        boxes = np.round(px[:n_box] * 8).astype(np.int32).reshape(-1, 4, 2)  # 3 bits of sub-pixel
+        # boxes as they are, each walker as a small square around its point; all to 1/8 px at once
+        polys = np.concatenate([px[:n_box].reshape(-1, 4, 2), px[n_box:, None, :] + self._walker_square])
+        polys = (polys * 8).round().astype(np.int32)  # 3 bits of sub-pixel
+        n_veh = n_box // 4 - 1
         shift = 3
-        if n_box > 4:
-            cv2.fillPoly(img, list(boxes[1:]), colours[_COLOUR["vehicle"]].tolist(), shift=shift)
+        if n_veh:
+            cv2.fillPoly(img, polys[1:1 + n_veh], colours[_COLOUR["vehicle"]].tolist(), shift=shift)
         if len(pedestrians):
-            half = max(1.0, 0.35 * self.ppm)
-            square = np.array([[-half, -half], [half, -half], [half, half], [-half, half]])
-            polys = np.round((px[n_box:, None, :] + square[None]) * 8).astype(np.int32)
-            cv2.fillPoly(img, list(polys), colours[_COLOUR["pedestrian"]].tolist(), shift=shift)
-        cv2.fillPoly(img, [boxes[0]], colours[_COLOUR["ego"]].tolist(), shift=shift)
+            cv2.fillPoly(img, polys[1 + n_veh:], colours[_COLOUR["pedestrian"]].tolist(), shift=shift)
+        cv2.fillPoly(img, polys[:1], colours[_COLOUR["ego"]].tolist(), shift=shift)
         if weather.name not in self._light_maps:
             self._light_maps[weather.name] = weather.light_maps(self.dist, self.ahead)
         return weather.apply(img, self._light_maps[weather.name], rng)

@@ -32,7 +32,7 @@ def pedestrians_hit(ego_pos: np.ndarray, heading: float, length: float, width: f
     """Which pedestrian discs (centres (M, 2) [m]) touch the ego's box -> (M,) bool."""
     if not len(pedestrians):
         return np.zeros(0, dtype=bool)
-    c, s = np.cos(heading), np.sin(heading)
+    c, s = math.cos(heading), math.sin(heading)
     d = pedestrians - ego_pos
     fwd = np.abs(d[:, 0] * c + d[:, 1] * s) - length / 2
     lat = np.abs(-d[:, 0] * s + d[:, 1] * c) - width / 2

@@ -102,7 +102,7 @@ class Route:
         t = np.minimum(np.maximum((px * dx + py * dy) / seg2, 0.0), 1.0)
         ex, ey = pos[0] - (ax + dx * t), pos[1] - (ay + dy * t)  # foot of the perpendicular -> pos
         dist2 = ex * ex + ey * ey
-        k = int(np.argmin(dist2))
+        k = int(dist2.argmin())
         cross = dx[k] * py[k] - dy[k] * px[k]
         lat = math.sqrt(dist2[k]) * (1.0 if cross >= 0 else -1.0)
         return float(self.s[lo + k] + t[k] * math.sqrt(seg2[k])), lat

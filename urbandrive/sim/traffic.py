@@ -161,7 +161,7 @@ class Traffic:
             lat = -rel[..., 0] * s[:, None] + rel[..., 1] * c[:, None]
             reach = vehicles[:, 4:5] / 2 + YIELD_GAP + vehicles[:, 3:4] * YIELD_TIME  # [m] ahead of centre
             hit = (fwd > 0) & (fwd < reach) & (np.abs(lat) < vehicles[:, 5:6] / 2 + 0.3)
-            for i in np.flatnonzero(hit.any(axis=1)):
+            for i in hit.any(axis=1).nonzero()[0]:
                 vid = ids[i]
                 if vid not in self._vehicles:
                     continue  # not one of ours (a test's obstacle) or just taken out
