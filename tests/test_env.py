@@ -107,6 +107,31 @@ def test_world_view_matches_the_simulation(make_env):
     assert np.any(env.world_view().vehicles != 0)
 
 
+def test_jaywalkers_in_the_world_view_walk_as_their_velocity_says(make_env):
+    from urbandrive.sim.sumo import STEP_LENGTH
+
+    env = make_env(density="regular", jaywalk_share=1.0, warmup_s=2.0)
+    env.reset(seed=1)
+    jay = env.traffic.jaywalkers
+    seen_walking = 0
+    for _ in range(120):  # the ego stands; the jaywalkers wait 1-8 s, then cross
+        rows = jay.near(env.car.position, 1e6)  # all of them: (x, y, vx, vy)
+        walking = jay.crossing.copy()
+        assert np.array_equal(rows[:, :2], jay.pos)
+        assert not rows[~walking, 2:].any()  # waiting on the sidewalk: standing
+        to_goal = jay.goal[walking] - jay.pos[walking]
+        towards = np.sum(rows[walking, 2:] * to_goal, axis=1) / np.linalg.norm(to_goal, axis=1)
+        assert np.allclose(towards, jay.speed[walking])  # straight at the goal, at walking speed
+        assert np.allclose(np.linalg.norm(rows[walking, 2:], axis=1), jay.speed[walking])
+        env.step([0.0, 0.0, 1.0])
+        on = walking & jay.crossing  # walked on (not arrived and respawned)
+        assert np.allclose(jay.pos[on], rows[on, :2] + rows[on, 2:] * STEP_LENGTH)
+        seen_walking += int(on.sum())
+        near, peds = jay.near(env.car.position, env.config.sense_radius), env.world_view().pedestrians
+        assert np.array_equal(peds[len(peds) - len(near):], near)  # the world view ends with them
+    assert seen_walking > 50
+
+
 @pytest.mark.parametrize("kwargs, match", [
     ({"town": "atlantis"}, "unknown town 'atlantis'"),
     ({"weather": "monsoon"}, "unknown weather 'monsoon'.*clear_noon"),
