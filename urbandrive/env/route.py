@@ -61,9 +61,23 @@ class Route:
         """Position of the goal [m] (computed once; treat as read-only)."""
         return self.point_at(self.goal_s)
 
+    @functools.cached_property
+    def xy(self) -> tuple[np.ndarray, np.ndarray]:
+        """The centre-line's x and y [m] as contiguous arrays (``np.interp`` would copy the columns
+        of ``points`` on every call)."""
+        return np.ascontiguousarray(self.points[:, 0]), np.ascontiguousarray(self.points[:, 1])
+
+    @functools.cached_property
+    def _segments(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per centre-line segment its x and y extent [m] and squared length [m^2] (+ 1e-12)."""
+        x, y = self.xy
+        dx, dy = x[1:] - x[:-1], y[1:] - y[:-1]
+        return dx, dy, dx * dx + dy * dy + 1e-12
+
     def point_at(self, s: float) -> np.ndarray:
         """Position on the centre-line at arc length ``s`` [m] (clamped to the route)."""
-        return np.array([np.interp(s, self.s, self.points[:, 0]), np.interp(s, self.s, self.points[:, 1])])
+        x, y = self.xy
+        return np.array([np.interp(s, self.s, x), np.interp(s, self.s, y)])
 
     def heading_at(self, s: float) -> float:
         """Direction of the centre-line at ``s`` [rad, counter-clockwise from +x]."""
@@ -95,10 +109,10 @@ class Route:
         return s, lat
 
     def _project(self, pos: np.ndarray, lo: int, hi: int) -> tuple[float, float]:
-        ax, ay = self.points[lo:hi - 1, 0], self.points[lo:hi - 1, 1]
-        dx, dy = self.points[lo + 1:hi, 0] - ax, self.points[lo + 1:hi, 1] - ay
+        x, y = self.xy
+        ax, ay = x[lo:hi - 1], y[lo:hi - 1]
+        dx, dy, seg2 = (a[lo:hi - 1] for a in self._segments)
         px, py = pos[0] - ax, pos[1] - ay
-        seg2 = dx * dx + dy * dy + 1e-12
         t = np.minimum(np.maximum((px * dx + py * dy) / seg2, 0.0), 1.0)
         ex, ey = pos[0] - (ax + dx * t), pos[1] - (ay + dy * t)  # foot of the perpendicular -> pos
         dist2 = ex * ex + ey * ey

@@ -23,9 +23,8 @@ MAX_ACCEL = 3.0  # [m/s^2]
 MAX_BRAKE = 8.0  # [m/s^2] on dry asphalt
 ROLLING = 0.3  # [m/s^2]
 TOP_SPEED = 20.0  # [m/s]
-# signs of the half length / half width for the corners, in box_corners' order
-_FWD = np.array([1.0, 1.0, -1.0, -1.0])
-_LEFT = np.array([1.0, -1.0, -1.0, 1.0])
+# signs of the half length (column 0) and half width (column 1) for the corners, in box_corners' order
+_SIGNS = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, -1.0], [-1.0, 1.0]])
 
 
 class _Bicycle(Vehicle):
@@ -79,17 +78,20 @@ class EgoCar:
 
 def box_corners(centre: np.ndarray, heading, length, width) -> np.ndarray:
     """Corners of rectangles: front-left, front-right, rear-right, rear-left [m]. One box: (4, 2);
-    ``centre`` (N, 2) with (N,) heading / length / width: (N, 4, 2)."""
+    ``centre`` (N, 2) with (N,) heading and (N,) or scalar length / width: (N, 4, 2).
+
+    Each corner is the centre plus (+-half-length vector +- half-width vector), the sum taken first,
+    so one box and a batch give the same bits."""
     if np.ndim(heading) == 0:  # one box: plain floats, several times faster than tiny arrays
         c, s = math.cos(heading), math.sin(heading)
         fx, fy, lx, ly = c * (length / 2), s * (length / 2), -s * (width / 2), c * (width / 2)
         x, y = float(centre[0]), float(centre[1])
-        return np.array([[x + fx + lx, y + fy + ly], [x + fx - lx, y + fy - ly],
-                         [x - fx - lx, y - fy - ly], [x - fx + lx, y - fy + ly]])
+        return np.array([[x + (fx + lx), y + (fy + ly)], [x + (fx - lx), y + (fy - ly)],
+                         [x + (-fx - lx), y + (-fy - ly)], [x + (-fx + lx), y + (-fy + ly)]])
     c, s = np.cos(heading), np.sin(heading)
-    half_l, half_w = np.asarray(length) / 2, np.asarray(width) / 2
-    fx, fy, lx, ly = (c * half_l)[..., None], (s * half_l)[..., None], (-s * half_w)[..., None], (c * half_w)[..., None]
-    out = np.empty((*np.shape(centre)[:-1], 4, 2))
-    out[..., 0] = centre[..., 0:1] + fx * _FWD + lx * _LEFT
-    out[..., 1] = centre[..., 1:2] + fy * _FWD + ly * _LEFT
-    return out
+    half_l = length / 2 if np.ndim(length) == 0 else np.asarray(length) / 2
+    half_w = width / 2 if np.ndim(width) == 0 else np.asarray(width) / 2
+    axes = np.empty((*np.shape(heading), 2, 2))  # per box: the half-length and the half-width (left) vectors
+    axes[..., 0, 0], axes[..., 0, 1] = c * half_l, s * half_l
+    axes[..., 1, 0], axes[..., 1, 1] = -s * half_w, c * half_w
+    return centre[..., None, :] + _SIGNS @ axes

@@ -59,6 +59,7 @@ class WorldView:
         """(k, 2) centre-line points from the ego's progress to ``distance`` [m] ahead."""
         s = np.arange(self.route_s, min(self.route_s + distance, self.route.s[-1]), step)
         out = np.empty((len(s), 2))
-        out[:, 0] = np.interp(s, self.route.s, self.route.points[:, 0])
-        out[:, 1] = np.interp(s, self.route.s, self.route.points[:, 1])
+        x, y = self.route.xy
+        out[:, 0] = np.interp(s, self.route.s, x)
+        out[:, 1] = np.interp(s, self.route.s, y)
         return out
