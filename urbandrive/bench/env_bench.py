@@ -1,13 +1,15 @@
 """`urbandrive bench env`: our env against bare SUMO (the floor) and highway-env (the peer).
 
-The three take turns in one process, episode by episode: the expert drives one env episode, then bare
-SUMO runs as many steps on a freshly started and warmed-up simulation of the same traffic, then
-highway-env steps a tenth as often. A slow or fast spell of a shared machine so falls on all three
-alike, and the env and the floor step simulations of the same age.
+libsumo runs one simulation per process, so bare SUMO runs in a second process, and the two take
+turns in slices of ``SLICE`` steps: the expert drives ``SLICE`` env steps, then the floor process
+steps its own simulation of the same traffic (started and warmed up with the same seed as the env's
+episode) as often, and so on. A slow or fast spell of a shared machine (they last seconds) so falls
+on both figures alike. highway-env steps a tenth as often after each episode.
 """
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import time
 
@@ -20,46 +22,61 @@ from urbandrive.sim import sumo
 from urbandrive.sim.town import load_town
 from urbandrive.sim.traffic import Traffic, density_for
 
+SLICE = 100  # env steps between turns (~0.3 s here: far shorter than the machine's spells)
+
 
 class _SimOwner:
-    """Holds the process's simulation while bare SUMO is measured."""
+    """Holds the floor process's simulation."""
 
 
-def env_episode(env: UrbanDriveEnv, max_steps: int, seed: int) -> tuple[float, int]:
-    """(seconds, steps) of env.step + expert label + image over one episode from ``reset(seed)``
-    (the reset is not timed), stopped after ``max_steps`` steps."""
+def _floor(conn, town: str, density: str) -> None:
+    """The floor process: on ("start", seed) a fresh warmed-up simulation of the env's traffic
+    (respawns and the env's share of jaywalkers included; no ego, no image); on ("steps", n) the
+    seconds n steps of it take; on ("stop",) the end."""
+    owner, t = _SimOwner(), load_town(town)
+    while True:
+        msg = conn.recv()
+        if msg[0] == "stop":
+            sumo.close(owner)
+            return
+        if msg[0] == "start":
+            sumo.start(owner, t.net_file, msg[1])
+            traffic = Traffic(t, density_for(t, density), np.random.default_rng(msg[1]),
+                              jaywalk_share=EnvConfig().jaywalk_share)
+            traffic.populate()
+            for _ in range(round(EnvConfig().warmup_s / sumo.STEP_LENGTH)):
+                libsumo.simulationStep()
+                traffic.after_step()
+            conn.send(None)
+        else:
+            t0 = time.perf_counter()
+            for _ in range(msg[1]):
+                libsumo.simulationStep()
+                traffic.after_step()
+            conn.send(time.perf_counter() - t0)
+
+
+def episode_in_turns(env: UrbanDriveEnv, floor, max_steps: int, seed: int) -> tuple[float, float, int]:
+    """(env seconds, floor seconds, steps) of one episode from ``reset(seed)`` (not timed), stopped
+    after ``max_steps``: env.step + expert label + image, and bare SUMO as many steps, in turns."""
     driver = ExpertDriver()
     obs, _ = env.reset(seed=seed)
-    busy, steps, over = 0.0, 0, False
+    floor.send(("start", seed))
+    floor.recv()
+    busy_env = busy_floor = 0.0
+    steps, over = 0, False
     while not over and steps < max_steps:
-        t0 = time.perf_counter()
-        action = driver.act(obs, env.world_view()).action
-        obs, _, term, trunc, _ = env.step(action)
-        busy += time.perf_counter() - t0
-        steps += 1
-        over = term or trunc
-    return busy, steps
-
-
-def sumo_seconds(town: str, density: str, steps: int, seed: int) -> float:
-    """Seconds of bare SUMO stepping the env's traffic (respawns and the env's share of jaywalkers
-    included; no ego, no image) for ``steps`` steps, after the env's warm-up."""
-    owner = _SimOwner()
-    t = load_town(town)
-    sumo.start(owner, t.net_file, seed)
-    traffic = Traffic(t, density_for(t, density), np.random.default_rng(seed),
-                      jaywalk_share=EnvConfig().jaywalk_share)
-    traffic.populate()
-    for _ in range(round(EnvConfig().warmup_s / sumo.STEP_LENGTH)):
-        libsumo.simulationStep()
-        traffic.after_step()
-    t0 = time.perf_counter()
-    for _ in range(steps):
-        libsumo.simulationStep()
-        traffic.after_step()
-    busy = time.perf_counter() - t0
-    sumo.close(owner)
-    return busy
+        n, t0 = 0, time.perf_counter()
+        while not over and n < SLICE and steps + n < max_steps:
+            action = driver.act(obs, env.world_view()).action
+            obs, _, term, trunc, _ = env.step(action)
+            n += 1
+            over = term or trunc
+        busy_env += time.perf_counter() - t0
+        floor.send(("steps", n))
+        busy_floor += floor.recv()
+        steps += n
+    return busy_env, busy_floor, steps
 
 
 class HighwayEnv:
@@ -93,17 +110,20 @@ class HighwayEnv:
 
 def bench_env(town: str, density: str, steps: int, image_size: int = 64) -> dict:
     """The three figures and their ratios over ``steps`` env steps (whole episodes, the last one cut
-    short), each episode followed by as many bare-SUMO steps and a tenth as many highway-env steps
-    (which is much slower)."""
+    short), the floor taking turns with the env (see the module docstring), each episode followed
+    by a tenth as many highway-env steps (which is much slower)."""
     env = UrbanDriveEnv(EnvConfig(town=town, density=density, image_size=image_size))
     peer = HighwayEnv(image_size)
+    ctx = multiprocessing.get_context("spawn")  # a bare process: SUMO and the traffic, nothing else
+    conn, child = ctx.Pipe()
+    floor = ctx.Process(target=_floor, args=(child, town, density), daemon=True)
+    floor.start()
     busy = {"env": 0.0, "sumo": 0.0, "highway_env": 0.0}
     done = peer_steps = 0
     per_episode = []  # env / bare SUMO of each episode: the spread the machine and the episodes give
     try:
         while done < steps:
-            e, n = env_episode(env, steps - done, seed=len(per_episode))
-            s = sumo_seconds(town, density, n, seed=len(per_episode))
+            e, s, n = episode_in_turns(env, conn, steps - done, seed=len(per_episode))
             busy["env"] += e
             busy["sumo"] += s
             peer_n = max(1, n // 10)
@@ -111,13 +131,17 @@ def bench_env(town: str, density: str, steps: int, image_size: int = 64) -> dict
             done += n
             peer_steps += peer_n
             per_episode.append(s / e)
+        conn.send(("stop",))
+        floor.join(timeout=30)
     finally:
+        if floor.is_alive():
+            floor.kill()
         env.close()
         peer.close()
-    ours, floor, peer_rate = done / busy["env"], done / busy["sumo"], peer_steps / busy["highway_env"]
+    ours, floor_rate, peer_rate = done / busy["env"], done / busy["sumo"], peer_steps / busy["highway_env"]
     return {"town": town, "density": density, "steps": done, "image_size": image_size,
-            "episodes": len(per_episode),
-            "env_steps_per_s": round(ours, 1), "sumo_steps_per_s": round(floor, 1),
+            "episodes": len(per_episode), "slice": SLICE,
+            "env_steps_per_s": round(ours, 1), "sumo_steps_per_s": round(floor_rate, 1),
             "highway_env_steps_per_s": round(peer_rate, 1),
-            "env_vs_highway_env": round(ours / peer_rate, 2), "env_vs_sumo": round(ours / floor, 3),
+            "env_vs_highway_env": round(ours / peer_rate, 2), "env_vs_sumo": round(ours / floor_rate, 3),
             "env_vs_sumo_per_episode": [round(x, 3) for x in per_episode]}
