@@ -22,7 +22,8 @@ from urbandrive.sim import sumo
 from urbandrive.sim.town import load_town
 from urbandrive.sim.traffic import Traffic, density_for
 
-SLICE = 100  # env steps between turns (~0.3 s here: far shorter than the machine's spells)
+SLICE = 200  # env steps between turns (~0.6 s here: shorter than the machine's spells; each turn starts
+# with caches the other process emptied, a cost that is smaller the longer the slice)
 
 
 class _SimOwner:
