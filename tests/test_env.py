@@ -132,6 +132,40 @@ def test_jaywalkers_in_the_world_view_walk_as_their_velocity_says(make_env):
     assert seen_walking > 50
 
 
+def test_npcs_about_to_drive_into_the_ego_brake_and_one_held_too_long_is_replaced(make_env):
+    import libsumo
+
+    from urbandrive.env.vehicle import box_corners
+    from urbandrive.sim.traffic import HOLD_LIMIT, YIELD_GAP, Traffic
+
+    env = make_env(density="regular", warmup_s=10.0)
+    env.reset(seed=2)
+    traffic: Traffic = env.traffic
+    vid = next(v for v in sorted(traffic._vehicles)
+               if v in libsumo.vehicle.getIDList() and libsumo.vehicle.getSpeed(v) > 2.0)  # a moving NPC
+    heading, speed = np.radians(90.0 - libsumo.vehicle.getAngle(vid)), libsumo.vehicle.getSpeed(vid)
+    along, left = np.array([np.cos(heading), np.sin(heading)]), np.array([-np.sin(heading), np.cos(heading)])
+    length, width = 4.5, 1.8
+    x, y = np.array(libsumo.vehicle.getPosition(vid)) - length / 2 * along  # SUMO gives the front bumper
+    row = np.array([[x, y, heading, speed, length, width]])  # urbandrive.env.world.VEHICLE_COLUMNS
+
+    def ego_at(ahead: float, aside: float = 0.0) -> np.ndarray:  # the ego's box, parallel to the NPC
+        return box_corners(np.array([x, y]) + ahead * along + aside * left, heading, 4.5, 1.8)
+
+    in_front = length / 2 + YIELD_GAP  # [m] the ego's rear corners are within the NPC's reach
+    for where, brakes in (((in_front,), True), ((-in_front,), False), ((in_front, 6.0), False),
+                          ((length / 2 + YIELD_GAP + speed * 1.5 + 4.0,), False)):
+        traffic.yield_to_ego([vid], row, ego_at(*where))
+        assert (vid in traffic._braking) == brakes, where
+    traffic.yield_to_ego([vid], row, ego_at(in_front))
+    libsumo.simulationStep()
+    assert libsumo.vehicle.getSpeed(vid) < speed  # SUMO drives it at the lower speed it was given
+    for _ in range(round(HOLD_LIMIT / 0.1) + 1):  # held for the ego that long: a deadlock
+        traffic.yield_to_ego([vid], row, ego_at(in_front))
+    assert vid not in traffic._vehicles and vid in traffic.removed
+    assert traffic.vehicle_count() == env.density.vehicles  # respawned elsewhere
+
+
 @pytest.mark.parametrize("kwargs, match", [
     ({"town": "atlantis"}, "unknown town 'atlantis'"),
     ({"weather": "monsoon"}, "unknown weather 'monsoon'.*clear_noon"),

@@ -213,10 +213,13 @@ class UrbanDriveEnv(gym.Env):
         return self._observe(), float(self.s - prev_s), terminated, truncated, self._info()
 
     def _check_action(self, action) -> tuple[float, float, float]:
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
-        if a.shape != (3,):
-            raise UrbanDriveError(f"action must be [steer, throttle, brake], got shape {np.shape(action)}")
-        values = a.tolist()  # three plain floats: cheaper to test than a tiny array
+        if type(action) is np.ndarray and action.shape == (3,) and action.dtype.kind == "f":  # a driver's usual
+            values = action.tolist()  # three plain floats: cheaper to test than a tiny array
+        else:
+            a = np.asarray(action, dtype=np.float64).reshape(-1)
+            if a.shape != (3,):
+                raise UrbanDriveError(f"action must be [steer, throttle, brake], got shape {np.shape(action)}")
+            values = a.tolist()
         if not all(map(math.isfinite, values)):
             raise UrbanDriveError(f"action {values} contains NaN or inf; the driver produced invalid "
                                   "controls")

@@ -5,6 +5,7 @@ All randomness comes from the injected ``np.random.Generator``; SUMO's own rando
 
 from __future__ import annotations
 
+import math
 import tomllib
 from dataclasses import dataclass
 
@@ -154,23 +155,23 @@ class Traffic:
         An NPC held longer than HOLD_LIMIT is in a deadlock with the ego (each waits for the other
         inside a junction): it is taken out and respawned, as SUMO teleports its own stuck cars."""
         braking = set()
-        if len(vehicles):
-            c, s = np.cos(vehicles[:, 2]), np.sin(vehicles[:, 2])
-            rel = ego[None, :, :] - vehicles[:, None, :2]  # (N, 4, 2)
-            fwd = rel[..., 0] * c[:, None] + rel[..., 1] * s[:, None]
-            lat = -rel[..., 0] * s[:, None] + rel[..., 1] * c[:, None]
-            reach = vehicles[:, 4:5] / 2 + YIELD_GAP + vehicles[:, 3:4] * YIELD_TIME  # [m] ahead of centre
-            hit = (fwd > 0) & (fwd < reach) & (np.abs(lat) < vehicles[:, 5:6] / 2 + 0.3)
-            for i in hit.any(axis=1).nonzero()[0]:
-                vid = ids[i]
-                if vid not in self._vehicles:
-                    continue  # not one of ours (a test's obstacle) or just taken out
-                self._held[vid] = self._held.get(vid, 0.0) + STEP
-                if self._held[vid] > HOLD_LIMIT:
-                    self._replace(vid)
-                    continue
-                braking.add(vid)
-                libsumo.vehicle.setSpeed(vid, max(0.0, vehicles[i, 3] - YIELD_DECEL * STEP))
+        corners = ego.tolist()
+        # a few vehicles and four corners: plain floats cost less than numpy's calls on tiny arrays
+        for vid, (x, y, heading, speed, length, width) in zip(ids, vehicles.tolist(), strict=True):
+            c, s = math.cos(heading), math.sin(heading)
+            reach = length / 2 + YIELD_GAP + speed * YIELD_TIME  # [m] ahead of its centre
+            half = width / 2 + 0.3
+            if not any(0 < (ex - x) * c + (ey - y) * s < reach and abs(-(ex - x) * s + (ey - y) * c) < half
+                       for ex, ey in corners):
+                continue
+            if vid not in self._vehicles:
+                continue  # not one of ours (a test's obstacle) or just taken out
+            self._held[vid] = self._held.get(vid, 0.0) + STEP
+            if self._held[vid] > HOLD_LIMIT:
+                self._replace(vid)
+                continue
+            braking.add(vid)
+            libsumo.vehicle.setSpeed(vid, max(0.0, speed - YIELD_DECEL * STEP))
         for vid in self._braking - braking:
             self._held.pop(vid, None)
             if vid in self._vehicles:
