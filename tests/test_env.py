@@ -132,11 +132,12 @@ def test_jaywalkers_in_the_world_view_walk_as_their_velocity_says(make_env):
     assert seen_walking > 50
 
 
-def test_npcs_about_to_drive_into_the_ego_brake_and_one_held_too_long_is_replaced(make_env):
+def test_npcs_whose_way_the_ego_blocks_brake_and_one_held_too_long_is_replaced(make_env):
     import libsumo
 
+    from urbandrive.env.infractions import boxes_overlap
     from urbandrive.env.vehicle import box_corners
-    from urbandrive.sim.traffic import HOLD_LIMIT, YIELD_GAP, Traffic
+    from urbandrive.sim.traffic import HOLD_LIMIT, YIELD_GAP, YIELD_TIME, Traffic
 
     env = make_env(density="regular", warmup_s=10.0)
     env.reset(seed=2)
@@ -157,6 +158,20 @@ def test_npcs_about_to_drive_into_the_ego_brake_and_one_held_too_long_is_replace
                           ((length / 2 + YIELD_GAP + speed * 1.5 + 4.0,), False)):
         traffic.yield_to_ego([vid], row, ego_at(*where))
         assert (vid in traffic._braking) == brakes, where
+    # crossing its way (no corner of the ego inside the NPC's band, the box across it): it brakes too
+    across = box_corners(np.array([x, y]) + in_front * along, heading + np.pi / 2, 4.5, 1.8)
+    traffic.yield_to_ego([vid], row, across)
+    assert vid in traffic._braking
+    # any ego box: it brakes exactly when the box overlaps the band ahead of it (reach long, width + 0.6 wide)
+    reach = length / 2 + YIELD_GAP + speed * YIELD_TIME
+    band = box_corners(np.array([x, y]) + reach / 2 * along, heading, reach, width + 0.6)
+    rng = np.random.default_rng(0)
+    for _ in range(300):
+        centre = np.array([x, y]) + rng.uniform(-12, 12, 2) + reach / 2 * along
+        ego = box_corners(centre, rng.uniform(-np.pi, np.pi), 4.5, 1.8)
+        traffic._held.clear()
+        traffic.yield_to_ego([vid], row, ego)
+        assert (vid in traffic._braking) == bool(boxes_overlap(ego, band[None])[0])
     traffic.yield_to_ego([vid], row, ego_at(in_front))
     libsumo.simulationStep()
     assert libsumo.vehicle.getSpeed(vid) < speed  # SUMO drives it at the lower speed it was given

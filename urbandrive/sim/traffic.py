@@ -151,18 +151,32 @@ class Traffic:
     def yield_to_ego(self, ids: list[str], vehicles: np.ndarray, ego: np.ndarray) -> None:
         """Make NPCs about to drive into the ego's box brake (SUMO does not see a moved vehicle as a
         foe inside junctions). ``vehicles`` (N, 6) rows of urbandrive.env.world.VEHICLE_COLUMNS for
-        ``ids``; ``ego`` its (4, 2) corners [m]. Braking NPCs are released once their way is clear.
-        An NPC held longer than HOLD_LIMIT is in a deadlock with the ego (each waits for the other
-        inside a junction): it is taken out and respawned, as SUMO teleports its own stuck cars."""
+        ``ids``; ``ego`` its (4, 2) corners [m]. An NPC's way is the band from its centre to ``reach``
+        ahead, its width + 0.6 m wide; it brakes when the ego's box overlaps that band. Braking NPCs
+        are released once their way is clear. An NPC held longer than HOLD_LIMIT is in a deadlock
+        with the ego (each waits for the other inside a junction): it is taken out and respawned, as
+        SUMO teleports its own stuck cars."""
         braking = set()
         corners = ego.tolist()
+        # the ego's own axes, and its extent along them, for the separating-axis test below
+        (x0, y0), (x1, y1), _, (x3, y3) = corners
+        axes = ((x1 - x0, y1 - y0), (x3 - x0, y3 - y0))
+        extents = [(min(p), max(p)) for p in ([ax * ex + ay * ey for ex, ey in corners] for ax, ay in axes)]
         # a few vehicles and four corners: plain floats cost less than numpy's calls on tiny arrays
         for vid, (x, y, heading, speed, length, width) in zip(ids, vehicles.tolist(), strict=True):
             c, s = math.cos(heading), math.sin(heading)
             reach = length / 2 + YIELD_GAP + speed * YIELD_TIME  # [m] ahead of its centre
             half = width / 2 + 0.3
-            if not any(0 < (ex - x) * c + (ey - y) * s < reach and abs(-(ex - x) * s + (ey - y) * c) < half
-                       for ex, ey in corners):
+            # separating axes: the NPC's two (the ego's corners in its frame), then the ego's two
+            fwd = [(ex - x) * c + (ey - y) * s for ex, ey in corners]
+            if max(fwd) <= 0 or min(fwd) >= reach:
+                continue
+            lat = [-(ex - x) * s + (ey - y) * c for ex, ey in corners]
+            if max(lat) <= -half or min(lat) >= half:
+                continue
+            band = [(x + a * c - b * s, y + a * s + b * c) for a in (0.0, reach) for b in (-half, half)]
+            if any(max(p) <= lo or min(p) >= hi for p, (lo, hi) in
+                   (([ax * bx + ay * by for bx, by in band], ext) for (ax, ay), ext in zip(axes, extents, strict=True))):
                 continue
             if vid not in self._vehicles:
                 continue  # not one of ours (a test's obstacle) or just taken out
