@@ -87,8 +87,9 @@ class Jaywalkers:
         delta = self.goal - self.pos
         dist = np.hypot(delta[:, 0], delta[:, 1])
         walk = self.crossing & (dist > self.speed * STEP)
-        self.pos[walk] += delta[walk] / dist[walk, None] * (self.speed[walk, None] * STEP)
-        self.vel[walk] = delta[walk] / dist[walk, None] * self.speed[walk, None]
+        towards = delta[walk] / dist[walk, None]  # unit vectors to the goals
+        self.pos[walk] += towards * (self.speed[walk, None] * STEP)
+        self.vel[walk] = towards * self.speed[walk, None]
         for i in np.flatnonzero(self.crossing & ~walk):  # arrived on the far sidewalk
             self._respawn(i)
         self.timer[~self.crossing] -= STEP

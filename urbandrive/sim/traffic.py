@@ -29,6 +29,17 @@ YIELD_DECEL = 6.0  # [m/s^2] how hard it brakes for the ego
 HOLD_LIMIT = 15.0  # [s] held this long for the ego, an NPC is respawned elsewhere
 
 
+def _extent(points: list, axis: tuple[float, float]) -> tuple[float, float]:
+    """(min, max) of ``points`` [(x, y), ...] projected on ``axis``."""
+    proj = [axis[0] * px + axis[1] * py for px, py in points]
+    return min(proj), max(proj)
+
+
+def _apart(a: tuple[float, float], b: tuple[float, float]) -> bool:
+    """Whether the intervals ``a`` and ``b`` are disjoint (touching counts as apart)."""
+    return a[1] <= b[0] or a[0] >= b[1]
+
+
 @dataclass(frozen=True)
 class Density:
     """How many NPCs a town holds at every moment of an episode."""
@@ -158,25 +169,25 @@ class Traffic:
         SUMO teleports its own stuck cars."""
         braking = set()
         corners = ego.tolist()
-        # the ego's own axes, and its extent along them, for the separating-axis test below
+        # separating-axis test of the ego's box against each NPC's band, in plain floats (a few
+        # vehicles and four corners: cheaper than numpy's calls on tiny arrays; the sim layer cannot
+        # use the env's boxes_overlap). The ego's own two axes and its extent along them first:
         (x0, y0), (x1, y1), _, (x3, y3) = corners
         axes = ((x1 - x0, y1 - y0), (x3 - x0, y3 - y0))
-        extents = [(min(p), max(p)) for p in ([ax * ex + ay * ey for ex, ey in corners] for ax, ay in axes)]
-        # a few vehicles and four corners: plain floats cost less than numpy's calls on tiny arrays
+        extents = [_extent(corners, axis) for axis in axes]
         for vid, (x, y, heading, speed, length, width) in zip(ids, vehicles.tolist(), strict=True):
             c, s = math.cos(heading), math.sin(heading)
             reach = length / 2 + YIELD_GAP + speed * YIELD_TIME  # [m] ahead of its centre
             half = width / 2 + 0.3
-            # separating axes: the NPC's two (the ego's corners in its frame), then the ego's two
+            # the NPC's two axes: the ego's corners in its frame against the band [0, reach] x [-half, half]
             fwd = [(ex - x) * c + (ey - y) * s for ex, ey in corners]
-            if max(fwd) <= 0 or min(fwd) >= reach:
+            if _apart((min(fwd), max(fwd)), (0.0, reach)):
                 continue
             lat = [-(ex - x) * s + (ey - y) * c for ex, ey in corners]
-            if max(lat) <= -half or min(lat) >= half:
+            if _apart((min(lat), max(lat)), (-half, half)):
                 continue
             band = [(x + a * c - b * s, y + a * s + b * c) for a in (0.0, reach) for b in (-half, half)]
-            if any(max(p) <= lo or min(p) >= hi for p, (lo, hi) in
-                   (([ax * bx + ay * by for bx, by in band], ext) for (ax, ay), ext in zip(axes, extents, strict=True))):
+            if any(_apart(_extent(band, axis), extent) for axis, extent in zip(axes, extents, strict=True)):
                 continue
             if vid not in self._vehicles:
                 continue  # not one of ours (a test's obstacle) or just taken out
