@@ -3,6 +3,13 @@
 Both figures use the same model, batch size and device in this call: ``model_samples_per_s`` is
 forward + backward + Adam step on batches already in memory (the limit), ``train_samples_per_s`` the
 real loop (frame table -> FrameDataset -> DataLoader -> model -> optimiser) over a store collected here.
+
+``backbones`` times the candidate backbones (``CANDIDATES`` or ``candidates``) the same way as
+``model_samples_per_s``, side by side: each whole CILRS model (its heads too) gets ``steps`` steps
+(rounded up to whole rounds of ``ROUND``) on one fixed batch of the store, the candidates taking turns
+round by round, so the machine's noise falls on all alike.
+Per candidate: samples/s over all its rounds (and its slowest / fastest round), parameters (all, and the
+backbone's) and forward multiply-adds per frame (convolutions and linear layers, FlopCounterMode / 2).
 """
 
 from __future__ import annotations
@@ -16,9 +23,28 @@ from torch.utils.data import DataLoader, RandomSampler
 
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import FrameDataset, frame_table
+from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.model import CILRS, PolicyConfig
 from urbandrive.policy.train import TrainConfig, loss_fn, pick_device
 from urbandrive.rollouts.drivers import ExpertFactory
+
+CANDIDATES = ("resnet18", "resnet:16:1,1,1,1", "resnet:32:1,1,1,1", "resnet:32:2,2,2,2")
+ROUND = 5  # steps of one candidate before the next takes its turn
+
+
+def parse_candidate(spec: str) -> dict:
+    """PolicyConfig's backbone (and width / blocks) of a candidate: resnet18, resnet34 or
+    resnet:WIDTH:B1,B2,B3,B4 (e.g. resnet:16:1,1,1,1)."""
+    name, *size = spec.split(":")
+    if name != "resnet" and not size:
+        return {"backbone": name}
+    try:
+        if name != "resnet" or len(size) != 2:
+            raise ValueError
+        return {"backbone": "resnet", "width": int(size[0]), "blocks": tuple(int(b) for b in size[1].split(","))}
+    except ValueError:
+        raise UrbanDriveError(f"candidate {spec!r}: give resnet18, resnet34 or resnet:WIDTH:B1,B2,B3,B4 "
+                              "(e.g. resnet:16:1,1,1,1)") from None
 
 
 def _step(model, optimiser, batch, cfg, device) -> None:
@@ -29,16 +55,72 @@ def _step(model, optimiser, batch, cfg, device) -> None:
     optimiser.step()
 
 
+def _sync(device) -> None:
+    if device.type == "cuda":
+        torch.cuda.synchronize(device)
+
+
+def forward_macs(model: CILRS) -> int:
+    """Multiply-adds of one frame's forward pass (convolutions and linear layers)."""
+    from torch.utils.flop_counter import FlopCounterMode
+
+    size, dev, was = model.config.image_size, next(model.parameters()).device, model.training
+    model.eval()
+    with torch.no_grad(), FlopCounterMode(display=False) as counter:
+        model(torch.zeros(1, size, size, 3, dtype=torch.uint8, device=dev), torch.zeros(1, device=dev),
+              torch.zeros(1, dtype=torch.long, device=dev))
+    model.train(was)
+    return int(counter.get_total_flops()) // 2
+
+
+def side_by_side(configs: dict, batch: dict, cfg: TrainConfig, device, steps: int) -> dict:
+    """Training samples/s of each PolicyConfig in ``configs`` ({name: config}) on ``batch``, interleaved."""
+    runs = {}
+    for name, config in configs.items():
+        torch.manual_seed(0)
+        model = CILRS(config).to(device).train()
+        runs[name] = {"model": model, "optimiser": torch.optim.Adam(model.parameters(), lr=cfg.lr), "rates": [],
+                      "time": 0.0, "figures": {"params": sum(p.numel() for p in model.parameters()),
+                                               "backbone_params": sum(p.numel() for p in model.backbone.parameters()),
+                                               "forward_macs_per_frame": forward_macs(model)}}
+    for r in runs.values():  # warm-up
+        for _ in range(2):
+            _step(r["model"], r["optimiser"], batch, cfg, device)
+    rounds = max(1, -(-steps // ROUND))
+    n = len(batch["image"])
+    for _ in range(rounds):
+        for r in runs.values():
+            _sync(device)
+            t0 = time.perf_counter()
+            for _ in range(ROUND):
+                _step(r["model"], r["optimiser"], batch, cfg, device)
+            _sync(device)
+            dt = time.perf_counter() - t0
+            r["time"] += dt
+            r["rates"].append(ROUND * n / dt)
+    return {name: {**r["figures"], "steps": rounds * ROUND, "samples_per_s": round(rounds * ROUND * n / r["time"], 1),
+                   "slowest_round": round(min(r["rates"]), 1), "fastest_round": round(max(r["rates"]), 1)}
+            for name, r in runs.items()}
+
+
 def bench_train(steps: int = 30, frames: int = 3000, backbone: str = "resnet18", image_size: int = 64,
-                batch_size: int = 120, device: str = "auto", loader_workers: int = 0) -> dict:
+                batch_size: int = 120, device: str = "auto", loader_workers: int = 0, size: dict | None = None,
+                candidates: tuple = CANDIDATES) -> dict:
+    """``size``: PolicyConfig's width / blocks of ``backbone`` "resnet"; ``candidates``: the backbones of
+    the "backbones" block (specs of ``parse_candidate``; none: an empty block), with ``backbone`` among them."""
     dev = pick_device(device)
     cfg = TrainConfig(batch_size=batch_size)
+    policy = PolicyConfig(backbone=backbone, image_size=image_size, **(size or {}))
+    others = {spec: PolicyConfig(image_size=image_size, **parse_candidate(spec)) for spec in candidates}
+    if others and policy not in others.values():  # the loop's backbone is timed beside the candidates
+        name = backbone if backbone != "resnet" else f"resnet:{policy.width}:{','.join(map(str, policy.blocks))}"
+        others = {name: policy, **others}
     with tempfile.TemporaryDirectory(prefix="urbandrive-bench-") as tmp:
         store = Path(tmp) / "d"
         collect(CollectConfig(density="regular", frames=frames, image_size=image_size), ExpertFactory(), store,
                 workers=2, progress=False, driver_spec="expert")
         ds = FrameDataset(frame_table([store]))
-        model = CILRS(PolicyConfig(backbone=backbone, image_size=image_size)).to(dev).train()
+        model = CILRS(policy).to(dev).train()
         optimiser = torch.optim.Adam(model.parameters(), lr=cfg.lr)
         loader = DataLoader(ds, batch_size=batch_size, num_workers=loader_workers, drop_last=True,
                             sampler=RandomSampler(ds, num_samples=(steps + 2) * batch_size,
@@ -57,6 +139,10 @@ def bench_train(steps: int = 30, frames: int = 3000, backbone: str = "resnet18",
         for batch in it:
             _step(model, optimiser, {k: v.to(dev) for k, v in batch.items()}, cfg, dev)
         train_rate = steps * batch_size / (time.perf_counter() - t0)
-    return {"device": str(dev), "backbone": backbone, "image_size": image_size, "batch_size": batch_size,
+        del model, optimiser
+        backbones = side_by_side(others, fixed, cfg, dev, steps)
+    sized = {"width": policy.width, "blocks": list(policy.blocks)} if backbone == "resnet" else {}
+    return {"device": str(dev), "backbone": backbone, **sized, "image_size": image_size, "batch_size": batch_size,
             "loader_workers": loader_workers, "steps": steps, "model_samples_per_s": round(model_rate, 1),
-            "train_samples_per_s": round(train_rate, 1), "train_vs_model": round(train_rate / model_rate, 3)}
+            "train_samples_per_s": round(train_rate, 1), "train_vs_model": round(train_rate / model_rate, 3),
+            "backbones": backbones}

@@ -1,11 +1,15 @@
 """The CILRS-style conditional policy (Codevilla et al. 2019; sizes in FACTS.md).
 
-image -> torchvision ResNet (fc removed; F = 512 features from the global average pool, or the last
-feature map flattened, see ``PolicyConfig.pool``); speed / 12 m/s (or 0, see
-``PolicyConfig.speed_input``) -> 1-128-128 MLP; concat (F + 128) -> 512 (the join); four command branches
-512-256-256-3 (steer, throttle, brake) with dropout on their hidden layers; a speed branch
-F-256-256-1 from the F image features. Pixels are scaled to [0, 1], no mean/std (as CILRS). ``heads``
-takes the join, so test-time dropout runs the backbone once and only the heads K times.
+image -> ResNet (fc removed): torchvision's resnet18 / resnet34, or ``backbone="resnet"``: the same
+stem (7x7 conv stride 2, 3x3 max pool) and BasicBlocks with ``PolicyConfig.width`` channels in its
+first stage (w, 2w, 4w, 8w; strides 1, 2, 2, 2) and ``PolicyConfig.blocks`` blocks per stage (width
+64, blocks (2, 2, 2, 2) has resnet18's layers); F = 8w features from the global average pool (512 for
+resnet18 / 34), or the last feature map flattened (8w x side x side, see ``PolicyConfig.pool``);
+speed / 12 m/s (or 0, see ``PolicyConfig.speed_input``) -> 1-128-128 MLP; concat (F + 128) -> 512
+(the join); four command branches 512-256-256-3 (steer, throttle, brake) with dropout on their
+hidden layers; a speed branch F-256-256-1 from the F image features. Pixels are scaled to [0, 1], no
+mean/std (as CILRS). ``heads`` takes the join, so test-time dropout runs the backbone once and only the
+heads K times.
 """
 
 from __future__ import annotations
@@ -20,7 +24,8 @@ from torch import nn
 
 from urbandrive.errors import UrbanDriveError
 
-BACKBONES = ("resnet18", "resnet34")
+BACKBONES = ("resnet18", "resnet34", "resnet")  # "resnet": sized by PolicyConfig.width / blocks
+STAGES = 4  # residual stages of every backbone
 POOLS = ("avg", "flatten")
 COMMANDS = 4
 SPEED_NORM = 12.0  # [m/s] CILRS
@@ -28,20 +33,37 @@ SPEED_NORM = 12.0  # [m/s] CILRS
 
 @dataclass(frozen=True)
 class PolicyConfig:
-    backbone: str = "resnet18"  # resnet18 / resnet34
+    backbone: str = "resnet18"  # resnet18 / resnet34 (torchvision's), or resnet (sized by width / blocks)
+    width: int = 64  # backbone "resnet": channels of the first residual stage (stages: w, 2w, 4w, 8w)
+    blocks: tuple = (2, 2, 2, 2)  # backbone "resnet": BasicBlocks in each of the 4 stages. Both are
+    # ignored by resnet18 / resnet34, whose sizes are fixed (64 and (2, 2, 2, 2) / (3, 4, 6, 3))
     image_size: int = 64  # [px] square input, the env's observation size
     dropout: float = 0.5  # on the branch hidden layers
     pretrained: str = ""  # path to a torchvision state dict of the backbone ("" = from scratch)
     speed_input: bool = True  # False: the measured speed is withheld (its MLP sees 0); the speed branch
     # still predicts it. An ablation of CILRS's inertia: a stopped car's speed says "stay stopped"
-    pool: str = "avg"  # "avg": CILRS's global average pool (512 features); "flatten": the last feature
-    # map kept whole (512 x 2 x 2 at 64 px), so the heads know where in the frame a thing is
+    pool: str = "avg"  # "avg": CILRS's global average pool (512 features; 8 x width for "resnet");
+    # "flatten": the last feature map kept whole (512 x 2 x 2 at 64 px), so the heads know where in the
+    # frame a thing is
 
     def __post_init__(self):
         if self.backbone not in BACKBONES:
             raise UrbanDriveError(f"unknown backbone {self.backbone!r}; choose from {', '.join(BACKBONES)}")
         if self.pool not in POOLS:
             raise UrbanDriveError(f"unknown pool {self.pool!r}; choose from {', '.join(POOLS)}")
+
+        def whole(x) -> bool:
+            return isinstance(x, int) and not isinstance(x, bool)
+
+        if not whole(self.width) or self.width < 4:
+            raise UrbanDriveError(f"width must be a whole number >= 4 (channels of the backbone's first stage, "
+                                  f"e.g. 16 or 32; 64 is resnet18's), not {self.width!r}")
+        if isinstance(self.blocks, list):  # TOML / JSON arrays
+            object.__setattr__(self, "blocks", tuple(self.blocks))
+        if (not isinstance(self.blocks, tuple) or len(self.blocks) != STAGES
+                or not all(whole(b) and b >= 1 for b in self.blocks)):
+            raise UrbanDriveError(f"blocks must be {STAGES} whole numbers >= 1 (BasicBlocks per stage of the "
+                                  f"backbone, e.g. (1, 1, 1, 1); (2, 2, 2, 2) is resnet18's), not {self.blocks!r}")
 
 
 def _mlp(sizes: list[int], dropout: float = 0.0) -> nn.Sequential:
@@ -56,29 +78,87 @@ def _mlp(sizes: list[int], dropout: float = 0.0) -> nn.Sequential:
 
 
 def _feature_side(size: int) -> int:
-    """Side [px] of a torchvision ResNet's last feature map for ``size`` px images: the stem's conv
+    """Side [px] of a ResNet backbone's last feature map for ``size`` px images: the stem's conv
     and max pool and layers 2-4 each halve it, rounding up (64 -> 2, 88 -> 3)."""
     for _ in range(5):
         size = (size - 1) // 2 + 1
     return size
 
 
+class ResNet(nn.Module):
+    """torchvision's ResNet with BasicBlocks sized by ``width`` (channels of stage 1; stages w, 2w, 4w,
+    8w) and ``blocks`` (per stage), built from torchvision's own parts with its layer names and
+    initialisation, so width 64, blocks (2, 2, 2, 2) is resnet18 less fc (and loads its state dict).
+    ``fc`` is the identity: the output is (B, 8w) after the average pool, or the flattened map without it."""
+
+    def __init__(self, width: int, blocks: tuple):
+        super().__init__()
+        from torchvision.models.resnet import BasicBlock, conv1x1
+
+        self.conv1 = nn.Conv2d(3, width, kernel_size=7, stride=2, padding=3, bias=False)
+        self.bn1 = nn.BatchNorm2d(width)
+        self.relu = nn.ReLU(inplace=True)
+        self.maxpool = nn.MaxPool2d(kernel_size=3, stride=2, padding=1)
+        inplanes = width
+        for i, n in enumerate(blocks):
+            planes, stride = width * 2**i, 1 if i == 0 else 2
+            down = None
+            if stride != 1 or inplanes != planes:
+                down = nn.Sequential(conv1x1(inplanes, planes, stride), nn.BatchNorm2d(planes))
+            layer = [BasicBlock(inplanes, planes, stride, down)] + [BasicBlock(planes, planes) for _ in range(n - 1)]
+            setattr(self, f"layer{i + 1}", nn.Sequential(*layer))
+            inplanes = planes
+        self.avgpool = nn.AdaptiveAvgPool2d((1, 1))
+        self.fc = nn.Identity()
+        self.out_channels = inplanes  # 8w
+        for m in self.modules():  # as torchvision.models.ResNet
+            if isinstance(m, nn.Conv2d):
+                nn.init.kaiming_normal_(m.weight, mode="fan_out", nonlinearity="relu")
+            elif isinstance(m, nn.BatchNorm2d):
+                nn.init.constant_(m.weight, 1)
+                nn.init.constant_(m.bias, 0)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        x = self.maxpool(self.relu(self.bn1(self.conv1(x))))
+        x = self.layer4(self.layer3(self.layer2(self.layer1(x))))
+        return self.fc(torch.flatten(self.avgpool(x), 1))
+
+
+def _backbone(config: PolicyConfig) -> tuple[nn.Module, int]:
+    """The backbone of ``config`` with fc removed (``config.pretrained`` loaded) and the channels of its
+    last feature map."""
+    if config.backbone == "resnet":
+        net, what = ResNet(config.width, config.blocks), f"resnet of width {config.width}, blocks {config.blocks}"
+    else:
+        net, what = getattr(torchvision.models, config.backbone)(weights=None), config.backbone
+    if config.pretrained:
+        path = Path(config.pretrained)
+        if not path.is_file():
+            raise UrbanDriveError(f"--pretrained {path} does not exist")
+        state = {k: v for k, v in torch.load(path, map_location="cpu").items() if not k.startswith("fc.")}
+        try:
+            missing, unexpected = net.load_state_dict(state, strict=False)
+        except RuntimeError as exc:  # a tensor of another shape
+            raise UrbanDriveError(f"{path} does not fit a {what}: {str(exc).splitlines()[-1].strip()}; give the "
+                                  "state dict of a backbone of the same width and blocks") from None
+        missing = [k for k in missing if not k.startswith("fc.")]
+        if missing or unexpected:
+            raise UrbanDriveError(f"{path} is not a {what} state dict (missing {missing[:3]}, unexpected "
+                                  f"{unexpected[:3]} ...); give one of the same backbone, width and blocks")
+    if config.backbone == "resnet":
+        return net, net.out_channels
+    channels = net.fc.in_features  # 512
+    net.fc = nn.Identity()
+    return net, channels
+
+
 class CILRS(nn.Module):
     def __init__(self, config: PolicyConfig):
         super().__init__()
         self.config = config
-        resnet = getattr(torchvision.models, config.backbone)(weights=None)
-        if config.pretrained:
-            path = Path(config.pretrained)
-            if not path.is_file():
-                raise UrbanDriveError(f"--pretrained {path} does not exist")
-            missing, _ = resnet.load_state_dict(torch.load(path, map_location="cpu"), strict=False)
-            if [k for k in missing if not k.startswith("fc.")]:
-                raise UrbanDriveError(f"{path} is not a {config.backbone} state dict (missing {missing[:3]} ...)")
-        width = resnet.fc.in_features  # channels of the last feature map (512)
-        resnet.fc = nn.Identity()
+        resnet, width = _backbone(config)  # width: channels of the last feature map (512 for resnet18 / 34)
         if config.pool == "flatten":
-            resnet.avgpool = nn.Identity()  # torchvision flattens the (512, h, w) map itself
+            resnet.avgpool = nn.Identity()  # the forward flattens the (C, h, w) map itself
             width *= _feature_side(config.image_size) ** 2
         self.backbone = resnet
         self.speed_in = nn.Sequential(_mlp([1, 128, 128]), nn.ReLU())
