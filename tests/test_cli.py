@@ -30,15 +30,19 @@ def test_evaluate_writes_rows_and_a_summary_and_resumes(tmp_path):
     assert summary["episodes"] == 2
     assert set(summary) >= {"success_rate", "episodes", "infractions"}
     assert set(summary["infractions"]) == {"collision_vehicle", "collision_pedestrian", "collision_other",
-                                           "red_light"}
+                                           "red_light", "sidewalk"}
     rows = pd.read_parquet(out / "episodes.parquet")
     assert list(rows["condition"]) == ["train", "ntw"] and list(rows["town"]) == ["town01", "town02"]
     assert rows["weather"].iloc[1] in ("wet_cloudy_sunset", "soft_rain_sunset", "hard_rain_noon", "fog_morning",
                                        "night", "snow")
-    # an interrupted run: one finished episode in the log, the other not yet driven
-    (out / "episodes.partial.jsonl").write_text(json.dumps(rows.iloc[0].to_dict()) + "\n{\"cut")
+    # an interrupted run: one finished episode in the log, the other not yet driven; the logged row is
+    # from before sidewalk incursions were counted (no such column): it counts 0
+    old_row = {k: v for k, v in rows.iloc[0].to_dict().items() if k != "sidewalk"}
+    (out / "episodes.partial.jsonl").write_text(json.dumps(old_row) + "\n{\"cut")
     again = last_json(urbandrive(*args, "--resume", "--trace"))
     assert again["episodes"] == 2 and again["success_rate"] == summary["success_rate"]
+    assert again["conditions"]["train"]["infractions"]["sidewalk"] == 0
+    assert pd.read_parquet(out / "episodes.parquet")["sidewalk"].dtype.kind == "i"
     assert not (out / "episodes.partial.jsonl").exists()  # a finished evaluation leaves no log behind
     # --trace: the one episode driven again has its per-step trace; the plain expert's label is its action
     assert [p.name for p in (out / "traces").iterdir()] == ["ntw-route00-rep0.parquet"]

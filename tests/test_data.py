@@ -121,6 +121,18 @@ def test_a_corrupt_shard_is_found_and_repair_drops_only_it(store, tmp_path, caps
     assert check(copy)["bad_shards"] == [str(first)] and "truncated" in check(copy)["problems"][episodes[0]]
 
 
+def test_an_index_written_before_the_sidewalk_counter_reads_as_no_incursion(store, tmp_path):
+    copy = tmp_path / "copy"
+    shutil.copytree(store, copy)
+    old = EpisodeStore.open(copy)
+    ep = old.episodes()[0]
+    pd.read_parquet(old.index_path(ep)).drop(columns="sidewalk").to_parquet(old.index_path(ep), index=False)
+    index = EpisodeStore.open(copy).index()
+    assert len(index) == len(EpisodeStore.open(store).index()) and index["sidewalk"].dtype == bool
+    assert not index.loc[index["episode"] == ep, "sidewalk"].any()
+    assert info(copy)["frames"] == len(index)
+
+
 def test_datasets_compose_and_load_lazily_with_weights(store, tmp_path):
     other = tmp_path / "other"
     collect(CollectConfig(town="town02", density="empty", frames=200, seed=5, min_route=80.0, max_route=150.0),

@@ -30,12 +30,87 @@ def test_driving_into_a_stopped_car_is_a_vehicle_collision(make_env):
     assert ended and info["failure"] == "collision_vehicle" and info["collision_vehicle"] == 1
 
 
-def test_driving_onto_the_sidewalk_is_an_other_collision(make_env):
+def _right_of_lane(tmap, s: float) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """A point of the route's centre-line at ``s``, the unit vector to its right, and how far right of it
+    the sidewalk and the OFFROAD beyond it begin [m], read from the town map."""
+    from urbandrive.env.camera import OFFROAD, SIDEWALK
+
+    p, h = ROUTE.point_at(s), ROUTE.heading_at(s)
+    right = np.array([np.sin(h), -np.cos(h)])
+    ts = np.arange(0.0, 15.0, 0.05)
+    cls = np.array([tmap.class_of(*(p + t * right)) for t in ts])
+    sidewalk = ts[np.argmax(cls == SIDEWALK)]
+    offroad = ts[np.argmax((cls == OFFROAD) & (ts > sidewalk))]
+    assert 1.0 < sidewalk < offroad - 1.0 < 10.0  # a lane, then a sidewalk, then the town's static world
+    return p, right, float(sidewalk), float(offroad)
+
+
+def test_a_corner_on_the_sidewalk_is_an_incursion_and_offroad_is_a_collision():
+    from urbandrive.env.camera import MAP_RES, OFFROAD, ROAD, SIDEWALK, TownMap, town_map
+    from urbandrive.env.infractions import OFF_ROAD, ON_ROAD, ON_SIDEWALK, footprint_contact
+    from urbandrive.env.vehicle import LENGTH, WIDTH, box_corners
+
+    tmap = town_map(load_town("town01"))
+    s = ROUTE.start_s + 30.0
+    p, right, sidewalk, offroad = _right_of_lane(tmap, s)
+    h = ROUTE.heading_at(s)
+
+    def contact(right_edge: float) -> tuple[int, int]:  # the car with its right side ``right_edge`` [m] right
+        centre = p + (right_edge - WIDTH / 2) * right
+        return footprint_contact(tmap, box_corners(centre, h, LENGTH, WIDTH)), tmap.class_of(*centre)
+
+    assert contact(0.0 + WIDTH / 2) == (ON_ROAD, ROAD)  # in the lane
+    assert contact(sidewalk) == (ON_ROAD, ROAD)  # the right side on the curb line: within the tolerance
+    assert contact(sidewalk + 0.5) == (ON_SIDEWALK, ROAD)  # right corners on the sidewalk: counted, not fatal
+    assert contact(offroad - 0.1) == (ON_SIDEWALK, SIDEWALK)  # the whole car on the sidewalk, short of the world
+    assert contact(offroad + 0.5) == (OFF_ROAD, SIDEWALK)  # a corner into the buildings' ground
+    assert contact(offroad + WIDTH / 2 + 1.0)[1] == OFFROAD  # the centre beyond road and sidewalk
+    assert contact(offroad + WIDTH / 2 + 1.0)[0] == OFF_ROAD
+    # the centre alone decides too: road everywhere but one OFFROAD pixel under the centre
+    road = TownMap(np.full((100, 100), ROAD, np.uint8), x0=0.0, y1=0.0)
+    centre = np.array([10.1, -10.1])
+    box = box_corners(centre, 0.3, LENGTH, WIDTH)
+    assert footprint_contact(road, box) == ON_ROAD
+    hole = road.classes.copy()
+    hole[int(10.1 / MAP_RES), int(10.1 / MAP_RES)] = OFFROAD
+    assert footprint_contact(TownMap(hole, x0=0.0, y1=0.0), box) == OFF_ROAD
+    side = road.classes.copy()
+    side[int(10.1 / MAP_RES), int(10.1 / MAP_RES)] = SIDEWALK  # a sidewalk under the centre only: no corner on it
+    assert footprint_contact(TownMap(side, x0=0.0, y1=0.0), box) == ON_ROAD
+
+
+def test_sidewalk_incursions_are_counted_and_only_offroad_ends_the_episode(make_env):
+    """A driver keeps the car on a lateral target: the lane, the sidewalk (twice), the lane between, then
+    beyond the sidewalk. Each incursion counts once however long it lasts; only OFFROAD is a collision."""
+    from urbandrive.env.infractions import OFF_ROAD, ON_SIDEWALK, footprint_contact
+
     env = make_env(density="empty")
-    env.reset(seed=0, options={"route": ROUTE})
-    info, ended = drive(env, lambda e: [0.4, 0.5, 0.0])
-    assert ended and info["failure"] == "collision_other"
-    assert info["collision_vehicle"] == 0 and info["collision_pedestrian"] == 0
+    _obs, info = env.reset(seed=0, options={"route": ROUTE})
+    _p, _right, sidewalk, _offroad = _right_of_lane(env.map, ROUTE.start_s + 30.0)
+    on_kerb = -(sidewalk + 0.7 - 0.9)  # lateral offset [m, left positive]: right corners ~0.6 m onto it
+    plan = [(10.0, 0.0), (25.0, on_kerb), (38.0, 0.0), (52.0, on_kerb), (1e9, -8.0)]  # (until s [m], target)
+
+    def keep_to(e) -> list[float]:
+        target = next(t for until, t in plan if e.s - ROUTE.start_s < until)
+        heading_error = (e.car.heading - ROUTE.heading_at(e.s) + np.pi) % (2 * np.pi) - np.pi
+        steer = np.clip(0.3 * (e.lateral - target) + 2.5 * heading_error, -0.5, 0.5)  # > 0 steers right
+        return [float(steer), 0.4 if e.car.speed < 4.0 else 0.0, 0.0]
+
+    contacts, counts = [], [info["sidewalk"]]
+    for _ in range(300):
+        _, _, term, trunc, info = env.step(keep_to(env))
+        contacts.append(footprint_contact(env.map, env.car.corners()))
+        counts.append(info["sidewalk"])
+        if term or trunc:
+            break
+    assert term and info["failure"] == "collision_other" and info["collision_other"] == 1
+    assert contacts[-1] == OFF_ROAD and OFF_ROAD not in contacts[:-1]  # it ended when, and only when, OFFROAD
+    on = np.array(contacts) == ON_SIDEWALK
+    entered = np.flatnonzero(on & ~np.concatenate([[False], on[:-1]]))  # steps that went onto the sidewalk
+    assert len(entered) == 2 and on.sum() > 40  # two incursions, many steps on the sidewalk in all
+    assert np.array_equal(np.flatnonzero(np.diff(counts)), entered) and np.diff(counts).max() == 1
+    assert info["sidewalk"] == 2  # counted once per incursion, not per step
+    assert info["collision_vehicle"] == 0 and info["collision_pedestrian"] == 0 and info["red_light"] == 0
 
 
 def test_red_light_is_counted_not_fatal(make_env, expert):

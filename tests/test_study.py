@@ -63,6 +63,9 @@ def test_smoke_study_killed_resumed_and_reported(smoke):
     assert (t3.groupby("variant")["n"].sum() == 2).all()  # 1 route x 2 conditions each
     text = (report / "report.md").read_text()
     assert "Table 2" in text and "Table 3" in text and "DA-RB+(E) reach" in text and "one step in 2 stored" in text
+    infractions = pd.read_csv(report / "infractions_final.csv")  # every counter, sidewalk incursions included
+    assert {"sidewalk", "sidewalk_per_km", "red_light", "collision_other"} <= set(infractions.columns)
+    assert set(infractions["variant"]) == set(t3["variant"]) and "Infractions of the final policies" in text
     for png in ("fig2_success_vs_iteration.png", "fig3_failures.png", "kept_share.png", "map_town01.png"):
         assert (report / png).stat().st_size > 1000
     results = pd.read_parquet(report / "results.parquet")

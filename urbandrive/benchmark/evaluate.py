@@ -54,8 +54,16 @@ def _row(spec: EpisodeSpec, info: dict) -> dict:
             "end_x": info["x"], "end_y": info["y"]}
 
 
+def with_infractions(table: pd.DataFrame) -> pd.DataFrame:
+    """``table`` of episodes with every INFRACTIONS counter as an int column, 0 where a table (or log)
+    written before a counter existed lacks it (``sidewalk``: older tables ended such episodes instead)."""
+    return table.assign(**{k: table[k].fillna(0).astype(int) if k in table else 0 for k in INFRACTIONS})
+
+
 def summarize(rows: pd.DataFrame) -> dict:
     """Success rate, episode count, infraction and failure counts, overall and per condition."""
+    rows = with_infractions(rows)
+
     def block(df: pd.DataFrame) -> dict:
         return {"success_rate": float(df["success"].mean()) if len(df) else 0.0,
                 "episodes": len(df),
@@ -171,7 +179,8 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
         elif own_pool:
             pool.close()
     order = {_key(s): i for i, s in enumerate(specs)}
-    table = pd.DataFrame(sorted(rows, key=lambda r: order[(r["condition"], r["route"], r["repetition"])]))
+    table = with_infractions(pd.DataFrame(sorted(rows, key=lambda r: order[(r["condition"], r["route"],
+                                                                             r["repetition"])])))
     summary = {"driver": name, "density": density, "timeout_cap": timeout_cap, **summarize(table)}
     atomic_write(out / "episodes.parquet", lambda p: table.to_parquet(p, index=False))
     atomic_write(out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2)))

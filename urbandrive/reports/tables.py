@@ -3,7 +3,8 @@
 Every cell is computed from the per-episode results of a study (``results.parquet``): the success rate
 of each evaluation repetition, their mean and standard deviation (the paper's "mean and standard
 deviation over 3 evaluation runs"), and a 95 % Wilson interval over all the episodes behind the cell
-(routes are few, so the interval is what tells a real difference from noise).
+(routes are few, so the interval is what tells a real difference from noise). ``infractions`` counts
+every infraction counter, in total and per km driven.
 """
 
 from __future__ import annotations
@@ -12,6 +13,8 @@ import math
 
 import numpy as np
 import pandas as pd
+
+from urbandrive.env.driving_env import INFRACTIONS
 
 Z95 = 1.959964
 
@@ -68,6 +71,19 @@ def final_iterations(results: pd.DataFrame) -> pd.DataFrame:
     """Each variant's last benchmarked iteration (per seed)."""
     last = results.groupby(["variant", "seed"], sort=False)["iteration"].transform("max")
     return results[results["iteration"] == last]
+
+
+def infractions(results: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
+    """One row per ``keys``: episodes, km driven, and each infraction counter (INFRACTIONS) summed and per
+    km driven. Collisions end an episode (one at most each); red lights and sidewalk incursions are
+    counted and can repeat. A counter missing from older results (``sidewalk``) counts 0."""
+    results = results.assign(**{k: results[k].fillna(0) if k in results else 0 for k in INFRACTIONS})
+    g = results.groupby(keys, sort=False)
+    out = pd.DataFrame({"episodes": g.size(), "km": g["distance"].sum() / 1000})
+    for k in INFRACTIONS:
+        out[k] = g[k].sum().astype(int)
+        out[f"{k}_per_km"] = out[k] / out["km"].where(out["km"] > 0)
+    return out.reset_index()
 
 
 def percent_of_expert(final: pd.DataFrame) -> pd.DataFrame:

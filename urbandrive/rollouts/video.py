@@ -24,7 +24,7 @@ def overlay(frame: np.ndarray, info: dict, command: int) -> np.ndarray:
     lines = [f"{info['speed'] * 3.6:5.1f} km/h  {COMMAND_NAMES[command]}",
              (f"veh {info['collision_vehicle']} ped {info['collision_pedestrian']} "
              f"other {info['collision_other']} red {info['red_light']}"),
-             f"t {info['t']:.1f}s  route {info['route_completion']:.0%}"]
+             f"t {info['t']:.1f}s  route {info['route_completion']:.0%}  sidewalk {info['sidewalk']}"]
     if info["failure"] or info["success"]:
         lines.append("SUCCESS" if info["success"] else info["failure"].upper())
     scale = img.shape[0] / 384 * 0.5
