@@ -46,7 +46,8 @@ def _evaluate(args) -> dict:
     if not args.json:
         for cond, block in summary["conditions"].items():
             print(f"{cond:>5}: success {block['success_rate']:6.1%} of {block['episodes']} "
-                  f"failures {block['failures']}")
+                  f"failures {block['failures']} red lights {block['infractions']['red_light']} "
+                  f"sidewalk incursions {block['infractions']['sidewalk']}")
     return summary
 
 
@@ -78,7 +79,10 @@ def _collect(args) -> dict:
     frames = args.frames if args.frames is not None else round(args.hours * 3600 * FPS / max(args.every, 1))
     config = CollectConfig(town=args.town, weathers=resolve_weathers(args.weathers), density=args.density,
                            frames=frames, every=args.every, seed=args.seed, keep_failed=args.keep_failed,
-                           image_size=args.image_size, min_route=args.min_route, max_route=args.max_route)
+                           image_size=args.image_size, min_route=args.min_route, max_route=args.max_route,
+                           recovery_views=args.recovery_views,
+                           **{k: getattr(args, k) for k in ("recovery_lateral", "recovery_yaw")
+                              if getattr(args, k) is not None})
     factory = ExpertFactory.parse(args.driver)
     return collect(config, factory, Path(args.out), workers=args.workers, resume=args.resume,
                    backend=args.backend, address=args.ray_address, progress=not args.no_progress,
@@ -111,21 +115,64 @@ def _data_check(args) -> dict:
     return result
 
 
-def _train(args) -> dict:
+def _backbone_size(args) -> dict:
+    """PolicyConfig's width / blocks from --width / --blocks (only those given; only for --backbone resnet)."""
+    size = {}
+    if args.width is not None:
+        size["width"] = args.width
+    if args.blocks is not None:
+        try:
+            size["blocks"] = tuple(int(b) for b in args.blocks.split(","))
+        except ValueError:
+            raise UrbanDriveError(f"--blocks {args.blocks}: give 4 whole numbers separated by commas, "
+                                  "e.g. 1,1,1,1") from None
+    if size and args.backbone != "resnet":
+        raise UrbanDriveError(f"--width / --blocks size --backbone resnet; {args.backbone} has a fixed size")
+    return size
+
+
+def _training_setup(args) -> tuple:
+    """(frame table, TrainConfig, PolicyConfig, camera env) of the training flags (``_training_args``)."""
     from urbandrive.data.frames import frame_table
     from urbandrive.policy.model import PolicyConfig
-    from urbandrive.policy.train import TrainConfig, camera_config, train
+    from urbandrive.policy.train import TrainConfig, camera_config
 
     roots = [Path(d) for d in args.data.split(",") if d]
     env = camera_config(roots)
     config = TrainConfig(epochs=args.epochs, steps=args.steps, batch_size=args.batch_size, lr=args.lr, keep=args.keep,
                          standstill_keep=args.standstill_keep, augment=args.augment,
                          braking_weight=args.braking_weight, turning_weight=args.turning_weight, seed=args.seed,
-                         device=args.device)
-    policy = PolicyConfig(backbone=args.backbone, image_size=int(env["image_size"]), pretrained=args.pretrained or "",
-                          speed_input=not args.no_speed_input, pool=args.pool)
-    return train(frame_table(roots), Path(args.out), config=config, policy=policy, env=env,
+                         command_balance=args.command_balance, recovery=not args.no_recovery, device=args.device,
+                         checkpoint_every=getattr(args, "checkpoint_every", 0))
+    policy = PolicyConfig(backbone=args.backbone, **_backbone_size(args), image_size=int(env["image_size"]),
+                          pretrained=args.pretrained or "", speed_input=not args.no_speed_input, pool=args.pool)
+    return frame_table(roots), config, policy, env
+
+
+def _train(args) -> dict:
+    from urbandrive.policy.train import train
+
+    table, config, policy, env = _training_setup(args)
+    return train(table, Path(args.out), config=config, policy=policy, env=env,
                  init=Path(args.init) if args.init else None, resume=args.resume, progress=not args.no_progress)
+
+
+def _curves(args) -> dict:
+    from urbandrive.algorithms.curves import CURVES_FILE, CurvesConfig, learning_curves
+    from urbandrive.reports.plots import learning_curves as plot_curves
+
+    table, config, policy, env = _training_setup(args)
+    curves = CurvesConfig(densities=tuple(d.strip() for d in args.densities.split(",") if d.strip()),
+                          condition=args.condition, routes=args.routes, timeout_cap=args.timeout_cap, envs=args.envs,
+                          seed=args.eval_seed)
+    out = Path(args.out)
+    result = learning_curves(table, out, train_config=config, policy=policy, env=env, config=curves,
+                             progress=not args.no_progress)
+    plot_curves(result, out / "curves.png")
+    if not args.json:
+        print(result[["step", "samples", "density", "success", "route_completion", "steer_slope"]].to_string(index=False))
+    return {"out": str(out), "table": str(out / CURVES_FILE), "plot": str(out / "curves.png"),
+            "rows": result.to_dict(orient="records")}
 
 
 def _study_list() -> dict:
@@ -208,10 +255,11 @@ def _bench_collect(args) -> dict:
 
 
 def _bench_train(args) -> dict:
-    from urbandrive.bench.train_bench import bench_train
+    from urbandrive.bench.train_bench import CANDIDATES, bench_train
 
     return bench_train(args.steps, args.frames, args.backbone, args.image_size, args.batch_size, args.device,
-                       args.loader_workers)
+                       args.loader_workers, size=_backbone_size(args),
+                       candidates=CANDIDATES if args.candidates is None else tuple(args.candidates))
 
 
 def _bench_drive(args) -> dict:
@@ -224,6 +272,40 @@ def _bench_env(args) -> dict:
     from urbandrive.bench.env_bench import bench_env
 
     return bench_env(args.town, args.density, args.steps, args.image_size)
+
+
+def _training_args(p: argparse.ArgumentParser) -> None:
+    """The flags of a training run (``train`` and ``curves``)."""
+    p.add_argument("--pretrained", default=None, help="torchvision state dict of the backbone (e.g. ImageNet)")
+    p.add_argument("--backbone", default="resnet18",
+                   help="resnet18 or resnet34 (torchvision's), or resnet (sized by --width and --blocks)")
+    p.add_argument("--width", type=int, default=None,
+                   help="with --backbone resnet: channels of the first stage (stages w, 2w, 4w, 8w; default 64)")
+    p.add_argument("--blocks", default=None,
+                   help="with --backbone resnet: BasicBlocks per stage, 4 numbers (default 2,2,2,2 as resnet18)")
+    p.add_argument("--epochs", type=int, default=10)
+    p.add_argument("--steps", type=int, default=0, help="stop after N optimiser steps (overrides --epochs)")
+    p.add_argument("--batch-size", type=int, default=120)
+    p.add_argument("--lr", type=float, default=2e-4)
+    p.add_argument("--keep", default="best", help="policy.pt: best (validation loss, early stopping) or last epoch")
+    p.add_argument("--standstill-keep", type=float, default=1.0,
+                   help="share of standing frames drawn into each epoch (0.25: a quarter, fewer 'stay stopped' frames)")
+    p.add_argument("--braking-weight", type=float, default=1.0,
+                   help="loss weight of frames in which the expert brakes while moving (1: as every frame)")
+    p.add_argument("--turning-weight", type=float, default=1.0,
+                   help="loss weight of frames in which the expert steers harder than 0.3 while moving")
+    p.add_argument("--pool", default="avg",
+                   help="how the backbone's last feature map reaches the heads: avg (CILRS's global "
+                        "average) or flatten (kept whole, so the heads know where a thing is in the frame)")
+    p.add_argument("--no-speed-input", action="store_true",
+                   help="withhold the measured speed from the policy (an ablation of CILRS's speed input)")
+    p.add_argument("--command-balance", type=float, default=0.0,
+                   help="0: frames as they come; 1: each command an equal share of every epoch; between: a mix")
+    p.add_argument("--no-recovery", action="store_true", help="leave the data's recovery views out")
+    p.add_argument("--augment", action="store_true",
+                   help="photometric augmentation of the training images (brightness, contrast, tint, noise)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--device", default="auto", help="auto (CUDA when present), cpu or cuda")
 
 
 def _backend_args(p: argparse.ArgumentParser) -> None:
@@ -294,6 +376,12 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("--min-route", type=float, default=250.0, help="[m] shortest random route")
     c.add_argument("--max-route", type=float, default=600.0, help="[m] longest random route")
     c.add_argument("--keep-failed", action="store_true", help="keep failed episodes (default: drop them)")
+    c.add_argument("--recovery-views", type=int, default=0,
+                   help="recovery views per stored step: poses displaced sideways and in yaw, labelled by the expert")
+    c.add_argument("--recovery-lateral", type=float, default=None,
+                   help="[m] their sideways displacement is drawn from [-M, M] (default 1.0)")
+    c.add_argument("--recovery-yaw", type=float, default=None,
+                   help="[rad] their yaw displacement is drawn from [-R, R] (default 0.25)")
     c.add_argument("--out", required=True, help="the store folder")
     c.add_argument("--resume", action="store_true", help="continue an interrupted collection in --out")
     c.add_argument("--no-progress", action="store_true")
@@ -316,32 +404,26 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--data", required=True, help="comma list of store folders")
     t.add_argument("--out", required=True, help="run folder (policy.pt, last.pt, metrics.csv, tb/)")
     t.add_argument("--init", default=None, help="start from this policy (run folder or .pt)")
-    t.add_argument("--pretrained", default=None, help="torchvision state dict of the backbone (e.g. ImageNet)")
-    t.add_argument("--backbone", default="resnet18", help="resnet18 or resnet34")
-    t.add_argument("--epochs", type=int, default=10)
-    t.add_argument("--steps", type=int, default=0, help="stop after N optimiser steps (overrides --epochs)")
-    t.add_argument("--batch-size", type=int, default=120)
-    t.add_argument("--lr", type=float, default=2e-4)
-    t.add_argument("--keep", default="best", help="policy.pt: best (validation loss, early stopping) or last epoch")
-    t.add_argument("--standstill-keep", type=float, default=1.0,
-                   help="share of standing frames drawn into each epoch (0.25: a quarter, fewer 'stay stopped' frames)")
-    t.add_argument("--braking-weight", type=float, default=1.0,
-                   help="loss weight of frames in which the expert brakes while moving (1: as every frame)")
-    t.add_argument("--turning-weight", type=float, default=1.0,
-                   help="loss weight of frames in which the expert steers harder than 0.3 while moving")
-    t.add_argument("--pool", default="avg",
-                   help="how the backbone's last feature map reaches the heads: avg (CILRS's global "
-                        "average) or flatten (kept whole, so the heads know where a thing is in the frame)")
-    t.add_argument("--no-speed-input", action="store_true",
-                   help="withhold the measured speed from the policy (an ablation of CILRS's speed input)")
-    t.add_argument("--augment", action="store_true",
-                   help="photometric augmentation of the training images (brightness, contrast, tint, noise)")
-    t.add_argument("--seed", type=int, default=0)
-    t.add_argument("--device", default="auto", help="auto (CUDA when present), cpu or cuda")
+    _training_args(t)
     t.add_argument("--resume", action="store_true", help="continue an interrupted run in --out")
     t.add_argument("--no-progress", action="store_true")
     t.add_argument("--json", action="store_true")
     t.set_defaults(run=_train)
+
+    cv = sub.add_parser("curves", help="learning curves: train BC for a budget, drive and probe it at checkpoints")
+    cv.add_argument("--data", required=True, help="comma list of store folders")
+    cv.add_argument("--out", required=True, help="folder: run/, evals/, curves.csv, curves.png")
+    _training_args(cv)
+    cv.add_argument("--checkpoint-every", type=int, required=True, help="optimiser steps between measured checkpoints")
+    cv.add_argument("--densities", default="empty,regular,dense", help="comma list of traffic densities to drive")
+    cv.add_argument("--condition", default="train", help="benchmark condition whose routes are driven")
+    cv.add_argument("--routes", type=int, default=25, help="routes per density and checkpoint")
+    cv.add_argument("--timeout-cap", type=float, default=0.0, help="[s] > 0: shorter episodes (0: NoCrash's timeout)")
+    cv.add_argument("--envs", type=int, default=8, help="envs driven at once by one batched policy")
+    cv.add_argument("--eval-seed", type=int, default=0, help="seed of the benchmark episodes")
+    cv.add_argument("--no-progress", action="store_true")
+    cv.add_argument("--json", action="store_true")
+    cv.set_defaults(run=_curves, local_workers=True)
 
     for name, help_text in (("study", "run a data-aggregation study end to end and write its report"),
                             ("iterate", "run one variant's iterations (and the shared stages it needs)")):
@@ -390,7 +472,12 @@ def parser() -> argparse.ArgumentParser:
     bt = bench.add_parser("train", help="training samples/s from the store against the model alone")
     bt.add_argument("--steps", type=int, default=30)
     bt.add_argument("--frames", type=int, default=3000, help="size of the store collected for the loop")
-    bt.add_argument("--backbone", default="resnet18")
+    bt.add_argument("--backbone", default="resnet18", help="the backbone of the loop's figures (as train's)")
+    bt.add_argument("--width", type=int, default=None, help="with --backbone resnet (as train's)")
+    bt.add_argument("--blocks", default=None, help="with --backbone resnet (as train's)")
+    bt.add_argument("--candidates", nargs="*", default=None, metavar="SPEC",
+                    help="backbones timed side by side (model alone, interleaved): resnet18, resnet34 or "
+                         "resnet:WIDTH:B1,B2,B3,B4 (default resnet18 and three small resnets; none: skip)")
     bt.add_argument("--image-size", type=int, default=64)
     bt.add_argument("--batch-size", type=int, default=120)
     bt.add_argument("--device", default="auto")

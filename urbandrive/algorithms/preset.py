@@ -38,14 +38,20 @@ class StudyConfig:
     min_route: float = 250.0  # [m] random routes of data collection
     max_route: float = 600.0  # [m]
     image_size: int = 64  # [px]
+    recovery_views: int = 0  # recovery views per stored D0 step (CollectConfig.recovery_views; 0: none)
+    recovery_lateral: float = 1.0  # [m] their sideways displacement range
+    recovery_yaw: float = 0.25  # [rad] their yaw range
     # training
-    backbone: str = "resnet18"
+    backbone: str = "resnet18"  # PolicyConfig.backbone: resnet18, resnet34 or resnet (sized by the next two)
+    width: int = 64  # PolicyConfig.width: channels of the first stage of backbone "resnet"
+    blocks: tuple = (2, 2, 2, 2)  # PolicyConfig.blocks: BasicBlocks per stage of backbone "resnet"
     pool: str = "avg"  # PolicyConfig.pool: "avg" (CILRS) or "flatten"
     speed_input: bool = True  # False: the policies never see the measured speed (PolicyConfig.speed_input)
     iter0_epochs: int = 10  # BC on D0
     keep: str = "last"  # which epoch becomes the policy: "last", or "best" on D0's held-out episodes (their
     # loss stopped the quick preset's BC at epoch 1 while driving kept improving to epoch 12)
     standstill_keep: float = 1.0  # share of standing frames in each epoch (TrainConfig.standstill_keep)
+    command_balance: float = 0.0  # TrainConfig.command_balance (1: equal command shares in every epoch)
     iter_steps: int = 500  # optimiser steps per later iteration, from the previous policy
     batch_size: int = 120
     lr: float = 2e-4
@@ -79,7 +85,8 @@ class StudyConfig:
         if not 0 < self.floor_share < self.target_share < 1:
             raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
         try:
-            PolicyConfig(backbone=self.backbone, image_size=self.image_size, pool=self.pool)
+            PolicyConfig(backbone=self.backbone, width=self.width, blocks=self.blocks, image_size=self.image_size,
+                         pool=self.pool)
         except UrbanDriveError as exc:
             raise UrbanDriveError(f"preset {self.name}: {exc}") from None
         for key in ("iterations", "seeds", "expert_frames", "expert_every", "onpolicy_frames", "workers", "repetitions"):
@@ -131,4 +138,6 @@ def load_preset(name_or_path: str, overrides: list[str] = ()) -> StudyConfig:
     for key in ("variants", "conditions"):
         if key in data:
             data[key] = tuple(data[key])
+    if isinstance(data.get("blocks"), (list, tuple)):  # "--set blocks=1,1,1,1" gives strings
+        data["blocks"] = tuple(int(b) if isinstance(b, str) and b.isdigit() else b for b in data["blocks"])
     return from_dict(StudyConfig, data, str(path))

@@ -31,7 +31,7 @@ from tqdm import tqdm
 from urbandrive.algorithms import buffer, criteria, dart, scoring, smile
 from urbandrive.algorithms.preset import StudyConfig
 from urbandrive.algorithms.variants import Variant, parse_variant
-from urbandrive.benchmark.evaluate import evaluate
+from urbandrive.benchmark.evaluate import evaluate, with_infractions
 from urbandrive.benchmark.protocol import episodes
 from urbandrive.data.collect import CollectConfig, collect, resolve_weathers
 from urbandrive.data.frames import frame_table
@@ -127,13 +127,17 @@ class Study:
         return result
 
     def _collect_config(self, frames: int, seed: int, keep_failed: bool, every: int = 1) -> CollectConfig:
-        """Expert data (``keep_failed`` False) runs to the NoCrash timeout; kept on-policy episodes end
-        at the shorter of ``onpolicy_cap`` and the benchmark's ``timeout_cap`` (each 0 = no cap)."""
+        """Expert data (``keep_failed`` False) runs to the NoCrash timeout and carries the preset's
+        recovery views (every variant's D0, as the paper's loader used its side cameras for all);
+        kept on-policy episodes end at the shorter of ``onpolicy_cap`` and the benchmark's
+        ``timeout_cap`` (each 0 = no cap)."""
         c = self.config
         caps = [cap for cap in (c.onpolicy_cap, c.timeout_cap) if cap > 0]
+        recovery = {} if keep_failed else {"recovery_views": c.recovery_views, "recovery_lateral": c.recovery_lateral,
+                                           "recovery_yaw": c.recovery_yaw}
         return CollectConfig(town=c.town, weathers=resolve_weathers(c.weathers), density=c.density, frames=frames,
                              every=every, seed=seed, keep_failed=keep_failed, image_size=c.image_size, min_route=c.min_route,
-                             max_route=c.max_route, timeout_cap=min(caps) if keep_failed and caps else 0.0)
+                             max_route=c.max_route, timeout_cap=min(caps) if keep_failed and caps else 0.0, **recovery)
 
     def _seed(self, *parts) -> int:
         text = "/".join(map(str, (self.config.seed, *parts)))
@@ -143,9 +147,10 @@ class Study:
         c = self.config
         env = camera_config(table["root"].unique())
         common = {"batch_size": c.batch_size, "lr": c.lr, "seed": seed, "split_seed": c.seed, "device": c.device,
-                  "keep": c.keep, "standstill_keep": c.standstill_keep}
+                  "keep": c.keep, "standstill_keep": c.standstill_keep, "command_balance": c.command_balance}
         cfg = TrainConfig(epochs=c.iter0_epochs, **common) if init is None else TrainConfig(steps=c.iter_steps, **common)
-        policy = PolicyConfig(backbone=c.backbone, image_size=c.image_size, pool=c.pool, speed_input=c.speed_input)
+        policy = PolicyConfig(backbone=c.backbone, width=c.width, blocks=c.blocks, image_size=c.image_size,
+                              pool=c.pool, speed_input=c.speed_input)
 
         def run() -> dict:
             result = train(table, folder, config=cfg, policy=policy, env=env, init=init, resume=True,
@@ -344,5 +349,5 @@ class Study:
 
     @staticmethod
     def _rows(folder: Path, variant: str, seed: int, iteration: int) -> pd.DataFrame:
-        return pd.read_parquet(folder / "episodes.parquet").assign(variant=variant, seed=seed, iteration=iteration,
-                                                                   policy=folder.name)
+        return with_infractions(pd.read_parquet(folder / "episodes.parquet")).assign(
+            variant=variant, seed=seed, iteration=iteration, policy=folder.name)

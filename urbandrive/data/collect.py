@@ -7,7 +7,10 @@ whatever the number of workers, and an interrupted collection resumes (``resume=
 episodes it has not yet finished. Failed episodes are dropped (``keep_failed=False``, the rule for
 expert data) or kept (the rule for on-policy data); a dropped episode is remembered, not driven again.
 With ``every`` > 1 only every N-th step of an episode is stored: the same number of frames then spans
-N times the driving, on less disk (for BC it made no difference we could measure: README).
+N times the driving, on less disk (for BC it made no difference we could measure: README). With
+``recovery_views`` > 0 each stored step also gets that many recovery views (displaced poses labelled by
+the expert, urbandrive.rollouts.record); they come on top of the frame target, which counts the frames
+driven from, as the paper's side cameras came with each of its frames.
 """
 
 from __future__ import annotations
@@ -21,13 +24,13 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from urbandrive.data.store import EpisodeStore, encode_shard
+from urbandrive.data.store import EpisodeStore, encode_shard, recovery_views
 from urbandrive.env.driving_env import EnvConfig
 from urbandrive.env.weather import load_weather, weather_names
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.pool import WorkerPool, make_pool, worker_driver, worker_env
-from urbandrive.rollouts.record import record_episode
+from urbandrive.rollouts.record import RecoveryConfig, record_episode
 from urbandrive.sim.town import load_town
 
 GIVE_UP = 20  # episodes: when this many finished and none was kept, the collection stops with an error
@@ -46,6 +49,13 @@ class CollectConfig:
     min_route: float = 250.0  # [m]
     max_route: float = 600.0  # [m]
     timeout_cap: float = 0.0  # [s] > 0: cap episode length (smoke runs)
+    recovery_views: int = 0  # recovery views tried per stored step (RecoveryConfig.views)
+    recovery_lateral: float = RecoveryConfig.lateral  # [m] their sideways displacement range
+    recovery_yaw: float = RecoveryConfig.yaw  # [rad] their yaw range
+
+    @property
+    def recovery(self) -> RecoveryConfig:
+        return RecoveryConfig(self.recovery_views, self.recovery_lateral, self.recovery_yaw)
 
 
 def resolve_weathers(spec: str) -> tuple:
@@ -73,6 +83,7 @@ class EpisodeJob:
     keep_failed: bool
     every: int = 1  # store every N-th step
     write: bool = True  # False: the worker does not share the store's disk and returns the episode
+    recovery: RecoveryConfig = RecoveryConfig()
 
     def __str__(self) -> str:
         return f"episode {self.episode}"
@@ -86,13 +97,12 @@ def drive_and_store(job: EpisodeJob) -> dict:
     """Worker side: drive the episode and write it (or its drop note) into the store, or, with
     ``job.write`` False, return it encoded for the caller to write (see ``store_result``)."""
     env = worker_env(job.env)
-    rec = record_episode(env, worker_driver(job.driver), seed=job.seed, options={"weather": job.weather})
-    if job.every > 1:
-        rec = dataclasses.replace(rec, images=rec.images[::job.every],
-                                  frames=rec.frames.iloc[::job.every].reset_index(drop=True))
-    outcome = {"success": bool(rec.info["success"]), "failure": rec.info["failure"], "frames": len(rec.frames)}
+    rec = record_episode(env, worker_driver(job.driver), seed=job.seed, options={"weather": job.weather},
+                         every=job.every, recovery=job.recovery)
+    driven = int((~recovery_views(rec.frames)).sum())
+    outcome = {"success": bool(rec.info["success"]), "failure": rec.info["failure"], "frames": driven}
     keep = bool(rec.info["success"] or job.keep_failed)
-    result = {**outcome, "kept": len(rec.frames) if keep else 0}
+    result = {**outcome, "kept": driven if keep else 0}
     if not job.write:
         return {**result, "shard": encode_shard(rec.images), "table": rec.frames} if keep else result
     store = EpisodeStore.open(job.store)
@@ -122,6 +132,7 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
         raise UrbanDriveError(f"--frames must be at least 1, got {config.frames}")
     if config.every < 1:
         raise UrbanDriveError(f"--every must be at least 1 (store every N-th step), got {config.every}")
+    _ = config.recovery  # fail early on bad recovery settings
     load_town(config.town)  # fail early on a bad town
     for w in config.weathers:
         load_weather(w)
@@ -130,7 +141,8 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},
             "driver": driver_spec or repr(driver), "env": dataclasses.asdict(env_config)}
     store = EpisodeStore.create(out, meta, resume=resume)
-    kept = {ep: len(g) for ep, g in store.index().groupby("episode")}
+    index = store.index()
+    kept = {ep: len(g) for ep, g in index[~recovery_views(index)].groupby("episode")}
     finished: dict[int, int] = {int(ep): n for ep, n in kept.items()}
     finished.update({int(ep): 0 for ep in store.dropped()})
     log_file = store.root / "collect.log"
@@ -165,7 +177,7 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
             in_flight.add(i)
             yield EpisodeJob(store.root, f"{i:06d}", episode_seed(config.seed, i),
                              config.weathers[i % len(config.weathers)], env_config, driver, config.keep_failed,
-                             every=config.every, write=pool.shares_disk)
+                             every=config.every, write=pool.shares_disk, recovery=config.recovery)
 
     bar = tqdm(total=config.frames, initial=min(sum(finished.values()), config.frames), unit="frame",
                desc=f"collect {store.name}", disable=not progress)
@@ -194,5 +206,6 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     store.remove_debris()
     store = EpisodeStore.open(out)
     index = store.index()
-    return {"out": str(out), "frames": len(index), "episodes": int(index["episode"].nunique()),
-            "dropped": len(store.dropped()), "hours": store.hours(len(index))}
+    return {"out": str(out), "frames": len(index), "recovery_views": int(recovery_views(index).sum()),
+            "episodes": int(index["episode"].nunique()),
+            "dropped": len(store.dropped()), "hours": store.hours(int((~recovery_views(index)).sum()))}

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from urbandrive.data.store import EpisodeStore, open_shard, sha256
+from urbandrive.data.store import EpisodeStore, open_shard, recovery_views, sha256
 from urbandrive.errors import UrbanDriveError
 
 
@@ -16,9 +16,11 @@ def info(root: Path) -> dict:
     store = EpisodeStore.open(root)
     index = store.index()
     episodes = index.drop_duplicates("episode")
+    views = recovery_views(index)
     return {
         "store": str(store.root), "driver": store.meta.get("driver"),
-        "frames": len(index), "episodes": len(episodes), "hours": store.hours(len(index)),
+        "frames": len(index), "recovery_views": int(views.sum()), "episodes": len(episodes),
+        "hours": store.hours(int((~views).sum())),
         "every": store.every,
         "dropped_episodes": len(store.dropped()),
         "by_town": index["town"].value_counts().to_dict(),

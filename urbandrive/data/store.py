@@ -49,11 +49,24 @@ FRAME_COLUMNS = (
     "steer", "throttle", "brake",  # executed
     "learner_steer", "learner_throttle", "learner_brake",  # learner prediction (NaN when none ran)
     "noise", "by_expert",  # executed control was perturbed / was the expert's
-    "collision_vehicle", "collision_pedestrian", "collision_other", "red_light",  # happened at this step
+    "collision_vehicle", "collision_pedestrian", "collision_other", "red_light", "sidewalk",  # happened at this step
     "x", "y", "heading", "route_s",  # pose [m, m, rad] and progress along the route [m]
+    "step",  # the episode's step (10 Hz) the frame was recorded at
+    "view_lateral", "view_yaw",  # [m, rad] a recovery view's displacement from the ego's pose (0, 0: the frame driven from)
     "success", "failure", "route_completion",  # episode outcome, repeated on every frame
     "shard_sha256",
 )
+#: columns added to FRAME_COLUMNS after stores were written, with the value their older index files read as
+#: ("sidewalk": before sidewalk incursions were counted, a corner on the sidewalk ended the episode)
+LATER_COLUMNS = {"sidewalk": False, "step": -1, "view_lateral": 0.0, "view_yaw": 0.0}
+
+
+def recovery_views(index: pd.DataFrame) -> np.ndarray:
+    """(N,) bool: which frames of ``index`` are recovery views (urbandrive.rollouts.record), not frames
+    a driver drove from."""
+    if "view_lateral" not in index:
+        return np.zeros(len(index), bool)
+    return ((index["view_lateral"] != 0) | (index["view_yaw"] != 0)).to_numpy()
 
 
 @dataclass(frozen=True)
@@ -236,10 +249,12 @@ class EpisodeStore:
             parts = []
             for ep in self.episodes():
                 try:
-                    parts.append(pd.read_parquet(self.index_path(ep)))
+                    part = pd.read_parquet(self.index_path(ep))
                 except Exception as exc:  # pyarrow raises several types for a damaged file
                     raise UrbanDriveError(f"index file {self.index_path(ep)} is corrupt ({exc}); run "
                                           f"`urbandrive data check {self.root} --repair`") from exc
+                missing = {c: v for c, v in LATER_COLUMNS.items() if c not in part}
+                parts.append(part.assign(**missing) if missing else part)
             self._index = (pd.concat(parts, ignore_index=True) if parts
                            else pd.DataFrame({c: [] for c in FRAME_COLUMNS}))
         return self._index

@@ -4,6 +4,13 @@ The town's static layer (road, sidewalk, crossing stripes, lane markings) is ras
 into a class map; each frame warps the part around the ego (one ``cv2.warpAffine``), colours it with
 the weather's palette, draws vehicles, pedestrians, the ego and the signals' stop bars, and applies the
 weather's effects. The ego sits near the bottom of the frame, looking up.
+
+Anti-aliasing: with ``supersample`` k > 1 the frame is drawn at k times the output size and
+area-averaged down (``cv2.INTER_AREA``), so a thing narrower than an output pixel shows as a blend
+and a pose shifted by a fraction of a pixel gives a different image. Nearest-neighbour sampling at
+0.5 m/px (64 px over 32 m) loses the 0.2 m map pixels in between: the centre line vanished on
+axis-aligned straights and lateral offsets 0.05-0.20 m gave byte-identical frames. The centre line
+is painted MARKING_WIDTH wide, at least one output pixel of the default camera.
 """
 
 from __future__ import annotations
@@ -21,6 +28,7 @@ from urbandrive.sim.town import Town
 OFFROAD, ROAD, SIDEWALK, CROSSING, MARKING = 0, 1, 2, 3, 4
 MAP_RES = 0.2  # [m/px] of the static class map
 MARGIN = 40.0  # [m] of off-road around the town's bounding box
+MARKING_WIDTH = 0.6  # [m] centre line: >= one output pixel at 64 px over 32 m (0.5 m/px)
 _COLOUR = {k: i for i, k in enumerate(PALETTE_KEYS)}
 _SIGNAL_COLOUR = {"r": _COLOUR["red"], "y": _COLOUR["yellow"], "g": _COLOUR["green"]}
 
@@ -109,7 +117,8 @@ def town_map(town: Town) -> TownMap:
     for ln in lanes:  # centre line between the directions
         if ln.kind == "road" and ln.leftmost and len(ln.shape) >= 2:
             line = offset_polyline(ln.shape, ln.width / 2)
-            cv2.polylines(classes, [px(line)], False, MARKING, thickness=1, shift=3)
+            cv2.polylines(classes, [px(line)], False, MARKING, shift=3,
+                          thickness=max(1, round(MARKING_WIDTH / MAP_RES)))
     return tmap
 
 
@@ -165,12 +174,19 @@ def signal_class(ch: str) -> str:
 
 
 class Camera:
-    """Renders square frames of ``size`` px showing ``ahead`` m in front of the ego, ``behind`` m behind."""
+    """Renders square frames of ``size`` px showing ``ahead`` m in front of the ego, ``behind`` m behind,
+    drawn at ``supersample`` x the size and area-averaged down (1: drawn at the size itself)."""
 
-    def __init__(self, town: Town, size: int, ahead: float, behind: float):
+    def __init__(self, town: Town, size: int, ahead: float, behind: float, supersample: int = 1):
+        if supersample < 1:
+            raise ValueError(f"supersample {supersample}: an integer >= 1")
         self.size = size
-        self.ppm = size / (ahead + behind)  # [px/m]
+        self.supersample = supersample
+        self.ppm = size / (ahead + behind)  # [px/m] of the output frame
         self.ego_px = np.array([size / 2, size - behind * self.ppm])
+        self._draw_size = size * supersample  # [px] side of the frame as drawn
+        self._draw_ppm = self.ppm * supersample  # [px/m] as drawn
+        self._draw_ego = self.ego_px * supersample
         self.map = town_map(town)
         self.bars = stop_bars(town)
         self.bar_mid = np.array([(b.a + b.b) / 2 for b in self.bars]).reshape(-1, 2)
@@ -180,15 +196,15 @@ class Camera:
         self.dist = np.hypot(fwd, right).astype(np.float32)  # [m] per pixel, for fog and night
         self.ahead = (fwd / (self.dist + 1e-6)).astype(np.float32)  # cos of the bearing
         self._light_maps: dict[str, tuple[np.ndarray, np.ndarray] | None] = {}  # per weather name
-        half = max(1.0, 0.35 * self.ppm)  # [px] half side of a walker's square
+        half = max(1.0, 0.35 * self._draw_ppm)  # [px as drawn] half side of a walker's square
         self._walker_square = np.array([[-half, -half], [half, -half], [half, half], [-half, half]])
 
     def _world_to_px(self, xy: np.ndarray, pos: np.ndarray, heading: float) -> np.ndarray:
         c, s = math.cos(heading), math.sin(heading)
         dx, dy = xy[..., 0] - pos[0], xy[..., 1] - pos[1]
         out = np.empty(xy.shape)
-        out[..., 0] = self.ego_px[0] + (dx * s - dy * c) * self.ppm  # right of the ego
-        out[..., 1] = self.ego_px[1] - (dx * c + dy * s) * self.ppm  # ahead of the ego
+        out[..., 0] = self._draw_ego[0] + (dx * s - dy * c) * self._draw_ppm  # right of the ego
+        out[..., 1] = self._draw_ego[1] - (dx * c + dy * s) * self._draw_ppm  # ahead of the ego
         return out
 
     def render(self, *, pos: np.ndarray, heading: float, corners: dict[str, np.ndarray],
@@ -199,22 +215,23 @@ class Camera:
         colours = weather.colours
         c, s = math.cos(heading), math.sin(heading)
         # output pixel (u, v) -> world pos + (c, s)(ego_v - v)/ppm + (s, -c)(u - ego_u)/ppm -> map px
-        k = 1.0 / (self.ppm * MAP_RES)
+        ppm, side = self._draw_ppm, self._draw_size
+        k = 1.0 / (ppm * MAP_RES)
         (a, b), (d, e) = (s * k, -c * k), (c * k, s * k)
-        u, v = self.ego_px.tolist()
+        u, v = self._draw_ego.tolist()
         x, y = float(pos[0]), float(pos[1])
         m = np.array([[a, b, (x - self.map.x0) / MAP_RES - (a * u + b * v)],
                       [d, e, (self.map.y1 - y) / MAP_RES - (d * u + e * v)]])
-        classes = cv2.warpAffine(self.map.classes, m, (self.size, self.size), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
+        classes = cv2.warpAffine(self.map.classes, m, (side, side), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
                                  borderMode=cv2.BORDER_CONSTANT, borderValue=OFFROAD)
         img = cv2.applyColorMap(classes, weather.colour_lut)  # the palette lookup, RGB order kept
         if bars:
-            width = max(1, round(0.8 * self.ppm))
+            width = max(1, round(0.8 * ppm))
             for bar, state in bars:  # a few bars: plain floats beat tiny arrays
                 ends = []
                 for ex, ey in bar.ends:
                     dx, dy = ex - x, ey - y
-                    ends.append((round(u + (dx * s - dy * c) * self.ppm), round(v - (dx * c + dy * s) * self.ppm)))
+                    ends.append((round(u + (dx * s - dy * c) * ppm), round(v - (dx * c + dy * s) * ppm)))
                 cv2.line(img, ends[0], ends[1], colours[_SIGNAL_COLOUR[state]].tolist(), width)
         # every moving thing goes to pixels in one transform: the ego's corners, the vehicles', the walkers'
         n_box = 4 + 4 * len(corners["vehicles"])
@@ -230,6 +247,8 @@ class Camera:
         if len(pedestrians):
             cv2.fillPoly(img, polys[1 + n_veh:], colours[_COLOUR["pedestrian"]].tolist(), shift=shift)
         cv2.fillPoly(img, polys[:1], colours[_COLOUR["ego"]].tolist(), shift=shift)
+        if self.supersample > 1:
+            img = cv2.resize(img, (self.size, self.size), interpolation=cv2.INTER_AREA)
         if weather.name not in self._light_maps:
             self._light_maps[weather.name] = weather.light_maps(self.dist, self.ahead)
         return weather.apply(img, self._light_maps[weather.name], rng)

@@ -2,15 +2,20 @@
 
 Action ``Box([-1, 0, 0], [1, 1, 1])``: steer (> 0 right), throttle, brake. Observation
 ``{"image": uint8 (H, W, 3), "speed": float32 (1,) [m/s], "command": int}`` (commands in
-``urbandrive.env.route``). 10 Hz control. Episodes end per NoCrash: a collision (vehicle, pedestrian,
-other = off the drivable area) fails, reaching within 2 m of the goal succeeds, and the timeout
-(route length at 5 km/h + 20 s) truncates. Red-light violations are counted, not fatal. The reward is
+``urbandrive.env.route``). 10 Hz control. Episodes end per NoCrash: a collision fails (vehicle,
+pedestrian, or other = the town's static world: the car's centre, or a corner of its footprint shrunk
+by ``infractions.CURB_TOLERANCE``, beyond road and sidewalk, where the buildings stand), reaching within
+2 m of the goal succeeds, and the timeout (route length at 5 km/h + 20 s) truncates. Red-light
+violations and sidewalk incursions (a shrunk footprint corner on the sidewalk, counted once each time
+the footprint goes from off the sidewalk onto it; a start pose already on it is not counted) are
+counted, not fatal: NoCrash fails collisions, not mounting a curb. The reward is
 route progress [m] per step (imitation learning does not use it). ``world_view()`` is the privileged
 state for experts.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import ClassVar
@@ -26,7 +31,7 @@ from urbandrive.env.camera import Camera, signal_class, town_map
 from urbandrive.env.route import Route, build_route, random_route
 from urbandrive.env.vehicle import LENGTH, MAX_STEER, WIDTH, EgoCar, box_corners
 from urbandrive.env.weather import load_weather
-from urbandrive.env.world import Signal, WorldView
+from urbandrive.env.world import DRIVABLE, Signal, WorldView
 from urbandrive.errors import UrbanDriveError
 from urbandrive.sim import sumo
 from urbandrive.sim.town import load_town
@@ -44,7 +49,8 @@ CONTACT = (np.hypot(LENGTH, WIDTH) + np.hypot(NPC_LENGTH, NPC_WIDTH)) / 2 + 0.1
 # are the simulator's, not the driver's, so a pedestrian collision needs the ego to be moving.
 STANDING = 0.2  # [m/s]
 FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout")
-INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light")  # counters in info
+INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light",  # counters in info
+               "sidewalk")
 
 
 @dataclass(frozen=True)
@@ -58,6 +64,8 @@ class EnvConfig:
     render_size: int = 384  # [px] frames of render_mode="rgb_array"
     view_ahead: float = 28.0  # [m] the camera sees this far ahead of the ego's centre
     view_behind: float = 4.0  # [m] ... and this far behind
+    supersample: int = 4  # the observation is drawn at this many times image_size and area-averaged down
+    # (anti-aliasing: urbandrive.env.camera); 1 = nearest-neighbour at image_size
     jaywalk_share: float = 0.1  # share of pedestrians that cross mid-block
     warmup_s: float = 20.0  # [s] traffic runs before the ego starts
     sense_radius: float = 40.0  # [m] vehicles / pedestrians within this reach the world view
@@ -84,7 +92,9 @@ class UrbanDriveEnv(gym.Env):
         self.town = load_town(cfg.town)
         self.density = density_for(self.town, cfg.density)
         self.weather = load_weather(cfg.weather)
-        self.camera = Camera(self.town, cfg.image_size, cfg.view_ahead, cfg.view_behind)
+        if not 1 <= cfg.supersample <= 8:
+            raise UrbanDriveError(f"supersample {cfg.supersample}: an integer in 1..8 (4 = anti-aliased, 1 = none)")
+        self.camera = Camera(self.town, cfg.image_size, cfg.view_ahead, cfg.view_behind, cfg.supersample)
         self._render_camera = (Camera(self.town, cfg.render_size, cfg.view_ahead, cfg.view_behind)
                                if render_mode else None)
         self.map = town_map(self.town)
@@ -158,6 +168,7 @@ class UrbanDriveEnv(gym.Env):
                              for i, j in enumerate(self.route.junctions) if j.tls}
         self._sense()
         self._ego_corners = self.car.corners()
+        self._on_sidewalk = infractions.footprint_contact(self.map, self._ego_corners) == infractions.ON_SIDEWALK
         self._goal = self.route.goal.tolist()
         return self._observe(), self._info()
 
@@ -193,6 +204,11 @@ class UrbanDriveEnv(gym.Env):
         corners = self._ego_corners = self.car.corners()
         self.traffic.yield_to_ego(self._vehicle_ids, self._vehicles, corners)
         hit = ""
+        contact = infractions.footprint_contact(self.map, corners)
+        on_sidewalk = contact == infractions.ON_SIDEWALK
+        if on_sidewalk and not self._on_sidewalk:  # once per incursion, not per step on the sidewalk
+            self.counts["sidewalk"] += 1
+        self._on_sidewalk = on_sidewalk
         veh, (x, y) = self._vehicles, self.car.position
         close = (veh[:, 0] - x) ** 2 + (veh[:, 1] - y) ** 2 < CONTACT ** 2  # the rest cannot touch the ego
         if close.any() and infractions.boxes_overlap(corners, self._vehicle_corners[close]).any():
@@ -200,7 +216,7 @@ class UrbanDriveEnv(gym.Env):
         elif self.car.speed > STANDING and infractions.pedestrians_hit(
                 self.car.position, self.car.heading, LENGTH, WIDTH, self._peds[:, :2]).any():
             hit = "collision_pedestrian"
-        elif infractions.off_road(self.map, corners):
+        elif contact == infractions.OFF_ROAD:  # the static world (buildings, off the map)
             hit = "collision_other"
         if hit:
             self.counts[hit] += 1
@@ -272,10 +288,10 @@ class UrbanDriveEnv(gym.Env):
         return signal_class(self._tls_cache[tls][link])
 
     # -------------------------------------------------------------------------------- observations
-    def _next_signal(self) -> Signal | None:
+    def _next_signal(self, s: float) -> Signal | None:
         for j in self.route.junctions:
-            if j.tls and j.s_enter > self.s:
-                return Signal(self._signal_state(j.tls, j.link), j.s_enter - self.s)
+            if j.tls and j.s_enter > s:
+                return Signal(self._signal_state(j.tls, j.link), j.s_enter - s)
         return None
 
     def _must_yield(self) -> bool:
@@ -295,18 +311,48 @@ class UrbanDriveEnv(gym.Env):
             ego_position=self.car.position.copy(), ego_heading=self.car.heading, ego_speed=self.car.speed,
             ego_length=LENGTH, ego_width=WIDTH, max_steer=MAX_STEER, friction=self.weather.friction,
             route=self.route, route_s=self.s, lateral_offset=self.lateral,
-            vehicles=self._vehicles.copy(), pedestrians=self._peds.copy(), signal=self._next_signal(),
+            vehicles=self._vehicles.copy(), pedestrians=self._peds.copy(), signal=self._next_signal(self.s),
             must_yield=self._must_yield(),
             dt=self.dt, town_map=self.map)
 
-    def _frame(self, camera: Camera, rng: np.random.Generator) -> np.ndarray:
-        pos = self.car.position
+    def displaced(self, lateral: float, yaw: float, rng: np.random.Generator) -> tuple[np.ndarray, WorldView] | None:
+        """The camera image and the world view of this step as seen from the ego's pose moved
+        ``lateral`` [m] to its left (negative: right) and turned ``yaw`` [rad] counter-clockwise, the
+        rest of the world as it is: the bird's-eye form of CILRS's side cameras (recovery views).
+        None where that pose is not a place the car could be: a corner off the road (sidewalk or
+        beyond) or the box touching a vehicle or a pedestrian. ``rng`` draws the weather's noise.
+        The simulation is not changed."""
+        sumo.require(self)
+        h = self.car.heading
+        pos = self.car.position + lateral * np.array([-math.sin(h), math.cos(h)])
+        heading = h + yaw
+        corners = box_corners(pos, heading, LENGTH, WIDTH)
+        if not self.pose_free(pos, heading):
+            return None
+        s, lat = self.route.project(pos, self.s)
+        view = dataclasses.replace(self.world_view(), ego_position=pos, ego_heading=heading, route_s=s,
+                                   lateral_offset=lat, signal=self._next_signal(s))
+        return self._frame(self.camera, rng, pos, heading, corners), view
+
+    def pose_free(self, pos: np.ndarray, heading: float) -> bool:
+        """Could the ego stand at ``pos`` [m] facing ``heading`` [rad] this step: every corner of its box
+        on the road (not the sidewalk or beyond), the box touching no vehicle and no pedestrian."""
+        corners = box_corners(pos, heading, LENGTH, WIDTH)
+        return bool(DRIVABLE[self.map.class_at(corners)].all()
+                    and not infractions.boxes_overlap(corners, self._vehicle_corners).any()
+                    and not infractions.pedestrians_hit(pos, heading, LENGTH, WIDTH, self._peds[:, :2]).any())
+
+    def _frame(self, camera: Camera, rng: np.random.Generator, pos: np.ndarray | None = None,
+               heading: float | None = None, ego_corners: np.ndarray | None = None) -> np.ndarray:
+        """A frame of ``camera`` from the ego's pose (or the given one)."""
+        if pos is None:
+            pos, heading, ego_corners = self.car.position, self.car.heading, self._ego_corners
         bars = []
         for bar in camera.bars_in_view(pos):
             tls, link = self._route_links.get(bar.lane, (bar.tls, bar.link))
             bars.append((bar, self._signal_state(tls, link)))
-        return camera.render(pos=pos, heading=self.car.heading,
-                             corners={"ego": self._ego_corners, "vehicles": self._vehicle_corners},
+        return camera.render(pos=pos, heading=heading,
+                             corners={"ego": ego_corners, "vehicles": self._vehicle_corners},
                              pedestrians=self._peds[:, :2], bars=bars, weather=self.weather, rng=rng)
 
     def _observe(self) -> dict:

@@ -13,7 +13,7 @@ import numpy as np
 from urbandrive.env.camera import CROSSING, MARKING, ROAD, TownMap
 from urbandrive.env.route import Route
 
-_ON_ROAD = np.isin(np.arange(MARKING + 1), [ROAD, CROSSING, MARKING])  # indexed by map class
+DRIVABLE = np.isin(np.arange(MARKING + 1), [ROAD, CROSSING, MARKING])  # where cars drive, indexed by map class
 
 #: Columns of ``WorldView.vehicles``.
 VEHICLE_COLUMNS = ("x", "y", "heading", "speed", "length", "width")  # [m, m, rad, m/s, m, m]
@@ -53,7 +53,7 @@ class WorldView:
 
     def on_road(self, xy: np.ndarray) -> np.ndarray:
         """(...,) bool: is each point of ``xy`` (..., 2) [m] where cars drive (road or crossing)."""
-        return _ON_ROAD[self.town_map.class_at(xy)]
+        return DRIVABLE[self.town_map.class_at(xy)]
 
     def route_ahead(self, distance: float, step: float = 1.0) -> np.ndarray:
         """(k, 2) centre-line points from the ego's progress to ``distance`` [m] ahead."""

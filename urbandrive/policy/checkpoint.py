@@ -18,7 +18,8 @@ from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig
 
 FORMAT = "urbandrive-policy"
 POLICY_FILE = "policy.pt"
-CAMERA_KEYS = ("image_size", "view_ahead", "view_behind")  # the env settings a policy depends on
+CAMERA_KEYS = ("image_size", "view_ahead", "view_behind", "supersample")  # the env settings a policy depends on
+CAMERA_DEFAULTS = {"supersample": 1}  # what data and checkpoints made before a key existed were drawn with
 
 
 def save_policy(path: Path, model: CILRS, *, env: dict, train: dict, extra: dict | None = None) -> Path:
@@ -56,7 +57,8 @@ def checkpoint_file(path: Path) -> Path:
 def load_policy(path: Path, device: str | torch.device = "cpu") -> tuple[CILRS, dict]:
     """The model (eval mode) and the checkpoint's payload (configs) of ``path``."""
     payload = read_checkpoint(path)
-    # the weights are in the state dict; checkpoints from before PolicyConfig.pool all averaged
+    # the weights are in the state dict; checkpoints from before PolicyConfig.pool all averaged, and those
+    # from before width / blocks are resnet18 / 34, which ignore them (PolicyConfig's defaults)
     config = PolicyConfig(**{"pool": "avg", **payload["policy"], "pretrained": ""})
     model = CILRS(config)
     model.load_state_dict(payload["state_dict"])
@@ -68,6 +70,7 @@ def agreed_camera(envs: dict, what: str) -> dict:
     source must hold them and they must agree. ``what`` names the sources in the error."""
     cameras = {}
     for name, env in envs.items():
+        env = {**CAMERA_DEFAULTS, **env}
         missing = [k for k in CAMERA_KEYS if k not in env]
         if missing:
             raise UrbanDriveError(f"{name} lacks the camera settings {missing} in its 'env' config; make it "

@@ -2,7 +2,8 @@
 
 L1 on the commanded branch, per-control weights steer 0.5 / throttle 0.45 / brake 0.05, branch loss
 weight 0.95 and speed loss 0.05, optional per-frame weights (and factors on frames where the expert
-brakes, or steers hard, while moving), optional photometric augmentation; Adam (lr 2e-4) with the
+brakes, or steers hard, while moving), optional command-balanced epochs (``command_balance``),
+recovery views in or out (``recovery``), optional photometric augmentation; Adam (lr 2e-4) with the
 learning rate x0.1 when validation stalls; validation frames are whole episodes; early stopping.
 Every epoch writes ``last.pt`` (model, optimiser, scheduler, counters), so an interrupted run resumes
 at the epoch it was in and, epochs being seeded by (seed, epoch), ends where the uninterrupted run
@@ -35,9 +36,11 @@ from urbandrive.policy.checkpoint import (
     load_policy,
     save_policy,
 )
-from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig
+from urbandrive.data.store import recovery_views
+from urbandrive.policy.model import CILRS, COMMANDS, SPEED_NORM, PolicyConfig
 
 LAST_FILE = "last.pt"
+CHECKPOINTS = "checkpoints"  # folder of the run's step checkpoints (TrainConfig.checkpoint_every)
 STANDSTILL = 0.1  # [m/s] below this a frame counts as standing
 MOVING, BRAKING = 1.0, 0.05  # [m/s], brake label: a frame of braking while moving (braking_weight)
 TURNING = 0.3  # |steer label| above this while moving: a frame of a turn (turning_weight)
@@ -67,7 +70,12 @@ class TrainConfig:
     # (speed >= MOVING, brake label > BRAKING): few, and what BC gets most wrong (Prakash et al.)
     turning_weight: float = 1.0  # per-frame weight factor of frames in which the expert steers harder than
     # TURNING while moving: about 11 % of a D0, and a policy steers short of their labels
+    command_balance: float = 0.0  # 0: frames drawn as they come; 1: each command an equal share of every
+    # epoch (as Learning by Cheating samples its commands); between: that mix of the two shares
+    recovery: bool = True  # train on the recovery views of the data too (False: only frames driven from)
     augment: bool = False  # photometric augmentation of the training images (urbandrive/policy/augment.py)
+    checkpoint_every: int = 0  # > 0: also save the policy every this many optimiser steps to
+    # checkpoints/step_NNNNNNN.pt (learning curves)
     split_seed: int = 0  # which episodes are held out (a study keeps it fixed, so D0's held-out stay held out)
     loader_workers: int = -1  # -1: 0 on CPU (reads are cheap), 4 on CUDA
     device: str = "auto"  # auto / cpu / cuda
@@ -78,6 +86,10 @@ class TrainConfig:
                 raise UrbanDriveError(f"{name} {getattr(self, name)}: a weight > 0")
         if not 0.0 < self.standstill_keep <= 1.0:
             raise UrbanDriveError(f"standstill_keep {self.standstill_keep}: a share in (0, 1]")
+        if self.checkpoint_every < 0:
+            raise UrbanDriveError(f"checkpoint_every {self.checkpoint_every}: steps >= 0 (0: none)")
+        if not 0.0 <= self.command_balance <= 1.0:
+            raise UrbanDriveError(f"command_balance {self.command_balance}: a share in [0, 1]")
         if self.keep not in ("best", "last"):
             raise UrbanDriveError(f"keep {self.keep!r}: choose best (validation) or last (final epoch)")
 
@@ -126,6 +138,25 @@ def epoch_frames(train_idx: np.ndarray, speed: np.ndarray, keep: float, seed: in
     still = train_idx[standing]
     drawn = np.random.default_rng(seed).choice(still, size=round(keep * len(still)), replace=False)
     return np.sort(np.concatenate([train_idx[~standing], drawn]))
+
+
+def command_shares(command: np.ndarray, balance: float) -> np.ndarray:
+    """(COMMANDS,) target share of each command in an epoch: the natural shares of ``command`` mixed
+    with equal ones by ``balance``; a command without frames gets none."""
+    counts = np.bincount(command, minlength=COMMANDS).astype(np.float64)
+    present = counts > 0
+    equal = present / present.sum()
+    return (1 - balance) * counts / counts.sum() + balance * equal
+
+
+def balanced_order(frames: np.ndarray, command: np.ndarray, balance: float, seed: int) -> np.ndarray:
+    """One epoch's draw of len(``frames``) frames (with replacement) in which each command holds its
+    ``command_shares`` share; ``command`` is per dataset row."""
+    cmd = command[frames]
+    share = command_shares(cmd, balance)
+    counts = np.bincount(cmd, minlength=COMMANDS)
+    p = share[cmd] / np.maximum(counts[cmd], 1)
+    return np.random.default_rng(seed).choice(frames, size=len(frames), replace=True, p=p / p.sum())
 
 
 def frame_weights(speed: np.ndarray, labels: np.ndarray, weight: np.ndarray, config: TrainConfig) -> np.ndarray:
@@ -185,10 +216,15 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     if (out / LAST_FILE).exists() and not resume:
         raise UrbanDriveError(f"{out} holds a training run; pass --resume to continue it or choose another --out")
     out.mkdir(parents=True, exist_ok=True)
+    if config.checkpoint_every > 0:
+        (out / CHECKPOINTS).mkdir(exist_ok=True)
+    if not config.recovery:
+        table = table[~recovery_views(table)].reset_index(drop=True)
     dataset = FrameDataset(table)
     dataset.weight = frame_weights(dataset.speed, dataset.target.numpy(), dataset.weight, config)
     val_mask = split_episodes(table, config.val_share, config.split_seed)
-    train_idx, val_idx = np.flatnonzero(~val_mask), np.flatnonzero(val_mask)
+    # validation on the frames driven from only, so its loss compares with and without recovery views
+    train_idx, val_idx = np.flatnonzero(~val_mask), np.flatnonzero(val_mask & ~recovery_views(table))
     workers = config.loader_workers if config.loader_workers >= 0 else (4 if device.type == "cuda" else 0)
     val_loader = DataLoader(Subset(dataset, val_idx), batch_size=256, num_workers=workers)
 
@@ -197,7 +233,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     if init is not None:
         prev, _ = load_policy(init)
         def shape(c: PolicyConfig) -> str:
-            return f"a {c.backbone} for {c.image_size} px with {c.pool} pooling"
+            size = f" of width {c.width}, blocks {tuple(c.blocks)}" if c.backbone == "resnet" else ""
+            return f"a {c.backbone}{size} for {c.image_size} px with {c.pool} pooling"
 
         if shape(prev.config) != shape(policy):
             raise UrbanDriveError(f"--init {init} is {shape(prev.config)}; this run trains {shape(policy)}")
@@ -230,9 +267,14 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     while not state["done"] and state["epoch"] < max_epochs:
         epoch = state["epoch"]
         torch.manual_seed(config.seed * 100003 + epoch)  # dropout and shuffling of this epoch
-        frames = Subset(dataset, epoch_frames(train_idx, dataset.speed, config.standstill_keep,
-                                              config.seed * 100003 + epoch))
-        sampler = RandomSampler(frames, generator=torch.Generator().manual_seed(config.seed + epoch))
+        picked = epoch_frames(train_idx, dataset.speed, config.standstill_keep, config.seed * 100003 + epoch)
+        if config.command_balance > 0:  # drawn in order already
+            frames = Subset(dataset, balanced_order(picked, dataset.command, config.command_balance,
+                                                    config.seed * 100003 + epoch + 2))
+            sampler = None
+        else:
+            frames = Subset(dataset, picked)
+            sampler = RandomSampler(frames, generator=torch.Generator().manual_seed(config.seed + epoch))
         loader = DataLoader(frames, batch_size=config.batch_size, sampler=sampler,
                             num_workers=workers, pin_memory=amp, prefetch_factor=4 if workers else None,
                             drop_last=len(frames) > config.batch_size)
@@ -254,6 +296,9 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             seen += len(batch["command"])
             running += loss.detach() * len(batch["command"])  # summed on the device: no sync per step
             bar.update(1)
+            if config.checkpoint_every > 0 and state["step"] % config.checkpoint_every == 0:
+                save_policy(out / CHECKPOINTS / f"step_{state['step']:07d}.pt", model, env=env, train=meta["train"],
+                            extra={"epoch": epoch, "step": state["step"]})
             if 0 < config.steps <= state["step"]:
                 state["done"] = True
                 break

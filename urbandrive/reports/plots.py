@@ -102,3 +102,23 @@ def kept_share(iterations: pd.DataFrame, path: Path) -> Path:
     if len(data):
         ax.legend(fontsize=7)
     return _save(fig, path)
+
+
+def learning_curves(curves: pd.DataFrame, path: Path) -> Path:
+    """Closed-loop success and route completion per density, and the open-loop steer slope on held-out
+    recovery views, against training samples (``urbandrive.algorithms.curves``)."""
+    fig, (ax, ax_slope) = plt.subplots(1, 2, figsize=(8.4, 3.0))
+    for density, g in curves.groupby("density", sort=False):
+        line, = ax.plot(g["samples"] / 1e3, g["success"] * 100, marker="o", label=f"{density} success")
+        ax.plot(g["samples"] / 1e3, g["route_completion"] * 100, ls=":", color=line.get_color(),
+                label=f"{density} route completion")
+    ax.set_xlabel("training samples [thousands]")
+    ax.set_ylabel("[%]")
+    ax.set_ylim(-5, 105)
+    ax.legend(fontsize=6, loc="best")
+    slope = curves.drop_duplicates("step")
+    ax_slope.plot(slope["samples"] / 1e3, slope["steer_slope"], marker="o", color="k")
+    ax_slope.axhspan(0.8, 1.2, color="tab:green", alpha=0.15, lw=0)
+    ax_slope.set_xlabel("training samples [thousands]")
+    ax_slope.set_ylabel("steer slope on held-out recovery views")
+    return _save(fig, path)

@@ -13,12 +13,14 @@ from pathlib import Path
 import pandas as pd
 
 from urbandrive.algorithms.variants import parse_variant
+from urbandrive.env.driving_env import INFRACTIONS
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.reports import plots
 from urbandrive.reports.tables import (
     cells,
     final_iterations,
+    infractions,
     percent_of_expert,
     pivot,
     two_proportion_p,
@@ -34,7 +36,17 @@ PAPER_CONDITIONS = ("train", "nw", "nt", "ntw")
 def _d0_hours(config: dict) -> str:
     every = int(config.get("expert_every", 1))
     hours = config["expert_frames"] * every / 36000
-    return f"{hours:.2f} h of driving at 10 fps" + (f", one step in {every} stored" if every > 1 else "")
+    views = int(config.get("recovery_views", 0))
+    return (f"{hours:.2f} h of driving at 10 fps" + (f", one step in {every} stored" if every > 1 else "")
+            + (f"; up to {views} recovery views per stored frame (poses displaced up to "
+               f"±{config.get('recovery_lateral', 1.0):g} m and ±{config.get('recovery_yaw', 0.25):g} rad, "
+               "labelled by the expert) in every variant's D0, as the paper's side cameras" if views else ""))
+
+
+def _backbone(config: dict) -> str:
+    if config.get("backbone") != "resnet":
+        return str(config.get("backbone"))
+    return f"resnet of width {config.get('width')} and blocks {tuple(config.get('blocks', ()))}"
 
 
 def _md(table: pd.DataFrame) -> str:
@@ -43,6 +55,15 @@ def _md(table: pd.DataFrame) -> str:
     rule = "|" + "---|" * len(table.columns)
     rows = ["| " + " | ".join("" if pd.isna(v) else str(v) for v in row) + " |" for row in table.itertuples(index=False)]
     return "\n".join([head, rule, *rows])
+
+
+def _infraction_cells(t: pd.DataFrame) -> pd.DataFrame:
+    """``tables.infractions`` for reading: 'count (per km)' cells, one row per variant and condition."""
+    out = t[["variant", "condition", "episodes"]].assign(km=t["km"].round(1))
+    for k in INFRACTIONS:
+        rate = t[f"{k}_per_km"].map(lambda r: "-" if pd.isna(r) else f"{r:.2f}")
+        out[k.replace("collision_", "collision: ").replace("_", " ")] = t[k].astype(str) + " (" + rate + ")"
+    return out.set_index(["variant", "condition"])
 
 
 def _rate(results: pd.DataFrame, variant: str, condition: str, iteration: int | None = None) -> tuple[int, int]:
@@ -117,6 +138,8 @@ def write_report(run: Path, out: Path | None = None) -> Path:
     files = {"table2_success_by_iteration.csv": t2, "table3_final.csv": t3,
              "route_completion_by_iteration.csv": completion.reset_index(),
              "table3_percent_of_expert.csv": ratio.reset_index()}
+    t_inf = infractions(final, ["variant", "condition"])
+    files["infractions_final.csv"] = t_inf
     seeds = results.loc[results["variant"] != "expert", "seed"].nunique()
     t4 = None
     if seeds > 1:
@@ -155,7 +178,7 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         (f"Variants: {', '.join(config['variants'])}; {config['iterations']} iterations; {config['seeds']} training "
         f"seed(s); D0 = {config['expert_frames']} frames ({_d0_hours(config)}), "
         f"{config['onpolicy_frames']} on-policy frames per iteration; {config['image_size']} px images, "
-        f"{config['backbone']}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
+        f"{_backbone(config)}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
         f"with {config['routes']} routes x {config['repetitions']} repetition(s) per condition."),
         "",
         ("Cells are success % as mean ± std over evaluation repetitions (and seeds) with the 95 % Wilson interval "
@@ -182,6 +205,15 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         "Side by side with the paper (CARLA 0.8.4, Table 3; '-' where the paper has no such row):",
         "",
         _md(side),
+        "",
+        "## Infractions of the final policies",
+        "",
+        ("Each counter summed over the episodes, with its rate per km driven in brackets. Collisions end an "
+         "episode (other = the town's static world: the car's centre or a footprint corner beyond road and "
+         "sidewalk); red lights run and sidewalk incursions (a footprint corner mounting the sidewalk, once "
+         "per incursion) are counted and the episode goes on."),
+        "",
+        _md(_infraction_cells(t_inf)),
         "",
     ]
     if t4 is not None:

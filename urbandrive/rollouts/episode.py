@@ -11,6 +11,7 @@ from urbandrive.env.world import WorldView
 from urbandrive.rollouts.drivers import Decision, Driver
 
 StepHook = Callable[[dict, WorldView, Decision, dict], None]
+ViewHook = Callable[[dict, WorldView], None]
 
 
 def driver_rng(seed: int) -> np.random.Generator:
@@ -19,14 +20,17 @@ def driver_rng(seed: int) -> np.random.Generator:
 
 
 def run_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: dict | None = None,
-                on_step: StepHook | None = None) -> dict:
-    """Drive until the episode ends; returns the final ``info``. ``on_step(obs, view, decision, info)``
-    sees every step (the observation and world view the decision was made from, and the info that
-    followed)."""
+                on_step: StepHook | None = None, on_view: ViewHook | None = None) -> dict:
+    """Drive until the episode ends; returns the final ``info``. ``on_view(obs, view)`` sees every
+    step before the driver acts (the env still in that step's state); ``on_step(obs, view, decision,
+    info)`` sees it after (the observation and world view the decision was made from, and the info
+    that followed)."""
     obs, info = env.reset(seed=seed, options=options)
     driver.reset(driver_rng(seed))
     while True:
         view = env.world_view()
+        if on_view is not None:
+            on_view(obs, view)
         decision = driver.act(obs, view)
         next_obs, _, terminated, truncated, info = env.step(decision.action)
         if on_step is not None:

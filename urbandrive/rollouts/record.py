@@ -1,4 +1,15 @@
-"""Recording an episode frame by frame: the observation, every control of the decision, and the outcome."""
+"""Recording an episode frame by frame: the observation, every control of the decision, and the outcome.
+
+Recovery views (``RecoveryConfig``): on each recorded step, besides the frame the driver saw, the
+camera image of up to ``views`` poses displaced sideways and in yaw from the ego's, each labelled by
+the expert on the world view of that pose (``UrbanDriveEnv.displaced``; the expert is stateless, so it
+can). They are the bird's-eye form of CILRS's side cameras (Codevilla et al. 2019 train on centre and
++-30 degree cameras with a corrected steer label; Learning by Cheating shifts its bird's-eye crops by
+about +-1 m and +-5 degrees and moves the targets with them): frames that show the car off its line
+with the label that brings it back. Each is a frame of its own, after the frame it was made from, with
+``view_lateral`` / ``view_yaw`` giving its displacement (0 / 0 on the frames the driver saw, which are
+identical with recovery views on or off: the views draw from generators of their own).
+"""
 
 from __future__ import annotations
 
@@ -7,14 +18,31 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from experts import RuleBasedExpert
 from urbandrive.env.driving_env import INFRACTIONS, UrbanDriveEnv
 from urbandrive.env.world import WorldView
+from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts.drivers import Decision, Driver
 from urbandrive.rollouts.episode import run_episode
 
 COLUMNS = ["command", "speed", "expert_steer", "expert_throttle", "expert_brake", "steer", "throttle", "brake",
            "learner_steer", "learner_throttle", "learner_brake", "noise", "by_expert", *INFRACTIONS,
-           "x", "y", "heading", "route_s"]
+           "x", "y", "heading", "route_s", "step", "view_lateral", "view_yaw"]
+
+
+@dataclass(frozen=True)
+class RecoveryConfig:
+    """Recovery views per recorded step and the ranges their displacements are drawn from (uniform)."""
+
+    views: int = 0  # displaced views tried per recorded step (0: none); a pose off the road or touching
+    # someone is skipped, so fewer may be kept
+    lateral: float = 1.0  # [m] displacement sideways drawn from [-lateral, lateral] (LBC: about 1 m)
+    yaw: float = 0.25  # [rad] (~14 degrees) turn drawn from [-yaw, yaw]
+
+    def __post_init__(self):
+        if self.views < 0 or self.lateral < 0 or self.yaw < 0:
+            raise UrbanDriveError(f"recovery views {self.views}, lateral {self.lateral} m, yaw {self.yaw} rad: "
+                                  "each must be >= 0")
 
 
 @dataclass
@@ -24,21 +52,60 @@ class Recording:
     info: dict  # the final info of the episode
 
 
-def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: dict | None = None) -> Recording:
-    """Drive one episode with ``driver`` and keep every frame: its observation, the pose it was seen
-    from, the decision made on it and the infractions the executed control led to."""
+def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: dict | None = None, every: int = 1,
+                   recovery: RecoveryConfig = RecoveryConfig()) -> Recording:
+    """Drive one episode with ``driver`` and keep every ``every``-th frame: its observation, the pose it
+    was seen from, the decision made on it and the infractions the executed control led to (counted
+    on the kept frame of the steps in between too), and its recovery views."""
     images, rows = [], []
     before = dict.fromkeys(INFRACTIONS, 0)  # reset() starts every counter at 0
+    streams = np.random.SeedSequence([seed, 2]).spawn(2)  # displacements, and the views' weather noise
+    draw, noise = np.random.default_rng(streams[0]), np.random.default_rng(streams[1])
+    expert = RuleBasedExpert() if recovery.views else None
+    step = -1
+    pending: list[tuple[np.ndarray, dict]] = []  # this step's recovery views, stored after its frame
+
+    def look(obs: dict, view: WorldView) -> None:
+        nonlocal step
+        step += 1
+        pending.clear()
+        if expert is None or step % every:
+            return
+        for _ in range(recovery.views):
+            lateral, yaw = draw.uniform(-1, 1, 2) * (recovery.lateral, recovery.yaw)
+            seen = env.displaced(float(lateral), float(yaw), noise)
+            if seen is None:
+                continue
+            image, shifted = seen
+            label = expert.act(shifted)
+            row = {"command": int(obs["command"]), "speed": float(obs["speed"][0]),
+                   **Decision(action=label, expert=label).columns(),
+                   "x": float(shifted.ego_position[0]), "y": float(shifted.ego_position[1]),
+                   "heading": float(shifted.ego_heading), "route_s": float(shifted.route_s),
+                   "view_lateral": float(lateral), "view_yaw": float(yaw)}
+            pending.append((image, row))
 
     def keep(obs: dict, view: WorldView, d: Decision, info: dict) -> None:
+        happened = {k: info[k] > before[k] for k in INFRACTIONS}
+        if step % every:
+            if rows and any(happened.values()):  # on the last kept frame, so that none is lost
+                for k, v in happened.items():
+                    rows[-1][k] = rows[-1][k] or v
+            before.update((k, info[k]) for k in INFRACTIONS)
+            return
         images.append(obs["image"])
-        rows.append({"command": int(obs["command"]), "speed": float(obs["speed"][0]), **d.columns(),
-                     **{k: info[k] > before[k] for k in INFRACTIONS},
+        rows.append({"command": int(obs["command"]), "speed": float(obs["speed"][0]), **d.columns(), **happened,
                      "x": float(view.ego_position[0]), "y": float(view.ego_position[1]),
-                     "heading": float(view.ego_heading), "route_s": float(view.route_s)})
+                     "heading": float(view.ego_heading), "route_s": float(view.route_s),
+                     "view_lateral": 0.0, "view_yaw": 0.0})
         before.update((k, info[k]) for k in INFRACTIONS)
+        for image, row in pending:
+            images.append(image)
+            rows.append({**row, **dict.fromkeys(INFRACTIONS, False)})
+        for r in rows[len(rows) - len(pending) - 1:]:
+            r["step"] = step
 
-    info = run_episode(env, driver, seed=seed, options=options, on_step=keep)
+    info = run_episode(env, driver, seed=seed, options=options, on_view=look, on_step=keep)
     frames = pd.DataFrame(rows, columns=COLUMNS)
     for name, value in (("town", env.town.name), ("weather", env.weather.name),
                         ("density", env.config.density), ("driver", driver.name)):
@@ -47,3 +114,4 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
     frames["failure"] = info["failure"]
     frames["route_completion"] = float(info["route_completion"])
     return Recording(np.stack(images), frames, info)
+

@@ -1,0 +1,143 @@
+"""Recovery views, the anti-aliased camera and command-balanced sampling; real SUMO and real stores."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from experts import RuleBasedExpert
+from urbandrive.benchmark.protocol import town_routes
+from urbandrive.data.collect import CollectConfig, collect
+from urbandrive.data.frames import frame_table
+from urbandrive.data.store import recovery_views
+from urbandrive.env.camera import MARKING
+from urbandrive.env.route import FOLLOW
+from urbandrive.policy.train import balanced_order, command_shares
+from urbandrive.rollouts.drivers import ExpertFactory
+from urbandrive.rollouts.record import RecoveryConfig, record_episode
+from urbandrive.sim.town import load_town
+
+
+def _route():
+    return town_routes(load_town("town01"))[0]
+
+
+def test_a_recovery_view_is_the_frame_and_the_label_of_its_displaced_pose(make_env):
+    """The view of a pose displaced from the start equals the first frame of an episode started at that
+    pose (empty roads, clear weather: nothing else differs), and its label the expert's action there."""
+    expert = RuleBasedExpert()
+    for lateral, yaw in ((0.6, 0.12), (-0.4, -0.08)):
+        env = make_env(density="empty")
+        env.reset(seed=4, options={"route": _route()})
+        image, view = env.displaced(lateral, yaw, np.random.default_rng(0))
+        label = expert.act(view)
+        moved = make_env(density="empty")
+        obs, _ = moved.reset(seed=4, options={"route": _route(), "start_offset": (lateral, yaw, 0.0)})
+        there = moved.world_view()
+        assert np.array_equal(image, obs["image"])
+        np.testing.assert_allclose(view.ego_position, there.ego_position, atol=1e-9)
+        assert view.route_s == pytest.approx(there.route_s, abs=1e-6)
+        assert view.lateral_offset == pytest.approx(there.lateral_offset, abs=1e-6)
+        np.testing.assert_allclose(label, expert.act(there), atol=1e-6)
+        assert abs(label[0]) > 0.05 and np.sign(label[0]) == np.sign(lateral)  # steers back (> 0: right)
+
+
+def test_poses_off_the_road_or_on_someone_are_not_used(make_env):
+    env = make_env(density="dense")
+    env.reset(seed=2)
+    for _ in range(30):
+        env.step([0.0, 0.0, 1.0])
+    rng = np.random.default_rng(0)
+    h = env.car.heading
+    assert env.pose_free(env.car.position, h)
+    assert env.displaced(6.0, 0.0, rng) is None  # beyond the kerb
+    assert env.displaced(0.0, np.pi / 2, rng) is None  # across the road: the corners on the sidewalks
+    veh = env.world_view().vehicles
+    assert len(veh), "dense traffic has vehicles near the ego"
+    for x, y, heading, *_ in veh[:5]:
+        assert not env.pose_free(np.array([x, y]), heading)  # on a vehicle
+    peds = env.world_view().pedestrians
+    for x, y, *_ in peds[:5]:
+        assert not env.pose_free(np.array([x, y]), h)
+
+
+def _straight_frames(images, frames, route):
+    """Frames on a straight road with no junction from 5 m behind to 20 m ahead of the ego."""
+    keep = []
+    for i, s in enumerate(frames["route_s"]):
+        near = any(j.s_enter - 25 < s < j.s_exit + 8 for j in route.junctions)
+        if not near and frames["command"].iloc[i] == FOLLOW and abs(frames["heading"].iloc[i]
+                                                                        - route.heading_at(s)) < 0.05:
+            keep.append(i)
+    return images[keep]
+
+
+def test_the_centre_line_shows_in_every_straight_road_frame(make_env):
+    route = _route()
+    env = make_env(density="empty")
+    rec = record_episode(env, ExpertFactory()(), seed=1, options={"route": route})
+    straight = _straight_frames(rec.images, rec.frames, route)
+    assert len(straight) > 50
+    colours = env.weather.colours
+    from urbandrive.env.weather import PALETTE_KEYS
+
+    road, line = (colours[PALETTE_KEYS.index(k)].astype(float) for k in ("road", "marking"))
+    assert MARKING == PALETTE_KEYS.index("marking")
+    rows = slice(8, env.camera.ego_px.astype(int)[1] - 4)  # from the ego to ~20 m ahead
+    img = straight[:, rows].astype(float)
+    nearer_line = np.linalg.norm(img - line, axis=-1) < np.linalg.norm(img - road, axis=-1)
+    assert nearer_line.any(axis=2).all(), "a row ahead of the ego without the centre line"
+
+
+def test_lateral_offsets_a_quarter_metre_apart_give_different_images(make_env):
+    env = make_env(density="empty")
+    env.reset(seed=4, options={"route": _route()})
+    rng = np.random.default_rng(0)
+    images = [env.displaced(d, 0.0, rng)[0] for d in np.arange(-0.5, 0.51, 0.25)]
+    for a, b in zip(images, images[1:]):
+        assert not np.array_equal(a, b)
+
+
+def test_recording_with_recovery_views_keeps_the_driven_frames_and_labels_each_view(make_env, tmp_path):
+    env = make_env(density="regular", min_route=100.0, max_route=160.0)
+    plain = record_episode(env, ExpertFactory()(), seed=7, every=3)
+    rec = record_episode(env, ExpertFactory()(), seed=7, every=3, recovery=RecoveryConfig(views=2, lateral=1.0))
+    views = recovery_views(rec.frames)
+    assert views.sum() > len(plain.frames)  # nearly two per driven frame
+    assert np.array_equal(rec.images[~views], plain.images)  # the driven frames are as without views
+    driven = rec.frames[~views].reset_index(drop=True)
+    assert driven[["expert_steer", "speed", "step"]].equals(plain.frames[["expert_steer", "speed", "step"]])
+    assert (driven["step"] % 3 == 0).all()
+    shifted = rec.frames[views]
+    assert shifted["view_lateral"].abs().max() <= 1.0 and shifted["view_yaw"].abs().max() <= 0.25
+    # a view left of the line (or turned left) is labelled with steer to the right (> 0)
+    assert np.corrcoef(shifted["view_lateral"] + 2 * shifted["view_yaw"], shifted["expert_steer"])[0, 1] > 0.5
+    # every view comes after the driven frame it was made from and carries its step
+    step_of = rec.frames["step"].to_numpy()
+    driven_at, view_at = np.flatnonzero(~views), np.flatnonzero(views)
+    source = driven_at[np.searchsorted(driven_at, view_at) - 1]
+    assert (source < view_at).all() and (step_of[source] == step_of[view_at]).all()
+
+
+def test_collect_counts_driven_frames_and_training_can_leave_the_views_out(tmp_path):
+    config = CollectConfig(density="empty", frames=120, seed=1, min_route=100.0, max_route=140.0, every=2,
+                           recovery_views=1)
+    summary = collect(config, ExpertFactory(), tmp_path / "d", workers=1, progress=False)
+    table = frame_table([tmp_path / "d"])
+    views = recovery_views(table)
+    assert (~views).sum() >= 120 and summary["recovery_views"] == views.sum() > 60
+    assert summary["frames"] == len(table)
+
+
+def test_balanced_epochs_give_each_command_its_share():
+    rng = np.random.default_rng(0)
+    command = rng.choice(4, size=20_000, p=[0.8, 0.06, 0.1, 0.04])
+    frames = np.arange(len(command))
+    for balance in (1.0, 0.5):
+        want = command_shares(command, balance)
+        got = np.bincount(command[balanced_order(frames, command, balance, seed=3)], minlength=4) / len(frames)
+        np.testing.assert_allclose(got, want, atol=0.02)
+    assert command_shares(command, 1.0) == pytest.approx([0.25] * 4)
+    assert command_shares(command, 0.0) == pytest.approx(np.bincount(command) / len(command))
+    only_two = np.array([0, 0, 0, 2])
+    assert command_shares(only_two, 1.0) == pytest.approx([0.5, 0, 0.5, 0])  # no frames, no share

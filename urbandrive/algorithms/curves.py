@@ -1,0 +1,110 @@
+"""Learning curves of BC: train on a frame table for a budget and measure the policy at checkpoints.
+
+At every checkpoint (``TrainConfig.checkpoint_every`` steps) the policy drives the benchmark's
+routes of one condition (town01 in the training weathers by default) at each density of
+``densities``, and predicts the steer of the held-out recovery views (the frames displaced from the
+expert's line, urbandrive.rollouts.record): their open-loop *steer slope* is the least-squares slope
+of the predicted steer on the expert's label (1: the policy corrects as hard as the expert; below 1
+it steers short, which drives off the road in turns). Rows go to ``OUT/curves.csv`` (one per
+checkpoint and density); the training run is ``OUT/run`` and the evaluations ``OUT/evals/``. Every
+part resumes where an interrupted run stopped.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import torch
+
+from urbandrive.benchmark.evaluate import evaluate
+from urbandrive.benchmark.protocol import ROUTES_PER_TOWN, episodes
+from urbandrive.data.frames import FrameDataset
+from urbandrive.data.store import recovery_views
+from urbandrive.errors import UrbanDriveError
+from urbandrive.files import atomic_write
+from urbandrive.policy.checkpoint import load_policy
+from urbandrive.policy.driver import PolicyFactory
+from urbandrive.policy.model import PolicyConfig
+from urbandrive.policy.train import CHECKPOINTS, TrainConfig, split_episodes, train
+from urbandrive.sim.traffic import DENSITIES
+
+CURVES_FILE = "curves.csv"
+
+
+@dataclass(frozen=True)
+class CurvesConfig:
+    densities: tuple = ("empty", "regular", "dense")
+    condition: str = "train"  # benchmark condition whose routes are driven
+    routes: int = ROUTES_PER_TOWN  # per density
+    timeout_cap: float = 0.0  # [s] > 0: shorter episodes (a stalled policy costs less; not NoCrash's rule)
+    envs: int = 8  # envs driven at once by one batched policy
+    seed: int = 0  # of the benchmark episodes
+
+    def __post_init__(self):
+        bad = [d for d in self.densities if d not in DENSITIES]
+        if bad or not self.densities:
+            raise UrbanDriveError(f"densities {list(self.densities)}: choose from {', '.join(DENSITIES)}")
+        if not 1 <= self.routes <= ROUTES_PER_TOWN:
+            raise UrbanDriveError(f"routes {self.routes}: 1..{ROUTES_PER_TOWN}")
+
+
+@torch.no_grad()
+def steer_slope(policy: Path, table: pd.DataFrame, batch: int = 256) -> dict:
+    """Open-loop steer of the policy at ``policy`` on the frames of ``table``: the slope of its
+    prediction (commanded branch) on the expert's label, their correlation and the mean |error|."""
+    if not len(table):
+        return {"steer_slope": float("nan"), "steer_r": float("nan"), "steer_l1": float("nan"), "views": 0}
+    model, _ = load_policy(policy)
+    data = FrameDataset(table)
+    pred = []
+    for start in range(0, len(data), batch):
+        items = [data[i] for i in range(start, min(start + batch, len(data)))]
+        out = model(torch.stack([it["image"] for it in items]), torch.tensor([float(it["speed"]) for it in items]),
+                    torch.tensor([int(it["command"]) for it in items]))
+        pred.append(out["controls"][:, 0].numpy())
+    p, y = np.concatenate(pred), data.target[:, 0].numpy()
+    var = float(np.var(y))
+    slope = float(np.cov(p, y, bias=True)[0, 1] / var) if var > 0 else float("nan")
+    r = float(np.corrcoef(p, y)[0, 1]) if var > 0 and np.std(p) > 0 else float("nan")
+    return {"steer_slope": slope, "steer_r": r, "steer_l1": float(np.abs(p - y).mean()), "views": len(y)}
+
+
+def checkpoints(run: Path) -> list[tuple[int, Path]]:
+    """(step, path) of the run's step checkpoints, in order."""
+    return sorted((int(p.stem.removeprefix("step_")), p) for p in (run / CHECKPOINTS).glob("step_*.pt"))
+
+
+def learning_curves(table: pd.DataFrame, out: Path, *, train_config: TrainConfig, policy: PolicyConfig,
+                    env: dict, config: CurvesConfig = CurvesConfig(), progress: bool = True) -> pd.DataFrame:
+    """Train (``train_config`` with its ``checkpoint_every``), then measure every checkpoint; returns
+    and writes the curves table (see the module docstring)."""
+    if train_config.checkpoint_every <= 0:
+        raise UrbanDriveError("learning curves need checkpoints: give --checkpoint-every N (optimiser steps)")
+    out = Path(out)
+    run = out / "run"
+    train_config = dataclasses.replace(train_config, keep="last")  # no early stop: the curve is the question
+    train(table, run, config=train_config, policy=policy, env=env, resume=True, progress=progress)
+    held_out = split_episodes(table, train_config.val_share, train_config.split_seed) & recovery_views(table)
+    views = table[held_out].reset_index(drop=True)
+    specs = episodes([config.condition], routes=config.routes, seed=config.seed)
+    rows = []
+    for step, path in checkpoints(run):
+        slope = steer_slope(path, views)
+        for density in config.densities:
+            summary = evaluate(PolicyFactory(((str(path),),)), specs, density=density,
+                               out=out / "evals" / f"{path.stem}-{density}", resume=True, envs=config.envs,
+                               timeout_cap=config.timeout_cap, progress=progress)
+            rows.append({"step": step, "samples": step * train_config.batch_size, "density": density,
+                         "success": summary["success_rate"], "route_completion": summary["route_completion"],
+                         "episodes": summary["episodes"], **{f"failure_{k}": v for k, v in summary["failures"].items()},
+                         "sidewalk": summary["infractions"].get("sidewalk", 0), **slope})
+        table_now = pd.DataFrame(rows)
+        atomic_write(out / CURVES_FILE, lambda p, t=table_now: t.to_csv(p, index=False))
+    if not rows:
+        raise UrbanDriveError(f"{run} has no checkpoints; --checkpoint-every must be at most the run's steps")
+    return pd.DataFrame(rows)
+
