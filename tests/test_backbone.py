@@ -29,7 +29,7 @@ def _batch(n=6, size=64, seed=0):
 
 def test_width_64_blocks_2222_is_resnet18_layer_for_layer(tmp_path):
     resnet18 = torchvision.models.resnet18(weights=None)
-    ours = CILRS(PolicyConfig(backbone="resnet")).backbone
+    ours = CILRS(PolicyConfig(backbone="resnet", width=64, blocks=(2, 2, 2, 2))).backbone
     theirs = {k: v.shape for k, v in resnet18.state_dict().items() if not k.startswith("fc.")}
     assert {k: v.shape for k, v in ours.state_dict().items()} == theirs
     assert sum(p.numel() for p in ours.parameters()) == sum(
@@ -37,7 +37,7 @@ def test_width_64_blocks_2222_is_resnet18_layer_for_layer(tmp_path):
     # --pretrained: resnet18's state dict (fc and all) loads into it and gives resnet18's features
     weights = tmp_path / "resnet18.pt"
     torch.save(resnet18.state_dict(), weights)
-    loaded = CILRS(PolicyConfig(backbone="resnet", pretrained=str(weights))).backbone.eval()
+    loaded = CILRS(PolicyConfig(backbone="resnet", width=64, blocks=(2, 2, 2, 2), pretrained=str(weights))).backbone.eval()
     resnet18.fc = torch.nn.Identity()
     x = torch.rand(2, 3, 64, 64)
     with torch.no_grad():
@@ -45,7 +45,7 @@ def test_width_64_blocks_2222_is_resnet18_layer_for_layer(tmp_path):
     with pytest.raises(UrbanDriveError, match="does not fit a resnet of width 16"):
         CILRS(dataclasses.replace(SMALL, pretrained=str(weights)))
     with pytest.raises(UrbanDriveError, match="unexpected"):  # more blocks than the backbone has
-        CILRS(PolicyConfig(backbone="resnet", blocks=(1, 1, 1, 1), pretrained=str(weights)))
+        CILRS(PolicyConfig(backbone="resnet", width=64, blocks=(1, 1, 1, 1), pretrained=str(weights)))
 
 
 def test_a_small_backbone_gives_8w_features_and_flattens_by_the_feature_side():
@@ -62,7 +62,7 @@ def test_a_small_backbone_gives_8w_features_and_flattens_by_the_feature_side():
         with torch.no_grad():
             assert flat(*_batch(2, size))["controls"].shape == (2, 3)
     # resnet18 / resnet34 stay torchvision's, whatever width / blocks say
-    assert sum(p.numel() for p in CILRS(PolicyConfig(width=16, blocks=(1, 1, 1, 1))).backbone.parameters()) == \
+    assert sum(p.numel() for p in CILRS(PolicyConfig(backbone="resnet18")).backbone.parameters()) == \
         sum(p.numel() for n, p in torchvision.models.resnet18().named_parameters() if not n.startswith("fc."))
 
 
@@ -93,14 +93,14 @@ def test_width_and_blocks_survive_a_checkpoint_and_old_checkpoints_load_as_befor
     image, speed, command = _batch()
     with torch.no_grad():
         assert torch.equal(loaded(image, speed, command)["controls"], model.eval()(image, speed, command)["controls"])
-    # a checkpoint from before the fields: a resnet18, loaded with the defaults
+    # a checkpoint from before the fields: a resnet18, loaded with the defaults (which it ignores)
     legacy = tmp_path / "legacy.pt"
-    save_policy(legacy, CILRS(PolicyConfig()), env=ENV, train={})
+    save_policy(legacy, CILRS(PolicyConfig(backbone="resnet18")), env=ENV, train={})
     data = torch.load(legacy, weights_only=False)
     del data["policy"]["width"], data["policy"]["blocks"]
     torch.save(data, legacy)
     old, _ = load_policy(legacy)
-    assert old.config == PolicyConfig() and (old.config.width, old.config.blocks) == (64, (2, 2, 2, 2))
+    assert old.config == PolicyConfig(backbone="resnet18") and (old.config.width, old.config.blocks) == (16, (1, 1, 1, 1))
 
 
 @pytest.mark.parametrize("bad, field", [({"width": 3}, "width"), ({"width": 16.0}, "width"),
@@ -118,7 +118,8 @@ def test_the_cli_and_presets_pass_width_and_blocks():
     assert _backbone_size(args) == {"width": 32, "blocks": (1, 2, 1, 1)}
     assert _backbone_size(parser().parse_args(["train", "--data", "d", "--out", "o"])) == {}
     with pytest.raises(UrbanDriveError, match="--width / --blocks size --backbone resnet"):
-        _backbone_size(parser().parse_args(["train", "--data", "d", "--out", "o", "--width", "16"]))
+        _backbone_size(parser().parse_args(["train", "--data", "d", "--out", "o", "--backbone", "resnet18",
+                                            "--width", "16"]))
     with pytest.raises(UrbanDriveError, match="--blocks 1,x"):
         _backbone_size(parser().parse_args(["train", "--data", "d", "--out", "o", "--backbone", "resnet",
                                             "--blocks", "1,x"]))

@@ -3,15 +3,19 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from experts import RuleBasedExpert
 from urbandrive.benchmark.protocol import town_routes
+from urbandrive.cli import main
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import frame_table
 from urbandrive.data.store import recovery_views
 from urbandrive.env.camera import MARKING
 from urbandrive.env.route import FOLLOW
+from urbandrive.policy.checkpoint import load_policy
+from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.train import balanced_order, command_shares
 from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.record import RecoveryConfig, record_episode
@@ -119,14 +123,46 @@ def test_recording_with_recovery_views_keeps_the_driven_frames_and_labels_each_v
     assert (source < view_at).all() and (step_of[source] == step_of[view_at]).all()
 
 
-def test_collect_counts_driven_frames_and_training_can_leave_the_views_out(tmp_path):
+@pytest.fixture(scope="module")
+def store(tmp_path_factory):
+    out = tmp_path_factory.mktemp("recovery") / "d"
     config = CollectConfig(density="empty", frames=120, seed=1, min_route=100.0, max_route=140.0, every=2,
                            recovery_views=1)
-    summary = collect(config, ExpertFactory(), tmp_path / "d", workers=1, progress=False)
-    table = frame_table([tmp_path / "d"])
+    return out, collect(config, ExpertFactory(), out, workers=1, progress=False)
+
+
+def test_collect_counts_driven_frames_and_training_can_leave_the_views_out(store):
+    root, summary = store
+    table = frame_table([root])
     views = recovery_views(table)
     assert (~views).sum() >= 120 and summary["recovery_views"] == views.sum() > 60
     assert summary["frames"] == len(table)
+
+
+def test_curves_train_to_checkpoints_drive_them_and_probe_the_views(store, tmp_path):
+    """``urbandrive curves`` end to end at toy size: two checkpoints, each driven and probed; the
+    checkpoints carry the backbone's size and the camera, which the benchmark's env reads back."""
+    root, _ = store
+    out = tmp_path / "curves"
+    args = ["curves", "--data", str(root), "--out", str(out), "--backbone", "resnet", "--width", "8",
+            "--blocks", "1,1,1,1", "--steps", "4", "--checkpoint-every", "2", "--batch-size", "16",
+            "--densities", "empty", "--routes", "1", "--timeout-cap", "4", "--envs", "1", "--no-progress", "--json"]
+    assert main(args) == 0
+    curves = pd.read_csv(out / "curves.csv")
+    assert curves["step"].tolist() == [2, 4] and (curves["episodes"] == 1).all()
+    assert np.isfinite(curves["steer_slope"]).all() and (curves["views"] > 0).all()
+    assert (out / "curves.png").stat().st_size > 0
+    ckpt = out / "run" / "checkpoints" / "step_0000004.pt"
+    model, payload = load_policy(ckpt)
+    assert (model.config.width, model.config.blocks) == (8, (1, 1, 1, 1))
+    assert PolicyFactory(((str(ckpt),),)).camera() == {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0,
+                                                       "supersample": 4}
+    episodes = out / "evals" / "step_0000004-empty" / "episodes.parquet"
+    assert pd.read_parquet(episodes)["duration"].max() <= 4.0 + 1e-6
+    # run again: the finished training and evaluations are reused, not driven again
+    written = episodes.stat().st_mtime_ns
+    assert main(args) == 0
+    assert episodes.stat().st_mtime_ns == written and pd.read_csv(out / "curves.csv").equals(curves)
 
 
 def test_balanced_epochs_give_each_command_its_share():

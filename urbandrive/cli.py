@@ -277,12 +277,13 @@ def _bench_env(args) -> dict:
 def _training_args(p: argparse.ArgumentParser) -> None:
     """The flags of a training run (``train`` and ``curves``)."""
     p.add_argument("--pretrained", default=None, help="torchvision state dict of the backbone (e.g. ImageNet)")
-    p.add_argument("--backbone", default="resnet18",
-                   help="resnet18 or resnet34 (torchvision's), or resnet (sized by --width and --blocks)")
+    p.add_argument("--backbone", default="resnet",
+                   help="resnet (sized by --width and --blocks), or torchvision's resnet18 or resnet34")
     p.add_argument("--width", type=int, default=None,
-                   help="with --backbone resnet: channels of the first stage (stages w, 2w, 4w, 8w; default 64)")
+                   help="with --backbone resnet: channels of the first stage (stages w, 2w, 4w, 8w; default 16)")
     p.add_argument("--blocks", default=None,
-                   help="with --backbone resnet: BasicBlocks per stage, 4 numbers (default 2,2,2,2 as resnet18)")
+                   help="with --backbone resnet: BasicBlocks per stage, 4 numbers (default 1,1,1,1; 2,2,2,2 at width "
+                        "64 is resnet18)")
     p.add_argument("--epochs", type=int, default=10)
     p.add_argument("--steps", type=int, default=0, help="stop after N optimiser steps (overrides --epochs)")
     p.add_argument("--batch-size", type=int, default=120)
@@ -472,7 +473,7 @@ def parser() -> argparse.ArgumentParser:
     bt = bench.add_parser("train", help="training samples/s from the store against the model alone")
     bt.add_argument("--steps", type=int, default=30)
     bt.add_argument("--frames", type=int, default=3000, help="size of the store collected for the loop")
-    bt.add_argument("--backbone", default="resnet18", help="the backbone of the loop's figures (as train's)")
+    bt.add_argument("--backbone", default="resnet", help="the backbone of the loop's figures (as train's)")
     bt.add_argument("--width", type=int, default=None, help="with --backbone resnet (as train's)")
     bt.add_argument("--blocks", default=None, help="with --backbone resnet (as train's)")
     bt.add_argument("--candidates", nargs="*", default=None, metavar="SPEC",
@@ -488,7 +489,7 @@ def parser() -> argparse.ArgumentParser:
     bd.add_argument("--town", default="town01")
     bd.add_argument("--density", default="dense")
     bd.add_argument("--image-size", type=int, default=64)
-    bd.add_argument("--backbone", default="resnet18")
+    bd.add_argument("--backbone", default="resnet", help="resnet (width 16, blocks 1,1,1,1), resnet18 or resnet34")
     bd.set_defaults(run=_bench_drive, json=True, local_workers=True)
     return p
 

@@ -21,6 +21,7 @@ from urbandrive.algorithms.variants import parse_variant
 from urbandrive.data.store import FPS
 
 EPISODE_S = 205.0  # [s] mean dense benchmark episode of the expert (the quick study's 12; learners end sooner)
+VIEWS_KEPT = 0.79  # recovery views kept per one tried (the rest off the road or on someone; docs/policy.md)
 
 
 @dataclass(frozen=True)
@@ -29,7 +30,13 @@ class Rates:
 
     sim_steps_per_s_per_core: float = 280.0  # env + expert + image: `bench collect` 560 frames/s, 2 workers
     inference_steps_per_s: float = 189.0  # policy forward per image, batched by 8: 5.3 ms (`bench drive`)
-    train_samples_per_s: float = 171.0  # `bench train`, ResNet18 64 px, CPU
+    train_samples_per_s: float = 850.0  # training from the store, backbone resnet width 16 blocks 1,1,1,1, 64 px, CPU
+    resnet18_samples_per_s: float = 171.0  # ... ResNet18 (`bench train`; ResNet34 counts half of it)
+
+    def training(self, backbone: str) -> float:
+        """Training samples/s of a study's ``backbone``."""
+        return {"resnet18": self.resnet18_samples_per_s, "resnet34": self.resnet18_samples_per_s / 2}.get(
+            backbone, self.train_samples_per_s)
 
 
 def work(config: StudyConfig) -> dict:
@@ -48,7 +55,7 @@ def work(config: StudyConfig) -> dict:
         "expert_frames": c.expert_frames * c.expert_every * len(d0s)  # steps driven (D0 stores every N-th)
         + c.seeds * sum(c.iterations for v in iterative if v.kind == "dart") * c.onpolicy_frames,
         "policy_frames": c.seeds * (first + later * len(iterative)) * c.onpolicy_frames,
-        "train_samples": c.seeds * (len(d0s) * c.iter0_epochs * c.expert_frames
+        "train_samples": c.seeds * (len(d0s) * c.iter0_epochs * c.expert_frames * (1 + VIEWS_KEPT * c.recovery_views)
                                     + len(iterative) * c.iterations * c.iter_steps * c.batch_size),
         "benchmark_steps": (1 + policies) * len(c.conditions) * c.routes * c.repetitions * episode_steps,
         "policies_benchmarked": policies,
@@ -61,7 +68,7 @@ def estimate(config: StudyConfig, rates: Rates = Rates(), cores: int = 2) -> dic
     sim_steps = w["expert_frames"] + w["policy_frames"] + w["benchmark_steps"]
     sim_core_h = sim_steps / rates.sim_steps_per_s_per_core / 3600
     net_h = ((w["policy_frames"] + w["benchmark_steps"]) / rates.inference_steps_per_s
-             + w["train_samples"] / rates.train_samples_per_s) / 3600
+             + w["train_samples"] / rates.training(config.backbone)) / 3600
     return {"preset": config.name, **{k: int(v) for k, v in w.items()}, "rates": asdict(rates),
             "sim_core_hours": round(sim_core_h, 1), "network_hours": round(net_h, 1),
             "wall_hours_on_cores": round(sim_core_h / cores + net_h, 1), "cores": cores}

@@ -13,6 +13,7 @@ part resumes where an interrupted run stopped.
 from __future__ import annotations
 
 import dataclasses
+import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,7 +21,7 @@ import numpy as np
 import pandas as pd
 import torch
 
-from urbandrive.benchmark.evaluate import evaluate
+from urbandrive.benchmark.evaluate import PARTIAL, evaluate
 from urbandrive.benchmark.protocol import ROUTES_PER_TOWN, episodes
 from urbandrive.data.frames import FrameDataset
 from urbandrive.data.store import recovery_views
@@ -95,9 +96,12 @@ def learning_curves(table: pd.DataFrame, out: Path, *, train_config: TrainConfig
     for step, path in checkpoints(run):
         slope = steer_slope(path, views)
         for density in config.densities:
-            summary = evaluate(PolicyFactory(((str(path),),)), specs, density=density,
-                               out=out / "evals" / f"{path.stem}-{density}", resume=True, envs=config.envs,
-                               timeout_cap=config.timeout_cap, progress=progress)
+            folder = out / "evals" / f"{path.stem}-{density}"
+            if (folder / "summary.json").is_file() and not (folder / PARTIAL).exists():  # finished before
+                summary = json.loads((folder / "summary.json").read_text())
+            else:
+                summary = evaluate(PolicyFactory(((str(path),),)), specs, density=density, out=folder, resume=True,
+                                   envs=config.envs, timeout_cap=config.timeout_cap, progress=progress)
             rows.append({"step": step, "samples": step * train_config.batch_size, "density": density,
                          "success": summary["success_rate"], "route_completion": summary["route_completion"],
                          "episodes": summary["episodes"], **{f"failure_{k}": v for k, v in summary["failures"].items()},

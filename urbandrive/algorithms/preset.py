@@ -42,9 +42,9 @@ class StudyConfig:
     recovery_lateral: float = 1.0  # [m] their sideways displacement range
     recovery_yaw: float = 0.25  # [rad] their yaw range
     # training
-    backbone: str = "resnet18"  # PolicyConfig.backbone: resnet18, resnet34 or resnet (sized by the next two)
-    width: int = 64  # PolicyConfig.width: channels of the first stage of backbone "resnet"
-    blocks: tuple = (2, 2, 2, 2)  # PolicyConfig.blocks: BasicBlocks per stage of backbone "resnet"
+    backbone: str = PolicyConfig.backbone  # resnet (sized by the next two), resnet18 or resnet34
+    width: int = PolicyConfig.width  # channels of the first stage of backbone "resnet"
+    blocks: tuple = PolicyConfig.blocks  # BasicBlocks per stage of backbone "resnet"
     pool: str = "avg"  # PolicyConfig.pool: "avg" (CILRS) or "flatten"
     speed_input: bool = True  # False: the policies never see the measured speed (PolicyConfig.speed_input)
     iter0_epochs: int = 10  # BC on D0

@@ -68,7 +68,7 @@ def _rate(run: Path, envs: int, steps: int, config: EnvConfig) -> float:
 
 
 def bench_drive(steps: int = 1600, town: str = "town01", density: str = "dense", image_size: int = 64,
-                backbone: str = "resnet18") -> dict:
+                backbone: str = "resnet") -> dict:
     torch.manual_seed(0)
     model = CILRS(PolicyConfig(backbone=backbone, image_size=image_size))
     config = EnvConfig(town=town, density=density, image_size=image_size)

@@ -103,7 +103,7 @@ def side_by_side(configs: dict, batch: dict, cfg: TrainConfig, device, steps: in
             for name, r in runs.items()}
 
 
-def bench_train(steps: int = 30, frames: int = 3000, backbone: str = "resnet18", image_size: int = 64,
+def bench_train(steps: int = 30, frames: int = 3000, backbone: str = "resnet", image_size: int = 64,
                 batch_size: int = 120, device: str = "auto", loader_workers: int = 0, size: dict | None = None,
                 candidates: tuple = CANDIDATES) -> dict:
     """``size``: PolicyConfig's width / blocks of ``backbone`` "resnet"; ``candidates``: the backbones of

@@ -33,9 +33,10 @@ SPEED_NORM = 12.0  # [m/s] CILRS
 
 @dataclass(frozen=True)
 class PolicyConfig:
-    backbone: str = "resnet18"  # resnet18 / resnet34 (torchvision's), or resnet (sized by width / blocks)
-    width: int = 64  # backbone "resnet": channels of the first residual stage (stages: w, 2w, 4w, 8w)
-    blocks: tuple = (2, 2, 2, 2)  # backbone "resnet": BasicBlocks in each of the 4 stages. Both are
+    backbone: str = "resnet"  # resnet (sized by width / blocks), or torchvision's resnet18 / resnet34
+    width: int = 16  # backbone "resnet": channels of the first residual stage (stages: w, 2w, 4w, 8w)
+    blocks: tuple = (1, 1, 1, 1)  # backbone "resnet": BasicBlocks in each of the 4 stages (width 16,
+    # blocks 1,1,1,1: 11 x ResNet18's training samples/s on 2 CPU cores, docs/policy.md). Both are
     # ignored by resnet18 / resnet34, whose sizes are fixed (64 and (2, 2, 2, 2) / (3, 4, 6, 3))
     image_size: int = 64  # [px] square input, the env's observation size
     dropout: float = 0.5  # on the branch hidden layers
