@@ -37,7 +37,8 @@ def test_width_64_blocks_2222_is_resnet18_layer_for_layer(tmp_path):
     # --pretrained: resnet18's state dict (fc and all) loads into it and gives resnet18's features
     weights = tmp_path / "resnet18.pt"
     torch.save(resnet18.state_dict(), weights)
-    loaded = CILRS(PolicyConfig(backbone="resnet", width=64, blocks=(2, 2, 2, 2), pretrained=str(weights))).backbone.eval()
+    as_resnet18 = PolicyConfig(backbone="resnet", width=64, blocks=(2, 2, 2, 2), pretrained=str(weights))
+    loaded = CILRS(as_resnet18).backbone.eval()
     resnet18.fc = torch.nn.Identity()
     x = torch.rand(2, 3, 64, 64)
     with torch.no_grad():
@@ -100,7 +101,8 @@ def test_width_and_blocks_survive_a_checkpoint_and_old_checkpoints_load_as_befor
     del data["policy"]["width"], data["policy"]["blocks"]
     torch.save(data, legacy)
     old, _ = load_policy(legacy)
-    assert old.config == PolicyConfig(backbone="resnet18") and (old.config.width, old.config.blocks) == (16, (1, 1, 1, 1))
+    assert old.config == PolicyConfig(backbone="resnet18")
+    assert (old.config.width, old.config.blocks) == (16, (1, 1, 1, 1))
 
 
 @pytest.mark.parametrize("bad, field", [({"width": 3}, "width"), ({"width": 16.0}, "width"),

@@ -115,7 +115,8 @@ def test_checkpoints_reach_the_actors_through_the_object_store(tmp_path):
     from urbandrive.policy.model import CILRS, PolicyConfig
     from urbandrive.rollouts.ray_pool import RayPool
 
-    path = save_policy(tmp_path / "policy.pt", CILRS(PolicyConfig()), env={"image_size": 64}, train={})
+    path = save_policy(tmp_path / "policy.pt", CILRS(PolicyConfig(backbone="resnet18")), env={"image_size": 64},
+                       train={})
     pool = RayPool(2)
     try:
         results = [r for _, r in pool.map_unordered(_read_in_actor, [_ReadsCheckpoint(_Checkpoint(str(path)))] * 3)]

@@ -79,7 +79,8 @@ def test_a_flattened_feature_map_is_saved_and_old_checkpoints_load_as_averaged(s
     assert main(["train", "--data", str(store), "--out", str(run), "--steps", "2", "--batch-size", "16",
                  "--pool", "flatten", "--no-progress"]) == 0
     model, _ = load_policy(run)
-    assert model.config.pool == "flatten" and model.join[0].in_features == 512 * 2 * 2 + 128  # 64 px -> 2 x 2
+    assert model.config.pool == "flatten"
+    assert model.join[0].in_features == 8 * 16 * 2 * 2 + 128  # 8 x width 16 channels, 2 x 2 at 64 px
     image, speed, command = _batch()
     with torch.no_grad():
         before = model(image, speed, command)["controls"]
@@ -97,7 +98,7 @@ def test_a_flattened_feature_map_is_saved_and_old_checkpoints_load_as_averaged(s
         PolicyConfig(pool="max")
     for size, side in ((16, 1), (88, 3)):  # the join's width matches what the backbone gives
         small = CILRS(PolicyConfig(image_size=size, pool="flatten")).eval()
-        assert small.join[0].in_features == 512 * side * side + 128
+        assert small.join[0].in_features == 8 * small.config.width * side * side + 128
         assert small.backbone.bn1.num_batches_tracked == 0  # building the model ran nothing through it
         with torch.no_grad():
             assert small(*_batch(2, size))["controls"].shape == (2, 3)
@@ -213,7 +214,10 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
         PolicyFactory(((str(run), str(small)),)).camera()
     with pytest.raises(UrbanDriveError, match=r"old lacks the camera settings \['view_behind'\]"):
         agreed_camera({"old": {"image_size": 64, "view_ahead": 28.0}}, "stores were collected")
-    assert camera_config([store, store]) == {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}
+    assert camera_config([store, store]) == {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0,
+                                             "supersample": 4}
+    # data and checkpoints made before the anti-aliased camera read as drawn without it
+    assert agreed_camera({"old": {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}}, "x")["supersample"] == 1
     # a checkpoint without its config, an empty dataset, a missing run
     payload = torch.load(run / "policy.pt", weights_only=False)
     del payload["env"]

@@ -126,7 +126,7 @@ def test_recording_with_recovery_views_keeps_the_driven_frames_and_labels_each_v
 @pytest.fixture(scope="module")
 def store(tmp_path_factory):
     out = tmp_path_factory.mktemp("recovery") / "d"
-    config = CollectConfig(density="empty", frames=120, seed=1, min_route=100.0, max_route=140.0, every=2,
+    config = CollectConfig(density="empty", frames=240, seed=1, min_route=100.0, max_route=140.0, every=3,
                            recovery_views=1)
     return out, collect(config, ExpertFactory(), out, workers=1, progress=False)
 
@@ -135,7 +135,8 @@ def test_collect_counts_driven_frames_and_training_can_leave_the_views_out(store
     root, summary = store
     table = frame_table([root])
     views = recovery_views(table)
-    assert (~views).sum() >= 120 and summary["recovery_views"] == views.sum() > 60
+    assert (~views).sum() >= 240 and summary["recovery_views"] == views.sum() > 120
+    assert table["episode"].nunique() >= 3  # so that some are held out (the steer slope of the curves)
     assert summary["frames"] == len(table)
 
 

@@ -167,8 +167,8 @@ def _curves(args) -> dict:
                           seed=args.eval_seed)
     out = Path(args.out)
     result = learning_curves(table, out, train_config=config, policy=policy, env=env, config=curves,
-                             progress=not args.no_progress)
-    plot_curves(result, out / "curves.png")
+                             progress=not args.no_progress,
+                             after_checkpoint=lambda so_far: plot_curves(so_far, out / "curves.png"))
     if not args.json:
         print(result[["step", "samples", "density", "success", "route_completion", "steer_slope"]].to_string(index=False))
     return {"out": str(out), "table": str(out / CURVES_FILE), "plot": str(out / "curves.png"),

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -80,9 +81,11 @@ def checkpoints(run: Path) -> list[tuple[int, Path]]:
 
 
 def learning_curves(table: pd.DataFrame, out: Path, *, train_config: TrainConfig, policy: PolicyConfig,
-                    env: dict, config: CurvesConfig = CurvesConfig(), progress: bool = True) -> pd.DataFrame:
+                    env: dict, config: CurvesConfig = CurvesConfig(), progress: bool = True,
+                    after_checkpoint: Callable[[pd.DataFrame], None] | None = None) -> pd.DataFrame:
     """Train (``train_config`` with its ``checkpoint_every``), then measure every checkpoint; returns
-    and writes the curves table (see the module docstring)."""
+    and writes the curves table (see the module docstring). ``after_checkpoint(table)`` sees the table
+    so far after each checkpoint (the CLI redraws the plot)."""
     if train_config.checkpoint_every <= 0:
         raise UrbanDriveError("learning curves need checkpoints: give --checkpoint-every N (optimiser steps)")
     out = Path(out)
@@ -108,6 +111,8 @@ def learning_curves(table: pd.DataFrame, out: Path, *, train_config: TrainConfig
                          "sidewalk": summary["infractions"].get("sidewalk", 0), **slope})
         table_now = pd.DataFrame(rows)
         atomic_write(out / CURVES_FILE, lambda p, t=table_now: t.to_csv(p, index=False))
+        if after_checkpoint is not None:
+            after_checkpoint(table_now)
     if not rows:
         raise UrbanDriveError(f"{run} has no checkpoints; --checkpoint-every must be at most the run's steps")
     return pd.DataFrame(rows)

@@ -110,7 +110,7 @@ def learning_curves(curves: pd.DataFrame, path: Path) -> Path:
     fig, (ax, ax_slope) = plt.subplots(1, 2, figsize=(8.4, 3.0))
     for density, g in curves.groupby("density", sort=False):
         line, = ax.plot(g["samples"] / 1e3, g["success"] * 100, marker="o", label=f"{density} success")
-        ax.plot(g["samples"] / 1e3, g["route_completion"] * 100, ls=":", color=line.get_color(),
+        ax.plot(g["samples"] / 1e3, g["route_completion"] * 100, ls=":", marker="x", color=line.get_color(),
                 label=f"{density} route completion")
     ax.set_xlabel("training samples [thousands]")
     ax.set_ylabel("[%]")
