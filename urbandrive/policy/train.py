@@ -27,6 +27,7 @@ from torch.utils.data import DataLoader, RandomSampler, Subset
 from tqdm import tqdm
 
 from urbandrive.data.frames import FrameDataset
+from urbandrive.data.store import recovery_views
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.augment import Augment
@@ -36,7 +37,6 @@ from urbandrive.policy.checkpoint import (
     load_policy,
     save_policy,
 )
-from urbandrive.data.store import recovery_views
 from urbandrive.policy.model import CILRS, COMMANDS, SPEED_NORM, PolicyConfig
 
 LAST_FILE = "last.pt"
