@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import torch
+from torch.utils.data import DataLoader
 
 from urbandrive.benchmark.evaluate import PARTIAL, evaluate
 from urbandrive.benchmark.protocol import ROUTES_PER_TOWN, episodes
@@ -62,12 +63,8 @@ def steer_slope(policy: Path, table: pd.DataFrame, batch: int = 256) -> dict:
         return {"steer_slope": float("nan"), "steer_r": float("nan"), "steer_l1": float("nan"), "views": 0}
     model, _ = load_policy(policy)
     data = FrameDataset(table)
-    pred = []
-    for start in range(0, len(data), batch):
-        items = [data[i] for i in range(start, min(start + batch, len(data)))]
-        out = model(torch.stack([it["image"] for it in items]), torch.tensor([float(it["speed"]) for it in items]),
-                    torch.tensor([int(it["command"]) for it in items]))
-        pred.append(out["controls"][:, 0].numpy())
+    pred = [model(b["image"], b["speed"], b["command"])["controls"][:, 0].numpy()
+            for b in DataLoader(data, batch_size=batch)]
     p, y = np.concatenate(pred), data.target[:, 0].numpy()
     var = float(np.var(y))
     slope = float(np.cov(p, y, bias=True)[0, 1] / var) if var > 0 else float("nan")

@@ -327,7 +327,7 @@ class UrbanDriveEnv(gym.Env):
         pos = self.car.position + lateral * np.array([-math.sin(h), math.cos(h)])
         heading = h + yaw
         corners = box_corners(pos, heading, LENGTH, WIDTH)
-        if not self.pose_free(pos, heading):
+        if not self._box_free(pos, heading, corners):
             return None
         s, lat = self.route.project(pos, self.s)
         view = dataclasses.replace(self.world_view(), ego_position=pos, ego_heading=heading, route_s=s,
@@ -337,7 +337,10 @@ class UrbanDriveEnv(gym.Env):
     def pose_free(self, pos: np.ndarray, heading: float) -> bool:
         """Could the ego stand at ``pos`` [m] facing ``heading`` [rad] this step: every corner of its box
         on the road (not the sidewalk or beyond), the box touching no vehicle and no pedestrian."""
-        corners = box_corners(pos, heading, LENGTH, WIDTH)
+        return self._box_free(pos, heading, box_corners(pos, heading, LENGTH, WIDTH))
+
+    def _box_free(self, pos: np.ndarray, heading: float, corners: np.ndarray) -> bool:
+        """``pose_free`` for the box ``corners`` (4, 2) [m] of that pose."""
         return bool(DRIVABLE[self.map.class_at(corners)].all()
                     and not infractions.boxes_overlap(corners, self._vehicle_corners).any()
                     and not infractions.pedestrians_hit(pos, heading, LENGTH, WIDTH, self._peds[:, :2]).any())

@@ -14,6 +14,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from urbandrive.benchmark.evaluate import with_infractions
 from urbandrive.env.driving_env import INFRACTIONS
 
 Z95 = 1.959964
@@ -77,7 +78,7 @@ def infractions(results: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
     """One row per ``keys``: episodes, km driven, and each infraction counter (INFRACTIONS) summed and per
     km driven. Collisions end an episode (one at most each); red lights and sidewalk incursions are
     counted and can repeat. A counter missing from older results (``sidewalk``) counts 0."""
-    results = results.assign(**{k: results[k].fillna(0) if k in results else 0 for k in INFRACTIONS})
+    results = with_infractions(results)
     g = results.groupby(keys, sort=False)
     out = pd.DataFrame({"episodes": g.size(), "km": g["distance"].sum() / 1000})
     for k in INFRACTIONS:

@@ -81,7 +81,7 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
             row = {"command": int(obs["command"]), "speed": float(obs["speed"][0]),
                    **Decision(action=label, expert=label).columns(),
                    "x": float(shifted.ego_position[0]), "y": float(shifted.ego_position[1]),
-                   "heading": float(shifted.ego_heading), "route_s": float(shifted.route_s),
+                   "heading": float(shifted.ego_heading), "route_s": float(shifted.route_s), "step": step,
                    "view_lateral": float(lateral), "view_yaw": float(yaw)}
             pending.append((image, row))
 
@@ -96,14 +96,12 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
         images.append(obs["image"])
         rows.append({"command": int(obs["command"]), "speed": float(obs["speed"][0]), **d.columns(), **happened,
                      "x": float(view.ego_position[0]), "y": float(view.ego_position[1]),
-                     "heading": float(view.ego_heading), "route_s": float(view.route_s),
+                     "heading": float(view.ego_heading), "route_s": float(view.route_s), "step": step,
                      "view_lateral": 0.0, "view_yaw": 0.0})
         before.update((k, info[k]) for k in INFRACTIONS)
         for image, row in pending:
             images.append(image)
             rows.append({**row, **dict.fromkeys(INFRACTIONS, False)})
-        for r in rows[len(rows) - len(pending) - 1:]:
-            r["step"] = step
 
     info = run_episode(env, driver, seed=seed, options=options, on_view=look, on_step=keep)
     frames = pd.DataFrame(rows, columns=COLUMNS)
