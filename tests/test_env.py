@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from urbandrive.env import ENV_IDS, register_envs
+from urbandrive import ENV_IDS
 from urbandrive.env.vehicle import EgoCar
 from urbandrive.env.weather import load_weather, weather_names
 from urbandrive.errors import UrbanDriveError
@@ -15,7 +18,6 @@ from urbandrive.errors import UrbanDriveError
 
 @pytest.mark.parametrize("env_id", sorted(ENV_IDS))
 def test_check_env_on_every_registered_id(env_id):
-    register_envs()
     env = gym.make(env_id, density="regular", warmup_s=2.0)
     try:
         check_env(env.unwrapped)
@@ -27,8 +29,18 @@ def test_check_env_on_every_registered_id(env_id):
         env.close()
 
 
-def test_gymnasium_finds_the_envs_through_the_plugin_entry_point():
-    assert "UrbanDrive-Town01-v0" in gym.registry
+def test_import_urbandrive_registers_every_id_in_a_fresh_process():
+    code = ("import gymnasium as gym, urbandrive\n"
+            "print(sorted(k for k in gym.registry if k.startswith('UrbanDrive')))\n"
+            "env = gym.make('UrbanDrive-Town02-v0', density='empty', warmup_s=1.0)\n"
+            "obs, _ = env.reset(seed=0)\n"
+            "print(obs['image'].shape)\n"
+            "env.close()\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    ids, shape = done.stdout.strip().splitlines()[-2:]
+    assert ids == str(sorted(ENV_IDS))
+    assert shape.startswith("(64, 64, 3")
 
 
 def _drive(env, expert, seed: int, steps: int):

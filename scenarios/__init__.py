@@ -1,0 +1,1 @@
+"""The shipped scenario data (towns, weathers, routes, presets), read through importlib.resources."""
