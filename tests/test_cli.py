@@ -69,8 +69,10 @@ def test_drive_writes_a_video(tmp_path):
                                   "--density", "regular", "--route", "0", "--every", "10", "--out", str(out),
                                   "--json"))
     frames = imageio.mimread(out)
-    assert len(frames) > 5 and frames[0].shape[0] == 384
-    assert result["success"] in (True, False) and result["t"] > 0
+    assert frames[0].shape[0] == 384
+    # every 10th of the episode's 10 Hz steps, the first frame (at reset) included
+    assert abs(len(frames) - result["t"] / 0.1 / 10) <= 2
+    assert result["success"] is True and result["failure"] == ""
 
 
 def test_bench_env_prints_the_three_figures():

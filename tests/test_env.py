@@ -213,8 +213,22 @@ def test_bad_actions_and_options_are_refused(make_env):
     env.reset(seed=0)
     with pytest.raises(UrbanDriveError, match="NaN"):
         env.step([np.nan, 0.5, 0.0])
-    with pytest.raises(UrbanDriveError, match="out of range"):
-        env.step([0.0, 1.5, 0.0])
+    *_, info = env.step([0.0, 0.5, 0.0])
+    assert info["clipped_actions"] == 0
+    *_, info = env.step([-2.0, 1.5, 0.0])  # clipped to the box and counted, as highway-env clips
+    assert info["clipped_actions"] == 1
+
+
+def test_an_out_of_range_action_drives_as_its_clipped_value(make_env):
+    env = make_env(density="empty")
+    ends = []
+    for action in ([-3.0, 1.7, -0.4], [-1.0, 1.0, 0.0]):
+        env.reset(seed=3)
+        for _ in range(8):
+            *_, info = env.step(action)
+        ends.append((info["x"], info["y"], info["speed"], info["clipped_actions"]))
+    assert ends[0][:3] == ends[1][:3]
+    assert (ends[0][3], ends[1][3]) == (8, 0)
     with pytest.raises(UrbanDriveError, match="shape"):
         env.step([0.0, 1.0])
     with pytest.raises(UrbanDriveError, match="unknown reset option"):

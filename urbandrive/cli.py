@@ -54,35 +54,53 @@ def _evaluate(args) -> dict:
 def _drive(args) -> dict:
     from urbandrive.benchmark.protocol import town_routes
     from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
-    from urbandrive.policy.driver import driver_factory
+    from urbandrive.files import writable_folder
+    from urbandrive.policy.driver import PolicyFactory, driver_factory
     from urbandrive.rollouts.video import record
     from urbandrive.sim.town import load_town
 
-    env = UrbanDriveEnv(EnvConfig(town=args.town, weather=args.weather, density=args.density),
+    if args.every < 1:
+        raise UrbanDriveError(f"--every {args.every}: keep every N-th frame, N >= 1")
+    out = Path(args.out)
+    writable_folder(out.parent, "--out")  # before the episode is driven, not after
+    routes = town_routes(load_town(args.town))
+    if args.route is not None and not 0 <= args.route < len(routes):
+        raise UrbanDriveError(f"--route {args.route}: town {args.town} has routes 0..{len(routes) - 1}")
+    factory = driver_factory(args.driver)
+    camera = factory.camera() if isinstance(factory, PolicyFactory) else {}  # a policy sees its own camera
+    env = UrbanDriveEnv(EnvConfig(town=args.town, weather=args.weather, density=args.density, **camera),
                         render_mode="rgb_array")
-    options = {"route": town_routes(load_town(args.town))[args.route]} if args.route is not None else None
+    options = {"route": routes[args.route]} if args.route is not None else None
     try:
-        info = record(env, driver_factory(args.driver)(), Path(args.out), seed=args.seed, options=options,
-                      every=args.every)
+        info = record(env, factory(), out, seed=args.seed, options=options, every=args.every)
     finally:
         env.close()
     return {"out": args.out, "success": info["success"], "failure": info["failure"], "t": info["t"]}
 
 
-def _collect(args) -> dict:
-    from urbandrive.data.collect import CollectConfig, collect, resolve_weathers
+def _collect_config(args):
+    """The CollectConfig of the collect flags."""
+    from urbandrive.data.collect import CollectConfig, resolve_weathers
     from urbandrive.data.store import FPS
-    from urbandrive.rollouts.drivers import ExpertFactory
 
     if (args.frames is None) == (args.hours is None):
         raise UrbanDriveError("give exactly one of --frames N or --hours H")
-    frames = args.frames if args.frames is not None else round(args.hours * 3600 * FPS / max(args.every, 1))
-    config = CollectConfig(town=args.town, weathers=resolve_weathers(args.weathers), density=args.density,
-                           frames=frames, every=args.every, seed=args.seed, keep_failed=args.keep_failed,
-                           image_size=args.image_size, min_route=args.min_route, max_route=args.max_route,
-                           recovery_views=args.recovery_views,
-                           **{k: getattr(args, k) for k in ("recovery_lateral", "recovery_yaw")
-                              if getattr(args, k) is not None})
+    # the flags left out take CollectConfig's defaults (written there only)
+    given = {k: getattr(args, k) for k in ("town", "density", "every", "seed", "image_size", "min_route", "max_route",
+                                           "recovery_views", "recovery_lateral", "recovery_yaw")
+             if getattr(args, k) is not None}
+    if args.weathers is not None:
+        given["weathers"] = resolve_weathers(args.weathers)
+    every = given.get("every", CollectConfig.every)
+    frames = args.frames if args.frames is not None else round(args.hours * 3600 * FPS / max(every, 1))
+    return CollectConfig(frames=frames, keep_failed=args.keep_failed, **given)
+
+
+def _collect(args) -> dict:
+    from urbandrive.data.collect import collect
+    from urbandrive.rollouts.drivers import ExpertFactory
+
+    config = _collect_config(args)
     factory = ExpertFactory.parse(args.driver)
     return collect(config, factory, Path(args.out), workers=args.workers, resume=args.resume,
                    backend=args.backend, address=args.ray_address, progress=not args.no_progress,
@@ -131,15 +149,48 @@ def _backbone_size(args) -> dict:
     return size
 
 
+def _numbers(text: str, n: int, flag: str) -> tuple:
+    """``n`` comma-separated numbers of ``flag``."""
+    try:
+        values = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        values = ()
+    if len(values) != n:
+        raise UrbanDriveError(f"{flag} {text!r}: give {n} numbers separated by commas")
+    return values
+
+
+def _stores(text: str) -> list[Path]:
+    """The store folders of ``--data`` (comma list; a folder whose own name holds a comma is one), each once."""
+    if "," in text and Path(text).is_dir():
+        return [Path(text)]
+    roots = [Path(d.strip()) for d in text.split(",") if d.strip()]
+    if not roots:
+        raise UrbanDriveError(f"--data {text!r}: give one or more store folders, separated by commas")
+    seen = {r.resolve() for r in roots}
+    if len(seen) < len(roots):
+        raise UrbanDriveError(f"--data {text!r} names a store twice; each store's frames would count twice")
+    return roots
+
+
+def _outside_stores(out: Path) -> None:
+    """A run folder must not lie inside an episode store (its files would mix with the store's)."""
+    for folder in (out.resolve(), *out.resolve().parents):
+        if (folder / "store.json").is_file():
+            raise UrbanDriveError(f"--out {out} lies inside the episode store {folder}; give a folder outside it")
+
+
 def _training_setup(args) -> tuple:
     """(frame table, TrainConfig, PolicyConfig, camera env) of the training flags (``_training_args``)."""
     from urbandrive.data.frames import frame_table
-    from urbandrive.policy.model import PolicyConfig
-    from urbandrive.policy.train import TrainConfig, camera_config
+    from urbandrive.policy.config import PolicyConfig, TrainConfig
+    from urbandrive.policy.train import camera_config
 
-    roots = [Path(d) for d in args.data.split(",") if d]
+    roots = _stores(args.data)
+    _outside_stores(Path(args.out))
     env = camera_config(roots)
     config = TrainConfig(epochs=args.epochs, steps=args.steps, batch_size=args.batch_size, lr=args.lr, keep=args.keep,
+                         control_weights=_numbers(args.control_weights, 3, "--control-weights"),
                          standstill_keep=args.standstill_keep, augment=args.augment,
                          braking_weight=args.braking_weight, turning_weight=args.turning_weight, seed=args.seed,
                          command_balance=args.command_balance, recovery=not args.no_recovery, device=args.device,
@@ -275,38 +326,44 @@ def _bench_env(args) -> dict:
 
 
 def _training_args(p: argparse.ArgumentParser) -> None:
-    """The flags of a training run (``train`` and ``curves``)."""
+    """The flags of a training run (``train`` and ``curves``); their defaults are the configs' own."""
+    from urbandrive.policy.config import PolicyConfig, TrainConfig
+
+    pol, tr = PolicyConfig(), TrainConfig()
     p.add_argument("--pretrained", default=None, help="torchvision state dict of the backbone (e.g. ImageNet)")
-    p.add_argument("--backbone", default="resnet",
+    p.add_argument("--backbone", default=pol.backbone,
                    help="resnet (sized by --width and --blocks), or torchvision's resnet18 or resnet34")
     p.add_argument("--width", type=int, default=None,
-                   help="with --backbone resnet: channels of the first stage (stages w, 2w, 4w, 8w; default 16)")
+                   help=f"with --backbone resnet: channels of the first stage (stages w, 2w, 4w, 8w; default "
+                        f"{pol.width})")
     p.add_argument("--blocks", default=None,
-                   help="with --backbone resnet: BasicBlocks per stage, 4 numbers (default 1,1,1,1; 2,2,2,2 at width "
-                        "64 is resnet18)")
-    p.add_argument("--epochs", type=int, default=10)
-    p.add_argument("--steps", type=int, default=0, help="stop after N optimiser steps (overrides --epochs)")
-    p.add_argument("--batch-size", type=int, default=120)
-    p.add_argument("--lr", type=float, default=2e-4)
-    p.add_argument("--keep", default="best", help="policy.pt: best (validation loss, early stopping) or last epoch")
-    p.add_argument("--standstill-keep", type=float, default=1.0,
+                   help=f"with --backbone resnet: BasicBlocks per stage, 4 numbers (default "
+                        f"{','.join(map(str, pol.blocks))}; 2,2,2,2 at width 64 is resnet18)")
+    p.add_argument("--epochs", type=int, default=tr.epochs)
+    p.add_argument("--steps", type=int, default=tr.steps, help="stop after N optimiser steps (overrides --epochs)")
+    p.add_argument("--batch-size", type=int, default=tr.batch_size)
+    p.add_argument("--lr", type=float, default=tr.lr)
+    p.add_argument("--control-weights", default=",".join(map(str, tr.control_weights)),
+                   help="loss weights of steer, throttle, brake (CILRS's 0.5,0.45,0.05)")
+    p.add_argument("--keep", default=tr.keep, help="policy.pt: best (validation loss, early stopping) or last epoch")
+    p.add_argument("--standstill-keep", type=float, default=tr.standstill_keep,
                    help="share of standing frames drawn into each epoch (0.25: a quarter, fewer 'stay stopped' frames)")
-    p.add_argument("--braking-weight", type=float, default=1.0,
+    p.add_argument("--braking-weight", type=float, default=tr.braking_weight,
                    help="loss weight of frames in which the expert brakes while moving (1: as every frame)")
-    p.add_argument("--turning-weight", type=float, default=1.0,
+    p.add_argument("--turning-weight", type=float, default=tr.turning_weight,
                    help="loss weight of frames in which the expert steers harder than 0.3 while moving")
-    p.add_argument("--pool", default="avg",
+    p.add_argument("--pool", default=pol.pool,
                    help="how the backbone's last feature map reaches the heads: avg (CILRS's global "
                         "average) or flatten (kept whole, so the heads know where a thing is in the frame)")
     p.add_argument("--no-speed-input", action="store_true",
                    help="withhold the measured speed from the policy (an ablation of CILRS's speed input)")
-    p.add_argument("--command-balance", type=float, default=0.0,
+    p.add_argument("--command-balance", type=float, default=tr.command_balance,
                    help="0: frames as they come; 1: each command an equal share of every epoch; between: a mix")
     p.add_argument("--no-recovery", action="store_true", help="leave the data's recovery views out")
     p.add_argument("--augment", action="store_true",
                    help="photometric augmentation of the training images (brightness, contrast, tint, noise)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--device", default="auto", help="auto (CUDA when present), cpu or cuda")
+    p.add_argument("--seed", type=int, default=tr.seed)
+    p.add_argument("--device", default=tr.device, help="auto (CUDA when present), cpu or cuda")
 
 
 def _backend_args(p: argparse.ArgumentParser) -> None:
@@ -365,20 +422,23 @@ def parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("collect", help="collect a dataset of driven episodes into an episode store")
     c.add_argument("--driver", default="expert", help="expert, expert+triangular, expert+gaussian:s,t,b|FILE.json")
-    c.add_argument("--town", default="town01", help="town name or .net.xml")
-    c.add_argument("--weathers", default="train", help="train, new, all or a comma list of weather names")
-    c.add_argument("--density", default="dense", help="empty, regular or dense")
+    # defaults left out (None) are CollectConfig's own (urbandrive/data/collect.py)
+    c.add_argument("--town", default=None, help="town name or .net.xml (default town01)")
+    c.add_argument("--weathers", default=None,
+                   help="train, new, all or a comma list of weather names (default: train, the 4 training weathers)")
+    c.add_argument("--density", default=None, help="empty, regular or dense (default dense)")
     c.add_argument("--frames", type=int, default=None, help="kept frames to collect (10 per second of driving / --every)")
     c.add_argument("--hours", type=float, default=None, help="... or hours of driving")
-    c.add_argument("--every", type=int, default=1, help="store every N-th step (N x the driving per frame)")
+    c.add_argument("--every", type=int, default=None, help="store every N-th step (N x the driving per frame; default 1)")
     c.add_argument("--workers", type=int, default=2, help="rollout processes (one SUMO each)")
-    c.add_argument("--seed", type=int, default=0)
-    c.add_argument("--image-size", type=int, default=64, help="[px] square camera image")
-    c.add_argument("--min-route", type=float, default=250.0, help="[m] shortest random route")
-    c.add_argument("--max-route", type=float, default=600.0, help="[m] longest random route")
+    c.add_argument("--seed", type=int, default=None, help="(default 0)")
+    c.add_argument("--image-size", type=int, default=None, help="[px] square camera image (default 64)")
+    c.add_argument("--min-route", type=float, default=None, help="[m] shortest random route (default 250)")
+    c.add_argument("--max-route", type=float, default=None, help="[m] longest random route (default 600)")
     c.add_argument("--keep-failed", action="store_true", help="keep failed episodes (default: drop them)")
-    c.add_argument("--recovery-views", type=int, default=0,
-                   help="recovery views per stored step: poses displaced sideways and in yaw, labelled by the expert")
+    c.add_argument("--recovery-views", type=int, default=None,
+                   help="recovery views per stored step: poses displaced sideways and in yaw, labelled by the expert "
+                        "(default 0)")
     c.add_argument("--recovery-lateral", type=float, default=None,
                    help="[m] their sideways displacement is drawn from [-M, M] (default 1.0)")
     c.add_argument("--recovery-yaw", type=float, default=None,

@@ -6,6 +6,8 @@ import os
 from collections.abc import Callable
 from pathlib import Path
 
+from urbandrive.errors import UrbanDriveError
+
 
 def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
     """Call ``write(tmp)`` then move ``tmp`` onto ``path``. The temp keeps ``path``'s suffix, so
@@ -15,6 +17,24 @@ def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
     write(tmp)
     os.replace(tmp, path)
     return path
+
+
+def writable_folder(folder: Path, flag: str) -> Path:
+    """Make ``folder`` (and its parents) and check that files can be written in it, before any work
+    starts; a clear error naming ``flag`` otherwise (a file in the way, no permission, a full disk)."""
+    folder = Path(folder)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = folder / f".write-test-{os.getpid()}"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except FileExistsError:
+        raise UrbanDriveError(f"{flag} {folder}: a file is in the way (a folder is needed there)") from None
+    except NotADirectoryError:
+        raise UrbanDriveError(f"{flag} {folder}: a part of this path is a file, not a folder") from None
+    except OSError as exc:
+        raise UrbanDriveError(f"{flag} {folder}: cannot write there ({exc.strerror}); give a writable folder") from None
+    return folder
 
 
 # Files shipped to a worker that cannot read the driver's disk (a Ray actor on another node): the pool

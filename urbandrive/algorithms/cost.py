@@ -19,6 +19,7 @@ from dataclasses import asdict, dataclass
 from urbandrive.algorithms.preset import StudyConfig
 from urbandrive.algorithms.variants import parse_variant
 from urbandrive.data.store import FPS
+from urbandrive.errors import UrbanDriveError
 
 EPISODE_S = 205.0  # [s] mean dense benchmark episode of the expert (the quick study's 12; learners end sooner)
 VIEWS_KEPT = 0.79  # recovery views kept per one tried (the rest off the road or on someone; docs/policy.md)
@@ -64,6 +65,8 @@ def work(config: StudyConfig) -> dict:
 
 def estimate(config: StudyConfig, rates: Rates = Rates(), cores: int = 2) -> dict:
     """Machine-hours of the study: simulation core-hours, network hours, and wall hours on ``cores``."""
+    if not isinstance(cores, int) or cores < 1:
+        raise UrbanDriveError(f"--cores {cores}: the CPU cores that run simulations, a whole number >= 1")
     w = work(config)
     sim_steps = w["expert_frames"] + w["policy_frames"] + w["benchmark_steps"]
     sim_core_h = sim_steps / rates.sim_steps_per_s_per_core / 3600

@@ -36,7 +36,7 @@ from urbandrive.benchmark.protocol import episodes
 from urbandrive.data.collect import CollectConfig, collect, resolve_weathers
 from urbandrive.data.frames import frame_table
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write
+from urbandrive.files import atomic_write, writable_folder
 from urbandrive.policy.batched import policy_pool
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.model import PolicyConfig
@@ -82,7 +82,7 @@ class Study:
                                       "resume with the same preset and overrides or choose another --out")
         elif self.root.is_dir() and any(self.root.iterdir()):
             raise UrbanDriveError(f"{self.root} holds other files; choose an empty or new --out")
-        self.root.mkdir(parents=True, exist_ok=True)
+        writable_folder(self.root, "--out")
         atomic_write(saved, lambda p: p.write_text(json.dumps(wanted, indent=2)))
         self.t0 = time.time()
         self.stages_done = 0

@@ -17,6 +17,7 @@ import libsumo
 import numpy as np
 
 from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
+from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts.drivers import ExpertDriver
 from urbandrive.sim import sumo
 from urbandrive.sim.town import load_town
@@ -113,6 +114,8 @@ def bench_env(town: str, density: str, steps: int, image_size: int = 64) -> dict
     """The three figures and their ratios over ``steps`` env steps (whole episodes, the last one cut
     short), the floor taking turns with the env (see the module docstring), each episode followed
     by a tenth as many highway-env steps (which is much slower)."""
+    if steps < 1:
+        raise UrbanDriveError(f"--steps {steps}: env steps to time, >= 1")
     env = UrbanDriveEnv(EnvConfig(town=town, density=density, image_size=image_size))
     peer = HighwayEnv(image_size)
     ctx = multiprocessing.get_context("spawn")  # a bare process: SUMO and the traffic, nothing else

@@ -1,7 +1,8 @@
 """Run benchmark episodes with a driver and write the per-episode table and a summary.
 
-Output folder: ``episodes.parquet`` (one row per episode) and ``summary.json``, both written
-atomically at the end; while running, finished episodes are appended to ``episodes.partial.jsonl`` so
+Output folder: ``evaluation.json`` (the settings, written first), ``episodes.parquet`` (one row per
+episode) and ``summary.json``, both written atomically at the end; a finished evaluation is never
+overwritten, and a resumed one must have the same settings. While running, finished episodes are appended to ``episodes.partial.jsonl`` so
 an interrupted evaluation resumes (``resume=True``) without driving them again. With ``trace=True``
 each episode's per-step trace (``urbandrive.benchmark.trace``) goes to ``traces/``, written before the
 episode is logged as done.
@@ -23,7 +24,7 @@ from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
 from urbandrive.benchmark.trace import Trace, trace_path
 from urbandrive.env.driving_env import FAILURES, INFRACTIONS, EnvConfig
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write
+from urbandrive.files import atomic_write, writable_folder
 from urbandrive.policy.batched import policy_pool
 from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.rollouts.drivers import DriverFactory
@@ -38,6 +39,8 @@ from urbandrive.rollouts.pool import (
 from urbandrive.sim.town import load_town
 
 PARTIAL = "episodes.partial.jsonl"
+SETTINGS = "evaluation.json"
+SUMMARY = "summary.json"
 TRACE_KEY = "_trace"  # a row's trace on its way from the worker; never written to the table
 
 
@@ -108,6 +111,33 @@ def drive_benchmark_episode(job: BenchmarkJob) -> dict:
     return row
 
 
+def _check_settings(out: Path, settings: dict) -> None:
+    """An evaluation in ``out`` continues only with the settings it began with (``evaluation.json``)."""
+    path = out / SETTINGS
+    if not path.is_file():
+        raise UrbanDriveError(f"{out} holds an evaluation without its {SETTINGS} (made by an older urbandrive); "
+                              "choose another --out")
+    have = json.loads(path.read_text())
+    want = json.loads(json.dumps(settings))
+    diff = sorted(k for k in set(have) | set(want) if have.get(k) != want.get(k))
+    if diff:
+        raise UrbanDriveError(f"{out} holds an evaluation with other settings ({', '.join(diff)} differ); "
+                              "resume it with the same ones or choose another --out")
+
+
+def _same_finished(out: Path, settings: dict, resume: bool) -> bool:
+    """True when ``out`` holds this finished evaluation and ``resume`` asks to continue it (nothing is
+    left to drive); an error when it holds a finished one and ``resume`` is not given."""
+    if not (out / SUMMARY).is_file() or (out / PARTIAL).exists():
+        return False
+    if not resume:
+        raise UrbanDriveError(f"{out} holds a finished evaluation; choose another --out (or --resume, which "
+                              "returns it when the settings are the same)")
+    if (out / SETTINGS).is_file():  # one finished before settings were written is returned as it is
+        _check_settings(out, settings)
+    return True
+
+
 def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: str, out: Path,
              resume: bool = False, image_size: int | None = None, workers: int = 1, envs: int = 8,
              timeout_cap: float = 0.0, backend: str = "local", address: str | None = None,
@@ -129,25 +159,36 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     else:
         camera = {"image_size": image_size or EnvConfig.image_size}
     name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
-    out.mkdir(parents=True, exist_ok=True)
+    if workers < 1:
+        raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
+    if envs < 1:
+        raise UrbanDriveError(f"--envs must be at least 1 (envs driven at once by a policy), got {envs}")
+    if not timeout_cap >= 0.0:
+        raise UrbanDriveError(f"--timeout-cap {timeout_cap}: seconds >= 0 (0: NoCrash's own timeout)")
+    settings = {"driver": name, "density": density, "timeout_cap": timeout_cap, "camera": camera,
+                "episodes": [dataclasses.asdict(s) for s in specs]}
+    if _same_finished(out, settings, resume):
+        return json.loads((out / SUMMARY).read_text())
+    writable_folder(out, "--out")
     partial_log = out / PARTIAL
     done: dict[tuple, dict] = {}
     if partial_log.exists():
         if not resume:
             raise UrbanDriveError(f"{out} holds an unfinished evaluation; pass --resume to continue it, "
                                   "or choose another --out")
+        _check_settings(out, settings)
         for line in partial_log.read_text().splitlines():
             try:
                 row = json.loads(line)
             except json.JSONDecodeError:
                 continue  # a line cut short by a crash: that episode is driven again
             done[(row["condition"], row["route"], row["repetition"])] = row  # the fields of _key
+    else:
+        atomic_write(out / SETTINGS, lambda p: p.write_text(json.dumps(settings, indent=1)))
     rows = [done[_key(s)] for s in specs if _key(s) in done]
     jobs = [BenchmarkJob(s, EnvConfig(town=s.town, density=density, timeout_cap=timeout_cap, **camera),
                          factory, trace)
             for s in specs if _key(s) not in done]
-    if workers < 1:
-        raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
     own_pool = pool is None
     if pool is None and isinstance(factory, PolicyFactory) and envs > 1:
         pool = policy_pool(min(envs, max(len(jobs), 1)), backend=backend, address=address, log=tqdm.write)
@@ -183,6 +224,6 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
                                                                              r["repetition"])])))
     summary = {"driver": name, "density": density, "timeout_cap": timeout_cap, **summarize(table)}
     atomic_write(out / "episodes.parquet", lambda p: table.to_parquet(p, index=False))
-    atomic_write(out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2)))
+    atomic_write(out / SUMMARY, lambda p: p.write_text(json.dumps(summary, indent=2)))
     partial_log.unlink()
     return summary

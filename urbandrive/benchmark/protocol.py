@@ -73,6 +73,8 @@ def episodes(conditions: list[str], *, routes: int = ROUTES_PER_TOWN, repetition
     """The episodes of ``conditions``: route i of repetition r drives in weather (i + r) mod the
     condition's weathers, seeded from (seed, condition, route, repetition). ``town`` replaces the
     town of every condition (then the conditions only choose the weathers)."""
+    if not conditions:
+        raise UrbanDriveError(f"no condition given; choose one or more of {', '.join(CONDITIONS)} (comma list)")
     unknown = [c for c in conditions if c not in CONDITIONS]
     if unknown:
         raise UrbanDriveError(f"unknown condition(s) {unknown}; choose from {', '.join(CONDITIONS)}")

@@ -17,7 +17,8 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
-from dataclasses import dataclass
+import shutil
+from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -28,6 +29,7 @@ from urbandrive.data.store import EpisodeStore, encode_shard, recovery_views
 from urbandrive.env.driving_env import EnvConfig
 from urbandrive.env.weather import load_weather, weather_names
 from urbandrive.errors import UrbanDriveError
+from urbandrive.files import writable_folder
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.pool import WorkerPool, make_pool, worker_driver, worker_env
 from urbandrive.rollouts.record import RecoveryConfig, record_episode
@@ -39,7 +41,7 @@ GIVE_UP = 20  # episodes: when this many finished and none was kept, the collect
 @dataclass(frozen=True)
 class CollectConfig:
     town: str = "town01"
-    weathers: tuple = ("clear_noon",)
+    weathers: tuple = field(default_factory=lambda: tuple(weather_names("train")))  # the 4 training weathers
     density: str = "dense"
     frames: int = 10_000  # target of kept frames (10 per second of driving, divided by ``every``)
     every: int = 1  # store every N-th step of an episode (1: all of them, 10 Hz)
@@ -132,6 +134,11 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
         raise UrbanDriveError(f"--frames must be at least 1, got {config.frames}")
     if config.every < 1:
         raise UrbanDriveError(f"--every must be at least 1 (store every N-th step), got {config.every}")
+    if workers < 1:
+        raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
+    if not 0.0 < config.min_route <= config.max_route:
+        raise UrbanDriveError(f"--min-route {config.min_route} / --max-route {config.max_route}: route lengths "
+                              "[m] with 0 < min <= max")
     _ = config.recovery  # fail early on bad recovery settings
     load_town(config.town)  # fail early on a bad town
     for w in config.weathers:
@@ -140,7 +147,21 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
                            min_route=config.min_route, max_route=config.max_route, timeout_cap=config.timeout_cap)
     meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},
             "driver": driver_spec or repr(driver), "env": dataclasses.asdict(env_config)}
+    fresh = not (Path(out) / "store.json").exists()
+    writable_folder(out, "--out")
     store = EpisodeStore.create(out, meta, resume=resume)
+    try:
+        return _fill(store, config, driver, env_config, pool, workers, backend, address, progress)
+    except UrbanDriveError:
+        if fresh and not store.episodes() and not store.dropped():
+            shutil.rmtree(store.root)  # a refused collection leaves nothing behind: the corrected rerun starts clean
+        raise
+
+
+def _fill(store: EpisodeStore, config: CollectConfig, driver: DriverFactory, env_config: EnvConfig,
+          pool: WorkerPool | None, workers: int, backend: str, address: str | None, progress: bool) -> dict:
+    """``collect``'s work on a created ``store``."""
+    out = store.root
     index = store.index()
     kept = {ep: len(g) for ep, g in index[~recovery_views(index)].groupby("episode")}
     finished: dict[int, int] = {int(ep): n for ep, n in kept.items()}

@@ -47,6 +47,25 @@ def _problem(store: EpisodeStore, episode: str, frames: int, digest: str) -> str
     return None
 
 
+def verify(table: pd.DataFrame) -> None:
+    """Before training on ``table`` (a frame table): every shard it reads exists, holds as many frames
+    as its store's index says and matches the index's checksum; an UrbanDriveError naming the shard
+    and the fix otherwise. Stores with shards that have lost their index are refused too."""
+    for root, episodes in table.groupby("root")["episode"].unique().items():
+        store = EpisodeStore.open(Path(root))
+        index = store.index()
+        counts = index.groupby("episode").size()
+        digests = index.groupby("episode")["shard_sha256"].first()
+        for ep in episodes:
+            problem = _problem(store, ep, int(counts[ep]), digests[ep]) if ep in counts.index else "not in the index"
+            if problem:
+                raise UrbanDriveError(f"episode {ep} of store {root}: {problem}; run `urbandrive data check "
+                                      f"{root}` (and --repair to drop the bad episodes)")
+        if store.orphans():
+            raise UrbanDriveError(f"store {root} has shards without an index file ({', '.join(store.orphans()[:3])}"
+                                  f"{', ...' if len(store.orphans()) > 3 else ''}); run `urbandrive data check {root}`")
+
+
 def check(root: Path, *, repair: bool = False) -> dict:
     """Verify every shard (present, readable, frame count, checksum) and every index file; with
     ``repair`` remove the bad episodes (only those) from the store."""
@@ -64,8 +83,14 @@ def check(root: Path, *, repair: bool = False) -> dict:
         problem = _problem(store, ep, len(rows), rows["shard_sha256"].iloc[0])
         if problem:
             bad[ep] = problem
+    for ep in store.orphans():
+        bad[ep] = "shard has no index file (a deleted index, or a write cut short)"
     if repair:
-        for ep in bad:
-            store.remove_episode(ep)
+        try:
+            for ep in bad:
+                store.remove_episode(ep)
+        except OSError as exc:
+            raise UrbanDriveError(f"--repair cannot remove files of {store.root} ({exc.strerror}); make the store "
+                                  "writable and run it again") from None
     return {"store": str(store.root), "ok": not bad, "episodes": len(store.episodes()),
             "bad_shards": [str(store.shard_path(ep)) for ep in bad], "problems": bad, "repaired": repair and bool(bad)}

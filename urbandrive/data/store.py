@@ -85,7 +85,11 @@ class Shard:
     def read(self, fd: int, i: int) -> np.ndarray:
         """Frame ``i`` (uint8 (H, W, 3)) through the open file ``fd``."""
         a, b = int(self.offsets[i]), int(self.offsets[i + 1])
-        return np.frombuffer(zlib.decompress(os.pread(fd, b - a, self.start + a)), np.uint8).reshape(self.shape)
+        try:
+            return np.frombuffer(zlib.decompress(os.pread(fd, b - a, self.start + a)), np.uint8).reshape(self.shape)
+        except (zlib.error, ValueError) as exc:
+            raise UrbanDriveError(f"frame {i} of shard {self.path} is damaged ({exc}); run `urbandrive data check "
+                                  f"{self.path.parent.parent} --repair`") from exc
 
     def read_all(self) -> np.ndarray:
         fd = os.open(self.path, os.O_RDONLY)
@@ -165,11 +169,22 @@ class EpisodeStore:
             meta = json.loads(meta_file.read_text())
         except json.JSONDecodeError as exc:
             raise UrbanDriveError(f"{meta_file} is corrupt ({exc})") from exc
+        if not isinstance(meta, dict):
+            raise UrbanDriveError(f"{meta_file} is corrupt (a JSON object is needed, not {type(meta).__name__})")
         if meta.get("kind") != KIND:
             raise UrbanDriveError(f"{root} holds {meta.get('kind')!r} data, not an episode store")
         if meta.get("version") != VERSION:
             raise UrbanDriveError(f"{root} is store format {meta.get('version')}; this urbandrive reads {VERSION}")
+        if not isinstance(meta.get("env"), dict):
+            raise UrbanDriveError(f"{meta_file} lacks its 'env' block (the camera the images were drawn with); "
+                                  "the store cannot be used without guessing it")
         return cls(root, meta)
+
+    def orphans(self) -> list[str]:
+        """Episodes with a shard but no index file: an interrupted write, or a deleted index file."""
+        kept = set(self.episodes())
+        return sorted(p.name[:-len(SHARD_SUFFIX)] for p in (self.root / "shards").glob(f"*{SHARD_SUFFIX}")
+                      if ".tmp" not in p.name and p.name[:-len(SHARD_SUFFIX)] not in kept)
 
     @classmethod
     def create(cls, root: Path, meta: dict, *, resume: bool = False) -> EpisodeStore:
@@ -181,6 +196,8 @@ class EpisodeStore:
             if not resume:
                 raise UrbanDriveError(f"{root} already holds a store; pass --resume to continue its "
                                       "collection, or choose another --out")
+            # the name is the folder's at creation: a renamed or copied store resumes under its old name
+            meta = {**meta, "name": store.meta.get("name", meta["name"])}
             if store.meta != meta:
                 diff = sorted(k for k in set(meta) | set(store.meta) if meta.get(k) != store.meta.get(k))
                 raise UrbanDriveError(f"{root} was collected with other settings ({', '.join(diff)} differ); "

@@ -161,6 +161,7 @@ class UrbanDriveEnv(gym.Env):
         self.max_s = self.s
         self.distance = 0.0  # [m] driven
         self.counts = dict.fromkeys(INFRACTIONS, 0)
+        self.clipped = 0  # steps whose action lay outside the action box and was clipped to it
         self.failure = ""
         self.success = False
         self._tls_cache: dict[str, str] = {}
@@ -240,8 +241,7 @@ class UrbanDriveEnv(gym.Env):
             raise UrbanDriveError(f"action {values} contains NaN or inf; the driver produced invalid "
                                   "controls")
         if any(v < lo - 1e-5 or v > hi + 1e-5 for v, lo, hi in zip(values, *self._bounds, strict=True)):
-            raise UrbanDriveError(f"action {values} is out of range: steer in [-1, 1], throttle and "
-                                  "brake in [0, 1]")
+            self.clipped += 1  # clipped to the action box, as highway-env does (a Gaussian policy's samples)
         steer, throttle, brake = (min(max(v, lo), hi) for v, lo, hi in zip(values, *self._bounds, strict=True))
         return steer, throttle, brake
 
@@ -369,7 +369,7 @@ class UrbanDriveEnv(gym.Env):
             "t": self.t, "success": self.success, "failure": self.failure,
             "route_completion": min(max((self.max_s - self.route.start_s) / self.route.length, 0.0), 1.0),
             "route_length": self.route.length, "distance": self.distance, "timeout": self.timeout,
-            "speed": self.car.speed, "lateral_offset": self.lateral,
+            "speed": self.car.speed, "lateral_offset": self.lateral, "clipped_actions": self.clipped,
             "x": float(self.car.position[0]), "y": float(self.car.position[1]),
             "town": self.town.name, "weather": self.weather.name,
         }

@@ -29,15 +29,23 @@ def save_policy(path: Path, model: CILRS, *, env: dict, train: dict, extra: dict
     return atomic_write(Path(path), lambda p: torch.save(payload, p))
 
 
+def load_torch_file(source, what: str) -> object:
+    """``torch.load`` with ``weights_only=True`` (tensors, numbers, strings and containers only, so a
+    file from elsewhere, or bytes shipped between machines, cannot run code), on the CPU; a damaged or
+    foreign file is an UrbanDriveError naming ``what``."""
+    try:
+        return torch.load(source, map_location="cpu", weights_only=True)
+    except Exception as exc:  # torch raises several types for a damaged or foreign file
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise UrbanDriveError(f"{what} is not a readable torch file ({first})") from exc
+
+
 def read_checkpoint(path: Path) -> dict:
     path = checkpoint_file(path)
     data = shipped(path)  # a worker on another machine gets the checkpoint's bytes from the pool
     if data is None and not path.is_file():
         raise UrbanDriveError(f"no policy at {path}; train one with `urbandrive train --out RUN`")
-    try:
-        payload = torch.load(io.BytesIO(data) if data is not None else path, map_location="cpu", weights_only=False)
-    except Exception as exc:  # torch raises several types for a damaged file
-        raise UrbanDriveError(f"{path} is not a readable policy checkpoint ({exc})") from exc
+    payload = load_torch_file(io.BytesIO(data) if data is not None else path, f"policy checkpoint {path}")
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise UrbanDriveError(f"{path} is not an urbandrive policy checkpoint")
     for key in ("policy", "env", "state_dict"):

@@ -15,7 +15,6 @@ heads K times.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
 from pathlib import Path
 
 import torch
@@ -23,48 +22,10 @@ import torchvision
 from torch import nn
 
 from urbandrive.errors import UrbanDriveError
+from urbandrive.policy.config import PolicyConfig
 
-BACKBONES = ("resnet18", "resnet34", "resnet")  # "resnet": sized by PolicyConfig.width / blocks
-STAGES = 4  # residual stages of every backbone
-POOLS = ("avg", "flatten")
 COMMANDS = 4
 SPEED_NORM = 12.0  # [m/s] CILRS
-
-
-@dataclass(frozen=True)
-class PolicyConfig:
-    backbone: str = "resnet"  # resnet (sized by width / blocks), or torchvision's resnet18 / resnet34
-    width: int = 16  # backbone "resnet": channels of the first residual stage (stages: w, 2w, 4w, 8w)
-    blocks: tuple = (1, 1, 1, 1)  # backbone "resnet": BasicBlocks in each of the 4 stages (width 16,
-    # blocks 1,1,1,1: 11 x ResNet18's training samples/s on 2 CPU cores, docs/policy.md). Both are
-    # ignored by resnet18 / resnet34, whose sizes are fixed (64 and (2, 2, 2, 2) / (3, 4, 6, 3))
-    image_size: int = 64  # [px] square input, the env's observation size
-    dropout: float = 0.5  # on the branch hidden layers
-    pretrained: str = ""  # path to a torchvision state dict of the backbone ("" = from scratch)
-    speed_input: bool = True  # False: the measured speed is withheld (its MLP sees 0); the speed branch
-    # still predicts it. An ablation of CILRS's inertia: a stopped car's speed says "stay stopped"
-    pool: str = "avg"  # "avg": CILRS's global average pool (512 features; 8 x width for "resnet");
-    # "flatten": the last feature map kept whole (512 x 2 x 2 at 64 px), so the heads know where in the
-    # frame a thing is
-
-    def __post_init__(self):
-        if self.backbone not in BACKBONES:
-            raise UrbanDriveError(f"unknown backbone {self.backbone!r}; choose from {', '.join(BACKBONES)}")
-        if self.pool not in POOLS:
-            raise UrbanDriveError(f"unknown pool {self.pool!r}; choose from {', '.join(POOLS)}")
-
-        def whole(x) -> bool:
-            return isinstance(x, int) and not isinstance(x, bool)
-
-        if not whole(self.width) or self.width < 4:
-            raise UrbanDriveError(f"width must be a whole number >= 4 (channels of the backbone's first stage, "
-                                  f"e.g. 16 or 32; 64 is resnet18's), not {self.width!r}")
-        if isinstance(self.blocks, list):  # TOML / JSON arrays
-            object.__setattr__(self, "blocks", tuple(self.blocks))
-        if (not isinstance(self.blocks, tuple) or len(self.blocks) != STAGES
-                or not all(whole(b) and b >= 1 for b in self.blocks)):
-            raise UrbanDriveError(f"blocks must be {STAGES} whole numbers >= 1 (BasicBlocks per stage of the "
-                                  f"backbone, e.g. (1, 1, 1, 1); (2, 2, 2, 2) is resnet18's), not {self.blocks!r}")
 
 
 def _mlp(sizes: list[int], dropout: float = 0.0) -> nn.Sequential:
@@ -136,7 +97,14 @@ def _backbone(config: PolicyConfig) -> tuple[nn.Module, int]:
         path = Path(config.pretrained)
         if not path.is_file():
             raise UrbanDriveError(f"--pretrained {path} does not exist")
-        state = {k: v for k, v in torch.load(path, map_location="cpu").items() if not k.startswith("fc.")}
+        try:
+            loaded = torch.load(path, map_location="cpu", weights_only=True)
+        except Exception as exc:  # torch raises several types for a damaged or foreign file
+            raise UrbanDriveError(f"--pretrained {path} is not a readable torch state dict ({type(exc).__name__})") from exc
+        if not isinstance(loaded, dict) or not all(isinstance(v, torch.Tensor) for v in loaded.values()):
+            raise UrbanDriveError(f"--pretrained {path} is not a state dict of tensors (e.g. torchvision's "
+                                  "resnet18 weights file)")
+        state = {k: v for k, v in loaded.items() if not k.startswith("fc.")}
         try:
             missing, unexpected = net.load_state_dict(state, strict=False)
         except RuntimeError as exc:  # a tensor of another shape

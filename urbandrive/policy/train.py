@@ -17,7 +17,6 @@ import dataclasses
 import json
 import time
 import zlib
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -27,16 +26,19 @@ from torch.utils.data import DataLoader, RandomSampler, Subset
 from tqdm import tqdm
 
 from urbandrive.data.frames import FrameDataset
+from urbandrive.data.inspect import verify
 from urbandrive.data.store import recovery_views
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write
+from urbandrive.files import atomic_write, writable_folder
 from urbandrive.policy.augment import Augment
 from urbandrive.policy.checkpoint import (
     POLICY_FILE,
     agreed_camera,
     load_policy,
+    load_torch_file,
     save_policy,
 )
+from urbandrive.policy.config import TrainConfig
 from urbandrive.policy.model import CILRS, COMMANDS, SPEED_NORM, PolicyConfig
 
 LAST_FILE = "last.pt"
@@ -46,52 +48,6 @@ MOVING, BRAKING = 1.0, 0.05  # [m/s], brake label: a frame of braking while movi
 TURNING = 0.3  # |steer label| above this while moving: a frame of a turn (turning_weight)
 AUGMENT = Augment()
 METRICS = ("epoch", "step", "lr", "train_loss", "val_loss", "val_control_l1", "samples_per_s")
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    epochs: int = 10
-    steps: int = 0  # > 0: stop after this many optimiser steps (overrides epochs)
-    batch_size: int = 120
-    lr: float = 2e-4
-    control_weights: tuple = (0.5, 0.45, 0.05)  # steer, throttle, brake
-    branch_weight: float = 0.95
-    speed_weight: float = 0.05
-    val_share: float = 0.1  # share of episodes held out
-    plateau_patience: int = 1  # [epochs] without improvement before lr x plateau_factor
-    plateau_factor: float = 0.1
-    early_stop: int = 3  # [epochs] without improvement before stopping
-    standstill_keep: float = 1.0  # share of standing frames (speed < STANDSTILL) drawn into each epoch:
-    # most of them say "keep braking", which teaches a policy that a stopped car stays stopped
-    keep: str = "best"  # policy.pt: "best" validation epoch, or "last" epoch (no early stop; lr plateau on
-    # the training loss): on small data the validation loss of a few episodes says little about driving
-    seed: int = 0  # initialisation, shuffling, dropout
-    braking_weight: float = 1.0  # per-frame weight of frames in which the expert brakes while moving
-    # (speed >= MOVING, brake label > BRAKING): few, and what BC gets most wrong (Prakash et al.)
-    turning_weight: float = 1.0  # per-frame weight factor of frames in which the expert steers harder than
-    # TURNING while moving: about 11 % of a D0, and a policy steers short of their labels
-    command_balance: float = 0.0  # 0: frames drawn as they come; 1: each command an equal share of every
-    # epoch (as Learning by Cheating samples its commands); between: that mix of the two shares
-    recovery: bool = True  # train on the recovery views of the data too (False: only frames driven from)
-    augment: bool = False  # photometric augmentation of the training images (urbandrive/policy/augment.py)
-    checkpoint_every: int = 0  # > 0: also save the policy every this many optimiser steps to
-    # checkpoints/step_NNNNNNN.pt (learning curves)
-    split_seed: int = 0  # which episodes are held out (a study keeps it fixed, so D0's held-out stay held out)
-    loader_workers: int = -1  # -1: 0 on CPU (reads are cheap), 4 on CUDA
-    device: str = "auto"  # auto / cpu / cuda
-
-    def __post_init__(self):
-        for name in ("braking_weight", "turning_weight"):
-            if not getattr(self, name) > 0.0:
-                raise UrbanDriveError(f"{name} {getattr(self, name)}: a weight > 0")
-        if not 0.0 < self.standstill_keep <= 1.0:
-            raise UrbanDriveError(f"standstill_keep {self.standstill_keep}: a share in (0, 1]")
-        if self.checkpoint_every < 0:
-            raise UrbanDriveError(f"checkpoint_every {self.checkpoint_every}: steps >= 0 (0: none)")
-        if not 0.0 <= self.command_balance <= 1.0:
-            raise UrbanDriveError(f"command_balance {self.command_balance}: a share in [0, 1]")
-        if self.keep not in ("best", "last"):
-            raise UrbanDriveError(f"keep {self.keep!r}: choose best (validation) or last (final epoch)")
 
 
 def camera_config(roots) -> dict:
@@ -215,9 +171,10 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         raise UrbanDriveError(f"the data has {env['image_size']} px images but the policy expects {policy.image_size}")
     if (out / LAST_FILE).exists() and not resume:
         raise UrbanDriveError(f"{out} holds a training run; pass --resume to continue it or choose another --out")
-    out.mkdir(parents=True, exist_ok=True)
+    writable_folder(out, "--out")
     if config.checkpoint_every > 0:
         (out / CHECKPOINTS).mkdir(exist_ok=True)
+    verify(table)  # a swapped, damaged or orphaned shard stops here, not mid-epoch
     if not config.recovery:
         table = table[~recovery_views(table)].reset_index(drop=True)
     dataset = FrameDataset(table)
@@ -247,7 +204,10 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     scaler = torch.amp.GradScaler("cuda", enabled=amp)
     state = {"epoch": 0, "step": 0, "best": float("inf"), "bad_epochs": 0, "done": False, "history": []}
     if resume and (out / LAST_FILE).exists():
-        last = torch.load(out / LAST_FILE, map_location=device, weights_only=False)
+        last = load_torch_file(out / LAST_FILE, f"{out / LAST_FILE} (the run's resume point)")
+        if not isinstance(last, dict) or not {"model", "optimiser", "scheduler", "state"} <= set(last):
+            raise UrbanDriveError(f"{out / LAST_FILE} is not a training run's resume point; move it away to "
+                                  "start this run afresh")
         model.load_state_dict(last["model"])
         optimiser.load_state_dict(last["optimiser"])
         scheduler.load_state_dict(last["scheduler"])

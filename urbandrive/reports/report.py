@@ -15,7 +15,7 @@ import pandas as pd
 from urbandrive.algorithms.variants import parse_variant
 from urbandrive.env.driving_env import INFRACTIONS
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write
+from urbandrive.files import atomic_write, writable_folder
 from urbandrive.reports import plots
 from urbandrive.reports.tables import (
     cells,
@@ -124,7 +124,7 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         raise UrbanDriveError(f"{run} has no results.parquet: run `urbandrive study --out {run}` (or --resume it) first")
     config = json.loads((run / "study.json").read_text())
     out = Path(out) if out else Path("reports") / config["name"]
-    out.mkdir(parents=True, exist_ok=True)
+    writable_folder(out, "--out")
     results = pd.read_parquet(run / "results.parquet")
     iterations = pd.read_parquet(run / "iterations.parquet")
     conditions = [c for c in config["conditions"] if c in set(results["condition"])]

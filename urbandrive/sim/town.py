@@ -33,6 +33,12 @@ def resolve_town(town: str) -> Path:
     """A shipped town name or a path to any ``.net.xml``; returns the network file."""
     if town.endswith(".net.xml") or "/" in town:
         path = Path(town).expanduser().resolve()
+        if path.is_dir():
+            nets = sorted(path.glob("*.net.xml"))
+            if len(nets) != 1:
+                raise UrbanDriveError(f"town {town!r} is a folder with {len(nets)} .net.xml files; give the "
+                                      "path of the network file itself")
+            path = nets[0]
         if not path.is_file():
             raise UrbanDriveError(f"town network {town!r} does not exist; give a shipped town "
                                   f"({', '.join(shipped_towns())}) or the path of a SUMO .net.xml")
@@ -89,7 +95,9 @@ class Town:
             self.net = sumolib.net.readNet(str(self.net_file), withInternal=True,
                                            withPedestrianConnections=True)
         except Exception as exc:  # sumolib raises plain SAX/XML errors for corrupt files
-            raise UrbanDriveError(f"town network {self.net_file} cannot be read ({exc}); "
+            what = (f"a missing attribute {exc}" if isinstance(exc, KeyError)
+                    else f"{type(exc).__name__}: {str(exc).strip() or 'no detail'}")
+            raise UrbanDriveError(f"town network {self.net_file} is not a readable SUMO network ({what}); "
                                   "rebuild it with netconvert or `urbandrive towns build`") from exc
         normal = [e for e in self.net.getEdges(withInternal=False) if e.getFunction() == ""]
         self.road_edges = [e.getID() for e in normal if any(ln.allows(CAR) for ln in e.getLanes())]

@@ -1,0 +1,107 @@
+"""The policy's and its training's typed configs: the one place their defaults are written (the CLI's
+flags read them from here). No torch import, so a command's parser builds fast."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from urbandrive.errors import UrbanDriveError
+
+BACKBONES = ("resnet18", "resnet34", "resnet")  # "resnet": sized by PolicyConfig.width / blocks
+STAGES = 4  # residual stages of every backbone
+POOLS = ("avg", "flatten")
+
+
+@dataclass(frozen=True)
+class PolicyConfig:
+    backbone: str = "resnet"  # resnet (sized by width / blocks), or torchvision's resnet18 / resnet34
+    width: int = 16  # backbone "resnet": channels of the first residual stage (stages: w, 2w, 4w, 8w)
+    blocks: tuple = (1, 1, 1, 1)  # backbone "resnet": BasicBlocks in each of the 4 stages (width 16,
+    # blocks 1,1,1,1: 11 x ResNet18's training samples/s on 2 CPU cores, docs/policy.md). Both are
+    # ignored by resnet18 / resnet34, whose sizes are fixed (64 and (2, 2, 2, 2) / (3, 4, 6, 3))
+    image_size: int = 64  # [px] square input, the env's observation size
+    dropout: float = 0.5  # on the branch hidden layers
+    pretrained: str = ""  # path to a torchvision state dict of the backbone ("" = from scratch)
+    speed_input: bool = True  # False: the measured speed is withheld (its MLP sees 0); the speed branch
+    # still predicts it. An ablation of CILRS's inertia: a stopped car's speed says "stay stopped"
+    pool: str = "avg"  # "avg": CILRS's global average pool (512 features; 8 x width for "resnet");
+    # "flatten": the last feature map kept whole (512 x 2 x 2 at 64 px), so the heads know where in the
+    # frame a thing is
+
+    def __post_init__(self):
+        if self.backbone not in BACKBONES:
+            raise UrbanDriveError(f"unknown backbone {self.backbone!r}; choose from {', '.join(BACKBONES)}")
+        if self.pool not in POOLS:
+            raise UrbanDriveError(f"unknown pool {self.pool!r}; choose from {', '.join(POOLS)}")
+
+        def whole(x) -> bool:
+            return isinstance(x, int) and not isinstance(x, bool)
+
+        if not whole(self.width) or self.width < 4:
+            raise UrbanDriveError(f"width must be a whole number >= 4 (channels of the backbone's first stage, "
+                                  f"e.g. 16 or 32; 64 is resnet18's), not {self.width!r}")
+        if isinstance(self.blocks, list):  # TOML / JSON arrays
+            object.__setattr__(self, "blocks", tuple(self.blocks))
+        if (not isinstance(self.blocks, tuple) or len(self.blocks) != STAGES
+                or not all(whole(b) and b >= 1 for b in self.blocks)):
+            raise UrbanDriveError(f"blocks must be {STAGES} whole numbers >= 1 (BasicBlocks per stage of the "
+                                  f"backbone, e.g. (1, 1, 1, 1); (2, 2, 2, 2) is resnet18's), not {self.blocks!r}")
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    epochs: int = 10
+    steps: int = 0  # > 0: stop after this many optimiser steps (overrides epochs)
+    batch_size: int = 120
+    lr: float = 2e-4
+    control_weights: tuple = (0.5, 0.45, 0.05)  # steer, throttle, brake
+    branch_weight: float = 0.95
+    speed_weight: float = 0.05
+    val_share: float = 0.1  # share of episodes held out
+    plateau_patience: int = 1  # [epochs] without improvement before lr x plateau_factor
+    plateau_factor: float = 0.1
+    early_stop: int = 3  # [epochs] without improvement before stopping
+    standstill_keep: float = 1.0  # share of standing frames (speed < train.STANDSTILL) drawn into each epoch:
+    # most of them say "keep braking", which teaches a policy that a stopped car stays stopped
+    keep: str = "best"  # policy.pt: "best" validation epoch, or "last" epoch (no early stop; lr plateau on
+    # the training loss): on small data the validation loss of a few episodes says little about driving
+    seed: int = 0  # initialisation, shuffling, dropout
+    braking_weight: float = 1.0  # per-frame weight of frames in which the expert brakes while moving
+    # (speed >= train.MOVING, brake label > train.BRAKING): few, and what BC gets most wrong (Prakash et al.)
+    turning_weight: float = 1.0  # per-frame weight factor of frames in which the expert steers harder than
+    # train.TURNING while moving: about 11 % of a D0, and a policy steers short of their labels
+    command_balance: float = 0.0  # 0: frames drawn as they come; 1: each command an equal share of every
+    # epoch (as Learning by Cheating samples its commands); between: that mix of the two shares
+    recovery: bool = True  # train on the recovery views of the data too (False: only frames driven from)
+    augment: bool = False  # photometric augmentation of the training images (urbandrive/policy/augment.py)
+    checkpoint_every: int = 0  # > 0: also save the policy every this many optimiser steps to
+    # checkpoints/step_NNNNNNN.pt (learning curves)
+    split_seed: int = 0  # which episodes are held out (a study keeps it fixed, so D0's held-out stay held out)
+    loader_workers: int = -1  # -1: 0 on CPU (reads are cheap), 4 on CUDA
+    device: str = "auto"  # auto / cpu / cuda
+
+    def __post_init__(self):
+        whole = {"epochs": 1, "steps": 0, "batch_size": 1}  # the least each may be
+        for name, least in whole.items():
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool) or value < least:
+                raise UrbanDriveError(f"{name} {value!r}: a whole number >= {least}")
+        if not (isinstance(self.lr, (int, float)) and 0.0 < self.lr < float("inf")):
+            raise UrbanDriveError(f"lr {self.lr!r}: a learning rate > 0, e.g. 2e-4")
+        if isinstance(self.control_weights, list):  # TOML / JSON arrays
+            object.__setattr__(self, "control_weights", tuple(self.control_weights))
+        w = self.control_weights
+        if (not isinstance(w, tuple) or len(w) != 3 or not all(isinstance(x, (int, float)) and x >= 0 for x in w)
+                or sum(w) <= 0):
+            raise UrbanDriveError(f"control_weights {w!r}: 3 weights >= 0 (steer, throttle, brake), not all 0")
+        for name in ("braking_weight", "turning_weight"):
+            if not getattr(self, name) > 0.0:
+                raise UrbanDriveError(f"{name} {getattr(self, name)}: a weight > 0")
+        if not 0.0 < self.standstill_keep <= 1.0:
+            raise UrbanDriveError(f"standstill_keep {self.standstill_keep}: a share in (0, 1]")
+        if self.checkpoint_every < 0:
+            raise UrbanDriveError(f"checkpoint_every {self.checkpoint_every}: steps >= 0 (0: none)")
+        if not 0.0 <= self.command_balance <= 1.0:
+            raise UrbanDriveError(f"command_balance {self.command_balance}: a share in [0, 1]")
+        if self.keep not in ("best", "last"):
+            raise UrbanDriveError(f"keep {self.keep!r}: choose best (validation) or last (final epoch)")
