@@ -1,0 +1,86 @@
+"""The report's numbers on crafted result tables, against hand-computed values."""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+import pytest
+
+from urbandrive.reports.tables import (
+    cells,
+    final_iterations,
+    fmt,
+    infractions,
+    percent_of_expert,
+    pivot,
+    two_proportion_p,
+    wilson,
+)
+
+
+def episodes(rows: list[tuple]) -> pd.DataFrame:
+    """(variant, iteration, seed, condition, repetition, success, distance [m]) per episode."""
+    t = pd.DataFrame(rows, columns=["variant", "iteration", "seed", "condition", "repetition", "success", "distance"])
+    return t.assign(collision_vehicle=0, collision_pedestrian=0, collision_other=0, red_light=0)
+
+
+def test_wilson_intervals_match_hand_computed_ones():
+    # 0 of 3: (0, z^2 / (n + z^2)) = (0, 0.5615); 5 of 10: 0.5 -+ 0.2634
+    assert wilson(0, 3) == pytest.approx((0.0, 0.5615), abs=1e-4)
+    assert wilson(5, 10) == pytest.approx((0.2366, 0.7634), abs=1e-4)
+    assert wilson(3, 3) == pytest.approx((0.4385, 1.0), abs=1e-4)
+    assert all(math.isnan(x) for x in wilson(0, 0))
+
+
+def test_the_two_proportion_test_is_the_pooled_z_test():
+    # 0/3 vs 3/3: pooled p 0.5, se sqrt(0.25 * 2 / 3) = 0.408, z = 2.449, p = erfc(z / sqrt 2) = 0.0143
+    assert two_proportion_p(0, 3, 3, 3) == pytest.approx(0.0143, abs=1e-4)
+    assert two_proportion_p(2, 4, 2, 4) == 1.0
+    assert two_proportion_p(0, 0, 1, 2) == 1.0 and two_proportion_p(3, 3, 3, 3) == 1.0
+
+
+def test_cells_give_the_spread_over_repetitions_and_the_interval_over_episodes():
+    rows = [("a", 1, 0, "train", 0, s, 100.0) for s in (1, 1, 0, 0)]  # repetition 0: 2 of 4
+    rows += [("a", 1, 0, "train", 1, s, 100.0) for s in (1, 1, 1, 1)]  # repetition 1: 4 of 4
+    rows += [("a", 1, 0, "nt", 0, s, 100.0) for s in (0, 0)]
+    c = cells(episodes(rows), ["variant"]).set_index("condition")
+    assert c.loc["train", "mean"] == pytest.approx(0.75)
+    assert c.loc["train", "std"] == pytest.approx(math.sqrt(((0.5 - 0.75) ** 2 + (1 - 0.75) ** 2) / 1))
+    assert (c.loc["train", "successes"], c.loc["train", "n"]) == (6, 8)
+    assert (c.loc["train", "ci_low"], c.loc["train", "ci_high"]) == pytest.approx(wilson(6, 8))
+    assert fmt(c.loc["train"]) == "75 ± 35 [41, 93]"
+    assert fmt(c.loc["nt"]) == "0 [0, 66]"  # one repetition: no spread to show
+    table = pivot(c.reset_index(), ["variant"], ["train", "nw", "nt"])
+    assert list(table.columns) == ["train", "nt"] and table.loc["a", "train"] == "75 ± 35 [41, 93]"
+
+
+def test_final_iterations_keep_each_variants_last_per_seed():
+    rows = [("a", 0, 0, "train", 0, 1, 1.0), ("a", 2, 0, "train", 0, 0, 1.0), ("a", 1, 1, "train", 0, 1, 1.0),
+            ("b", 0, 0, "train", 0, 1, 1.0)]
+    final = final_iterations(episodes(rows))
+    assert sorted(zip(final["variant"], final["seed"], final["iteration"])) == [("a", 0, 2), ("a", 1, 1), ("b", 0, 0)]
+
+
+def test_infractions_sum_and_per_km_and_a_missing_counter_counts_zero():
+    t = episodes([("a", 1, 0, "train", 0, 1, 1500.0), ("a", 1, 0, "train", 0, 0, 500.0),
+                  ("b", 1, 0, "train", 0, 0, 0.0)])
+    t.loc[0, "red_light"] = 3
+    t.loc[1, "collision_vehicle"] = 1
+    out = infractions(t, ["variant"]).set_index("variant")  # no "sidewalk" column: older results
+    assert out.loc["a", "km"] == pytest.approx(2.0) and out.loc["a", "episodes"] == 2
+    assert (out.loc["a", "red_light"], out.loc["a", "red_light_per_km"]) == (3, pytest.approx(1.5))
+    assert out.loc["a", "collision_vehicle_per_km"] == pytest.approx(0.5)
+    assert out.loc["a", "sidewalk"] == 0
+    assert math.isnan(out.loc["b", "red_light_per_km"])  # no distance driven: no rate
+
+
+def test_percent_of_expert_per_condition_and_overall():
+    rows = [("expert", 0, 0, "train", 0, s, 1.0) for s in (1, 1, 1, 1)]
+    rows += [("expert", 0, 0, "nt", 0, s, 1.0) for s in (1, 1, 0, 0)]
+    rows += [("a", 2, 0, "train", 0, s, 1.0) for s in (1, 1, 0, 0)]
+    rows += [("a", 2, 0, "nt", 0, s, 1.0) for s in (1, 0, 0, 0)]
+    ratio = percent_of_expert(episodes(rows))
+    assert ratio.loc["a", "train"] == pytest.approx(0.5) and ratio.loc["a", "nt"] == pytest.approx(0.5)
+    assert ratio.loc["a", "overall"] == pytest.approx((3 / 8) / (6 / 8))
+    assert percent_of_expert(episodes(rows[8:])).empty  # no expert rows: nothing to compare with
