@@ -1,0 +1,74 @@
+"""The expert's rules, table-driven, on crafted world views of a straight road (no SUMO): who it brakes
+for, who it ignores, and which way it steers back to its line."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from experts import RuleBasedExpert
+from urbandrive.env.camera import MAP_RES, ROAD, TownMap
+from urbandrive.env.route import Route
+from urbandrive.env.world import Signal, WorldView
+
+LANE = 1.75  # [m] the route's centre-line lies this far right of the road's axis (y = 0)
+
+
+def straight_view(*, speed: float = 7.0, lateral: float = 0.0, signal: Signal | None = None,
+                  vehicles: list[tuple] = (), pedestrians: list[tuple] = ()) -> WorldView:
+    """The ego at x = 50 m on a 300 m straight road along +x (right-hand traffic: its lane is y = -LANE),
+    ``lateral`` [m] left of its line, with the given agents (VEHICLE_COLUMNS / PEDESTRIAN_COLUMNS)."""
+    x = np.arange(0.0, 300.5, 0.5)
+    points = np.stack([x, np.full_like(x, -LANE)], axis=1)
+    route = Route(edges=("e",), points=points, s=x.copy(), junctions=(), start_s=5.0, goal_s=295.0,
+                  curvature=np.zeros_like(x))
+    road = np.full((int(20 / MAP_RES), int(300 / MAP_RES)), ROAD, np.uint8)  # 20 m wide, all road
+    return WorldView(ego_position=np.array([50.0, -LANE + lateral]), ego_heading=0.0, ego_speed=speed,
+                     ego_length=4.5, ego_width=1.8, max_steer=0.8, friction=1.0, route=route, route_s=50.0,
+                     lateral_offset=lateral, vehicles=np.array(vehicles, float).reshape(-1, 6),
+                     pedestrians=np.array(pedestrians, float).reshape(-1, 4), signal=signal, must_yield=False,
+                     dt=0.1, town_map=TownMap(road, x0=0.0, y1=10.0))
+
+
+# (case, view, expected: "go" = throttle and no brake, "brake" = brake and no throttle)
+CASES = [
+    ("clear road from standstill", dict(speed=0.0), "go"),
+    ("clear road at cruise", dict(speed=5.0), "go"),
+    ("red light 8 m ahead", dict(signal=Signal("r", 8.0)), "brake"),
+    ("yellow light 8 m ahead", dict(signal=Signal("y", 8.0)), "brake"),
+    ("green light 8 m ahead", dict(signal=Signal("g", 8.0)), "go"),
+    ("red light far ahead, standing", dict(speed=0.0, signal=Signal("r", 60.0)), "go"),
+    ("a stopped car 10 m ahead in its lane", dict(vehicles=[(60.0, -LANE, 0.0, 0.0, 4.5, 1.8)]), "brake"),
+    ("an oncoming car in the other lane", dict(vehicles=[(60.0, LANE, np.pi, 7.0, 4.5, 1.8)]), "go"),
+    ("a car 10 m behind", dict(vehicles=[(40.0, -LANE, 0.0, 0.0, 4.5, 1.8)]), "go"),
+    ("a walker standing in its lane 8 m ahead", dict(pedestrians=[(58.0, -LANE, 0.0, 0.0)]), "brake"),
+    ("a walker crossing into its lane 7 m ahead", dict(pedestrians=[(57.0, 1.0, 0.0, -1.4)]), "brake"),
+    ("a walker on the far side walking along", dict(pedestrians=[(58.0, 8.0, 1.4, 0.0)]), "go"),
+]
+
+
+@pytest.mark.parametrize("case, view, expected", CASES, ids=[c[0] for c in CASES])
+def test_the_expert_brakes_for_what_is_in_its_way_and_only_for_that(case, view, expected):
+    steer, throttle, brake = RuleBasedExpert().act(straight_view(**view))
+    if expected == "go":
+        assert throttle > 0.0 and brake == 0.0, (case, throttle, brake)
+    else:
+        assert brake > 0.0 and throttle == 0.0, (case, throttle, brake)
+    assert -1.0 <= steer <= 1.0
+
+
+@pytest.mark.parametrize("lateral, sign", [(0.6, 1.0), (-0.6, -1.0)])
+def test_off_its_line_it_steers_back(lateral, sign):
+    """Left of the line (lateral > 0) it steers right (steer > 0 is right), and the other way round."""
+    steer, *_ = RuleBasedExpert().act(straight_view(lateral=lateral))
+    assert np.sign(steer) == sign and abs(steer) > 0.02
+    centred, *_ = RuleBasedExpert().act(straight_view())
+    assert abs(centred) < 1e-6
+
+
+def test_it_is_stateless_the_same_view_gives_the_same_action():
+    expert = RuleBasedExpert()
+    view = straight_view(vehicles=[(62.0, -LANE, 0.0, 2.0, 4.5, 1.8)])
+    first = expert.act(view)
+    expert.act(straight_view(speed=0.0))
+    assert np.array_equal(first, expert.act(view))
