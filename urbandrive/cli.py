@@ -17,6 +17,10 @@ def _towns_build(args) -> dict:
     return {"built": [str(build_town(n)) for n in names]}
 
 
+def _towns_build_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("towns", nargs="*", help="town names (default: all shipped towns)")
+
+
 def _routes_make(args) -> dict:
     from urbandrive.benchmark.protocol import make_routes, write_routes
     from urbandrive.paths import ROUTES
@@ -29,6 +33,10 @@ def _routes_make(args) -> dict:
         write_routes(town, routes, ROUTES / f"{name}.toml")
         out[name] = len(routes)
     return {"routes": out}
+
+
+def _routes_make_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("towns", nargs="*", help="town names (default: all shipped towns)")
 
 
 def _evaluate(args) -> dict:
@@ -49,6 +57,27 @@ def _evaluate(args) -> dict:
                   f"failures {block['failures']} red lights {block['infractions']['red_light']} "
                   f"sidewalk incursions {block['infractions']['sidewalk']}")
     return summary
+
+
+def _evaluate_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--driver", default="expert", help="expert, expert+triangular, policy:RUN or policy:RUN1,RUN2")
+    p.add_argument("--workers", type=int, default=1, help="episodes driven in parallel processes")
+    p.add_argument("--envs", type=int, default=8, help="a policy drives this many envs with one batched forward pass")
+    p.add_argument("--conditions", default="train,nw,nt,ntw", help="comma list of train, nw, nt, ntw")
+    p.add_argument("--density", default="dense", help="empty, regular or dense")
+    p.add_argument("--town", default=None, help="replace the town of every condition (name or .net.xml)")
+    p.add_argument("--routes", type=int, default=25, help="routes per condition (1..25)")
+    p.add_argument("--repetitions", type=int, default=1, help="passes over the routes (weathers rotate)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--timeout-cap", type=float, default=0.0,
+                   help="[s] > 0: end every episode after this long at most (quick checks, not NoCrash's timeout)")
+    p.add_argument("--out", default=None, help="output folder (default runs/evaluate/DRIVER-DENSITY)")
+    p.add_argument("--trace", action="store_true",
+                   help="also write each episode's per-step trace to OUT/traces/ (a policy's with the expert's labels)")
+    p.add_argument("--resume", action="store_true", help="continue an interrupted evaluation in --out")
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--json", action="store_true", help="end with one JSON line of the summary")
+    _backend_args(p)
 
 
 def _drive(args) -> dict:
@@ -76,6 +105,18 @@ def _drive(args) -> dict:
     finally:
         env.close()
     return {"out": args.out, "success": info["success"], "failure": info["failure"], "t": info["t"]}
+
+
+def _drive_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--driver", default="expert", help="expert or policy:RUN")
+    p.add_argument("--town", default="town01")
+    p.add_argument("--weather", default="clear_noon")
+    p.add_argument("--density", default="dense")
+    p.add_argument("--route", type=int, default=None, help="benchmark route index (default: random)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--every", type=int, default=1, help="keep every N-th frame")
+    p.add_argument("--out", default="episode.gif")
+    p.add_argument("--json", action="store_true")
 
 
 def _collect_config(args):
@@ -107,6 +148,36 @@ def _collect(args) -> dict:
                    driver_spec=args.driver)
 
 
+def _collect_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--driver", default="expert", help="expert, expert+triangular, expert+gaussian:s,t,b|FILE.json")
+    # defaults left out (None) are CollectConfig's own (urbandrive/data/collect.py)
+    p.add_argument("--town", default=None, help="town name or .net.xml (default town01)")
+    p.add_argument("--weathers", default=None,
+                   help="train, new, all or a comma list of weather names (default: train, the 4 training weathers)")
+    p.add_argument("--density", default=None, help="empty, regular or dense (default dense)")
+    p.add_argument("--frames", type=int, default=None, help="kept frames to collect (10 per second of driving / --every)")
+    p.add_argument("--hours", type=float, default=None, help="... or hours of driving")
+    p.add_argument("--every", type=int, default=None, help="store every N-th step (N x the driving per frame; default 1)")
+    p.add_argument("--workers", type=int, default=2, help="rollout processes (one SUMO each)")
+    p.add_argument("--seed", type=int, default=None, help="(default 0)")
+    p.add_argument("--image-size", type=int, default=None, help="[px] square camera image (default 64)")
+    p.add_argument("--min-route", type=float, default=None, help="[m] shortest random route (default 250)")
+    p.add_argument("--max-route", type=float, default=None, help="[m] longest random route (default 600)")
+    p.add_argument("--keep-failed", action="store_true", help="keep failed episodes (default: drop them)")
+    p.add_argument("--recovery-views", type=int, default=None,
+                   help="recovery views per stored step: poses displaced sideways and in yaw, labelled by the expert "
+                        "(default 0)")
+    p.add_argument("--recovery-lateral", type=float, default=None,
+                   help="[m] their sideways displacement is drawn from [-M, M] (default 1.0)")
+    p.add_argument("--recovery-yaw", type=float, default=None,
+                   help="[rad] their yaw displacement is drawn from [-R, R] (default 0.25)")
+    p.add_argument("--out", required=True, help="the store folder")
+    p.add_argument("--resume", action="store_true", help="continue an interrupted collection in --out")
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--json", action="store_true", help="end with one JSON line of the summary")
+    _backend_args(p)
+
+
 def _data_info(args) -> dict:
     from urbandrive.data.inspect import info
 
@@ -117,6 +188,11 @@ def _data_info(args) -> dict:
         for key in ("by_town", "by_weather", "by_command", "outcomes"):
             print(f"  {key.removeprefix('by_')}: {result[key]}")
     return result
+
+
+def _data_info_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("store")
+    p.add_argument("--json", action="store_true")
 
 
 def _data_check(args) -> dict:
@@ -131,6 +207,12 @@ def _data_check(args) -> dict:
             print("  run again with --repair to drop only these episodes")
     args.exit_code = 0 if result["ok"] or args.repair else 1
     return result
+
+
+def _data_check_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("store")
+    p.add_argument("--repair", action="store_true", help="remove the bad episodes (only those)")
+    p.add_argument("--json", action="store_true")
 
 
 def _backbone_size(args) -> dict:
@@ -208,6 +290,16 @@ def _train(args) -> dict:
                  init=Path(args.init) if args.init else None, resume=args.resume, progress=not args.no_progress)
 
 
+def _train_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--data", required=True, help="comma list of store folders")
+    p.add_argument("--out", required=True, help="run folder (policy.pt, last.pt, metrics.csv, tb/)")
+    p.add_argument("--init", default=None, help="start from this policy (run folder or .pt)")
+    _training_args(p)
+    p.add_argument("--resume", action="store_true", help="continue an interrupted run in --out")
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--json", action="store_true")
+
+
 def _curves(args) -> dict:
     from urbandrive.algorithms.curves import CURVES_FILE, CurvesConfig, learning_curves
     from urbandrive.reports.plots import learning_curves as plot_curves
@@ -224,6 +316,21 @@ def _curves(args) -> dict:
         print(result[["step", "samples", "density", "success", "route_completion", "steer_slope"]].to_string(index=False))
     return {"out": str(out), "table": str(out / CURVES_FILE), "plot": str(out / "curves.png"),
             "rows": result.to_dict(orient="records")}
+
+
+def _curves_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--data", required=True, help="comma list of store folders")
+    p.add_argument("--out", required=True, help="folder: run/, evals/, curves.csv, curves.png")
+    _training_args(p)
+    p.add_argument("--checkpoint-every", type=int, required=True, help="optimiser steps between measured checkpoints")
+    p.add_argument("--densities", default="empty,regular,dense", help="comma list of traffic densities to drive")
+    p.add_argument("--condition", default="train", help="benchmark condition whose routes are driven")
+    p.add_argument("--routes", type=int, default=25, help="routes per density and checkpoint")
+    p.add_argument("--timeout-cap", type=float, default=0.0, help="[s] > 0: shorter episodes (0: NoCrash's timeout)")
+    p.add_argument("--envs", type=int, default=8, help="envs driven at once by one batched policy")
+    p.add_argument("--eval-seed", type=int, default=0, help="seed of the benchmark episodes")
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--json", action="store_true")
 
 
 def _study_list() -> dict:
@@ -286,8 +393,35 @@ def _study(args, variants=None) -> dict:
     return result
 
 
+def _preset_args(p: argparse.ArgumentParser) -> None:
+    """The flags of ``study`` and ``iterate``."""
+    p.add_argument("--preset", default="quick", help="preset name in scenarios/presets or a .toml path")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a preset key")
+    p.add_argument("--out", default=None, help="study folder (default runs/study/PRESET)")
+    p.add_argument("--resume", action="store_true", help="continue the study in --out; finished stages are kept")
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--json", action="store_true")
+    _backend_args(p)
+
+
+def _study_flags(p: argparse.ArgumentParser) -> None:
+    _preset_args(p)
+    p.add_argument("--list", action="store_true", help="show presets, variants and criteria")
+    p.add_argument("--estimate", action="store_true",
+                   help="print the preset's work and machine-hours (measured rates) instead of running it")
+    p.add_argument("--rate", action="append", default=[], metavar="KEY=VALUE",
+                   help="with --estimate: a throughput of your machine (see urbandrive/algorithms/cost.py)")
+    p.add_argument("--cores", type=int, default=2, help="with --estimate: CPU cores running simulations")
+    p.add_argument("--report-dir", default=None, help="where the report goes (default reports/PRESET)")
+
+
 def _iterate(args) -> dict:
     return _study(args, variants=[args.variant])
+
+
+def _iterate_flags(p: argparse.ArgumentParser) -> None:
+    _preset_args(p)
+    p.add_argument("--variant", required=True, help="e.g. da-rb+, dagger, da-rb+/unc")
 
 
 def _report(args) -> dict:
@@ -298,11 +432,25 @@ def _report(args) -> dict:
     return {"report": str(path)}
 
 
+def _report_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("study_dir", metavar="RUN", help="study folder")
+    p.add_argument("--out", default=None, help="report folder (default reports/<preset name>)")
+    p.add_argument("--json", action="store_true")
+
+
 def _bench_collect(args) -> dict:
     from urbandrive.bench.collect_bench import bench_collect
 
     return bench_collect(args.frames, args.town, args.density, args.read_gb, backend=args.backend,
                          address=args.ray_address)
+
+
+def _bench_collect_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--frames", type=int, default=6000)
+    p.add_argument("--town", default="town01")
+    p.add_argument("--density", default="dense")
+    p.add_argument("--read-gb", type=float, default=10.0, help="size of the store the memory test reads")
+    _backend_args(p)
 
 
 def _bench_train(args) -> dict:
@@ -313,16 +461,46 @@ def _bench_train(args) -> dict:
                        candidates=CANDIDATES if args.candidates is None else tuple(args.candidates))
 
 
+def _bench_train_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--steps", type=int, default=30)
+    p.add_argument("--frames", type=int, default=3000, help="size of the store collected for the loop")
+    p.add_argument("--backbone", default="resnet", help="the backbone of the loop's figures (as train's)")
+    p.add_argument("--width", type=int, default=None, help="with --backbone resnet (as train's)")
+    p.add_argument("--blocks", default=None, help="with --backbone resnet (as train's)")
+    p.add_argument("--candidates", nargs="*", default=None, metavar="SPEC",
+                   help="backbones timed side by side (model alone, interleaved): resnet18, resnet34 or "
+                        "resnet:WIDTH:B1,B2,B3,B4 (default resnet18 and three small resnets; none: skip)")
+    p.add_argument("--image-size", type=int, default=64)
+    p.add_argument("--batch-size", type=int, default=120)
+    p.add_argument("--device", default="auto")
+    p.add_argument("--loader-workers", type=int, default=0)
+
+
 def _bench_drive(args) -> dict:
     from urbandrive.bench.drive_bench import bench_drive
 
     return bench_drive(args.steps, args.town, args.density, args.image_size, args.backbone)
 
 
+def _bench_drive_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--steps", type=int, default=1600, help="env steps per measurement")
+    p.add_argument("--town", default="town01")
+    p.add_argument("--density", default="dense")
+    p.add_argument("--image-size", type=int, default=64)
+    p.add_argument("--backbone", default="resnet", help="resnet (width 16, blocks 1,1,1,1), resnet18 or resnet34")
+
+
 def _bench_env(args) -> dict:
     from urbandrive.bench.env_bench import bench_env
 
     return bench_env(args.town, args.density, args.steps, args.image_size)
+
+
+def _bench_env_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--town", default="town01")
+    p.add_argument("--density", default="dense")
+    p.add_argument("--steps", type=int, default=3000)
+    p.add_argument("--image-size", type=int, default=64)
 
 
 def _training_args(p: argparse.ArgumentParser) -> None:
@@ -373,184 +551,60 @@ def _backend_args(p: argparse.ArgumentParser) -> None:
                    help="Ray cluster to join: auto or HOST:PORT (default: start a local one)")
 
 
+#: Every command: (name or (group, name), help, flags function, handler, set_defaults).
+COMMANDS = (
+    (('towns', 'build'), "rebuild town networks from their sources (netconvert)",
+     _towns_build_flags, _towns_build, {}),
+    (('routes', 'make'), "(re)make the seeded route lists in scenarios/routes/",
+     _routes_make_flags, _routes_make, {}),
+    ('evaluate', "drive the NoCrash-like benchmark",
+     _evaluate_flags, _evaluate, {"local_workers": True}),
+    ('drive', "drive one episode and write a video (.gif / .mp4)",
+     _drive_flags, _drive, {}),
+    ('collect', "collect a dataset of driven episodes into an episode store",
+     _collect_flags, _collect, {"local_workers": True}),
+    (('data', 'info'), "frames, hours, breakdown by town / weather / command, outcomes",
+     _data_info_flags, _data_info, {}),
+    (('data', 'check'), "verify every shard against the index and its checksum",
+     _data_check_flags, _data_check, {}),
+    ('train', "train the conditional ResNet policy on episode stores",
+     _train_flags, _train, {}),
+    ('curves', "learning curves: train BC for a budget, drive and probe it at checkpoints",
+     _curves_flags, _curves, {"local_workers": True}),
+    ('study', "run a data-aggregation study end to end and write its report",
+     _study_flags, _study, {"local_workers": True}),
+    ('iterate', "run one variant's iterations (and the shared stages it needs)",
+     _iterate_flags, _iterate, {"local_workers": True}),
+    ('report', "write the report of a study folder",
+     _report_flags, _report, {}),
+    (('bench', 'env'), "env steps/s against bare SUMO and highway-env",
+     _bench_env_flags, _bench_env, {"json": True}),
+    (('bench', 'collect'), "collection frames/s with 1 and 2 workers; Dataset read rate and memory; "
+                           "--backend ray: the same on Ray, beside local",
+     _bench_collect_flags, _bench_collect, {"json": True, "local_workers": True}),
+    (('bench', 'train'), "training samples/s from the store against the model alone",
+     _bench_train_flags, _bench_train, {"json": True, "local_workers": True}),
+    (('bench', 'drive'), "policy steps/s driving 1 and 8 envs with one batched policy",
+     _bench_drive_flags, _bench_drive, {"json": True, "local_workers": True}),
+)
+GROUPS = {"towns": "shipped SUMO towns", "routes": "benchmark routes", "data": "inspect episode stores",
+          "bench": "speed benchmarks (JSON figures)"}  # help of each command group
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="urbandrive", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
-
-    towns = sub.add_parser("towns", help="shipped SUMO towns").add_subparsers(dest="what", required=True)
-    b = towns.add_parser("build", help="rebuild town networks from their sources (netconvert)")
-    b.add_argument("towns", nargs="*", help="town names (default: all shipped towns)")
-    b.set_defaults(run=_towns_build)
-
-    routes = sub.add_parser("routes", help="benchmark routes").add_subparsers(dest="what", required=True)
-    r = routes.add_parser("make", help="(re)make the seeded route lists in scenarios/routes/")
-    r.add_argument("towns", nargs="*", help="town names (default: all shipped towns)")
-    r.set_defaults(run=_routes_make)
-
-    e = sub.add_parser("evaluate", help="drive the NoCrash-like benchmark")
-    e.add_argument("--driver", default="expert", help="expert, expert+triangular, policy:RUN or policy:RUN1,RUN2")
-    e.add_argument("--workers", type=int, default=1, help="episodes driven in parallel processes")
-    e.add_argument("--envs", type=int, default=8, help="a policy drives this many envs with one batched forward pass")
-    e.add_argument("--conditions", default="train,nw,nt,ntw", help="comma list of train, nw, nt, ntw")
-    e.add_argument("--density", default="dense", help="empty, regular or dense")
-    e.add_argument("--town", default=None, help="replace the town of every condition (name or .net.xml)")
-    e.add_argument("--routes", type=int, default=25, help="routes per condition (1..25)")
-    e.add_argument("--repetitions", type=int, default=1, help="passes over the routes (weathers rotate)")
-    e.add_argument("--seed", type=int, default=0)
-    e.add_argument("--timeout-cap", type=float, default=0.0,
-                   help="[s] > 0: end every episode after this long at most (quick checks, not NoCrash's timeout)")
-    e.add_argument("--out", default=None, help="output folder (default runs/evaluate/DRIVER-DENSITY)")
-    e.add_argument("--trace", action="store_true",
-                   help="also write each episode's per-step trace to OUT/traces/ (a policy's with the expert's labels)")
-    e.add_argument("--resume", action="store_true", help="continue an interrupted evaluation in --out")
-    e.add_argument("--no-progress", action="store_true")
-    e.add_argument("--json", action="store_true", help="end with one JSON line of the summary")
-    _backend_args(e)
-    e.set_defaults(run=_evaluate, local_workers=True)
-
-    d = sub.add_parser("drive", help="drive one episode and write a video (.gif / .mp4)")
-    d.add_argument("--driver", default="expert", help="expert or policy:RUN")
-    d.add_argument("--town", default="town01")
-    d.add_argument("--weather", default="clear_noon")
-    d.add_argument("--density", default="dense")
-    d.add_argument("--route", type=int, default=None, help="benchmark route index (default: random)")
-    d.add_argument("--seed", type=int, default=0)
-    d.add_argument("--every", type=int, default=1, help="keep every N-th frame")
-    d.add_argument("--out", default="episode.gif")
-    d.add_argument("--json", action="store_true")
-    d.set_defaults(run=_drive)
-
-    c = sub.add_parser("collect", help="collect a dataset of driven episodes into an episode store")
-    c.add_argument("--driver", default="expert", help="expert, expert+triangular, expert+gaussian:s,t,b|FILE.json")
-    # defaults left out (None) are CollectConfig's own (urbandrive/data/collect.py)
-    c.add_argument("--town", default=None, help="town name or .net.xml (default town01)")
-    c.add_argument("--weathers", default=None,
-                   help="train, new, all or a comma list of weather names (default: train, the 4 training weathers)")
-    c.add_argument("--density", default=None, help="empty, regular or dense (default dense)")
-    c.add_argument("--frames", type=int, default=None, help="kept frames to collect (10 per second of driving / --every)")
-    c.add_argument("--hours", type=float, default=None, help="... or hours of driving")
-    c.add_argument("--every", type=int, default=None, help="store every N-th step (N x the driving per frame; default 1)")
-    c.add_argument("--workers", type=int, default=2, help="rollout processes (one SUMO each)")
-    c.add_argument("--seed", type=int, default=None, help="(default 0)")
-    c.add_argument("--image-size", type=int, default=None, help="[px] square camera image (default 64)")
-    c.add_argument("--min-route", type=float, default=None, help="[m] shortest random route (default 250)")
-    c.add_argument("--max-route", type=float, default=None, help="[m] longest random route (default 600)")
-    c.add_argument("--keep-failed", action="store_true", help="keep failed episodes (default: drop them)")
-    c.add_argument("--recovery-views", type=int, default=None,
-                   help="recovery views per stored step: poses displaced sideways and in yaw, labelled by the expert "
-                        "(default 0)")
-    c.add_argument("--recovery-lateral", type=float, default=None,
-                   help="[m] their sideways displacement is drawn from [-M, M] (default 1.0)")
-    c.add_argument("--recovery-yaw", type=float, default=None,
-                   help="[rad] their yaw displacement is drawn from [-R, R] (default 0.25)")
-    c.add_argument("--out", required=True, help="the store folder")
-    c.add_argument("--resume", action="store_true", help="continue an interrupted collection in --out")
-    c.add_argument("--no-progress", action="store_true")
-    c.add_argument("--json", action="store_true", help="end with one JSON line of the summary")
-    _backend_args(c)
-    c.set_defaults(run=_collect, local_workers=True)
-
-    data = sub.add_parser("data", help="inspect episode stores").add_subparsers(dest="what", required=True)
-    di = data.add_parser("info", help="frames, hours, breakdown by town / weather / command, outcomes")
-    di.add_argument("store")
-    di.add_argument("--json", action="store_true")
-    di.set_defaults(run=_data_info)
-    dc = data.add_parser("check", help="verify every shard against the index and its checksum")
-    dc.add_argument("store")
-    dc.add_argument("--repair", action="store_true", help="remove the bad episodes (only those)")
-    dc.add_argument("--json", action="store_true")
-    dc.set_defaults(run=_data_check)
-
-    t = sub.add_parser("train", help="train the conditional ResNet policy on episode stores")
-    t.add_argument("--data", required=True, help="comma list of store folders")
-    t.add_argument("--out", required=True, help="run folder (policy.pt, last.pt, metrics.csv, tb/)")
-    t.add_argument("--init", default=None, help="start from this policy (run folder or .pt)")
-    _training_args(t)
-    t.add_argument("--resume", action="store_true", help="continue an interrupted run in --out")
-    t.add_argument("--no-progress", action="store_true")
-    t.add_argument("--json", action="store_true")
-    t.set_defaults(run=_train)
-
-    cv = sub.add_parser("curves", help="learning curves: train BC for a budget, drive and probe it at checkpoints")
-    cv.add_argument("--data", required=True, help="comma list of store folders")
-    cv.add_argument("--out", required=True, help="folder: run/, evals/, curves.csv, curves.png")
-    _training_args(cv)
-    cv.add_argument("--checkpoint-every", type=int, required=True, help="optimiser steps between measured checkpoints")
-    cv.add_argument("--densities", default="empty,regular,dense", help="comma list of traffic densities to drive")
-    cv.add_argument("--condition", default="train", help="benchmark condition whose routes are driven")
-    cv.add_argument("--routes", type=int, default=25, help="routes per density and checkpoint")
-    cv.add_argument("--timeout-cap", type=float, default=0.0, help="[s] > 0: shorter episodes (0: NoCrash's timeout)")
-    cv.add_argument("--envs", type=int, default=8, help="envs driven at once by one batched policy")
-    cv.add_argument("--eval-seed", type=int, default=0, help="seed of the benchmark episodes")
-    cv.add_argument("--no-progress", action="store_true")
-    cv.add_argument("--json", action="store_true")
-    cv.set_defaults(run=_curves, local_workers=True)
-
-    for name, help_text in (("study", "run a data-aggregation study end to end and write its report"),
-                            ("iterate", "run one variant's iterations (and the shared stages it needs)")):
-        st = sub.add_parser(name, help=help_text)
-        st.add_argument("--preset", default="quick", help="preset name in scenarios/presets or a .toml path")
-        st.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a preset key")
-        st.add_argument("--out", default=None, help="study folder (default runs/study/PRESET)")
-        st.add_argument("--resume", action="store_true", help="continue the study in --out; finished stages are kept")
-        st.add_argument("--no-progress", action="store_true")
-        st.add_argument("--json", action="store_true")
-        _backend_args(st)
-        if name == "study":
-            st.add_argument("--list", action="store_true", help="show presets, variants and criteria")
-            st.add_argument("--estimate", action="store_true",
-                            help="print the preset's work and machine-hours (measured rates) instead of running it")
-            st.add_argument("--rate", action="append", default=[], metavar="KEY=VALUE",
-                            help="with --estimate: a throughput of your machine (see urbandrive/algorithms/cost.py)")
-            st.add_argument("--cores", type=int, default=2, help="with --estimate: CPU cores running simulations")
-            st.add_argument("--report-dir", default=None, help="where the report goes (default reports/PRESET)")
-            st.set_defaults(run=_study, local_workers=True)
-        else:
-            st.add_argument("--variant", required=True, help="e.g. da-rb+, dagger, da-rb+/unc")
-            st.set_defaults(run=_iterate, local_workers=True)
-    rp = sub.add_parser("report", help="write the report of a study folder")
-    rp.add_argument("study_dir", metavar="RUN", help="study folder")
-    rp.add_argument("--out", default=None, help="report folder (default reports/<preset name>)")
-    rp.add_argument("--json", action="store_true")
-    rp.set_defaults(run=_report)
-
-    bench = sub.add_parser("bench", help="speed benchmarks (JSON figures)").add_subparsers(dest="what",
-                                                                                          required=True)
-    be = bench.add_parser("env", help="env steps/s against bare SUMO and highway-env")
-    be.add_argument("--town", default="town01")
-    be.add_argument("--density", default="dense")
-    be.add_argument("--steps", type=int, default=3000)
-    be.add_argument("--image-size", type=int, default=64)
-    be.set_defaults(run=_bench_env, json=True)
-    bc = bench.add_parser("collect", help="collection frames/s with 1 and 2 workers; Dataset read rate and memory; "
-                                            "--backend ray: the same on Ray, beside local")
-    bc.add_argument("--frames", type=int, default=6000)
-    bc.add_argument("--town", default="town01")
-    bc.add_argument("--density", default="dense")
-    bc.add_argument("--read-gb", type=float, default=10.0, help="size of the store the memory test reads")
-    _backend_args(bc)
-    bc.set_defaults(run=_bench_collect, json=True, local_workers=True)
-    bt = bench.add_parser("train", help="training samples/s from the store against the model alone")
-    bt.add_argument("--steps", type=int, default=30)
-    bt.add_argument("--frames", type=int, default=3000, help="size of the store collected for the loop")
-    bt.add_argument("--backbone", default="resnet", help="the backbone of the loop's figures (as train's)")
-    bt.add_argument("--width", type=int, default=None, help="with --backbone resnet (as train's)")
-    bt.add_argument("--blocks", default=None, help="with --backbone resnet (as train's)")
-    bt.add_argument("--candidates", nargs="*", default=None, metavar="SPEC",
-                    help="backbones timed side by side (model alone, interleaved): resnet18, resnet34 or "
-                         "resnet:WIDTH:B1,B2,B3,B4 (default resnet18 and three small resnets; none: skip)")
-    bt.add_argument("--image-size", type=int, default=64)
-    bt.add_argument("--batch-size", type=int, default=120)
-    bt.add_argument("--device", default="auto")
-    bt.add_argument("--loader-workers", type=int, default=0)
-    bt.set_defaults(run=_bench_train, json=True, local_workers=True)
-    bd = bench.add_parser("drive", help="policy steps/s driving 1 and 8 envs with one batched policy")
-    bd.add_argument("--steps", type=int, default=1600, help="env steps per measurement")
-    bd.add_argument("--town", default="town01")
-    bd.add_argument("--density", default="dense")
-    bd.add_argument("--image-size", type=int, default=64)
-    bd.add_argument("--backbone", default="resnet", help="resnet (width 16, blocks 1,1,1,1), resnet18 or resnet34")
-    bd.set_defaults(run=_bench_drive, json=True, local_workers=True)
+    groups = {}
+    for name, help_text, flags, run, defaults in COMMANDS:
+        where = sub
+        if isinstance(name, tuple):
+            if name[0] not in groups:
+                groups[name[0]] = sub.add_parser(name[0], help=GROUPS[name[0]]).add_subparsers(dest="what",
+                                                                                               required=True)
+            where, name = groups[name[0]], name[1]
+        command = where.add_parser(name, help=help_text)
+        flags(command)
+        command.set_defaults(run=run, **defaults)
     return p
 
 
