@@ -351,18 +351,9 @@ def _study_list() -> dict:
 
 def _study_estimate(config, args) -> dict:
     from urbandrive.algorithms.cost import Rates, estimate
-    from urbandrive.config import from_dict
+    from urbandrive.config import assignments, from_dict
 
-    rates = {}
-    for item in args.rate:
-        key, sep, value = item.partition("=")
-        if not sep:
-            raise UrbanDriveError(f"--rate {item!r}: write KEY=VALUE")
-        try:
-            rates[key.strip()] = float(value)
-        except ValueError:
-            raise UrbanDriveError(f"--rate {item!r}: {value!r} is not a number") from None
-    result = estimate(config, from_dict(Rates, rates, "--rate"), cores=args.cores)
+    result = estimate(config, from_dict(Rates, assignments(args.rate, "--rate", Rates), "--rate"), cores=args.cores)
     if not args.json:
         print(f"{config.name}: {result['sim_core_hours']} simulation core-hours, {result['network_hours']} hours of "
               f"network work (training + inference; a GPU shortens these), about {result['wall_hours_on_cores']} h "

@@ -27,6 +27,36 @@ def _typed(field: dataclasses.Field, value: Any, where: str) -> Any:
     return tuple(value) if isinstance(value, list) else value
 
 
+def _parse(field: dataclasses.Field, text: str, flag: str) -> Any:
+    """The value of ``field`` written as ``text`` on the command line."""
+    kind = field.type if isinstance(field.type, str) else getattr(field.type, "__name__", "str")
+    if kind == "tuple":
+        return tuple(x.strip() for x in text.split(",") if x.strip())
+    if kind == "bool":
+        if text.lower() not in ("true", "false"):
+            raise UrbanDriveError(f"{flag} {field.name}={text}: give true or false")
+        return text.lower() == "true"
+    convert = {"int": int, "float": float}.get(kind, str)
+    try:
+        return convert(text)
+    except ValueError:
+        raise UrbanDriveError(f"{flag} {field.name}={text}: not a {convert.__name__}") from None
+
+
+def assignments(items: list[str], flag: str, cls: type) -> dict[str, Any]:
+    """``KEY=VALUE`` items of ``flag`` (``--set``, ``--rate``) as values of dataclass ``cls``'s fields."""
+    by_name = {f.name: f for f in dataclasses.fields(cls)}
+    out = {}
+    for item in items:
+        key, eq, value = item.partition("=")
+        key = key.strip()
+        if not eq or key not in by_name:
+            what = "" if not eq else f"unknown key(s) {key}; "
+            raise UrbanDriveError(f"{flag} {item!r}: {what}give key=value with a key from {', '.join(by_name)}")
+        out[key] = _parse(by_name[key], value.strip(), flag)
+    return out
+
+
 def from_dict(cls: type[T], data: dict[str, Any], where: str) -> T:
     """Build dataclass ``cls`` from ``data``; ``where`` names the source in error messages."""
     by_name = {f.name: f for f in dataclasses.fields(cls)}

@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-import dataclasses
 import tomllib
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from pathlib import Path
 
 from urbandrive.algorithms.criteria import CRITERIA
 from urbandrive.algorithms.variants import parse_variant
 from urbandrive.benchmark.protocol import CONDITIONS, ROUTES_PER_TOWN
-from urbandrive.config import from_dict
+from urbandrive.config import assignments, from_dict
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
 from urbandrive.policy.model import PolicyConfig
@@ -101,21 +100,6 @@ def preset_names() -> list[str]:
     return sorted(p.stem for p in PRESETS.glob("*.toml"))
 
 
-def _coerce(field: dataclasses.Field, text: str):
-    kind = field.type if isinstance(field.type, type) else {"int": int, "float": float, "str": str,
-                                                             "tuple": tuple}.get(str(field.type), str)
-    if kind is tuple:
-        return tuple(x.strip() for x in text.split(",") if x.strip())
-    if str(field.type) == "bool":
-        if text.lower() not in ("true", "false"):
-            raise UrbanDriveError(f"--set {field.name}={text}: give true or false")
-        return text.lower() == "true"
-    try:
-        return kind(text)
-    except ValueError as exc:
-        raise UrbanDriveError(f"--set {field.name}={text}: not a {kind.__name__}") from exc
-
-
 def load_preset(name_or_path: str, overrides: list[str] = ()) -> StudyConfig:
     """A preset by name (``scenarios/presets``) or path, with ``key=value`` overrides."""
     path = Path(name_or_path)
@@ -129,12 +113,7 @@ def load_preset(name_or_path: str, overrides: list[str] = ()) -> StudyConfig:
     except tomllib.TOMLDecodeError as exc:
         raise UrbanDriveError(f"{path}: {exc}") from exc
     data.setdefault("name", path.stem)
-    by_name = {f.name: f for f in fields(StudyConfig)}
-    for item in overrides:
-        key, eq, value = item.partition("=")
-        if not eq or key not in by_name:
-            raise UrbanDriveError(f"--set {item!r}: give key=value with a key from {', '.join(by_name)}")
-        data[key] = _coerce(by_name[key], value)
+    data.update(assignments(overrides, "--set", StudyConfig))
     for key in ("variants", "conditions"):
         if key in data:
             data[key] = tuple(data[key])
