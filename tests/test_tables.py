@@ -9,12 +9,14 @@ import pytest
 
 from urbandrive.reports.tables import (
     cells,
+    detectable_difference,
     final_iterations,
+    fisher_p,
     fmt,
+    holm,
     infractions,
     percent_of_expert,
     pivot,
-    two_proportion_p,
     wilson,
 )
 
@@ -33,11 +35,27 @@ def test_wilson_intervals_match_hand_computed_ones():
     assert all(math.isnan(x) for x in wilson(0, 0))
 
 
-def test_the_two_proportion_test_is_the_pooled_z_test():
-    # 0/3 vs 3/3: pooled p 0.5, se sqrt(0.25 * 2 / 3) = 0.408, z = 2.449, p = erfc(z / sqrt 2) = 0.0143
-    assert two_proportion_p(0, 3, 3, 3) == pytest.approx(0.0143, abs=1e-4)
-    assert two_proportion_p(2, 4, 2, 4) == 1.0
-    assert two_proportion_p(0, 0, 1, 2) == 1.0 and two_proportion_p(3, 3, 3, 3) == 1.0
+def test_fishers_exact_test_against_hand_computed_cases():
+    # 0/3 vs 3/3: the two tables as extreme as it, each 1 / C(6, 3) = 0.05 -> p = 0.10 (a z-test says 0.014)
+    assert fisher_p(0, 3, 3, 3) == pytest.approx(0.1)
+    # 1/4 vs 4/4: P(table) = C(4,1) C(4,4) / C(8,5) = 4 / 56; with the mirrored tables p = 2 * 5 / 70
+    assert fisher_p(1, 4, 4, 4) == pytest.approx(10 / 70)
+    assert fisher_p(2, 4, 2, 4) == pytest.approx(1.0)
+    assert fisher_p(0, 0, 1, 2) == 1.0
+
+
+def test_holms_correction_steps_down_and_stays_monotone():
+    # sorted 0.01, 0.02, 0.04, 0.5 -> x4, x3, x2, x1 = 0.04, 0.06, 0.08, 0.5, in the input's order
+    assert holm([0.04, 0.01, 0.5, 0.02]) == pytest.approx([0.08, 0.04, 0.5, 0.06])
+    assert holm([0.3, 0.3]) == pytest.approx([0.6, 0.6]) and holm([0.9, 0.8]) == pytest.approx([1.0, 1.0])
+    assert holm([]) == []
+
+
+def test_the_smallest_detectable_difference_shrinks_with_the_square_root_of_the_episodes():
+    # (1.960 + 0.842) * sqrt(0.5 / n): 3 episodes -> 1.14 (nothing can be told), 100 -> 0.198
+    assert detectable_difference(3) == pytest.approx(1.144, abs=1e-3)
+    assert detectable_difference(100) == pytest.approx(0.198, abs=1e-3)
+    assert detectable_difference(400) == pytest.approx(detectable_difference(100) / 2)
 
 
 def test_cells_give_the_spread_over_repetitions_and_the_interval_over_episodes():

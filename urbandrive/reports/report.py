@@ -22,8 +22,10 @@ from urbandrive.reports.tables import (
     final_iterations,
     infractions,
     percent_of_expert,
+    detectable_difference,
+    fisher_p,
+    holm,
     pivot,
-    two_proportion_p,
 )
 
 #: success % on dense, Prakash et al. 2020 (FACTS.md): Table 3 (Train / NW / NT / NTW) and Table 2.
@@ -73,19 +75,33 @@ def _rate(results: pd.DataFrame, variant: str, condition: str, iteration: int | 
     return int(r["success"].sum()), len(r)
 
 
-def _supported(final: pd.DataFrame, a: str, b: str, conditions: list[str]) -> list[str]:
+def _comparisons(final: pd.DataFrame, conditions: list[str]) -> dict[tuple, tuple[float, float]]:
+    """Every comparison the report makes, (variant, other, condition) -> (Fisher's exact p, Holm-corrected
+    p over all of them): each final policy against CILRS+ and the expert, and DA-RB+ against DAgger+."""
+    variants = list(final["variant"].unique())
+    pairs = [(v, other, cond) for other in ("cilrs+", "expert") if other in variants
+             for v in variants if v not in ("expert", other) for cond in conditions]
+    if "da-rb+" in variants and "dagger+" in variants:
+        pairs += [("da-rb+", "dagger+", cond) for cond in conditions]
+    pairs = [k for k in pairs if _rate(final, k[0], k[2])[1] and _rate(final, k[1], k[2])[1]]
+    raw = [fisher_p(*_rate(final, a, c), *_rate(final, b, c)) for a, b, c in pairs]
+    return dict(zip(pairs, zip(raw, holm(raw), strict=True), strict=True))
+
+
+def _supported(final: pd.DataFrame, a: str, b: str, conditions: list[str], tests: dict) -> list[str]:
     lines = []
     for cond in conditions:
-        (sa, na), (sb, nb) = _rate(final, a, cond), _rate(final, b, cond)
-        if not na or not nb:
+        if (a, b, cond) not in tests:
             continue
-        p = two_proportion_p(sa, na, sb, nb)
-        verdict = "a real difference (p < 0.05)" if p < 0.05 else "not distinguishable from noise"
-        lines.append(f"- {cond.upper()}: {a} {sa}/{na} vs {b} {sb}/{nb} -> {verdict} (p = {p:.2f})")
+        (sa, na), (sb, nb) = _rate(final, a, cond), _rate(final, b, cond)
+        p, corrected = tests[(a, b, cond)]
+        verdict = "a real difference" if corrected < 0.05 else "not distinguishable from noise"
+        lines.append(f"- {cond.upper()}: {a} {sa}/{na} vs {b} {sb}/{nb} -> {verdict} (p = {p:.3f}, "
+                     f"Holm-corrected {corrected:.3f})")
     return lines
 
 
-def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]) -> list[str]:
+def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str], tests: dict) -> list[str]:
     out = []
     variants = set(results["variant"])
     for dagger in ("dagger", "dagger+"):
@@ -102,15 +118,15 @@ def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]
         for other in ("dagger+", "cilrs+"):
             if other in variants:
                 for cond in ("nw", "nt"):
-                    if cond in conditions:
+                    if ("da-rb+", other, cond) in tests:
                         (s1, n1), (s2, n2) = _rate(final, "da-rb+", cond), _rate(final, other, cond)
-                        p = two_proportion_p(s1, n1, s2, n2)
-                        beats = s1 / max(n1, 1) > s2 / max(n2, 1)
-                        verdict = "cannot tell (equal)" if s1 * n2 == s2 * n1 else ("yes" if beats else "no")
+                        _, corrected = tests[("da-rb+", other, cond)]
+                        beats = s1 / n1 > s2 / n2
+                        verdict = ("cannot tell" if corrected >= 0.05 else
+                                   "supported" if beats else "contradicted")
                         out.append(f"- Does DA-RB+ beat {other} on {cond.upper()} (paper: yes)? Ours: {s1}/{n1} vs "
-                                   f"{s2}/{n2} -> {verdict}"
-                                   f"{'' if p < 0.05 or s1 * n2 == s2 * n1 else ', but the difference is within noise'}"
-                                   f" (p = {p:.2f}).")
+                                   f"{s2}/{n2} -> {verdict} (Fisher's exact test, Holm-corrected p = "
+                                   f"{corrected:.3f}).")
     ratio = percent_of_expert(final)
     if "da-rb+(e)" in ratio.index:
         out.append(f"- What share of the expert does DA-RB+(E) reach (paper: ~87 %)? Ours: "
@@ -229,13 +245,23 @@ def write_report(run: Path, out: Path | None = None) -> Path:
                 if c in its]
         lines += ["## Iterations (frames driven, kept share, threshold, training-set size)", "",
                   _md(its[cols].round(4).set_index("variant")), ""]
-    lines += ["## The paper's questions, answered by this run", "", *_questions(results, final, conditions), ""]
+    tests = _comparisons(final, conditions)
+    lines += ["## The paper's questions, answered by this run", "",
+              *_questions(results, final, conditions, tests), ""]
+    per_cell = int(final.groupby(["variant", "condition"]).size().min()) if len(final) else 0
+    smallest = detectable_difference(per_cell)
+    smallest = (f"about {100 * smallest:.0f} points" if smallest <= 1 else
+                "more than 100 points: no difference can be told")
     lines += ["## Which differences the data supports", "",
-              ("Two-proportion z-tests (normal approximation, rough with a handful of episodes) of the final "
-              "policies against CILRS+ (the paper's baseline) and the expert:"), ""]
-    for other in ("cilrs+", "expert"):
+              (f"Fisher's exact tests of the final policies against CILRS+ (the paper's baseline) and the expert, "
+               f"and of DA-RB+ against DAgger+, with Holm's correction over all {len(tests)} comparisons of this "
+               f"report (a difference is real when its corrected p < 0.05). With {per_cell} episodes per policy "
+               f"and condition, the smallest difference these tests find with 80 % power at alpha 0.05 is {smallest} "
+               f"(near 50 % success, before the correction)."),
+              ""]
+    for other in ("cilrs+", "expert", "dagger+"):
         for v in [v for v in final["variant"].unique() if v not in ("expert", other)]:
-            lines += _supported(final, v, other, conditions)
+            lines += _supported(final, v, other, conditions, tests)
     lines += ["", "## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figs] + [""]
     discussion = run / "discussion.md"
     if discussion.is_file():

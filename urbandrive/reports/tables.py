@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 import pandas as pd
+from scipy.stats import fisher_exact, norm
 
 from urbandrive.benchmark.evaluate import with_infractions
 from urbandrive.env.driving_env import INFRACTIONS
@@ -30,16 +31,29 @@ def wilson(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
     return (max(0.0, centre - half), min(1.0, centre + half))
 
 
-def two_proportion_p(s1: int, n1: int, s2: int, n2: int) -> float:
-    """Two-sided p-value of a pooled two-proportion z-test (1.0 when it cannot be computed)."""
+def fisher_p(s1: int, n1: int, s2: int, n2: int) -> float:
+    """Two-sided p-value of Fisher's exact test of two success proportions (1.0 without episodes)."""
     if not n1 or not n2:
         return 1.0
-    p = (s1 + s2) / (n1 + n2)
-    se = math.sqrt(p * (1 - p) * (1 / n1 + 1 / n2))
-    if se == 0:
-        return 1.0
-    z = abs(s1 / n1 - s2 / n2) / se
-    return math.erfc(z / math.sqrt(2))
+    return float(fisher_exact([[s1, n1 - s1], [s2, n2 - s2]]).pvalue)
+
+
+def holm(pvalues: list[float]) -> list[float]:
+    """Holm's step-down correction of ``pvalues`` (family-wise error over all of them), in their order."""
+    order = sorted(range(len(pvalues)), key=lambda i: pvalues[i])
+    out, running = [0.0] * len(pvalues), 0.0
+    for rank, i in enumerate(order):
+        running = max(running, min(1.0, (len(pvalues) - rank) * pvalues[i]))
+        out[i] = running
+    return out
+
+
+def detectable_difference(n: int, alpha: float = 0.05, power: float = 0.8) -> float:
+    """The smallest difference of two success proportions (near 50 %, the hardest case) that a two-sided
+    test at ``alpha`` finds with ``power`` from ``n`` episodes per side (normal approximation)."""
+    if n < 1:
+        return float("nan")
+    return (norm.ppf(1 - alpha / 2) + norm.ppf(power)) * math.sqrt(2 * 0.25 / n)
 
 
 def cells(results: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
