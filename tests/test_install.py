@@ -72,3 +72,13 @@ def test_a_fresh_venv_with_the_wheel_evaluates_and_makes_every_env(wheel, tmp_pa
     summary = json.loads(done.stdout.strip().splitlines()[-1])
     assert summary["episodes"] == 2  # one route of town01 and one of town02
     assert (tmp_path / "ev" / "episodes.parquet").is_file()
+
+
+@pytest.mark.slow
+def test_the_readme_gym_example_runs_as_written(tmp_path):
+    text = (REPO / "README.md").read_text()
+    code = text.split("```python\n", 1)[1].split("```", 1)[0]
+    done = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    words = done.stdout.split()  # success, failure cause ("" on success), route completion
+    assert words[0] == "True" and len(words) == 2 and 0.9 <= float(words[-1]) <= 1.0

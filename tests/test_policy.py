@@ -258,6 +258,16 @@ def test_keep_last_makes_the_final_epoch_the_policy(store, tmp_path):
         TrainConfig(keep="middle")
 
 
+def test_the_plateau_rule_never_cuts_the_rate_below_its_floor(store, tmp_path):
+    table = frame_table([store])
+    # patience 0: every epoch whose training loss does not improve cuts the rate x 0.1, floored at lr x 0.3
+    cfg = TrainConfig(epochs=8, batch_size=64, lr=2e-3, keep="last", plateau_patience=0, plateau_floor=0.3)
+    train(table, tmp_path / "run", config=cfg, env=ENV, progress=False)
+    rates = pd.read_csv(tmp_path / "run" / "metrics.csv")["lr"]
+    assert rates.min() == pytest.approx(2e-3 * 0.3)  # it was cut (0.1 x would give 2e-4) and held
+    assert (rates >= 2e-3 * 0.3 - 1e-12).all()
+
+
 def test_standstill_thinning_draws_a_share_of_the_standing_frames_anew_each_epoch():
     speed = np.array([0.0, 5.0, 0.05, 3.0, 0.0, 0.0, 0.0, 7.0, 0.0, 0.0] * 10)
     idx = np.arange(0, 100, dtype=np.int64)

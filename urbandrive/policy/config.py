@@ -60,6 +60,8 @@ class TrainConfig:
     val_share: float = 0.1  # share of episodes held out
     plateau_patience: int = 1  # [epochs] without improvement before lr x plateau_factor
     plateau_factor: float = 0.1
+    plateau_floor: float = 0.01  # the rate never falls below lr x this (without it, a long run with
+    # keep = "last" cut 5e-4 to 5e-9 within 3,000 steps and stopped learning: docs/policy.md, run F)
     early_stop: int = 3  # [epochs] without improvement before stopping
     standstill_keep: float = 1.0  # share of standing frames (speed < train.STANDSTILL) drawn into each epoch:
     # most of them say "keep braking", which teaches a policy that a stopped car stays stopped

@@ -199,7 +199,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     model.to(device)
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)
     scheduler = torch.optim.lr_scheduler.ReduceLROnPlateau(optimiser, factor=config.plateau_factor,
-                                                           patience=config.plateau_patience)
+                                                           patience=config.plateau_patience,
+                                                           min_lr=config.lr * config.plateau_floor)
     amp = device.type == "cuda"
     scaler = torch.amp.GradScaler("cuda", enabled=amp)
     state = {"epoch": 0, "step": 0, "best": float("inf"), "bad_epochs": 0, "done": False, "history": []}
