@@ -249,3 +249,30 @@ def test_fuzz_the_cli_raises_nothing_but_its_own_errors(store, tmp_path, capsys)
         assert "Traceback" not in err, (argv, err)
         done += code == 0
     assert done < 60  # the bad values were refused at least somewhere
+
+
+def test_a_store_whose_folder_name_holds_a_comma_is_one_store(store, tmp_path):
+    from urbandrive.cli import _stores
+
+    odd = copy_store(store, tmp_path / "run 3,final")
+    assert _stores(str(odd)) == [odd]
+    assert _stores(f"{store}, {tmp_path}") == [store, tmp_path]  # otherwise a comma separates stores
+
+
+def test_repair_that_cannot_remove_a_file_says_so(store, tmp_path, capsys):
+    damaged = copy_store(store, tmp_path / "s")
+    ep = EpisodeStore.open(damaged).episodes()[0]
+    shard = damaged / "shards" / f"{ep}.shard"
+    shard.unlink()
+    shard.mkdir()  # a folder where the shard should be: unreadable, and unlink cannot remove it
+    (shard / "keep").write_text("")
+    refused(capsys, ["data", "check", damaged, "--repair"], "--repair cannot remove", "writable")
+    assert (shard / "keep").exists()
+
+
+def test_a_garbage_network_is_named_with_what_is_wrong(tmp_path, capsys):
+    net = tmp_path / "junk.net.xml"
+    net.write_text("<net><edge id='a'><lane/></edge></net>")
+    line = refused(capsys, ["evaluate", "--town", net, "--routes", "1", "--out", tmp_path / "o"], "junk.net.xml",
+                   "not a readable SUMO network")
+    assert "towns build" in line

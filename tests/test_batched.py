@@ -47,6 +47,7 @@ def test_the_server_batches_per_ensemble_and_answers_as_single_passes(runs):
     assert not np.allclose(answers[0], server([questions[0][:1] + ((str(runs[1]),),) + questions[0][2:]])[0])
 
 
+@pytest.mark.slow
 def test_lockstep_driving_is_reproducible_and_agrees_with_driving_in_process(runs, tmp_path):
     specs = episodes(["train"], routes=2, repetitions=1, seed=0)
     factory = PolicyFactory(((str(runs[0]),),))
@@ -76,6 +77,7 @@ def _refuse(_job) -> None:
     raise UrbanDriveError("no such town 'atlantis'")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("backend", ["local", "ray"])
 def test_a_dead_lockstep_worker_is_replaced_and_its_job_retried(backend, tmp_path):
     if backend == "ray":

@@ -8,6 +8,7 @@ import sys
 
 import imageio.v2 as imageio
 import pandas as pd
+import pytest
 
 
 def urbandrive(*args: str, check: bool = True) -> subprocess.CompletedProcess:
@@ -22,6 +23,7 @@ def last_json(done: subprocess.CompletedProcess) -> dict:
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
+@pytest.mark.slow
 def test_evaluate_writes_rows_and_a_summary_and_resumes(tmp_path):
     out = tmp_path / "ev"
     args = ["evaluate", "--driver", "expert", "--conditions", "train,ntw", "--density", "empty", "--routes", "1",
@@ -53,6 +55,7 @@ def test_evaluate_writes_rows_and_a_summary_and_resumes(tmp_path):
     assert steps["speed"].max() > 3.0 and steps["route_s"].is_monotonic_increasing
 
 
+@pytest.mark.slow
 def test_evaluate_bad_input_exits_2_with_the_fix(tmp_path):
     done = urbandrive("evaluate", "--conditions", "train,mars", "--out", str(tmp_path), check=False)
     assert done.returncode == 2 and "unknown condition" in done.stderr and "ntw" in done.stderr
@@ -63,6 +66,7 @@ def test_evaluate_bad_input_exits_2_with_the_fix(tmp_path):
     assert done.returncode == 2 and "--resume" in done.stderr
 
 
+@pytest.mark.slow
 def test_drive_writes_a_video(tmp_path):
     out = tmp_path / "ep.gif"
     result = last_json(urbandrive("drive", "--driver", "expert", "--town", "town02", "--weather", "night",
@@ -75,6 +79,7 @@ def test_drive_writes_a_video(tmp_path):
     assert result["success"] is True and result["failure"] == ""
 
 
+@pytest.mark.slow
 def test_bench_env_prints_the_three_figures():
     figures = last_json(urbandrive("bench", "env", "--steps", "200"))
     for key in ("env_steps_per_s", "sumo_steps_per_s", "highway_env_steps_per_s"):
@@ -84,6 +89,7 @@ def test_bench_env_prints_the_three_figures():
     assert len(figures["env_vs_sumo_per_episode"]) == figures["episodes"] >= 1
 
 
+@pytest.mark.slow
 def test_same_seed_same_expert_benchmark_results(tmp_path):
     from urbandrive.benchmark.evaluate import evaluate
     from urbandrive.benchmark.protocol import episodes

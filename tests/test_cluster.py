@@ -52,6 +52,7 @@ def test_unknown_backend_and_stray_address_are_refused():
         make_pool("local", 2, address="auto")
 
 
+@pytest.mark.slow
 def test_ray_collects_the_same_dataset_as_the_local_backend(local_store, tmp_path):
     pytest.importorskip("ray", reason="the cluster extra is not installed")
     out = tmp_path / "ray"
@@ -61,6 +62,7 @@ def test_ray_collects_the_same_dataset_as_the_local_backend(local_store, tmp_pat
     pd.testing.assert_frame_equal(_frames(out), _frames(local_store))
 
 
+@pytest.mark.slow
 def test_killing_an_actor_mid_collection_loses_no_episode(local_store, tmp_path):
     ray = pytest.importorskip("ray", reason="the cluster extra is not installed")
     log: list[str] = []
@@ -107,6 +109,7 @@ def _read_in_actor(job: _ReadsCheckpoint) -> tuple:
     return shipped(path) is not None, read_checkpoint(path)["policy"]["backbone"]
 
 
+@pytest.mark.slow
 def test_checkpoints_reach_the_actors_through_the_object_store(tmp_path):
     pytest.importorskip("ray", reason="the cluster extra is not installed")
     import ray.cloudpickle
@@ -125,6 +128,7 @@ def test_checkpoints_reach_the_actors_through_the_object_store(tmp_path):
         pool.close()
 
 
+@pytest.mark.slow
 def test_more_workers_than_the_cluster_holds_is_refused_not_left_waiting():
     pytest.importorskip("ray", reason="the cluster extra is not installed")
     from urbandrive.rollouts.ray_pool import RayPool

@@ -67,6 +67,7 @@ def test_index_and_shards_agree(store):
     assert np.array_equal(ds.image(5), images[5]) and ds[5]["image"].dtype == torch.uint8
 
 
+@pytest.mark.slow
 def test_every_nth_step_stores_the_same_episodes_thinned(store, tmp_path):
     out = tmp_path / "every3"
     collect(CollectConfig(**{**CONFIG.__dict__, "frames": 300, "every": 3}), ExpertFactory("expert+triangular"), out,
@@ -83,6 +84,7 @@ def test_every_nth_step_stores_the_same_episodes_thinned(store, tmp_path):
         collect(CollectConfig(every=0), ExpertFactory(), tmp_path / "bad", progress=False)
 
 
+@pytest.mark.slow
 def test_kill_9_then_resume_gives_the_uninterrupted_dataset_with_two_workers(store, tmp_path):
     out = tmp_path / "killed"
     cmd = [sys.executable, "-m", "urbandrive.cli", "collect", *CLI, "--workers", "2", "--out", str(out)]
@@ -198,6 +200,7 @@ if __name__ == "__main__":
 """
 
 
+@pytest.mark.slow
 def test_cli_commands_that_start_local_workers_launch_the_fork_server_first(tmp_path):
     script = tmp_path / "launch.py"
     script.write_text(_CLI_LAUNCH)

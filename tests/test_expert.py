@@ -14,6 +14,7 @@ from urbandrive.rollouts.episode import run_episode
 from urbandrive.sim.town import load_town
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("town", ["town01", "town02"])
 def test_expert_completes_routes_in_both_towns(make_env, town):
     env = make_env(town=town, density="regular")

@@ -117,6 +117,7 @@ def test_the_loss_uses_only_the_commanded_branch():
     assert grads[2] > 0 and all(g == 0 for i, g in enumerate(grads) if i != 2)
 
 
+@pytest.mark.slow
 def test_a_small_model_overfits_a_small_dataset(store, tmp_path):
     table = frame_table([store]).iloc[:48]
     cfg = TrainConfig(epochs=25, batch_size=16, lr=1e-3, val_share=0.0, early_stop=99, plateau_patience=99)
@@ -169,6 +170,7 @@ def test_drive_rules():
     assert np.allclose(out, [[1.0, 0.6, 0.0], [0.0, 0.1, 0.0], [-0.2, 0.1, 0.5]])
 
 
+@pytest.mark.slow
 def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, tmp_path, capsys):
     run = tmp_path / "run"
     assert main(["train", "--data", str(store), "--out", str(run), "--steps", "3", "--no-progress"]) == 0
@@ -258,6 +260,7 @@ def test_keep_last_makes_the_final_epoch_the_policy(store, tmp_path):
         TrainConfig(keep="middle")
 
 
+@pytest.mark.slow
 def test_the_plateau_rule_never_cuts_the_rate_below_its_floor(store, tmp_path):
     table = frame_table([store])
     # patience 0: every epoch whose training loss does not improve cuts the rate x 0.1, floored at lr x 0.3

@@ -102,6 +102,7 @@ def test_lateral_offsets_a_quarter_metre_apart_give_different_images(make_env):
         assert not np.array_equal(a, b)
 
 
+@pytest.mark.slow
 def test_recording_with_recovery_views_keeps_the_driven_frames_and_labels_each_view(make_env, tmp_path):
     env = make_env(density="regular", min_route=100.0, max_route=160.0)
     plain = record_episode(env, ExpertFactory()(), seed=7, every=3)

@@ -41,6 +41,7 @@ def smoke(tmp_path_factory) -> dict:
     return {"out": out, "report": report, **killed, "calls": calls}
 
 
+@pytest.mark.slow
 def test_smoke_study_killed_resumed_and_reported(smoke):
     out, report = smoke["out"], smoke["report"]
     assert smoke["marker"]
@@ -78,6 +79,7 @@ def test_study_list_shows_presets_and_variants(capsys):
     assert all(name in text for name in ("quick", "smoke", "paper", "da-rb", "smile", "ae_b"))
 
 
+@pytest.mark.slow
 def test_every_other_variant_kind_runs_an_iteration(tmp_path):
     variants = "dart+,smile+,da-cs+/unc,da-rb+/rank,da-rb+/it"
     out = tmp_path / "kinds"
@@ -103,6 +105,7 @@ def test_every_other_variant_kind_runs_an_iteration(tmp_path):
     assert "Table 5" in text  # four criteria were run
 
 
+@pytest.mark.slow
 def test_the_smoke_study_on_a_local_ray_cluster_gives_the_local_numbers(smoke, tmp_path):
     pytest.importorskip("ray", reason="the cluster extra is not installed")
     out = tmp_path / "ray"
