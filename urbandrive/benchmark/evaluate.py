@@ -2,8 +2,9 @@
 
 Output folder: ``evaluation.json`` (the settings, written first), ``episodes.parquet`` (one row per
 episode) and ``summary.json``, both written atomically at the end; a finished evaluation is never
-overwritten, and a resumed one must have the same settings. While running, finished episodes are appended to ``episodes.partial.jsonl`` so
-an interrupted evaluation resumes (``resume=True``) without driving them again. With ``trace=True``
+overwritten, and a resumed one must have the same settings. While running, finished episodes are
+appended to ``episodes.partial.jsonl`` so an interrupted evaluation resumes (``resume=True``) without
+driving them again. With ``trace=True``
 each episode's per-step trace (``urbandrive.benchmark.trace``) goes to ``traces/``, written before the
 episode is logged as done.
 """
