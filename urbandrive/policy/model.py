@@ -100,7 +100,8 @@ def _backbone(config: PolicyConfig) -> tuple[nn.Module, int]:
         try:
             loaded = torch.load(path, map_location="cpu", weights_only=True)
         except Exception as exc:  # torch raises several types for a damaged or foreign file
-            raise UrbanDriveError(f"--pretrained {path} is not a readable torch state dict ({type(exc).__name__})") from exc
+            raise UrbanDriveError(f"--pretrained {path} is not a readable torch state dict "
+                                  f"({type(exc).__name__})") from exc
         if not isinstance(loaded, dict) or not all(isinstance(v, torch.Tensor) for v in loaded.values()):
             raise UrbanDriveError(f"--pretrained {path} is not a state dict of tensors (e.g. torchvision's "
                                   "resnet18 weights file)")
