@@ -7,7 +7,7 @@ import dataclasses
 import inspect
 
 from urbandrive.benchmark.evaluate import evaluate
-from urbandrive.benchmark.protocol import CONDITIONS, ROUTES_PER_TOWN
+from urbandrive.benchmark.protocol import ROUTES_PER_TOWN, episodes
 from urbandrive.cli import _collect_config, parser
 from urbandrive.data.collect import CollectConfig
 from urbandrive.env.driving_env import EnvConfig
@@ -44,16 +44,19 @@ def test_collect_leaves_every_setting_to_collect_config():
     assert (config.frames, config.every, config.weathers) == (900, 4, tuple(weather_names("new")))  # 360 s x 10 Hz / 4
 
 
-def test_evaluate_drive_and_bench_literals_equal_the_library_defaults():
+def test_evaluate_and_drive_leave_their_settings_to_the_library():
     flags = defaults("evaluate")
+    for name in ("workers", "envs", "timeout_cap", "routes", "conditions", "density"):
+        assert flags[name] is None, name  # the handler passes only what was given
     signature = inspect.signature(evaluate).parameters
-    for name in ("workers", "envs", "timeout_cap"):
-        assert flags[name] == signature[name].default, name
-    assert flags["routes"] == ROUTES_PER_TOWN and flags["conditions"].split(",") == list(CONDITIONS)
-    env = EnvConfig()
-    assert flags["density"] == env.density
+    assert (signature["workers"].default, signature["envs"].default, signature["timeout_cap"].default) == (1, 8, 0.0)
+    assert inspect.signature(episodes).parameters["routes"].default == ROUTES_PER_TOWN
     drive = defaults("drive")
-    assert (drive["town"], drive["weather"], drive["density"]) == (env.town, env.weather, env.density)
+    assert (drive["town"], drive["weather"], drive["density"]) == (None, None, None)
+
+
+def test_bench_literals_equal_the_library_defaults():
+    env = EnvConfig()
     for bench in ("env", "train", "drive"):
         assert defaults("bench", bench)["image_size"] == env.image_size == PolicyConfig().image_size
     assert defaults("bench", "train")["batch_size"] == TrainConfig().batch_size

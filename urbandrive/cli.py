@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 from pathlib import Path
@@ -41,15 +42,20 @@ def _routes_make_flags(p: argparse.ArgumentParser) -> None:
 
 def _evaluate(args) -> dict:
     from urbandrive.benchmark.evaluate import evaluate
-    from urbandrive.benchmark.protocol import episodes
+    from urbandrive.benchmark.protocol import CONDITIONS, episodes
+    from urbandrive.env.driving_env import EnvConfig
 
-    conditions = [c.strip() for c in args.conditions.split(",") if c.strip()]
-    specs = episodes(conditions, routes=args.routes, repetitions=args.repetitions, seed=args.seed,
+    # the flags left out take the library's defaults (written there only)
+    density = args.density or EnvConfig.density
+    chosen = {"routes": args.routes} if args.routes is not None else {}
+    if args.conditions is not None:
+        chosen["conditions"] = [c.strip() for c in args.conditions.split(",") if c.strip()]
+    specs = episodes(**{"conditions": list(CONDITIONS), **chosen}, repetitions=args.repetitions, seed=args.seed,
                      town=args.town)
-    out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{args.density}")
-    summary = evaluate(args.driver, specs, density=args.density, out=out, resume=args.resume,
-                       workers=args.workers, envs=args.envs, timeout_cap=args.timeout_cap, backend=args.backend,
-                       address=args.ray_address, progress=not args.no_progress, trace=args.trace)
+    out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
+    given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap") if getattr(args, k) is not None}
+    summary = evaluate(args.driver, specs, density=density, out=out, resume=args.resume, backend=args.backend,
+                       address=args.ray_address, progress=not args.no_progress, trace=args.trace, **given)
     summary["out"] = str(out)
     if not args.json:
         for cond, block in summary["conditions"].items():
@@ -61,16 +67,19 @@ def _evaluate(args) -> dict:
 
 def _evaluate_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--driver", default="expert", help="expert, expert+triangular, policy:RUN or policy:RUN1,RUN2")
-    p.add_argument("--workers", type=int, default=1, help="episodes driven in parallel processes")
-    p.add_argument("--envs", type=int, default=8, help="a policy drives this many envs with one batched forward pass")
-    p.add_argument("--conditions", default="train,nw,nt,ntw", help="comma list of train, nw, nt, ntw")
-    p.add_argument("--density", default="dense", help="empty, regular or dense")
+    # defaults left out (None) are the library's own: evaluate(), EnvConfig, the protocol's CONDITIONS
+    p.add_argument("--workers", type=int, default=None, help="episodes driven in parallel processes (default 1)")
+    p.add_argument("--envs", type=int, default=None,
+                   help="a policy drives this many envs with one batched forward pass (default 8)")
+    p.add_argument("--conditions", default=None, help="comma list of train, nw, nt, ntw (default all four)")
+    p.add_argument("--density", default=None, help="empty, regular or dense (default dense)")
     p.add_argument("--town", default=None, help="replace the town of every condition (name or .net.xml)")
-    p.add_argument("--routes", type=int, default=25, help="routes per condition (1..25)")
+    p.add_argument("--routes", type=int, default=None, help="routes per condition (1..25; default 25)")
     p.add_argument("--repetitions", type=int, default=1, help="passes over the routes (weathers rotate)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--timeout-cap", type=float, default=0.0,
-                   help="[s] > 0: end every episode after this long at most (quick checks, not NoCrash's timeout)")
+    p.add_argument("--timeout-cap", type=float, default=None,
+                   help="[s] > 0: end every episode after this long at most (quick checks, not NoCrash's timeout; "
+                        "default 0: none)")
     p.add_argument("--out", default=None, help="output folder (default runs/evaluate/DRIVER-DENSITY)")
     p.add_argument("--trace", action="store_true",
                    help="also write each episode's per-step trace to OUT/traces/ (a policy's with the expert's labels)")
@@ -92,12 +101,14 @@ def _drive(args) -> dict:
         raise UrbanDriveError(f"--every {args.every}: keep every N-th frame, N >= 1")
     out = Path(args.out)
     writable_folder(out.parent, "--out")  # before the episode is driven, not after
-    routes = town_routes(load_town(args.town))
+    # the flags left out take EnvConfig's defaults (written there only); a policy sees its own camera
+    config = EnvConfig(**{k: getattr(args, k) for k in ("town", "weather", "density") if getattr(args, k) is not None})
+    routes = town_routes(load_town(config.town))
     if args.route is not None and not 0 <= args.route < len(routes):
-        raise UrbanDriveError(f"--route {args.route}: town {args.town} has routes 0..{len(routes) - 1}")
+        raise UrbanDriveError(f"--route {args.route}: town {config.town} has routes 0..{len(routes) - 1}")
     factory = driver_factory(args.driver)
-    camera = factory.camera() if isinstance(factory, PolicyFactory) else {}  # a policy sees its own camera
-    env = UrbanDriveEnv(EnvConfig(town=args.town, weather=args.weather, density=args.density, **camera),
+    camera = factory.camera() if isinstance(factory, PolicyFactory) else {}
+    env = UrbanDriveEnv(dataclasses.replace(config, **camera),
                         render_mode="rgb_array")
     options = {"route": routes[args.route]} if args.route is not None else None
     try:
@@ -109,9 +120,9 @@ def _drive(args) -> dict:
 
 def _drive_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--driver", default="expert", help="expert or policy:RUN")
-    p.add_argument("--town", default="town01")
-    p.add_argument("--weather", default="clear_noon")
-    p.add_argument("--density", default="dense")
+    p.add_argument("--town", default=None, help="(default town01)")
+    p.add_argument("--weather", default=None, help="(default clear_noon)")
+    p.add_argument("--density", default=None, help="empty, regular or dense (default dense)")
     p.add_argument("--route", type=int, default=None, help="benchmark route index (default: random)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--every", type=int, default=1, help="keep every N-th frame")
