@@ -47,11 +47,10 @@ def _evaluate(args) -> dict:
 
     # the flags left out take the library's defaults (written there only)
     density = args.density or EnvConfig.density
-    chosen = {"routes": args.routes} if args.routes is not None else {}
-    if args.conditions is not None:
-        chosen["conditions"] = [c.strip() for c in args.conditions.split(",") if c.strip()]
-    specs = episodes(**{"conditions": list(CONDITIONS), **chosen}, repetitions=args.repetitions, seed=args.seed,
-                     town=args.town)
+    conditions = (list(CONDITIONS) if args.conditions is None
+                  else [c.strip() for c in args.conditions.split(",") if c.strip()])
+    routes = {"routes": args.routes} if args.routes is not None else {}
+    specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=args.seed, town=args.town)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
     given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap") if getattr(args, k) is not None}
     summary = evaluate(args.driver, specs, density=density, out=out, resume=args.resume, backend=args.backend,

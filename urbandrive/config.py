@@ -15,21 +15,26 @@ _TYPES: dict[str, tuple[type, ...]] = {"int": (int,), "float": (int, float), "st
                                        "tuple": (tuple, list)}
 
 
+def _kind(field: dataclasses.Field) -> str:
+    """The name of ``field``'s annotation: "int", "float", "str", "bool", "tuple" or another."""
+    return field.type if isinstance(field.type, str) else getattr(field.type, "__name__", "")
+
+
 def _typed(field: dataclasses.Field, value: Any, where: str) -> Any:
     """``value`` checked against ``field``'s annotation (lists become tuples); other annotations pass."""
-    kinds = _TYPES.get(field.type if isinstance(field.type, str) else getattr(field.type, "__name__", ""))
+    kinds = _TYPES.get(_kind(field))
     if kinds is None:
         return value
     if not isinstance(value, kinds) or (isinstance(value, bool) and bool not in kinds):
         want = {"int": "a whole number", "float": "a number", "str": "a string", "bool": "true or false",
-                "tuple": "a list"}[field.type if isinstance(field.type, str) else field.type.__name__]
+                "tuple": "a list"}[_kind(field)]
         raise UrbanDriveError(f"{where}: {field.name} = {value!r} must be {want}")
     return tuple(value) if isinstance(value, list) else value
 
 
 def _parse(field: dataclasses.Field, text: str, flag: str) -> Any:
     """The value of ``field`` written as ``text`` on the command line."""
-    kind = field.type if isinstance(field.type, str) else getattr(field.type, "__name__", "str")
+    kind = _kind(field)
     if kind == "tuple":
         return tuple(x.strip() for x in text.split(",") if x.strip())
     if kind == "bool":

@@ -61,9 +61,10 @@ def verify(table: pd.DataFrame) -> None:
             if problem:
                 raise UrbanDriveError(f"episode {ep} of store {root}: {problem}; run `urbandrive data check "
                                       f"{root}` (and --repair to drop the bad episodes)")
-        if store.orphans():
-            raise UrbanDriveError(f"store {root} has shards without an index file ({', '.join(store.orphans()[:3])}"
-                                  f"{', ...' if len(store.orphans()) > 3 else ''}); run `urbandrive data check {root}`")
+        orphans = store.orphans()
+        if orphans:
+            raise UrbanDriveError(f"store {root} has shards without an index file ({', '.join(orphans[:3])}"
+                                  f"{', ...' if len(orphans) > 3 else ''}); run `urbandrive data check {root}`")
 
 
 def check(root: Path, *, repair: bool = False) -> dict:

@@ -315,13 +315,15 @@ class UrbanDriveEnv(gym.Env):
             must_yield=self._must_yield(),
             dt=self.dt, town_map=self.map)
 
-    def displaced(self, lateral: float, yaw: float, rng: np.random.Generator) -> tuple[np.ndarray, WorldView] | None:
+    def displaced(self, lateral: float, yaw: float, rng: np.random.Generator, view: WorldView | None = None
+                  ) -> tuple[np.ndarray, WorldView] | None:
         """The camera image and the world view of this step as seen from the ego's pose moved
         ``lateral`` [m] to its left (negative: right) and turned ``yaw`` [rad] counter-clockwise, the
         rest of the world as it is: the bird's-eye form of CILRS's side cameras (recovery views).
         None where that pose is not a place the car could be: a corner off the road (sidewalk or
-        beyond) or the box touching a vehicle or a pedestrian. ``rng`` draws the weather's noise.
-        The simulation is not changed."""
+        beyond) or the box touching a vehicle or a pedestrian. ``rng`` draws the weather's noise;
+        ``view``: this step's ``world_view()`` if the caller has it (else it is built). The simulation
+        is not changed."""
         sumo.require(self)
         h = self.car.heading
         pos = self.car.position + lateral * np.array([-math.sin(h), math.cos(h)])
@@ -330,7 +332,7 @@ class UrbanDriveEnv(gym.Env):
         if not self._box_free(pos, heading, corners):
             return None
         s, lat = self.route.project(pos, self.s)
-        view = dataclasses.replace(self.world_view(), ego_position=pos, ego_heading=heading, route_s=s,
+        view = dataclasses.replace(view or self.world_view(), ego_position=pos, ego_heading=heading, route_s=s,
                                    lateral_offset=lat, signal=self._next_signal(s))
         return self._frame(self.camera, rng, pos, heading, corners), view
 

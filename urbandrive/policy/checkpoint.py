@@ -14,7 +14,7 @@ import torch
 
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, shipped
-from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig
+from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig, load_torch_file
 
 FORMAT = "urbandrive-policy"
 POLICY_FILE = "policy.pt"
@@ -27,17 +27,6 @@ def save_policy(path: Path, model: CILRS, *, env: dict, train: dict, extra: dict
                "train": train, "normalisation": {"pixels": "x / 255", "speed_norm": SPEED_NORM},
                "state_dict": model.state_dict(), **(extra or {})}
     return atomic_write(Path(path), lambda p: torch.save(payload, p))
-
-
-def load_torch_file(source, what: str) -> object:
-    """``torch.load`` with ``weights_only=True`` (tensors, numbers, strings and containers only, so a
-    file from elsewhere, or bytes shipped between machines, cannot run code), on the CPU; a damaged or
-    foreign file is an UrbanDriveError naming ``what``."""
-    try:
-        return torch.load(source, map_location="cpu", weights_only=True)
-    except Exception as exc:  # torch raises several types for a damaged or foreign file
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise UrbanDriveError(f"{what} is not a readable torch file ({first})") from exc
 
 
 def read_checkpoint(path: Path) -> dict:

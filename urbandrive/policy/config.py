@@ -12,6 +12,11 @@ STAGES = 4  # residual stages of every backbone
 POOLS = ("avg", "flatten")
 
 
+def _whole(x) -> bool:
+    """An int that is not a bool."""
+    return isinstance(x, int) and not isinstance(x, bool)
+
+
 @dataclass(frozen=True)
 class PolicyConfig:
     backbone: str = "resnet"  # resnet (sized by width / blocks), or torchvision's resnet18 / resnet34
@@ -33,17 +38,13 @@ class PolicyConfig:
             raise UrbanDriveError(f"unknown backbone {self.backbone!r}; choose from {', '.join(BACKBONES)}")
         if self.pool not in POOLS:
             raise UrbanDriveError(f"unknown pool {self.pool!r}; choose from {', '.join(POOLS)}")
-
-        def whole(x) -> bool:
-            return isinstance(x, int) and not isinstance(x, bool)
-
-        if not whole(self.width) or self.width < 4:
+        if not _whole(self.width) or self.width < 4:
             raise UrbanDriveError(f"width must be a whole number >= 4 (channels of the backbone's first stage, "
                                   f"e.g. 16 or 32; 64 is resnet18's), not {self.width!r}")
         if isinstance(self.blocks, list):  # TOML / JSON arrays
             object.__setattr__(self, "blocks", tuple(self.blocks))
         if (not isinstance(self.blocks, tuple) or len(self.blocks) != STAGES
-                or not all(whole(b) and b >= 1 for b in self.blocks)):
+                or not all(_whole(b) and b >= 1 for b in self.blocks)):
             raise UrbanDriveError(f"blocks must be {STAGES} whole numbers >= 1 (BasicBlocks per stage of the "
                                   f"backbone, e.g. (1, 1, 1, 1); (2, 2, 2, 2) is resnet18's), not {self.blocks!r}")
 
@@ -86,7 +87,7 @@ class TrainConfig:
         whole = {"epochs": 1, "steps": 0, "batch_size": 1}  # the least each may be
         for name, least in whole.items():
             value = getattr(self, name)
-            if not isinstance(value, int) or isinstance(value, bool) or value < least:
+            if not _whole(value) or value < least:
                 raise UrbanDriveError(f"{name} {value!r}: a whole number >= {least}")
         if not (isinstance(self.lr, (int, float)) and 0.0 < self.lr < float("inf")):
             raise UrbanDriveError(f"lr {self.lr!r}: a learning rate > 0, e.g. 2e-4")

@@ -28,6 +28,17 @@ COMMANDS = 4
 SPEED_NORM = 12.0  # [m/s] CILRS
 
 
+def load_torch_file(source, what: str, kind: str = "torch file") -> object:
+    """``torch.load`` with ``weights_only=True`` (tensors, numbers, strings and containers only, so a
+    file from elsewhere, or bytes shipped between machines, cannot run code), on the CPU; a damaged or
+    foreign file is an UrbanDriveError naming ``what`` (not a readable ``kind``)."""
+    try:
+        return torch.load(source, map_location="cpu", weights_only=True)
+    except Exception as exc:  # torch raises several types for a damaged or foreign file
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise UrbanDriveError(f"{what} is not a readable {kind} ({first})") from exc
+
+
 def _mlp(sizes: list[int], dropout: float = 0.0) -> nn.Sequential:
     layers: list[nn.Module] = []
     for i, (a, b) in enumerate(itertools.pairwise(sizes)):
@@ -97,11 +108,7 @@ def _backbone(config: PolicyConfig) -> tuple[nn.Module, int]:
         path = Path(config.pretrained)
         if not path.is_file():
             raise UrbanDriveError(f"--pretrained {path} does not exist")
-        try:
-            loaded = torch.load(path, map_location="cpu", weights_only=True)
-        except Exception as exc:  # torch raises several types for a damaged or foreign file
-            raise UrbanDriveError(f"--pretrained {path} is not a readable torch state dict "
-                                  f"({type(exc).__name__})") from exc
+        loaded = load_torch_file(path, f"--pretrained {path}", kind="torch state dict")
         if not isinstance(loaded, dict) or not all(isinstance(v, torch.Tensor) for v in loaded.values()):
             raise UrbanDriveError(f"--pretrained {path} is not a state dict of tensors (e.g. torchvision's "
                                   "resnet18 weights file)")

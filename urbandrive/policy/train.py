@@ -35,11 +35,10 @@ from urbandrive.policy.checkpoint import (
     POLICY_FILE,
     agreed_camera,
     load_policy,
-    load_torch_file,
     save_policy,
 )
 from urbandrive.policy.config import TrainConfig
-from urbandrive.policy.model import CILRS, COMMANDS, SPEED_NORM, PolicyConfig
+from urbandrive.policy.model import CILRS, COMMANDS, SPEED_NORM, PolicyConfig, load_torch_file
 
 LAST_FILE = "last.pt"
 CHECKPOINTS = "checkpoints"  # folder of the run's step checkpoints (TrainConfig.checkpoint_every)

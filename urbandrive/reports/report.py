@@ -19,12 +19,12 @@ from urbandrive.files import atomic_write, writable_folder
 from urbandrive.reports import plots
 from urbandrive.reports.tables import (
     cells,
-    final_iterations,
-    infractions,
-    percent_of_expert,
     detectable_difference,
+    final_iterations,
     fisher_p,
     holm,
+    infractions,
+    percent_of_expert,
     pivot,
 )
 
@@ -83,9 +83,10 @@ def _comparisons(final: pd.DataFrame, conditions: list[str]) -> dict[tuple, tupl
              for v in variants if v not in ("expert", other) for cond in conditions]
     if "da-rb+" in variants and "dagger+" in variants:
         pairs += [("da-rb+", "dagger+", cond) for cond in conditions]
-    pairs = [k for k in pairs if _rate(final, k[0], k[2])[1] and _rate(final, k[1], k[2])[1]]
-    raw = [fisher_p(*_rate(final, a, c), *_rate(final, b, c)) for a, b, c in pairs]
-    return dict(zip(pairs, zip(raw, holm(raw), strict=True), strict=True))
+    counts = {(a, b, c): (*_rate(final, a, c), *_rate(final, b, c)) for a, b, c in pairs}
+    counts = {k: n for k, n in counts.items() if n[1] and n[3]}  # both sides have episodes
+    raw = [fisher_p(*n) for n in counts.values()]
+    return dict(zip(counts, zip(raw, holm(raw), strict=True), strict=True))
 
 
 def _supported(final: pd.DataFrame, a: str, b: str, conditions: list[str], tests: dict) -> list[str]:

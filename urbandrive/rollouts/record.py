@@ -73,7 +73,7 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
             return
         for _ in range(recovery.views):
             lateral, yaw = draw.uniform(-1, 1, 2) * (recovery.lateral, recovery.yaw)
-            seen = env.displaced(float(lateral), float(yaw), noise)
+            seen = env.displaced(float(lateral), float(yaw), noise, view)
             if seen is None:
                 continue
             image, shifted = seen
