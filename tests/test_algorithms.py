@@ -107,7 +107,7 @@ def test_variant_names_and_presets_are_validated(tmp_path):
         with pytest.raises(UrbanDriveError):
             parse_variant(bad)
     quick = load_preset("quick")
-    assert {"cilrs+", "dagger+", "da-rb+", "da-rb+(e)"} <= set(quick.variants) and quick.iterations == 3
+    assert {"cilrs+", "dagger+", "da-rb+"} <= set(quick.variants) and quick.iterations == 2
     assert len(load_preset("paper").criteria()) == 5
     with pytest.raises(UrbanDriveError, match="with a key from name, description, variants"):
         load_preset("smoke", ["iterationz=2"])
@@ -118,7 +118,11 @@ def test_variant_names_and_presets_are_validated(tmp_path):
         load_preset("smoke", ["variants=cilrs+,magic"])
     with pytest.raises(UrbanDriveError, match="unknown preset 'fast'"):
         load_preset("fast")
-    assert load_preset("smoke", ["iterations=1", "routes=2"]).routes == 2
+    assert load_preset("smoke", ["iterations=1", "routes=2", "final_routes=3"]).routes == 2
+    with pytest.raises(UrbanDriveError, match="need 1 <= routes <= final_routes"):
+        load_preset("smoke", ["routes=2"])  # its final policies would get fewer episodes than the others
+    with pytest.raises(UrbanDriveError, match="iter_epochs must be > 0"):
+        load_preset("smoke", ["iter_epochs=0"])
     ablation = load_preset("smoke", ["pool=flatten", "speed_input=false"])
     assert ablation.pool == "flatten" and ablation.speed_input is False
     with pytest.raises(UrbanDriveError, match="preset smoke: unknown pool 'max'"):
@@ -132,13 +136,20 @@ def test_variant_names_and_presets_are_validated(tmp_path):
 def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
     from urbandrive.algorithms.cost import Rates, estimate, work
 
-    quick = load_preset("quick")
+    five = ["variants=cilrs+,dagger+,da-cs+,da-rb+,da-rb+(e)", "iterations=3"]
+    quick = load_preset("quick", five)
     w = work(quick)
     # one D0; iteration 1 rollouts shared by dagger+, da-cs+ and da-rb+; iterations 2-3 per variant
     assert w["expert_frames"] == quick.expert_frames * quick.expert_every  # driven, not stored
     assert w["policy_frames"] == (1 + 2 * 3) * quick.onpolicy_frames
     assert w["policies_benchmarked"] == 1 + 3 * 3 + 1  # iteration 0, three variants x 3, one ensemble
-    two = work(load_preset("quick", ["seeds=2"]))
+    # finals (cilrs+, three variants' last iterations, the ensemble) on final_routes, iterations 1-2 of
+    # three variants on routes; the expert on final_routes
+    learner = (5 * quick.final_routes + 3 * 2 * quick.routes) * 160.0
+    assert w["benchmark_steps"] == (quick.final_routes * 205.0 + learner) * 10 * len(quick.conditions)
+    alone = work(load_preset("quick", [*five, "variants=da-rb+"]))  # its iteration 0 is intermediate now
+    assert alone["policies_benchmarked"] == 1 + 3
+    two = work(load_preset("quick", [*five, "seeds=2"]))
     assert two["train_samples"] == 2 * w["train_samples"] and two["expert_frames"] == w["expert_frames"]
     slow, fast = estimate(quick), estimate(quick, Rates(train_samples_per_s=1710.0))
     assert fast["network_hours"] < slow["network_hours"] and fast["sim_core_hours"] == slow["sim_core_hours"]

@@ -3,8 +3,9 @@
 The work is counted from the preset the way ``Study`` runs it: D0 once per kind (plain / perturbed);
 per training seed, iteration 0 (BC on D0) once per D0, iteration 1's on-policy rollouts of that policy
 shared by the DAgger-family variants, every later iteration driven and trained per variant; every
-policy (and the expert) benchmarked on ``conditions x routes x repetitions`` episodes. It is an upper
-bound: critical-state variants that stop early do less.
+final policy (and the expert) benchmarked on ``conditions x final_routes x repetitions`` episodes, every
+intermediate one on ``routes``. It is an upper bound: critical-state variants that stop early do less,
+and learners' episodes end sooner than the expert's.
 
 Rates (``Rates``) default to this project's measurements on a 2-core CPU (README, "Measured"); pass
 your own for other machines. Simulation (SUMO, the env, the expert) runs on CPU cores whatever the
@@ -21,7 +22,9 @@ from urbandrive.algorithms.variants import parse_variant
 from urbandrive.data.store import FPS
 from urbandrive.errors import UrbanDriveError
 
-EPISODE_S = 205.0  # [s] mean dense benchmark episode of the expert (the quick study's 12; learners end sooner)
+EPISODE_S = 205.0  # [s] mean dense benchmark episode of the expert (the quick study's 12)
+LEARNER_EPISODE_S = 160.0  # [s] ... of a learner: 161 s over BC's 25 dense Train episodes (docs/policy.md, run
+# A at 2,500 steps: 5 goals, 13 collisions that end early, 7 timeouts of 250-470 s)
 VIEWS_KEPT = 0.79  # recovery views kept per one tried (the rest off the road or on someone; docs/policy.md)
 
 
@@ -30,7 +33,8 @@ class Rates:
     """Throughputs per CPU core (sim) or per machine (network). Defaults: measured on 2 CPU cores."""
 
     sim_steps_per_s_per_core: float = 280.0  # env + expert + image: `bench collect` 560 frames/s, 2 workers
-    inference_steps_per_s: float = 189.0  # policy forward per image, batched by 8: 5.3 ms (`bench drive`)
+    inference_steps_per_s: float = 390.0  # policy forward per env step, 8 envs batched, width-16 ResNet: a
+    # dense benchmark of 25 episodes drove 27,117 steps in 118 s on 2 cores (230 steps/s with the simulation)
     train_samples_per_s: float = 850.0  # training from the store, backbone resnet width 16 blocks 1,1,1,1, 64 px, CPU
     resnet18_samples_per_s: float = 171.0  # ... ResNet18 (`bench train`; ResNet34 counts half of it)
 
@@ -50,16 +54,24 @@ def work(config: StudyConfig) -> dict:
     later = max(c.iterations - 1, 0)
     shared_first = {(v.plus, v.kind in ("dagger", "critical")) for v in iterative}
     first = sum(1 for plus, shared in shared_first if shared) + sum(1 for v in iterative if v.kind in ("dart", "smile"))
-    episode_steps = (min(EPISODE_S, c.timeout_cap) if c.timeout_cap > 0 else EPISODE_S) * FPS
-    policies = c.seeds * (len(d0s) + sum(1 if v.ensemble else c.iterations for v in variants if v.iterative))
+    def steps(episode_s: float) -> float:  # [steps] of one benchmark episode
+        return (min(episode_s, c.timeout_cap) if c.timeout_cap > 0 else episode_s) * FPS
+
+    d0_rows = c.expert_frames * (1 + VIEWS_KEPT * c.recovery_views)
+    finals = c.seeds * len(variants)  # each variant's last iteration (cilrs+'s is DAgger's iteration 0)
+    no_bc = d0s - {v.plus for v in variants if v.kind == "bc"}  # iteration 0 of these D0s is intermediate
+    intermediate = c.seeds * (len(no_bc) + sum(c.iterations - 1 for v in trained if v.iterative))
+    # later iterations train iter_epochs over their set: D0 plus i iterations' frames (all kept: an upper bound)
+    later_rows = sum(d0_rows + i * c.onpolicy_frames for i in range(1, c.iterations + 1))
     return {
         "expert_frames": c.expert_frames * c.expert_every * len(d0s)  # steps driven (D0 stores every N-th)
         + c.seeds * sum(c.iterations for v in iterative if v.kind == "dart") * c.onpolicy_frames,
         "policy_frames": c.seeds * (first + later * len(iterative)) * c.onpolicy_frames,
-        "train_samples": c.seeds * (len(d0s) * c.iter0_epochs * c.expert_frames * (1 + VIEWS_KEPT * c.recovery_views)
-                                    + len(iterative) * c.iterations * c.iter_steps * c.batch_size),
-        "benchmark_steps": (1 + policies) * len(c.conditions) * c.routes * c.repetitions * episode_steps,
-        "policies_benchmarked": policies,
+        "train_samples": c.seeds * (len(d0s) * c.iter0_epochs * d0_rows + len(iterative) * c.iter_epochs * later_rows),
+        "benchmark_steps": (c.final_routes * steps(EPISODE_S)  # the expert
+                            + (finals * c.final_routes + intermediate * c.routes) * steps(LEARNER_EPISODE_S))
+        * len(c.conditions) * c.repetitions,
+        "policies_benchmarked": finals + intermediate,
     }
 
 

@@ -51,7 +51,8 @@ class StudyConfig:
     # loss stopped the quick preset's BC at epoch 1 while driving kept improving to epoch 12)
     standstill_keep: float = 1.0  # share of standing frames in each epoch (TrainConfig.standstill_keep)
     command_balance: float = 0.0  # TrainConfig.command_balance (1: equal command shares in every epoch)
-    iter_steps: int = 500  # optimiser steps per later iteration, from the previous policy
+    iter_epochs: float = 2.0  # later iterations: epochs of their training set (rows, recovery views
+    # included), from the previous policy, so the budget grows with the aggregated data (at least 1 step)
     batch_size: int = 120
     lr: float = 2e-4
     device: str = "auto"
@@ -65,7 +66,8 @@ class StudyConfig:
     # benchmark
     conditions: tuple = ("train", "nw", "nt", "ntw")
     eval_density: str = "dense"
-    routes: int = 25  # per condition
+    routes: int = 10  # per condition, for intermediate iterations' policies
+    final_routes: int = 25  # per condition, for each variant's final policy and the expert
     repetitions: int = 1
     timeout_cap: float = 0.0  # [s] > 0 shortens every episode (smoke runs only)
     workers: int = 2  # rollout / expert-benchmark processes
@@ -77,8 +79,13 @@ class StudyConfig:
         bad = [c for c in self.conditions if c not in CONDITIONS]
         if bad:
             raise UrbanDriveError(f"preset {self.name}: unknown condition(s) {bad}; choose from {', '.join(CONDITIONS)}")
-        if not 1 <= self.routes <= ROUTES_PER_TOWN:
-            raise UrbanDriveError(f"preset {self.name}: routes must be 1..{ROUTES_PER_TOWN}")
+        if not 1 <= self.routes <= self.final_routes <= ROUTES_PER_TOWN:
+            raise UrbanDriveError(f"preset {self.name}: need 1 <= routes <= final_routes <= {ROUTES_PER_TOWN} "
+                                  f"(routes per condition of intermediate and of final policies), not routes = "
+                                  f"{self.routes}, final_routes = {self.final_routes}")
+        if not self.iter_epochs > 0:
+            raise UrbanDriveError(f"preset {self.name}: iter_epochs must be > 0 (epochs of each later iteration's "
+                                  f"training set), not {self.iter_epochs}")
         if self.onpolicy_cap < 0 or self.timeout_cap < 0:
             raise UrbanDriveError(f"preset {self.name}: onpolicy_cap and timeout_cap are seconds >= 0 (0: no cap)")
         if not 0 < self.floor_share < self.target_share < 1:

@@ -14,7 +14,9 @@ either finished or redone; stores, training runs and evaluations also resume fro
 
 Iteration i of a variant (Algorithm 1 and the baselines of Table 1): drive with policy i-1 (its
 rollouts are labelled by the expert), choose frames by the variant's rule, update the training set,
-train policy i from policy i-1, then benchmark it.
+train policy i from policy i-1 for ``iter_epochs`` epochs of its training set, then benchmark it: the
+final policy of each variant (and the expert) on ``final_routes`` routes per condition, the
+intermediate ones on ``routes``.
 """
 
 from __future__ import annotations
@@ -45,6 +47,11 @@ from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.pool import make_pool
 
 DONE = "done.json"
+
+
+def iteration_steps(config: StudyConfig, rows: int) -> int:
+    """Optimiser steps of a later iteration: ``iter_epochs`` passes over its ``rows`` training frames."""
+    return max(1, round(config.iter_epochs * rows / config.batch_size))
 
 
 def _done(folder: Path) -> dict | None:
@@ -148,7 +155,8 @@ class Study:
         env = camera_config(table["root"].unique())
         common = {"batch_size": c.batch_size, "lr": c.lr, "seed": seed, "split_seed": c.seed, "device": c.device,
                   "keep": c.keep, "standstill_keep": c.standstill_keep, "command_balance": c.command_balance}
-        cfg = TrainConfig(epochs=c.iter0_epochs, **common) if init is None else TrainConfig(steps=c.iter_steps, **common)
+        cfg = (TrainConfig(epochs=c.iter0_epochs, **common) if init is None
+               else TrainConfig(steps=iteration_steps(c, len(table)), **common))
         policy = PolicyConfig(backbone=c.backbone, width=c.width, blocks=c.blocks, image_size=c.image_size,
                               pool=c.pool, speed_input=c.speed_input)
 
@@ -192,12 +200,15 @@ class Study:
         self._stage(folder, f"rollouts {key}", run)
         return frame_table([folder])
 
-    def evaluation(self, key: str, factory) -> Path:
+    def evaluation(self, key: str, factory, final: bool = True) -> Path:
+        """Benchmark ``factory`` on ``final_routes`` per condition (a final policy, the expert) or on
+        ``routes`` (an intermediate iteration's policy)."""
         c = self.config
         folder = self.root / "evals" / key
 
         def run() -> dict:
-            specs = episodes(list(c.conditions), routes=c.routes, repetitions=c.repetitions, seed=c.seed)
+            specs = episodes(list(c.conditions), routes=c.final_routes if final else c.routes,
+                             repetitions=c.repetitions, seed=c.seed)
             learned = isinstance(factory, PolicyFactory)
             if learned:
                 self.close()  # the benchmark starts its own `eval_envs` workers
@@ -337,8 +348,11 @@ class Study:
                 done_records[v.trained] = records
                 if not v.ensemble:
                     iterations += records
-                for it, key, factory in self.policy_factory(v, records):
-                    results.append(self._rows(self.evaluation(key, factory), v.name, seed, it))
+            jobs = [(v, *job) for v in chosen for job in self.policy_factory(v, done_records[v.trained])]
+            finals = {key for v in chosen for _, key, _ in self.policy_factory(v, done_records[v.trained])[-1:]}
+            for v, it, key, factory in jobs:  # a policy final for any variant (cilrs+'s = DAgger's iteration
+                # 0) gets the final routes once, and every variant reads the same episodes
+                results.append(self._rows(self.evaluation(key, factory, key in finals), v.name, seed, it))
         res = pd.concat(results, ignore_index=True)
         its = pd.DataFrame(iterations).drop(columns=["covariance"], errors="ignore")
         atomic_write(self.root / "results.parquet", lambda p: res.to_parquet(p, index=False))
