@@ -23,6 +23,7 @@ from urbandrive.policy.checkpoint import (
     read_checkpoint,
     save_policy,
 )
+from urbandrive.policy.config import Gate
 from urbandrive.policy.driver import Ensemble, PolicyFactory, drive_rules
 from urbandrive.policy.model import CILRS, PolicyConfig
 from urbandrive.policy.train import (
@@ -231,6 +232,48 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
     assert main(["evaluate", "--driver", f"policy:{tmp_path / 'nope'}", "--out", str(tmp_path / "e2")]) == 2
     assert "no policy at" in capsys.readouterr().err
     assert EpisodeStore.open(store).frames() >= 300
+
+
+def test_the_takeover_gate_departs_beyond_its_thresholds_and_hands_back_below_half_of_them():
+    gate, expert = Gate(), [0.0, 0.5, 0.0]  # steer 0.3, pedal 0.6, lateral 1 m, back at half
+    assert not gate.departs([0.25, 0.5, 0.0], expert, 0.9)
+    assert gate.departs([0.35, 0.5, 0.0], expert, 0.0)  # steers away from the label
+    assert gate.departs([0.0, 0.0, 0.0], [0.0, 0.0, 0.7], 0.0)  # coasts where the expert brakes
+    assert gate.departs([0.0, 0.0, 0.0], [0.0, 0.7, 0.0], 0.0)  # stands where the expert goes
+    assert not gate.departs([0.0, 0.0, 0.0], [0.0, 0.5, 0.0], 0.0)
+    assert gate.departs([0.0, 0.5, 0.0], expert, -1.1)  # off the line, either side
+    assert gate.departs([0.2, 0.5, 0.0], expert, 0.0, scale=gate.back)  # close, but not yet back
+    for bad in ({"steer": 0.0}, {"back": 1.5}):
+        with pytest.raises(UrbanDriveError, match="takeover gate"):
+            Gate(**bad)
+
+
+def test_with_a_gate_the_expert_drives_where_the_learner_departs_and_only_there(store, tmp_path):
+    from urbandrive.env import UrbanDriveEnv
+    from urbandrive.rollouts.record import record_episode
+
+    run = tmp_path / "run"
+    assert main(["train", "--data", str(store), "--out", str(run), "--steps", "3", "--no-progress"]) == 0
+    env = UrbanDriveEnv(density="empty", timeout_cap=40.0)
+    try:
+        gated = record_episode(env, PolicyFactory(((str(run),),), label=True, gate=Gate())(), seed=3)
+        never = record_episode(env, PolicyFactory(((str(run),),), label=True,
+                                                  gate=Gate(steer=9.0, pedal=9.0, lateral=99.0))(), seed=3)
+    finally:
+        env.close()
+    f = gated.frames
+    took = f["by_expert"].to_numpy(bool)
+    assert took.any() and (~took).any() and (f["driver"] == "gated").all()
+    executed, expert = f[["steer", "throttle", "brake"]].to_numpy(), f[["expert_steer", "expert_throttle",
+                                                                        "expert_brake"]].to_numpy()
+    learner = drive_rules(f[["learner_steer", "learner_throttle", "learner_brake"]].to_numpy())
+    np.testing.assert_allclose(executed[took], expert[took])
+    np.testing.assert_allclose(executed[~took], learner[~took])
+    # the learner held the wheel only where its controls were within the thresholds
+    assert not any(Gate().departs(a, b, 0.0) for a, b in zip(learner[~took], expert[~took], strict=True))
+    assert not never.frames["by_expert"].any()  # a gate nothing passes leaves the learner at the wheel
+    # the expert's takeovers keep an untrained learner going along its route
+    assert gated.info["route_completion"] > never.info["route_completion"]
 
 
 @pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA GPU")

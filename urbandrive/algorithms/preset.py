@@ -12,7 +12,7 @@ from urbandrive.benchmark.protocol import CONDITIONS, ROUTES_PER_TOWN
 from urbandrive.config import assignments, from_dict
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
-from urbandrive.policy.model import PolicyConfig
+from urbandrive.policy.config import Gate, PolicyConfig
 
 PRESETS = SCENARIOS / "presets"
 
@@ -61,6 +61,9 @@ class StudyConfig:
     floor_share: float = 0.03  # stop when the kept share falls below this (0.5 h of 15 h)
     unc_passes: int = 100  # dropout passes of the unc criterion
     beta: float = 0.0  # DAgger's expert share of control (0: the learner drives, as the paper's code)
+    hg_steer: float = Gate.steer  # HG-DAgger: the expert takes over when the steers differ by more ...
+    hg_pedal: float = Gate.pedal  # ... or their pedals (throttle - brake) by more than this ...
+    hg_lateral: float = Gate.lateral  # [m] ... or the car is this far off the route's centre line
     smile_rate: float = 0.3  # SMILe's mixing rate a (our choice; the paper does not give it)
     dart_trace: float = 0.0  # > 0: rescale DART's covariance to this trace (its prior); 0: as fitted
     # benchmark
@@ -91,6 +94,7 @@ class StudyConfig:
         if not 0 < self.floor_share < self.target_share < 1:
             raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
         try:
+            Gate(self.hg_steer, self.hg_pedal, self.hg_lateral)
             PolicyConfig(backbone=self.backbone, width=self.width, blocks=self.blocks, image_size=self.image_size,
                          pool=self.pool)
         except UrbanDriveError as exc:

@@ -40,13 +40,22 @@ from urbandrive.data.frames import frame_table
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
 from urbandrive.policy.batched import policy_pool
-from urbandrive.policy.driver import PolicyFactory
+from urbandrive.policy.driver import Gate, PolicyFactory
 from urbandrive.policy.model import PolicyConfig
 from urbandrive.policy.train import TrainConfig, camera_config, split_episodes, train
 from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.pool import make_pool
 
 DONE = "done.json"
+
+
+def collection(frames: pd.DataFrame) -> dict:
+    """What on-policy collection cost: its episodes, those that ended in a collision, and the share
+    of frames the expert drove (DAgger's beta, HG-DAgger's takeovers)."""
+    ends = frames.groupby(["root", "episode"])["failure"].first()
+    return {"collection_episodes": int(len(ends)),
+            "collection_crashes": int(ends.fillna("").astype(str).str.startswith("collision").sum()),
+            "expert_share": float(frames["by_expert"].mean()) if len(frames) else 0.0}
 
 
 def iteration_steps(config: StudyConfig, rows: int) -> int:
@@ -286,13 +295,23 @@ class Study:
         if v.kind == "critical" and v.criterion == "rank":  # expert states, scored by the policy
             factory = PolicyFactory(((str(prev),),), (0.0,), 1.0, label=True)
             candidates = self.rollouts(f"{prev_key}-expert-states", factory, n, keep_failed=False)
+        elif v.kind == "hg":  # the learner drives, the expert takes over where it departs
+            gate = Gate(c.hg_steer, c.hg_pedal, c.hg_lateral)
+            candidates = self.rollouts(f"{prev_key}-hg", PolicyFactory(((str(prev),),), label=True, gate=gate), n,
+                                       keep_failed=True)
         else:
             factory = PolicyFactory(((str(prev),),), expert_weight=c.beta, per="step", label=True)
             candidates = self.rollouts(f"{prev_key}-onpolicy" + (f"-beta{c.beta}" if c.beta else ""), factory, n,
                                        keep_failed=True)
         sel["frames"] = len(candidates)
+        if v.criterion != "rank":
+            sel.update(collection(candidates))
         if v.kind == "dagger":
             return candidates, sel
+        if v.kind == "hg":
+            taken = candidates["by_expert"].to_numpy(bool)
+            sel.update(kept=int(taken.sum()), kept_share=float(taken.mean()) if len(taken) else 0.0)
+            return candidates[taken], sel
         unc = scoring.dropout_variance(prev, candidates, c.unc_passes) if v.criterion == "unc" else None
         h = criteria.score(candidates, v.criterion, unc)
         if alpha is None:

@@ -18,6 +18,7 @@ BASES = {
     "cilrs": ("bc", "behaviour cloning on the expert data (CILRS)"),
     "dart": ("dart", "expert data with Gaussian noise fitted to the learner's error, aggregated (DART)"),
     "dagger": ("dagger", "every on-policy frame, expert-labelled, aggregated (DAgger)"),
+    "hg-dagger": ("hg", "the expert takes over where the learner departs from it; its frames aggregated (HG-DAgger)"),
     "smile": ("smile", "stochastic mixture of the expert and every learner (SMILe)"),
     "da-cs": ("critical", "critical on-policy states, aggregated (DA-CS)"),
     "da-rb": ("critical", "critical on-policy states into the fixed-size replay buffer (DA-RB)"),
@@ -28,7 +29,7 @@ BASES = {
 class Variant:
     name: str
     base: str
-    kind: str  # bc / dart / dagger / smile / critical
+    kind: str  # bc / dart / dagger / hg / smile / critical
     plus: bool  # D0 collected with triangular perturbations
     criterion: str = ""  # critical kinds only
     buffer: bool = False  # DA-RB: fixed-size buffer with expert-only eviction

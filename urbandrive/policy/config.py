@@ -3,6 +3,7 @@ flags read them from here). No torch import, so a command's parser builds fast."
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from urbandrive.errors import UrbanDriveError
@@ -108,3 +109,28 @@ class TrainConfig:
             raise UrbanDriveError(f"command_balance {self.command_balance}: a share in [0, 1]")
         if self.keep not in ("best", "last"):
             raise UrbanDriveError(f"keep {self.keep!r}: choose best (validation) or last (final epoch)")
+
+
+@dataclass(frozen=True)
+class Gate:
+    """HG-DAgger's takeover rule. The learner departs from the expert when its steer differs from the
+    label by more than ``steer``, its pedal (throttle - brake, in [-1, 1]) by more than ``pedal`` (it
+    goes where the expert brakes, or stands where the expert goes), or the car is more than ``lateral``
+    [m] off the route's centre line; the expert then drives until all three are below ``back`` x their
+    thresholds."""
+
+    steer: float = 0.3
+    pedal: float = 0.6
+    lateral: float = 1.0  # [m]
+    back: float = 0.5
+
+    def __post_init__(self):
+        if min(self.steer, self.pedal, self.lateral) <= 0 or not 0 < self.back <= 1:
+            raise UrbanDriveError(f"takeover gate {self}: thresholds must be > 0 and back in (0, 1]")
+
+    def departs(self, learner: Sequence[float], expert: Sequence[float], lateral: float, scale: float = 1.0) -> bool:
+        """Whether ``learner`` (controls after the drive-time rules) departs from ``expert`` ([steer,
+        throttle, brake] each) at ``lateral`` [m] off the centre line, every threshold times ``scale``."""
+        pedal = (learner[1] - learner[2]) - (expert[1] - expert[2])
+        return bool(abs(learner[0] - expert[0]) > self.steer * scale or abs(pedal) > self.pedal * scale
+                    or abs(lateral) > self.lateral * scale)

@@ -10,6 +10,11 @@ the brake the network predicted, not one the rules zeroed).
 
 Drive-time rules of CILRS's agent: brake < 0.05 -> 0; if throttle > brake, brake = 0.
 
+With a ``Gate`` (HG-DAgger, Kelly et al. 2019) the learner drives and the expert takes the wheel when
+the learner departs from it - steers away from its label, goes where it brakes or stands where it
+goes, or leaves the route's centre line - and hands back when all three are close again; the frames it
+drove are ``by_expert``.
+
 Inside a lockstep worker (``urbandrive/policy/batched.py``) a factory builds drivers whose members
 ask the caller's process for their predictions (``RemoteEnsemble``): the caller batches the
 questions of all workers into one forward pass.
@@ -25,6 +30,7 @@ import torch
 
 from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.checkpoint import checkpoint_file, load_policy, policy_camera
+from urbandrive.policy.config import Gate
 from urbandrive.policy.model import CILRS
 from urbandrive.rollouts.drivers import Decision, ExpertDriver, ExpertFactory
 from urbandrive.rollouts.pool import ask_caller, in_lockstep_worker
@@ -81,15 +87,17 @@ class PolicyDriver:
     """See the module docstring."""
 
     def __init__(self, members: list[Ensemble], weights: list[float], expert_weight: float = 0.0,
-                 per: str = "episode", label: bool = False, name: str = "policy"):
-        self.members, self.name, self.per, self.label = members, name, per, label
+                 per: str = "episode", label: bool = False, name: str = "policy", gate: Gate | None = None):
+        self.members, self.name, self.per, self.label, self.gate = members, name, per, label, gate
         probs = np.array([expert_weight, *weights], dtype=np.float64)
         self.probs = probs / probs.sum()
-        self.expert = ExpertDriver() if (label or expert_weight > 0) else None
+        self.expert = ExpertDriver() if (label or expert_weight > 0 or gate) else None
+        self.takeover = False  # the gate's expert has the wheel
 
     def reset(self, rng: np.random.Generator) -> None:
         self.rng = rng
         self.pick = self._draw()
+        self.takeover = False
 
     def _draw(self) -> int:
         return int(self.rng.choice(len(self.probs), p=self.probs))  # 0 = the expert
@@ -100,9 +108,13 @@ class PolicyDriver:
         raw = member.predict(obs["image"][None], obs["speed"][:1], np.array([obs["command"]]))[0]
         predicted = np.clip(raw, [-1.0, 0.0, 0.0], [1.0, 1.0, 1.0])  # what the network said (criteria use it)
         expert = self.expert.label(view) if self.expert is not None else None
-        if pick == 0:
+        own = drive_rules(raw)
+        if self.gate is not None:
+            scale = self.gate.back if self.takeover else 1.0
+            self.takeover = self.gate.departs(own, expert, view.lateral_offset, scale)
+        if pick == 0 or self.takeover:
             return Decision(expert, expert=expert, learner=predicted, by_expert=True)
-        return Decision(drive_rules(raw), expert=expert, learner=predicted, by_expert=False)
+        return Decision(own, expert=expert, learner=predicted, by_expert=False)
 
 
 @dataclass(frozen=True)
@@ -115,6 +127,7 @@ class PolicyFactory:
     per: str = "episode"
     label: bool = False
     device: str = "cpu"
+    gate: Gate | None = None  # HG-DAgger: the expert takes over where the learner departs from it
 
     def __post_init__(self):
         if not self.members or not all(self.members):
@@ -143,8 +156,8 @@ class PolicyFactory:
         remote = in_lockstep_worker()
         members = [RemoteEnsemble(m) if remote else load_ensemble(m, self.device) for m in self.members]
         weights = list(self.weights) or [1.0] * len(members)
-        return PolicyDriver(members, weights, self.expert_weight, self.per, self.label,
-                            name="mixture" if self.expert_weight or len(members) > 1 else "policy")
+        name = "gated" if self.gate else "mixture" if self.expert_weight or len(members) > 1 else "policy"
+        return PolicyDriver(members, weights, self.expert_weight, self.per, self.label, name=name, gate=self.gate)
 
 
 def driver_factory(spec: str):

@@ -68,8 +68,12 @@ def _infraction_cells(t: pd.DataFrame) -> pd.DataFrame:
     return out.set_index(["variant", "condition"])
 
 
+POOLED = "all"  # the condition name of every condition's episodes together
+
+
 def _rate(results: pd.DataFrame, variant: str, condition: str, iteration: int | None = None) -> tuple[int, int]:
-    r = results[(results["variant"] == variant) & (results["condition"] == condition)]
+    """Successes and episodes of ``variant`` in ``condition`` (``POOLED``: in all of them)."""
+    r = results[(results["variant"] == variant) & ((results["condition"] == condition) | (condition == POOLED))]
     if iteration is not None:
         r = r[r["iteration"] == iteration]
     return int(r["success"].sum()), len(r)
@@ -77,8 +81,10 @@ def _rate(results: pd.DataFrame, variant: str, condition: str, iteration: int | 
 
 def _comparisons(final: pd.DataFrame, conditions: list[str]) -> dict[tuple, tuple[float, float]]:
     """Every comparison the report makes, (variant, other, condition) -> (Fisher's exact p, Holm-corrected
-    p over all of them): each final policy against CILRS+ and the expert, and DA-RB+ against DAgger+."""
+    p over all of them): each final policy against CILRS+ and the expert, and DA-RB+ against DAgger+, in
+    each condition and over all conditions pooled."""
     variants = list(final["variant"].unique())
+    conditions = [*conditions, POOLED] if len(conditions) > 1 else conditions
     pairs = [(v, other, cond) for other in ("cilrs+", "expert") if other in variants
              for v in variants if v not in ("expert", other) for cond in conditions]
     if "da-rb+" in variants and "dagger+" in variants:
@@ -91,7 +97,7 @@ def _comparisons(final: pd.DataFrame, conditions: list[str]) -> dict[tuple, tupl
 
 def _supported(final: pd.DataFrame, a: str, b: str, conditions: list[str], tests: dict) -> list[str]:
     lines = []
-    for cond in conditions:
+    for cond in [*conditions, POOLED]:
         if (a, b, cond) not in tests:
             continue
         (sa, na), (sb, nb) = _rate(final, a, cond), _rate(final, b, cond)
@@ -118,14 +124,15 @@ def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]
     if "da-rb+" in variants:
         for other in ("dagger+", "cilrs+"):
             if other in variants:
-                for cond in ("nw", "nt"):
+                for cond in ("nw", "nt", POOLED):
                     if ("da-rb+", other, cond) in tests:
                         (s1, n1), (s2, n2) = _rate(final, "da-rb+", cond), _rate(final, other, cond)
                         _, corrected = tests[("da-rb+", other, cond)]
                         beats = s1 / n1 > s2 / n2
                         verdict = ("cannot tell" if corrected >= 0.05 else
                                    "supported" if beats else "contradicted")
-                        out.append(f"- Does DA-RB+ beat {other} on {cond.upper()} (paper: yes)? Ours: {s1}/{n1} vs "
+                        where = "all conditions pooled" if cond == POOLED else cond.upper()
+                        out.append(f"- Does DA-RB+ beat {other} on {where} (paper: yes)? Ours: {s1}/{n1} vs "
                                    f"{s2}/{n2} -> {verdict} (Fisher's exact test, Holm-corrected p = "
                                    f"{corrected:.3f}).")
     ratio = percent_of_expert(final)
@@ -196,7 +203,8 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         f"seed(s); D0 = {config['expert_frames']} frames ({_d0_hours(config)}), "
         f"{config['onpolicy_frames']} on-policy frames per iteration; {config['image_size']} px images, "
         f"{_backbone(config)}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
-        f"with {config['routes']} routes x {config['repetitions']} repetition(s) per condition."),
+        f"with {config.get('final_routes', config['routes'])} routes per condition for final policies and the "
+        f"expert, {config['routes']} for intermediate iterations, x {config['repetitions']} repetition(s)."),
         "",
         ("Cells are success % as mean ± std over evaluation repetitions (and seeds) with the 95 % Wilson interval "
         f"in brackets. With about {n_per_cell} episodes per cell an interval is roughly "
@@ -242,17 +250,26 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         lines += ["## Critical-state variants and criteria (Table 5)", "", _md(pivot(t5, ["variant"], conditions)), ""]
     its = iterations[iterations["iteration"] > 0]
     if len(its):
-        cols = [c for c in ("variant", "seed", "iteration", "frames", "kept_share", "alpha", "train_frames", "stopped")
-                if c in its]
-        lines += ["## Iterations (frames driven, kept share, threshold, training-set size)", "",
+        cols = [c for c in ("variant", "seed", "iteration", "frames", "collection_episodes", "collection_crashes",
+                            "expert_share", "kept_share", "alpha", "train_frames", "stopped") if c in its]
+        lines += ["## Iterations: on-policy collection and training sets", "",
+                  ("Per iteration: the frames driven, the collection's episodes and those that ended in a "
+                   "collision (the cost of letting the learner drive), the share of frames the expert drove "
+                   "(HG-DAgger's takeovers), the share of frames kept and the threshold that kept them, and "
+                   "the training set's size."), "",
                   _md(its[cols].round(4).set_index("variant")), ""]
     tests = _comparisons(final, conditions)
     lines += ["## The paper's questions, answered by this run", "",
               *_questions(results, final, conditions, tests), ""]
     per_cell = int(final.groupby(["variant", "condition"]).size().min()) if len(final) else 0
-    smallest = detectable_difference(per_cell)
-    smallest = (f"about {100 * smallest:.0f} points" if smallest <= 1 else
-                "more than 100 points: no difference can be told")
+    pooled = int(final.groupby("variant").size().min()) if len(final) else 0
+
+    def smallest_at(n: int) -> str:
+        d = detectable_difference(n)
+        return f"about {100 * d:.0f} points" if d <= 1 else "more than 100 points: no difference can be told"
+    smallest = smallest_at(per_cell)
+    if len(conditions) > 1:
+        smallest += f" per condition and {smallest_at(pooled)} over the {pooled} episodes of all conditions pooled"
     lines += ["## Which differences the data supports", "",
               (f"Fisher's exact tests of the final policies against CILRS+ (the paper's baseline) and the expert, "
                f"and of DA-RB+ against DAgger+, with Holm's correction over all {len(tests)} comparisons of this "
