@@ -40,7 +40,7 @@ def test_the_server_batches_per_ensemble_and_answers_as_single_passes(runs):
     questions = [("predict", (str(runs[k % 2]),), rng.integers(0, 256, (1, 64, 64, 3), dtype=np.uint8),
                   rng.uniform(0, 8, 1).astype(np.float32), np.array([k % 4])) for k in range(5)]
     answers = server(questions)
-    assert len(server.ensembles) == 2 and server.images == 5
+    assert len(server.models) == 2 and server.images == 5
     for (_, key, img, spd, cmd), answer in zip(questions, answers):
         alone = Ensemble([server.ensemble(key).models[0]], torch.device("cpu")).predict(img, spd, cmd)
         np.testing.assert_allclose(answer, alone, atol=1e-5)

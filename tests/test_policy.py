@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -274,6 +275,36 @@ def test_with_a_gate_the_expert_drives_where_the_learner_departs_and_only_there(
     assert not never.frames["by_expert"].any()  # a gate nothing passes leaves the learner at the wheel
     # the expert's takeovers keep an untrained learner going along its route
     assert gated.info["route_completion"] > never.info["route_completion"]
+
+
+def test_a_safety_head_learns_where_its_policy_departs_and_the_expert_drives_exactly_there(store, tmp_path):
+    from urbandrive.algorithms.scoring import predict
+    from urbandrive.env import UrbanDriveEnv
+    from urbandrive.policy.safety import SafetyNet, departures, train_safety
+    from urbandrive.rollouts.record import record_episode
+
+    run = tmp_path / "run"
+    assert main(["train", "--data", str(store), "--out", str(run), "--steps", "3", "--no-progress"]) == 0
+    table = frame_table([store])
+    head = tmp_path / "head" / "safety.pt"
+    summary = train_safety(run, table, head, steps=300)
+    labels = table[["expert_steer", "expert_throttle", "expert_brake"]].to_numpy()
+    departs = departures(predict(run, table), labels, Gate())
+    assert summary["frames"] == len(table) and summary["departs_share"] == pytest.approx(departs.mean())
+    assert 0 < departs.mean() < 1
+    assert summary["balanced_accuracy"] > 0.6  # better than chance (0.5) on both classes together
+    env = UrbanDriveEnv(density="empty", timeout_cap=30.0)
+    try:
+        rec = record_episode(env, PolicyFactory(((str(run),),), label=True, safety=str(head))(), seed=3)
+    finally:
+        env.close()
+    said = SafetyNet(head).unsafe(rec.images, rec.frames["speed"].to_numpy(), rec.frames["command"].to_numpy())
+    np.testing.assert_array_equal(said, rec.frames["by_expert"].to_numpy(bool))
+    with pytest.raises(UrbanDriveError, match="not an urbandrive safety head"):
+        SafetyNet(run / "policy.pt")
+    with pytest.raises(UrbanDriveError, match="either a takeover gate"):
+        PolicyFactory(((str(run),),), gate=Gate(), safety=str(head))
+    assert Path(head) in PolicyFactory(((str(run),),), safety=str(head)).files()  # shipped to remote workers
 
 
 @pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA GPU")

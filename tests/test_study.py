@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import io
+import json
 import os
 import signal
 import subprocess
@@ -81,7 +82,7 @@ def test_study_list_shows_presets_and_variants(capsys):
 
 @pytest.mark.slow
 def test_every_other_variant_kind_runs_an_iteration(tmp_path):
-    variants = "dart+,smile+,hg-dagger+,da-cs+/unc,da-rb+/rank,da-rb+/it"
+    variants = "dart+,smile+,hg-dagger+,safe-dagger+,da-cs+/unc,da-rb+/rank,da-rb+/it"
     out = tmp_path / "kinds"
     assert main(["study", "--preset", "smoke", "--set", f"variants={variants}", "--set", "iterations=1",
                  "--set", "conditions=train", "--set", "onpolicy_cap=5",
@@ -97,14 +98,18 @@ def test_every_other_variant_kind_runs_an_iteration(tmp_path):
     assert 0 < hg["expert_share"] <= 1 and hg["kept_share"] == hg["expert_share"]
     assert hg["train_frames"] == its.loc[("hg-dagger+", 0), "train_frames"] + hg["kept"]
     assert hg["collection_episodes"] >= 1 and 0 <= hg["collection_crashes"] <= hg["collection_episodes"]
+    safe = its.loc[("safe-dagger+", 1)]  # the frames its safety head handed to the expert
+    head = json.loads((out / "variants" / "safe-dagger+" / "s0" / "iter1" / "safety" / "done.json").read_text())
+    assert head["frames"] > 0 and 0 <= head["balanced_accuracy"] <= 1
+    assert safe["kept_share"] == safe["expert_share"] and safe["collection_episodes"] >= 1
     assert its.loc[("da-cs+/unc", 1), "expert_share"] == 0  # the learner drove every on-policy frame
     onpolicy = frame_table([out / "rollouts" / "cilrs+-s0-onpolicy"]).groupby("episode")
     assert onpolicy.size().max() <= 51  # onpolicy_cap=5 s at 10 Hz, not the smoke preset's 15 s
     assert (onpolicy["failure"].last().isin(["timeout", "collision_vehicle", "collision_pedestrian",
                                               "collision_other"])).all()
     rollouts = {p.name for p in (out / "rollouts").iterdir()}
-    assert {"cilrs+-s0-onpolicy", "cilrs+-s0-expert-states", "cilrs+-s0-hg", "dart+-s0-i1-dart",
-            "smile+-s0-i1-mixture"} <= rollouts
+    assert {"cilrs+-s0-onpolicy", "cilrs+-s0-expert-states", "cilrs+-s0-hg", "safe-dagger+-s0-i1-safe",
+            "dart+-s0-i1-dart", "smile+-s0-i1-mixture"} <= rollouts
     results = pd.read_parquet(out / "results.parquet")
     assert set(results["variant"]) == {"expert", *variants.split(",")}
     text = (tmp_path / "r" / "report.md").read_text()

@@ -53,7 +53,7 @@ def work(config: StudyConfig) -> dict:
     iterative = [v for v in trained if v.iterative]
     later = max(c.iterations - 1, 0)
     shared_first = {(v.plus, v.kind in ("dagger", "critical")) for v in iterative}
-    first = sum(1 for plus, shared in shared_first if shared) + sum(1 for v in iterative if v.kind in ("dart", "smile", "hg"))
+    first = sum(1 for plus, shared in shared_first if shared) + sum(1 for v in iterative if v.kind in ("dart", "smile", "hg", "safe"))
     def steps(episode_s: float) -> float:  # [steps] of one benchmark episode
         return (min(episode_s, c.timeout_cap) if c.timeout_cap > 0 else episode_s) * FPS
 

@@ -61,9 +61,10 @@ class StudyConfig:
     floor_share: float = 0.03  # stop when the kept share falls below this (0.5 h of 15 h)
     unc_passes: int = 100  # dropout passes of the unc criterion
     beta: float = 0.0  # DAgger's expert share of control (0: the learner drives, as the paper's code)
-    hg_steer: float = Gate.steer  # HG-DAgger: the expert takes over when the steers differ by more ...
-    hg_pedal: float = Gate.pedal  # ... or their pedals (throttle - brake) by more than this ...
-    hg_lateral: float = Gate.lateral  # [m] ... or the car is this far off the route's centre line
+    depart_steer: float = Gate.steer  # HG-DAgger / SafeDAgger: the learner departs from the expert when
+    depart_pedal: float = Gate.pedal  # their steers, or pedals (throttle - brake), differ by more than these
+    hg_lateral: float = Gate.lateral  # [m] HG-DAgger: ... or the car is this far off the route's centre line
+    safety_steps: int = 400  # SafeDAgger: Adam steps of the safety head on the policy's frozen features
     smile_rate: float = 0.3  # SMILe's mixing rate a (our choice; the paper does not give it)
     dart_trace: float = 0.0  # > 0: rescale DART's covariance to this trace (its prior); 0: as fitted
     # benchmark
@@ -94,7 +95,7 @@ class StudyConfig:
         if not 0 < self.floor_share < self.target_share < 1:
             raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
         try:
-            Gate(self.hg_steer, self.hg_pedal, self.hg_lateral)
+            self.gate()
             PolicyConfig(backbone=self.backbone, width=self.width, blocks=self.blocks, image_size=self.image_size,
                          pool=self.pool)
         except UrbanDriveError as exc:
@@ -102,6 +103,10 @@ class StudyConfig:
         for key in ("iterations", "seeds", "expert_frames", "expert_every", "onpolicy_frames", "workers", "repetitions"):
             if getattr(self, key) < 1:
                 raise UrbanDriveError(f"preset {self.name}: {key} must be at least 1")
+
+    def gate(self) -> Gate:
+        """When the learner departs from the expert (HG-DAgger's takeovers, SafeDAgger's head's target)."""
+        return Gate(self.depart_steer, self.depart_pedal, self.hg_lateral)
 
     def criteria(self) -> list[str]:
         return sorted({parse_variant(v).criterion for v in self.variants} - {""}, key=CRITERIA.index)

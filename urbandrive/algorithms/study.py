@@ -40,9 +40,16 @@ from urbandrive.data.frames import frame_table
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
 from urbandrive.policy.batched import policy_pool
-from urbandrive.policy.driver import Gate, PolicyFactory
+from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.model import PolicyConfig
-from urbandrive.policy.train import TrainConfig, camera_config, split_episodes, train
+from urbandrive.policy.safety import SAFETY_FILE, train_safety
+from urbandrive.policy.train import (
+    TrainConfig,
+    camera_config,
+    pick_device,
+    split_episodes,
+    train,
+)
 from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.pool import make_pool
 
@@ -296,9 +303,12 @@ class Study:
             factory = PolicyFactory(((str(prev),),), (0.0,), 1.0, label=True)
             candidates = self.rollouts(f"{prev_key}-expert-states", factory, n, keep_failed=False)
         elif v.kind == "hg":  # the learner drives, the expert takes over where it departs
-            gate = Gate(c.hg_steer, c.hg_pedal, c.hg_lateral)
-            candidates = self.rollouts(f"{prev_key}-hg", PolicyFactory(((str(prev),),), label=True, gate=gate), n,
+            candidates = self.rollouts(f"{prev_key}-hg", PolicyFactory(((str(prev),),), label=True, gate=c.gate()), n,
                                        keep_failed=True)
+        elif v.kind == "safe":  # the learner drives where its safety head says safe, the expert elsewhere
+            head = self._safety(v, seed, i, prev, d0)
+            factory = PolicyFactory(((str(prev),),), label=True, safety=str(head))
+            candidates = self.rollouts(f"{v.name}-s{seed}-i{i}-safe", factory, n, keep_failed=True)
         else:
             factory = PolicyFactory(((str(prev),),), expert_weight=c.beta, per="step", label=True)
             candidates = self.rollouts(f"{prev_key}-onpolicy" + (f"-beta{c.beta}" if c.beta else ""), factory, n,
@@ -308,7 +318,7 @@ class Study:
             sel.update(collection(candidates))
         if v.kind == "dagger":
             return candidates, sel
-        if v.kind == "hg":
+        if v.kind in ("hg", "safe"):  # the frames the expert drove
             taken = candidates["by_expert"].to_numpy(bool)
             sel.update(kept=int(taken.sum()), kept_share=float(taken.mean()) if len(taken) else 0.0)
             return candidates[taken], sel
@@ -321,6 +331,19 @@ class Study:
         if i > 1 and sel["kept_share"] < c.floor_share:
             sel["stopped"] = True
         return candidates[mask], sel
+
+    def _safety(self, v: Variant, seed: int, i: int, prev: Path, d0: pd.DataFrame) -> Path:
+        """SafeDAgger's head for policy ``prev``, fitted on D0's held-out episodes (frames it was not
+        trained on, recovery views included)."""
+        c = self.config
+        folder = self.root / "variants" / v.name / f"s{seed}" / f"iter{i}" / "safety"
+
+        def run() -> dict:
+            held_out = d0[split_episodes(d0, TrainConfig.val_share, c.seed)]
+            return train_safety(prev, held_out, folder / SAFETY_FILE, gate=c.gate(), steps=c.safety_steps,
+                                seed=self._seed("safety", v.name, seed, i), device=str(pick_device(c.device)))
+        self._stage(folder, f"{v.name} s{seed} safety head for iteration {i}", run)
+        return folder / SAFETY_FILE
 
     def _update(self, v: Variant, table, new, tag: str, seed: int, i: int, capacity: int) -> pd.DataFrame:
         if v.kind == "smile":

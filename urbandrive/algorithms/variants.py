@@ -19,6 +19,8 @@ BASES = {
     "dart": ("dart", "expert data with Gaussian noise fitted to the learner's error, aggregated (DART)"),
     "dagger": ("dagger", "every on-policy frame, expert-labelled, aggregated (DAgger)"),
     "hg-dagger": ("hg", "the expert takes over where the learner departs from it; its frames aggregated (HG-DAgger)"),
+    "safe-dagger": ("safe", "the expert drives where a safety head says the learner would depart; its frames "
+                            "aggregated (SafeDAgger)"),
     "smile": ("smile", "stochastic mixture of the expert and every learner (SMILe)"),
     "da-cs": ("critical", "critical on-policy states, aggregated (DA-CS)"),
     "da-rb": ("critical", "critical on-policy states into the fixed-size replay buffer (DA-RB)"),
@@ -29,7 +31,7 @@ BASES = {
 class Variant:
     name: str
     base: str
-    kind: str  # bc / dart / dagger / hg / smile / critical
+    kind: str  # bc / dart / dagger / hg / safe / smile / critical
     plus: bool  # D0 collected with triangular perturbations
     criterion: str = ""  # critical kinds only
     buffer: bool = False  # DA-RB: fixed-size buffer with expert-only eviction

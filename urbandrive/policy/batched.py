@@ -22,36 +22,48 @@ from urbandrive.rollouts.pool import MAX_DRIVERS, Log
 
 
 class InferenceServer:
-    """Answers workers' ``("predict", runs, images, speeds, commands)`` questions, batched per ensemble."""
+    """Answers workers' ``("predict", runs, images, speeds, commands)`` questions (an ensemble's
+    controls) and ``("unsafe", (safety.pt,), ...)`` ones (a SafeDAgger head's verdict), batched per
+    ensemble or head."""
 
     def __init__(self, device: str | torch.device = "auto"):
         self.device = pick_device(device) if isinstance(device, str) else device
-        self.ensembles: OrderedDict[tuple, Ensemble] = OrderedDict()
+        self.models: OrderedDict[tuple, object] = OrderedDict()  # (kind, runs) -> Ensemble / SafetyNet
         self.images = 0  # images answered (`bench drive` counts steps with it)
 
+    def model(self, kind: str, runs: tuple):
+        key = (kind, runs)
+        if key not in self.models:
+            while len(self.models) >= MAX_DRIVERS:  # a study brings a new policy every iteration
+                self.models.popitem(last=False)
+            if kind == "unsafe":
+                from urbandrive.policy.safety import SafetyNet
+
+                self.models[key] = SafetyNet(runs[0], self.device)
+            else:
+                self.models[key] = load_ensemble(runs, self.device)
+        self.models.move_to_end(key)
+        return self.models[key]
+
     def ensemble(self, runs: tuple) -> Ensemble:
-        if runs not in self.ensembles:
-            while len(self.ensembles) >= MAX_DRIVERS:  # a study brings a new policy every iteration
-                self.ensembles.popitem(last=False)
-            self.ensembles[runs] = load_ensemble(runs, self.device)
-        self.ensembles.move_to_end(runs)
-        return self.ensembles[runs]
+        return self.model("predict", runs)
 
     def __call__(self, questions: list) -> list:
         answers: list = [None] * len(questions)
         groups: dict[tuple, list[int]] = {}
-        for k, (_, runs, *_rest) in enumerate(questions):
-            groups.setdefault(runs, []).append(k)
-        for runs, ks in groups.items():
-            out = self.ensemble(runs).predict(np.concatenate([questions[k][2] for k in ks]),
-                                              np.concatenate([questions[k][3] for k in ks]),
-                                              np.concatenate([questions[k][4] for k in ks]))
+        for k, (kind, runs, *_rest) in enumerate(questions):
+            groups.setdefault((kind, runs), []).append(k)
+        for (kind, runs), ks in groups.items():
+            model = self.model(kind, runs)
+            answer = model.unsafe if kind == "unsafe" else model.predict
+            out = answer(np.concatenate([questions[k][2] for k in ks]), np.concatenate([questions[k][3] for k in ks]),
+                         np.concatenate([questions[k][4] for k in ks]))
             start = 0
             for k in ks:
                 n = len(questions[k][2])
                 answers[k] = out[start:start + n]
                 start += n
-        self.images += len(questions)
+        self.images += sum(q[0] == "predict" for q in questions)
         return answers
 
 

@@ -13,7 +13,8 @@ Drive-time rules of CILRS's agent: brake < 0.05 -> 0; if throttle > brake, brake
 With a ``Gate`` (HG-DAgger, Kelly et al. 2019) the learner drives and the expert takes the wheel when
 the learner departs from it - steers away from its label, goes where it brakes or stands where it
 goes, or leaves the route's centre line - and hands back when all three are close again; the frames it
-drove are ``by_expert``.
+drove are ``by_expert``. With a safety head (SafeDAgger, ``urbandrive/policy/safety.py``) the expert
+drives every frame the head calls unsafe.
 
 Inside a lockstep worker (``urbandrive/policy/batched.py``) a factory builds drivers whose members
 ask the caller's process for their predictions (``RemoteEnsemble``): the caller batches the
@@ -83,15 +84,27 @@ class RemoteEnsemble:
         return ask_caller(("predict", self.runs, images, speeds, commands))
 
 
+class RemoteSafety:
+    """A safety head that lives in the caller's process: ``unsafe`` asks it (in a lockstep worker)."""
+
+    def __init__(self, path: str):
+        self.path = path
+
+    def unsafe(self, images: np.ndarray, speeds: np.ndarray, commands: np.ndarray) -> np.ndarray:
+        return ask_caller(("unsafe", (self.path,), images, speeds, commands))
+
+
 class PolicyDriver:
     """See the module docstring."""
 
     def __init__(self, members: list[Ensemble], weights: list[float], expert_weight: float = 0.0,
-                 per: str = "episode", label: bool = False, name: str = "policy", gate: Gate | None = None):
+                 per: str = "episode", label: bool = False, name: str = "policy", gate: Gate | None = None,
+                 safety=None):
         self.members, self.name, self.per, self.label, self.gate = members, name, per, label, gate
+        self.safety = safety  # SafetyNet / RemoteSafety, or None
         probs = np.array([expert_weight, *weights], dtype=np.float64)
         self.probs = probs / probs.sum()
-        self.expert = ExpertDriver() if (label or expert_weight > 0 or gate) else None
+        self.expert = ExpertDriver() if (label or expert_weight > 0 or gate or safety) else None
         self.takeover = False  # the gate's expert has the wheel
 
     def reset(self, rng: np.random.Generator) -> None:
@@ -112,6 +125,9 @@ class PolicyDriver:
         if self.gate is not None:
             scale = self.gate.back if self.takeover else 1.0
             self.takeover = self.gate.departs(own, expert, view.lateral_offset, scale)
+        elif self.safety is not None:
+            self.takeover = bool(self.safety.unsafe(obs["image"][None], obs["speed"][:1],
+                                                    np.array([obs["command"]]))[0])
         if pick == 0 or self.takeover:
             return Decision(expert, expert=expert, learner=predicted, by_expert=True)
         return Decision(own, expert=expert, learner=predicted, by_expert=False)
@@ -128,6 +144,7 @@ class PolicyFactory:
     label: bool = False
     device: str = "cpu"
     gate: Gate | None = None  # HG-DAgger: the expert takes over where the learner departs from it
+    safety: str = ""  # SafeDAgger: a safety.pt whose head hands the wheel to the expert where it says unsafe
 
     def __post_init__(self):
         if not self.members or not all(self.members):
@@ -136,6 +153,8 @@ class PolicyFactory:
             raise UrbanDriveError(f"mixture per {self.per!r}; choose from {', '.join(PER)}")
         if self.weights and len(self.weights) != len(self.members):
             raise UrbanDriveError("give one mixture weight per member")
+        if self.gate is not None and self.safety:
+            raise UrbanDriveError("a driver takes either a takeover gate (HG-DAgger) or a safety head (SafeDAgger)")
         if self.expert_weight < 0 or any(w < 0 for w in self.weights) or (
                 self.expert_weight + sum(self.weights or [1.0]) <= 0):
             raise UrbanDriveError("mixture weights must be >= 0 and not all zero")
@@ -146,7 +165,8 @@ class PolicyFactory:
 
     def files(self) -> tuple[Path, ...]:
         """The checkpoint files a worker reads (shipped to workers that do not share this disk)."""
-        return tuple(dict.fromkeys(checkpoint_file(Path(p)) for m in self.members for p in m))
+        files = [checkpoint_file(Path(p)) for m in self.members for p in m]
+        return tuple(dict.fromkeys(files + ([Path(self.safety)] if self.safety else [])))
 
     def camera(self) -> dict:
         """The camera settings every member was trained with (``policy_camera``)."""
@@ -156,8 +176,15 @@ class PolicyFactory:
         remote = in_lockstep_worker()
         members = [RemoteEnsemble(m) if remote else load_ensemble(m, self.device) for m in self.members]
         weights = list(self.weights) or [1.0] * len(members)
-        name = "gated" if self.gate else "mixture" if self.expert_weight or len(members) > 1 else "policy"
-        return PolicyDriver(members, weights, self.expert_weight, self.per, self.label, name=name, gate=self.gate)
+        safety = None
+        if self.safety:
+            from urbandrive.policy.safety import SafetyNet
+
+            safety = RemoteSafety(self.safety) if remote else SafetyNet(Path(self.safety), self.device)
+        name = ("gated" if self.gate or self.safety else "mixture" if self.expert_weight or len(members) > 1
+                else "policy")
+        return PolicyDriver(members, weights, self.expert_weight, self.per, self.label, name=name, gate=self.gate,
+                            safety=safety)
 
 
 def driver_factory(spec: str):
