@@ -109,6 +109,13 @@ def test_variant_names_and_presets_are_validated(tmp_path):
     quick = load_preset("quick")
     assert {"cilrs+", "dagger+", "da-rb+"} <= set(quick.variants) and quick.iterations == 2
     assert len(load_preset("paper").criteria()) == 5
+    from urbandrive.algorithms.cost import estimate
+    from urbandrive.algorithms.preset import preset_names
+
+    assert {"smoke", "quick", "standard", "paper"} <= set(preset_names())
+    standard = load_preset("standard")  # overnight on 2 cores, with seeds and criteria to compare
+    assert standard.seeds == 3 and len(standard.criteria()) >= 2
+    assert estimate(standard)["wall_hours_on_cores"] <= 8.0 and estimate(load_preset("quick"))["wall_hours_on_cores"] <= 1.5
     with pytest.raises(UrbanDriveError, match="with a key from name, description, variants"):
         load_preset("smoke", ["iterationz=2"])
     (tmp_path / "mine.toml").write_text('variants = ["cilrs+"]\nitterations = 2\n')
@@ -157,3 +164,20 @@ def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
     assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["cores"] == 64
     assert main(["study", "--estimate", "--rate", "gpu=9"]) == 2
     assert "unknown key(s) gpu" in capsys.readouterr().err
+
+
+def test_every_variant_kind_has_a_strategy_and_an_ensemble_benchmarks_one_driver():
+    from urbandrive.algorithms.strategies import KINDS, strategy
+    from urbandrive.algorithms.variants import BASES
+
+    smoke = load_preset("smoke")
+    assert {kind for kind, _ in BASES.values()} == set(KINDS)  # a base without a strategy cannot run
+    assert not strategy(parse_variant("cilrs+"), smoke).iterative
+    records = [{"seed": 0, "iteration": i, "policy": f"runs/p{i}"} for i in range(3)] + [
+        {"seed": 0, "iteration": 3, "policy": None}]  # a critical variant that stopped before iteration 3
+    each = strategy(parse_variant("da-rb+"), smoke).policies(records)
+    assert [(it, key) for it, key, _ in each] == [(0, "p0"), (1, "da-rb+-s0-i1"), (2, "da-rb+-s0-i2")]
+    (it, key, factory), = strategy(parse_variant("da-rb+(e)"), smoke).policies(records)
+    assert (it, key, factory.members) == (2, "da-rb+(e)-s0", (("runs/p0", "runs/p1", "runs/p2"),))
+    mixture = strategy(parse_variant("smile+"), smoke).policies(records)[-1][2]  # the learners, expert removed
+    assert mixture.members == (("runs/p0",), ("runs/p1",), ("runs/p2",)) and sum(mixture.weights) == pytest.approx(1)

@@ -52,8 +52,9 @@ def work(config: StudyConfig) -> dict:
     d0s = {v.plus for v in trained}
     iterative = [v for v in trained if v.iterative]
     later = max(c.iterations - 1, 0)
-    shared_first = {(v.plus, v.kind in ("dagger", "critical")) for v in iterative}
-    first = sum(1 for plus, shared in shared_first if shared) + sum(1 for v in iterative if v.kind in ("dart", "smile", "hg", "safe"))
+    shared = ("dagger", "critical")  # kinds whose iteration 1 drives the iteration-0 policy as it is (shared)
+    first = len({v.plus for v in iterative if v.kind in shared}) + sum(v.kind not in shared for v in iterative)
+
     def steps(episode_s: float) -> float:  # [steps] of one benchmark episode
         return (min(episode_s, c.timeout_cap) if c.timeout_cap > 0 else episode_s) * FPS
 

@@ -30,8 +30,9 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from urbandrive.algorithms import buffer, criteria, dart, scoring, smile
+from urbandrive.algorithms import buffer
 from urbandrive.algorithms.preset import StudyConfig
+from urbandrive.algorithms.strategies import Iteration, strategy
 from urbandrive.algorithms.variants import Variant, parse_variant
 from urbandrive.benchmark.evaluate import evaluate, with_infractions
 from urbandrive.benchmark.protocol import episodes
@@ -42,27 +43,11 @@ from urbandrive.files import atomic_write, writable_folder
 from urbandrive.policy.batched import policy_pool
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.model import PolicyConfig
-from urbandrive.policy.safety import SAFETY_FILE, train_safety
-from urbandrive.policy.train import (
-    TrainConfig,
-    camera_config,
-    pick_device,
-    split_episodes,
-    train,
-)
+from urbandrive.policy.train import TrainConfig, camera_config, train
 from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.pool import make_pool
 
 DONE = "done.json"
-
-
-def collection(frames: pd.DataFrame) -> dict:
-    """What on-policy collection cost: its episodes, those that ended in a collision, and the share
-    of frames the expert drove (DAgger's beta, HG-DAgger's takeovers)."""
-    ends = frames.groupby(["root", "episode"])["failure"].first()
-    return {"collection_episodes": int(len(ends)),
-            "collection_crashes": int(ends.fillna("").astype(str).str.startswith("collision").sum()),
-            "expert_share": float(frames["by_expert"].mean()) if len(frames) else 0.0}
 
 
 def iteration_steps(config: StudyConfig, rows: int) -> int:
@@ -139,7 +124,7 @@ class Study:
                 pool.close()
         self._pool = self._policy_pool = None
 
-    def _stage(self, folder: Path, what: str, run) -> dict:
+    def stage(self, folder: Path, what: str, run) -> dict:
         done = _done(folder)
         if done is not None:
             return done
@@ -162,7 +147,7 @@ class Study:
                              every=every, seed=seed, keep_failed=keep_failed, image_size=c.image_size, min_route=c.min_route,
                              max_route=c.max_route, timeout_cap=min(caps) if keep_failed and caps else 0.0, **recovery)
 
-    def _seed(self, *parts) -> int:
+    def seed(self, *parts) -> int:
         text = "/".join(map(str, (self.config.seed, *parts)))
         return int(np.random.SeedSequence([ord(ch) for ch in text]).generate_state(1)[0] % (2**31))
 
@@ -181,7 +166,7 @@ class Study:
                            progress=self.progress)
             return {"policy": str(folder), **{k: result[k] for k in ("epoch", "step", "best", "frames")}}
 
-        self._stage(folder, what, run)
+        self.stage(folder, what, run)
         return folder
 
     # ---------------------------------------------------------------------------------- shared stages
@@ -190,11 +175,11 @@ class Study:
         kind = "expert+triangular" if plus else "expert"
 
         def run() -> dict:
-            return collect(self._collect_config(self.config.expert_frames, self._seed("d0"), False,
+            return collect(self._collect_config(self.config.expert_frames, self.seed("d0"), False,
                                                 self.config.expert_every),
                            ExpertFactory(kind), folder, workers=self.config.workers, resume=True,
                            pool=self.pool(ExpertFactory(kind)), progress=self.progress, driver_spec=kind)
-        self._stage(folder, f"D0 ({kind}, {self.config.expert_frames} frames)", run)
+        self.stage(folder, f"D0 ({kind}, {self.config.expert_frames} frames)", run)
         return folder
 
     def d0_table(self, plus: bool) -> pd.DataFrame:
@@ -203,17 +188,17 @@ class Study:
     def iter0(self, plus: bool, seed: int) -> Path:
         name = f"cilrs{'+' if plus else ''}-s{seed}"
         table = self.d0_table(plus)
-        return self._train(self.root / "policies" / name, table, self._seed("train", name), None,
+        return self._train(self.root / "policies" / name, table, self.seed("train", name), None,
                            f"iteration 0 policy {name}")
 
     def rollouts(self, key: str, factory, frames: int, keep_failed: bool) -> pd.DataFrame:
         folder = self.root / "rollouts" / key
 
         def run() -> dict:
-            return collect(self._collect_config(frames, self._seed("rollouts", key), keep_failed), factory, folder,
+            return collect(self._collect_config(frames, self.seed("rollouts", key), keep_failed), factory, folder,
                            workers=self.config.workers, resume=True, pool=self.pool(factory), progress=self.progress,
                            driver_spec=key)
-        self._stage(folder, f"rollouts {key}", run)
+        self.stage(folder, f"rollouts {key}", run)
         return frame_table([folder])
 
     def evaluation(self, key: str, factory, final: bool = True) -> Path:
@@ -233,18 +218,19 @@ class Study:
                             backend=self.backend, address=self.address,
                             pool=None if learned else self.pool(factory),
                             progress=self.progress)
-        self._stage(folder, f"benchmark {key}", run)
+        self.stage(folder, f"benchmark {key}", run)
         return folder
 
     # ---------------------------------------------------------------------------------- one variant
     def run_variant(self, v: Variant, seed: int) -> list[dict]:
-        """Train (and benchmark) every iteration of ``v`` for training seed ``seed``; the iteration records."""
+        """Train every iteration of ``v`` for training seed ``seed`` through its strategy; the records."""
         c = self.config
+        plan = strategy(v, c)
         prev = self.iter0(v.plus, seed)
         d0 = self.d0_table(v.plus)
         records = [{"variant": v.name, "seed": seed, "iteration": 0, "policy": str(prev), "frames": None,
                     "kept_share": None, "alpha": None, "stopped": False, "train_frames": len(d0)}]
-        if not v.iterative:
+        if not plan.iterative:
             return records
         table, alpha, learners = d0, None, [prev]
         for i in range(1, c.iterations + 1):
@@ -253,13 +239,16 @@ class Study:
             prev_key = Path(prev).name if i == 1 else f"{v.name}-s{seed}-i{i - 1}"
             saved = _done(folder / "selection")
             if saved is None:
-                new, sel = self._select(v, i, seed, prev, prev_key, table, d0, learners, alpha)
+                it = Iteration(v, i, seed, prev, prev_key, table, d0, list(learners), alpha)
+                candidates, recorded = plan.collect(self, it)
+                sel = {"frames": len(candidates), "kept_share": 1.0, "alpha": None, "stopped": False, **recorded}
+                new = plan.keep(self, it, candidates, sel)
                 if sel["stopped"]:
                     _finish(folder / "selection", sel)
                     records.append({"variant": v.name, "seed": seed, "iteration": i, "policy": None, **sel})
                     self.log(f"{v.name} s{seed}: kept share {sel['kept_share']:.1%} < floor; stops before iteration {i}")
                     break
-                table = self._update(v, table, new, tag, seed, i, capacity=len(d0))
+                table = plan.update(self, it, new, tag)
                 folder.mkdir(parents=True, exist_ok=True)
                 atomic_write(folder / "table.parquet", lambda p, t=table: t.to_parquet(p, index=False))
                 sel["train_frames"] = len(table)
@@ -270,109 +259,13 @@ class Study:
                 break
             table = pd.read_parquet(folder / "table.parquet")
             alpha = saved["alpha"] if alpha is None else alpha
-            prev = self._train(folder / "policy", table, self._seed("train", v.name, seed, i), prev,
+            prev = self._train(folder / "policy", table, self.seed("train", v.name, seed, i), prev,
                                f"{v.name} s{seed} iteration {i}")
             learners.append(prev)
             records.append({"variant": v.name, "seed": seed, "iteration": i, "policy": str(prev), **saved})
         return records
 
-    def _select(self, v: Variant, i: int, seed: int, prev: Path, prev_key: str, table: pd.DataFrame,
-                d0: pd.DataFrame, learners: list[Path], alpha: float | None) -> tuple[pd.DataFrame, dict]:
-        """The new frames of iteration i and what was decided about them."""
-        c = self.config
-        n = c.onpolicy_frames
-        sel = {"frames": None, "kept_share": 1.0, "alpha": None, "stopped": False}
-        if v.kind == "dart":
-            val = d0[split_episodes(d0, TrainConfig.val_share, c.seed)]  # D0's held-out episodes
-            pred = scoring.predict(prev, val, "cpu")
-            labels = val[["expert_steer", "expert_throttle", "expert_brake"]].to_numpy()
-            deltas = [labels[m] - pred[m] for m in (val["episode"] == e for e in val["episode"].unique())]
-            cov = dart.fit_covariance(deltas, c.dart_trace or None)
-            new = self.rollouts(f"{v.name}-s{seed}-i{i}-dart", ExpertFactory("expert+gaussian", tuple(map(tuple, cov))),
-                                n, keep_failed=False)
-            sel.update(frames=len(new), covariance=cov.tolist())
-            return new, sel
-        if v.kind == "smile":
-            expert_w, weights = smile.mixture_weights(len(learners), c.smile_rate)
-            factory = PolicyFactory(tuple((str(p),) for p in learners), tuple(map(float, weights)), float(expert_w),
-                                    per="episode", label=True)
-            new = self.rollouts(f"{v.name}-s{seed}-i{i}-mixture", factory, n, keep_failed=True)
-            sel.update(frames=len(new), expert_weight=float(expert_w))
-            return new, sel
-        if v.kind == "critical" and v.criterion == "rank":  # expert states, scored by the policy
-            factory = PolicyFactory(((str(prev),),), (0.0,), 1.0, label=True)
-            candidates = self.rollouts(f"{prev_key}-expert-states", factory, n, keep_failed=False)
-        elif v.kind == "hg":  # the learner drives, the expert takes over where it departs
-            candidates = self.rollouts(f"{prev_key}-hg", PolicyFactory(((str(prev),),), label=True, gate=c.gate()), n,
-                                       keep_failed=True)
-        elif v.kind == "safe":  # the learner drives where its safety head says safe, the expert elsewhere
-            head = self._safety(v, seed, i, prev, d0)
-            factory = PolicyFactory(((str(prev),),), label=True, safety=str(head))
-            candidates = self.rollouts(f"{v.name}-s{seed}-i{i}-safe", factory, n, keep_failed=True)
-        else:
-            factory = PolicyFactory(((str(prev),),), expert_weight=c.beta, per="step", label=True)
-            candidates = self.rollouts(f"{prev_key}-onpolicy" + (f"-beta{c.beta}" if c.beta else ""), factory, n,
-                                       keep_failed=True)
-        sel["frames"] = len(candidates)
-        if v.criterion != "rank":
-            sel.update(collection(candidates))
-        if v.kind == "dagger":
-            return candidates, sel
-        if v.kind in ("hg", "safe"):  # the frames the expert drove
-            taken = candidates["by_expert"].to_numpy(bool)
-            sel.update(kept=int(taken.sum()), kept_share=float(taken.mean()) if len(taken) else 0.0)
-            return candidates[taken], sel
-        unc = scoring.dropout_variance(prev, candidates, c.unc_passes) if v.criterion == "unc" else None
-        h = criteria.score(candidates, v.criterion, unc)
-        if alpha is None:
-            alpha = criteria.calibrate(h, c.target_share)
-        mask = criteria.critical(h, alpha)
-        sel.update(alpha=float(alpha), kept_share=float(mask.mean()) if len(mask) else 0.0, kept=int(mask.sum()))
-        if i > 1 and sel["kept_share"] < c.floor_share:
-            sel["stopped"] = True
-        return candidates[mask], sel
-
-    def _safety(self, v: Variant, seed: int, i: int, prev: Path, d0: pd.DataFrame) -> Path:
-        """SafeDAgger's head for policy ``prev``, fitted on D0's held-out episodes (frames it was not
-        trained on, recovery views included)."""
-        c = self.config
-        folder = self.root / "variants" / v.name / f"s{seed}" / f"iter{i}" / "safety"
-
-        def run() -> dict:
-            held_out = d0[split_episodes(d0, TrainConfig.val_share, c.seed)]
-            return train_safety(prev, held_out, folder / SAFETY_FILE, gate=c.gate(), steps=c.safety_steps,
-                                seed=self._seed("safety", v.name, seed, i), device=str(pick_device(c.device)))
-        self._stage(folder, f"{v.name} s{seed} safety head for iteration {i}", run)
-        return folder / SAFETY_FILE
-
-    def _update(self, v: Variant, table, new, tag: str, seed: int, i: int, capacity: int) -> pd.DataFrame:
-        if v.kind == "smile":
-            return new.assign(source=tag)  # SMILe trains each learner on its iteration's data only
-        if v.buffer:
-            rng = np.random.default_rng(self._seed("buffer", v.name, seed, i))
-            return buffer.replay_buffer(table, new, tag, capacity, rng)  # |D0|
-        return buffer.aggregate(table, new, tag)
-
     # ----------------------------------------------------------------------------------- benchmark
-    def policy_factory(self, v: Variant, records: list[dict]) -> list[tuple[int, str, object]]:
-        """(iteration, eval key, driver factory) of every policy of ``v`` to benchmark."""
-        trained = [r for r in records if r["policy"]]
-        if v.ensemble:
-            last = trained[-1]
-            return [(last["iteration"], f"{v.name}-s{last['seed']}",
-                     PolicyFactory((tuple(r["policy"] for r in trained),)))]
-        out = []
-        for r in trained:
-            if v.kind == "smile" and r["iteration"] > 0:
-                members = [t["policy"] for t in trained if t["iteration"] <= r["iteration"]]
-                factory = PolicyFactory(tuple((p,) for p in members),
-                                        tuple(map(float, smile.final_weights(len(members), self.config.smile_rate))))
-            else:
-                factory = PolicyFactory(((r["policy"],),))
-            key = Path(r["policy"]).name if r["iteration"] == 0 else f"{v.name}-s{r['seed']}-i{r['iteration']}"
-            out.append((r["iteration"], key, factory))
-        return out
-
     def run(self, variants: list[str] | None = None) -> dict:
         """Run (or resume) the study, or only ``variants`` of it; writes results and iterations tables."""
         c = self.config
@@ -390,8 +283,8 @@ class Study:
                 done_records[v.trained] = records
                 if not v.ensemble:
                     iterations += records
-            jobs = [(v, *job) for v in chosen for job in self.policy_factory(v, done_records[v.trained])]
-            finals = {key for v in chosen for _, key, _ in self.policy_factory(v, done_records[v.trained])[-1:]}
+            jobs = [(v, *job) for v in chosen for job in strategy(v, c).policies(done_records[v.trained])]
+            finals = {key for v in chosen for _, key, _ in strategy(v, c).policies(done_records[v.trained])[-1:]}
             for v, it, key, factory in jobs:  # a policy final for any variant (cilrs+'s = DAgger's iteration
                 # 0) gets the final routes once, and every variant reads the same episodes
                 results.append(self._rows(self.evaluation(key, factory, key in finals), v.name, seed, it))

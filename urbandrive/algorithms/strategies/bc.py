@@ -1,0 +1,9 @@
+"""BC (CILRS, Codevilla et al. 2019): the policy trained on D0 is the variant; nothing is aggregated."""
+
+from __future__ import annotations
+
+from urbandrive.algorithms.strategies.base import Strategy
+
+
+class BC(Strategy):
+    iterative = False
