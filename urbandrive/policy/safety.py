@@ -121,7 +121,7 @@ class SafetyNet:
     def unsafe(self, images: np.ndarray, speeds: np.ndarray, commands: np.ndarray) -> np.ndarray:
         """bool (B,) for uint8 images (B, H, W, 3), speeds [m/s] and commands."""
         img = torch.from_numpy(np.ascontiguousarray(images)).to(self.device)
-        cmd = torch.as_tensor(commands, dtype=torch.long, device=self.device)
-        joint, _ = policy_features(self.policy, img, torch.as_tensor(speeds, dtype=torch.float32,
-                                                                     device=self.device), cmd)
+        cmd = torch.as_tensor(np.array(commands, dtype=np.int64), device=self.device)
+        spd = torch.as_tensor(np.array(speeds, dtype=np.float32), device=self.device)
+        joint, _ = policy_features(self.policy, img, spd, cmd)
         return (self.head(joint, cmd) > 0).cpu().numpy()
