@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -181,3 +182,49 @@ def test_every_variant_kind_has_a_strategy_and_an_ensemble_benchmarks_one_driver
     assert (it, key, factory.members) == (2, "da-rb+(e)-s0", (("runs/p0", "runs/p1", "runs/p2"),))
     mixture = strategy(parse_variant("smile+"), smoke).policies(records)[-1][2]  # the learners, expert removed
     assert mixture.members == (("runs/p0",), ("runs/p1",), ("runs/p2",)) and sum(mixture.weights) == pytest.approx(1)
+
+
+def _on_policy(n: int, rng: np.random.Generator) -> pd.DataFrame:
+    """A crafted frame table of ``n`` on-policy frames (labels, predictions, who drove)."""
+    return pd.DataFrame({"root": "r", "episode": rng.integers(0, 3, n), "frame": np.arange(n), "command": 0,
+                         "speed": 3.0, "expert_steer": 0.0, "expert_throttle": 0.5, "expert_brake": rng.uniform(0, 1, n),
+                         "learner_steer": 0.0, "learner_throttle": 0.5, "learner_brake": rng.uniform(0, 1, n),
+                         "by_expert": rng.uniform(size=n) < 0.3, "failure": "timeout", "source": "x"})
+
+
+class _Seeds:
+    """What a strategy's update asks of its study: a seed per purpose."""
+
+    @staticmethod
+    def seed(*parts) -> int:
+        return len(parts)
+
+
+def test_the_strategies_hooks_keep_the_frames_their_rule_names():
+    from urbandrive.algorithms.strategies import Iteration, strategy
+
+    rng = np.random.default_rng(0)
+    smoke = load_preset("smoke")
+    d0 = _on_policy(200, rng).assign(source=buffer.EXPERT_SOURCE)
+    frames = _on_policy(100, rng)
+    it = Iteration(parse_variant("da-rb+"), 1, 0, Path("p"), "p", d0, d0, [Path("p")], None)
+    # HG-DAgger and SafeDAgger: exactly the frames the expert drove
+    for name in ("hg-dagger+", "safe-dagger+"):
+        sel = {}
+        kept = strategy(parse_variant(name), smoke).keep(_Seeds, it, frames, sel)
+        assert kept["frame"].tolist() == frames.loc[frames["by_expert"], "frame"].tolist()
+        assert sel["kept_share"] == pytest.approx(frames["by_expert"].mean())
+    # DA-CS: exactly the frames with H > alpha max H; alpha fixed in iteration 1, then held
+    dacs = strategy(parse_variant("da-cs+"), smoke)
+    sel = {"stopped": False}
+    kept = dacs.keep(_Seeds, it, frames, sel)
+    h = (frames["learner_brake"] - frames["expert_brake"]).abs()
+    assert kept["frame"].tolist() == frames.loc[h > sel["alpha"] * h.max(), "frame"].tolist()
+    later = Iteration(it.variant, 2, 0, Path("p"), "p", d0, d0, [Path("p")], alpha=0.999)
+    sel = {"stopped": False}
+    assert len(dacs.keep(_Seeds, later, frames, sel)) <= 1 and sel["stopped"]  # below the floor share
+    # DA-RB: the buffer stays at |D0| and evicts only D0 frames; DA-CS aggregates all
+    new = frames.iloc[:40]
+    table = strategy(parse_variant("da-rb+"), smoke).update(_Seeds, it, new, "iter1")
+    assert len(table) == len(d0) and (table["source"] == "iter1").sum() == 40
+    assert len(dacs.update(_Seeds, it, new, "iter1")) == len(d0) + 40
