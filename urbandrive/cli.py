@@ -351,10 +351,10 @@ def _study_list() -> dict:
     presets = {n: load_preset(n) for n in preset_names()}
     print("presets:")
     for name, p in presets.items():
-        print(f"  {name:8} {', '.join(p.variants)} | {p.iterations} iterations, {p.seeds} seed(s) - {p.description}")
+        print(f"  {name:11} {', '.join(p.variants)} | {p.iterations} iterations, {p.seeds} seed(s) - {p.description}")
     print("variants (add + for triangular-perturbed expert data, (e) for the ensemble of all iterations):")
     for base, (kind, text) in BASES.items():
-        print(f"  {base:8} {text}")
+        print(f"  {base:11} {text}")
     print(f"criteria of da-cs / da-rb (as da-rb+/NAME): {', '.join(CRITERIA)} (default ae_b)")
     return {"presets": list(presets), "variants": list(BASES), "criteria": list(CRITERIA)}
 
