@@ -207,7 +207,7 @@ def test_the_strategies_hooks_keep_the_frames_their_rule_names():
     smoke = load_preset("smoke")
     d0 = _on_policy(200, rng).assign(source=buffer.EXPERT_SOURCE)
     frames = _on_policy(100, rng)
-    it = Iteration(parse_variant("da-rb+"), 1, 0, Path("p"), "p", d0, d0, [Path("p")], None)
+    it = Iteration(1, 0, Path("p"), "p", d0, d0, [Path("p")], None)
     # HG-DAgger and SafeDAgger: exactly the frames the expert drove
     for name in ("hg-dagger+", "safe-dagger+"):
         sel = {}
@@ -220,7 +220,7 @@ def test_the_strategies_hooks_keep_the_frames_their_rule_names():
     kept = dacs.keep(_Seeds, it, frames, sel)
     h = (frames["learner_brake"] - frames["expert_brake"]).abs()
     assert kept["frame"].tolist() == frames.loc[h > sel["alpha"] * h.max(), "frame"].tolist()
-    later = Iteration(it.variant, 2, 0, Path("p"), "p", d0, d0, [Path("p")], alpha=0.999)
+    later = Iteration(2, 0, Path("p"), "p", d0, d0, [Path("p")], alpha=0.999)
     sel = {"stopped": False}
     assert len(dacs.keep(_Seeds, later, frames, sel)) <= 1 and sel["stopped"]  # below the floor share
     # DA-RB: the buffer stays at |D0| and evicts only D0 frames; DA-CS aggregates all

@@ -239,7 +239,7 @@ class Study:
             prev_key = Path(prev).name if i == 1 else f"{v.name}-s{seed}-i{i - 1}"
             saved = _done(folder / "selection")
             if saved is None:
-                it = Iteration(v, i, seed, prev, prev_key, table, d0, list(learners), alpha)
+                it = Iteration(i, seed, prev, prev_key, table, d0, list(learners), alpha)
                 candidates, recorded = plan.collect(self, it)
                 sel = {"frames": len(candidates), "kept_share": 1.0, "alpha": None, "stopped": False, **recorded}
                 new = plan.keep(self, it, candidates, sel)
@@ -283,8 +283,9 @@ class Study:
                 done_records[v.trained] = records
                 if not v.ensemble:
                     iterations += records
-            jobs = [(v, *job) for v in chosen for job in strategy(v, c).policies(done_records[v.trained])]
-            finals = {key for v in chosen for _, key, _ in strategy(v, c).policies(done_records[v.trained])[-1:]}
+            benchmarked = {v: strategy(v, c).policies(done_records[v.trained]) for v in chosen}
+            jobs = [(v, *job) for v, policies in benchmarked.items() for job in policies]
+            finals = {key for policies in benchmarked.values() for _, key, _ in policies[-1:]}
             for v, it, key, factory in jobs:  # a policy final for any variant (cilrs+'s = DAgger's iteration
                 # 0) gets the final routes once, and every variant reads the same episodes
                 results.append(self._rows(self.evaluation(key, factory, key in finals), v.name, seed, it))

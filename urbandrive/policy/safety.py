@@ -26,6 +26,7 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.checkpoint import checkpoint_file, load_policy
 from urbandrive.policy.config import Gate
+from urbandrive.policy.driver import drive_rules
 from urbandrive.policy.model import CILRS, COMMANDS, load_torch_file
 
 FORMAT = "urbandrive-safety"
@@ -57,8 +58,6 @@ def policy_features(model: CILRS, images: torch.Tensor, speeds: torch.Tensor,
 
 def departures(controls: np.ndarray, labels: np.ndarray, gate: Gate) -> np.ndarray:
     """Per frame, whether ``controls`` (raw policy outputs, (N, 3)) depart from ``labels`` by the gate."""
-    from urbandrive.policy.driver import drive_rules
-
     own = drive_rules(controls)
     return np.array([gate.departs(a, b, 0.0) for a, b in zip(own, labels, strict=True)], bool)
 

@@ -16,7 +16,7 @@ from urbandrive.algorithms.strategies.dart import DART
 from urbandrive.algorithms.strategies.hg_dagger import HGDAgger
 from urbandrive.algorithms.strategies.safe_dagger import SafeDAgger
 from urbandrive.algorithms.strategies.smile import SMILe
-from urbandrive.algorithms.variants import Variant, parse_variant
+from urbandrive.algorithms.variants import Variant
 
 #: variant kind (``variants.BASES``) -> its strategy
 KINDS: dict[str, type[Strategy]] = {"bc": BC, "dart": DART, "dagger": DAgger, "hg": HGDAgger, "safe": SafeDAgger,
@@ -26,8 +26,6 @@ __all__ = ["KINDS", "Iteration", "Strategy", "strategy"]
 
 
 def strategy(variant: Variant, config: StudyConfig) -> Strategy:
-    """The strategy of ``variant``; an (E) variant wraps the one of the variant it ensembles."""
-    if variant.ensemble:
-        base = parse_variant(variant.trained)
-        return EnsembleOf(variant, config, KINDS[base.kind](base, config))
-    return KINDS[variant.kind](variant, config)
+    """The strategy of ``variant``; an (E) variant's benchmarks the ensemble of the iterations of the
+    variant it ensembles (``run_variant`` trains those under that variant's own strategy)."""
+    return (EnsembleOf if variant.ensemble else KINDS[variant.kind])(variant, config)

@@ -24,9 +24,8 @@ from urbandrive.policy.driver import PolicyFactory
 
 @dataclass
 class Iteration:
-    """What iteration ``i`` of ``variant`` (training seed ``seed``) starts from."""
+    """What iteration ``i`` of a variant (training seed ``seed``) starts from."""
 
-    variant: Variant
     i: int
     seed: int
     prev: Path  # policy i-1
@@ -85,14 +84,8 @@ class Strategy:
 
 
 class EnsembleOf(Strategy):
-    """The (E) variants: the iterations of ``base`` (trained under its own name) benchmarked as one
-    ensemble of all of them, 0..N, whose controls are averaged."""
-
-    iterative = True
-
-    def __init__(self, variant: Variant, config: StudyConfig, base: Strategy):
-        super().__init__(variant, config)
-        self.base = base
+    """The (E) variants: the iterations of the variant they ensemble (trained under its own name)
+    benchmarked as one ensemble of all of them, 0..N, whose controls are averaged."""
 
     def policies(self, records: list[dict]) -> list[tuple[int, str, PolicyFactory]]:
         trained = [r for r in records if r["policy"]]
