@@ -85,7 +85,7 @@ def test_every_other_variant_kind_runs_an_iteration(tmp_path):
     variants = "dart+,smile+,hg-dagger+,safe-dagger+,da-cs+/unc,da-rb+/rank,da-rb+/it"
     out = tmp_path / "kinds"
     assert main(["study", "--preset", "smoke", "--set", f"variants={variants}", "--set", "iterations=1",
-                 "--set", "conditions=train", "--set", "onpolicy_cap=5",
+                 "--set", "conditions=train", "--set", "onpolicy_cap=5", "--set", "final_routes=2",
                  "--out", str(out),
                  "--report-dir", str(tmp_path / "r"), "--no-progress"]) == 0
     its = pd.read_parquet(out / "iterations.parquet").set_index(["variant", "iteration"])
@@ -112,6 +112,10 @@ def test_every_other_variant_kind_runs_an_iteration(tmp_path):
             "dart+-s0-i1-dart", "smile+-s0-i1-mixture"} <= rollouts
     results = pd.read_parquet(out / "results.parquet")
     assert set(results["variant"]) == {"expert", *variants.split(",")}
+    # final policies and the expert drive final_routes; the shared iteration 0, final for none of these
+    # variants, drives routes
+    per_policy = results.groupby(["variant", "iteration"])["route"].nunique()
+    assert (per_policy.drop(index=0, level="iteration") == 2).all() and (per_policy.xs(0, level="iteration") == 1).all()
     text = (tmp_path / "r" / "report.md").read_text()
     assert "Table 5" in text  # four criteria were run
     assert "collection_crashes" in text and "expert_share" in text
