@@ -75,6 +75,45 @@ def test_observation_shows_the_ego_and_the_image_size_is_configurable(make_env):
     assert rows.min() > 48 * 0.6  # the ego sits in the lower part of the frame, looking up
 
 
+def test_a_trail_draws_where_others_were_and_changes_nothing_else(make_env, expert):
+    """``trail``: the same episode (seed, actions) with and without it; the first frame (no past yet)
+    is the same, later ones differ where someone moved, never where someone is now, and the
+    simulation does not change."""
+    common = {"density": "dense", "weather": "clear_noon", "supersample": 1}
+    env = make_env(trail=1.0, **common)
+    obs, _ = env.reset(seed=3)
+    trailed, actions, views = [obs["image"]], [], []
+    for _ in range(60):
+        actions.append(expert.act(env.world_view()))
+        obs, *_ = env.step(actions[-1])
+        trailed.append(obs["image"])
+        views.append(env.world_view())
+    env = make_env(trail=0.0, **common)
+    obs, _ = env.reset(seed=3)
+    plain = [obs["image"]]
+    for action, view in zip(actions, views, strict=True):
+        obs, *_ = env.step(action)
+        plain.append(obs["image"])
+        np.testing.assert_array_equal(env.world_view().vehicles, view.vehicles)
+    assert np.array_equal(trailed[0], plain[0])
+    changed = [int((a != b).any(axis=2).sum()) for a, b in zip(trailed, plain, strict=True)]
+    assert sum(changed[11:]) > 0, "dense traffic moved within 1 s of the ego and left no trail"
+    colours = env.weather.colours
+    from urbandrive.env.weather import PALETTE_KEYS
+
+    present = [colours[PALETTE_KEYS.index(k)] for k in ("vehicle", "pedestrian", "ego")]
+    others = 0
+    for a, b in zip(trailed, plain, strict=True):
+        someone = np.zeros(b.shape[:2], bool)
+        for colour in present:
+            someone |= (b == colour).all(axis=2)
+        assert np.array_equal(a[someone], b[someone]), "a trail drawn over a road user"
+        others += int(someone.sum()) - int((b == present[2]).all(axis=2).sum())
+    assert others > 0, "no vehicle or walker in view: the check above tested only the ego"
+    with pytest.raises(UrbanDriveError, match="trail"):
+        make_env(trail=-1.0)
+
+
 def test_render_gives_a_larger_frame(make_env):
     env = make_env(density="empty", render_mode="rgb_array", render_size=200)
     env.reset(seed=0)

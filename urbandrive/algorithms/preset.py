@@ -37,6 +37,7 @@ class StudyConfig:
     min_route: float = 250.0  # [m] random routes of data collection
     max_route: float = 600.0  # [m]
     image_size: int = 64  # [px]
+    trail: float = 0.0  # [s] EnvConfig.trail of every collection (and so of every policy's camera); 0: none
     recovery_views: int = 0  # recovery views per stored D0 step (CollectConfig.recovery_views; 0: none)
     recovery_lateral: float = 1.0  # [m] their sideways displacement range
     recovery_yaw: float = 0.25  # [rad] their yaw range

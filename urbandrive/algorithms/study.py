@@ -144,8 +144,8 @@ class Study:
         recovery = {} if keep_failed else {"recovery_views": c.recovery_views, "recovery_lateral": c.recovery_lateral,
                                            "recovery_yaw": c.recovery_yaw}
         return CollectConfig(town=c.town, weathers=resolve_weathers(c.weathers), density=c.density, frames=frames,
-                             every=every, seed=seed, keep_failed=keep_failed, image_size=c.image_size, min_route=c.min_route,
-                             max_route=c.max_route, timeout_cap=min(caps) if keep_failed and caps else 0.0, **recovery)
+                             every=every, seed=seed, keep_failed=keep_failed, image_size=c.image_size, trail=c.trail,
+                             min_route=c.min_route, max_route=c.max_route, timeout_cap=min(caps) if keep_failed and caps else 0.0, **recovery)
 
     def seed(self, *parts) -> int:
         text = "/".join(map(str, (self.config.seed, *parts)))

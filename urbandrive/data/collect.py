@@ -48,6 +48,7 @@ class CollectConfig:
     seed: int = 0
     keep_failed: bool = False  # False for expert data (as the paper's code), True for on-policy data
     image_size: int = 64  # [px]
+    trail: float = 0.0  # [s] EnvConfig.trail: other road users also drawn, faded, where they were this long ago
     min_route: float = 250.0  # [m]
     max_route: float = 600.0  # [m]
     timeout_cap: float = 0.0  # [s] > 0: cap episode length (smoke runs)
@@ -144,7 +145,7 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     for w in config.weathers:
         load_weather(w)
     env_config = EnvConfig(town=config.town, density=config.density, image_size=config.image_size,
-                           min_route=config.min_route, max_route=config.max_route, timeout_cap=config.timeout_cap)
+                           trail=config.trail, min_route=config.min_route, max_route=config.max_route, timeout_cap=config.timeout_cap)
     meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},
             "driver": driver_spec or repr(driver), "env": dataclasses.asdict(env_config)}
     fresh = not (Path(out) / "store.json").exists()

@@ -209,9 +209,11 @@ class Camera:
 
     def render(self, *, pos: np.ndarray, heading: float, corners: dict[str, np.ndarray],
                pedestrians: np.ndarray, bars: list[tuple[StopBar, str]], weather: Weather,
-               rng: np.random.Generator) -> np.ndarray:
+               rng: np.random.Generator, ghosts: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
         """One frame. ``corners``: 'ego' (4, 2) and 'vehicles' (N, 4, 2) [m]; ``pedestrians`` (M, 2)
-        [m]; ``bars``: the stop bars in view (``bars_in_view``) with their state 'r' / 'y' / 'g'."""
+        [m]; ``bars``: the stop bars in view (``bars_in_view``) with their state 'r' / 'y' / 'g';
+        ``ghosts``: (vehicle corners (K, 4, 2), walker points (L, 2)) [m] of an earlier step, drawn
+        under the present ones in colours halfway to the road's (a thing that stood still hides its own)."""
         colours = weather.colours
         c, s = math.cos(heading), math.sin(heading)
         # output pixel (u, v) -> world pos + (c, s)(ego_v - v)/ppm + (s, -c)(u - ego_u)/ppm -> map px
@@ -233,15 +235,17 @@ class Camera:
                     dx, dy = ex - x, ey - y
                     ends.append((round(u + (dx * s - dy * c) * ppm), round(v - (dx * c + dy * s) * ppm)))
                 cv2.line(img, ends[0], ends[1], colours[_SIGNAL_COLOUR[state]].tolist(), width)
-        # every moving thing goes to pixels in one transform: the ego's corners, the vehicles', the walkers'
-        n_box = 4 + 4 * len(corners["vehicles"])
-        px = self._world_to_px(np.concatenate([corners["ego"], corners["vehicles"].reshape(-1, 2),
-                                               pedestrians.reshape(-1, 2)]), pos, heading)
-        # boxes as they are, each walker as a small square around its point; all to 1/8 px at once
-        polys = np.concatenate([px[:n_box].reshape(-1, 4, 2), px[n_box:, None, :] + self._walker_square])
-        polys = (polys * 8).round().astype(np.int32)  # 3 bits of sub-pixel
-        n_veh = n_box // 4 - 1
         shift = 3
+        if ghosts is not None:
+            road = colours[_COLOUR["road"]].astype(np.int32)
+            for polys, key in zip(self._polygons(ghosts[0], ghosts[1], pos, heading), ("vehicle", "pedestrian"),
+                                  strict=True):
+                if len(polys):
+                    faded = (colours[_COLOUR[key]].astype(np.int32) + road) // 2
+                    cv2.fillPoly(img, polys, faded.tolist(), shift=shift)
+        n_veh = len(corners["vehicles"])
+        polys = np.concatenate(self._polygons(np.concatenate([corners["ego"][None], corners["vehicles"]]),
+                                              pedestrians, pos, heading))
         if n_veh:
             cv2.fillPoly(img, polys[1:1 + n_veh], colours[_COLOUR["vehicle"]].tolist(), shift=shift)
         if len(pedestrians):
@@ -252,6 +256,16 @@ class Camera:
         if weather.name not in self._light_maps:
             self._light_maps[weather.name] = weather.light_maps(self.dist, self.ahead)
         return weather.apply(img, self._light_maps[weather.name], rng)
+
+    def _polygons(self, boxes: np.ndarray, walkers: np.ndarray, pos: np.ndarray, heading: float
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        """The pixel polygons (in 1/8 px, ``fillPoly``'s shift 3) of ``boxes`` (N, 4, 2) [m] as they are
+        and of each of ``walkers`` (M, 2) [m] as a small square around its point, in one transform."""
+        n = 4 * len(boxes)
+        px = self._world_to_px(np.concatenate([boxes.reshape(-1, 2), walkers.reshape(-1, 2)]), pos, heading)
+        polys = np.concatenate([px[:n].reshape(-1, 4, 2), px[n:, None, :] + self._walker_square])
+        polys = (polys * 8).round().astype(np.int32)  # 3 bits of sub-pixel
+        return polys[:len(boxes)], polys[len(boxes):]
 
     def bars_in_view(self, pos: np.ndarray) -> list[StopBar]:
         """The stop bars close enough to the ego to be in its frame."""

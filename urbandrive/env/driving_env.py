@@ -15,6 +15,7 @@ state for experts.
 
 from __future__ import annotations
 
+import collections
 import dataclasses
 import math
 from dataclasses import dataclass
@@ -48,6 +49,7 @@ CONTACT = (np.hypot(LENGTH, WIDTH) + np.hypot(NPC_LENGTH, NPC_WIDTH)) / 2 + 0.1
 # SUMO's walkers do not see the ego: they walk through a car that stands on a crossing. Such contacts
 # are the simulator's, not the driver's, so a pedestrian collision needs the ego to be moving.
 STANDING = 0.2  # [m/s]
+MAX_TRAIL = 3.0  # [s] of EnvConfig.trail
 FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout")
 INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light",  # counters in info
                "sidewalk")
@@ -66,6 +68,8 @@ class EnvConfig:
     view_behind: float = 4.0  # [m] ... and this far behind
     supersample: int = 4  # the observation is drawn at this many times image_size and area-averaged down
     # (anti-aliasing: urbandrive.env.camera); 1 = nearest-neighbour at image_size
+    trail: float = 0.0  # [s] > 0: every vehicle and walker is also drawn, faded, where it was this long ago
+    # (motion a single frame cannot show: a car ahead that starts, a walker stepping out); 0 = no trail
     jaywalk_share: float = 0.1  # share of pedestrians that cross mid-block
     warmup_s: float = 20.0  # [s] traffic runs before the ego starts
     sense_radius: float = 40.0  # [m] vehicles / pedestrians within this reach the world view
@@ -94,6 +98,8 @@ class UrbanDriveEnv(gym.Env):
         self.weather = load_weather(cfg.weather)
         if not 1 <= cfg.supersample <= 8:
             raise UrbanDriveError(f"supersample {cfg.supersample}: an integer in 1..8 (4 = anti-aliased, 1 = none)")
+        if not 0.0 <= cfg.trail <= MAX_TRAIL:
+            raise UrbanDriveError(f"trail {cfg.trail}: seconds in 0..{MAX_TRAIL} (0 = no trail)")
         self.camera = Camera(self.town, cfg.image_size, cfg.view_ahead, cfg.view_behind, cfg.supersample)
         self._render_camera = (Camera(self.town, cfg.render_size, cfg.view_ahead, cfg.view_behind)
                                if render_mode else None)
@@ -106,6 +112,8 @@ class UrbanDriveEnv(gym.Env):
         self.action_space = gym.spaces.Box(np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32))
         self._bounds = (self.action_space.low.tolist(), self.action_space.high.tolist())
         self.dt = sumo.STEP_LENGTH
+        # the sensed (vehicle corners, walker points) of the last trail / dt steps and this one
+        self._history: collections.deque = collections.deque(maxlen=round(cfg.trail / self.dt) + 1)
         self._live = False
 
     # ----------------------------------------------------------------------------------- episode start
@@ -165,6 +173,7 @@ class UrbanDriveEnv(gym.Env):
         self.failure = ""
         self.success = False
         self._tls_cache: dict[str, str] = {}
+        self._history.clear()
         self._route_links = {self.town.car_lane(self.route.edges[i]): (j.tls, j.link)
                              for i, j in enumerate(self.route.junctions) if j.tls}
         self._sense()
@@ -281,6 +290,8 @@ class UrbanDriveEnv(gym.Env):
         if jay.count:
             peds = np.concatenate([peds, jay.near(self.car.position, self.config.sense_radius)])
         self._peds = peds
+        if self.config.trail > 0:
+            self._history.append((self._vehicle_corners, peds[:, :2]))
 
     def _signal_state(self, tls: str, link: int) -> str:
         if tls not in self._tls_cache:
@@ -358,7 +369,8 @@ class UrbanDriveEnv(gym.Env):
             bars.append((bar, self._signal_state(tls, link)))
         return camera.render(pos=pos, heading=heading,
                              corners={"ego": ego_corners, "vehicles": self._vehicle_corners},
-                             pedestrians=self._peds[:, :2], bars=bars, weather=self.weather, rng=rng)
+                             pedestrians=self._peds[:, :2], bars=bars, weather=self.weather, rng=rng,
+                             ghosts=self._history[0] if self._history else None)
 
     def _observe(self) -> dict:
         return {"image": self._frame(self.camera, self._image_rng),
