@@ -18,7 +18,10 @@ from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.store import EpisodeStore
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts.drivers import ExpertFactory
-from urbandrive.rollouts.pool import make_pool
+from urbandrive.policy.batched import InferenceServer
+from urbandrive.policy.driver import PolicyFactory
+from urbandrive.rollouts.lockstep import LockstepPool
+from urbandrive.rollouts.pool import LocalPool, make_pool, pool_for
 
 CONFIG = CollectConfig(town="town01", weathers=("clear_noon", "wet_noon"), density="empty", frames=1500, seed=5,
                        min_route=100.0, max_route=180.0)
@@ -50,6 +53,22 @@ def test_unknown_backend_and_stray_address_are_refused():
         make_pool("spark", 2)
     with pytest.raises(UrbanDriveError, match="--ray-address needs --backend ray"):
         make_pool("local", 2, address="auto")
+
+
+def test_one_place_chooses_each_drivers_pool():
+    """Learned drivers get the lockstep pool with their networks batched here, the expert a process
+    pool; one local worker of a caller that can drive itself gets none; a bad backend is named."""
+    learned, expert = PolicyFactory((("run",),)), ExpertFactory()
+    pools = [pool_for(learned, 2), pool_for(expert, 2), pool_for(expert, 1), pool_for(expert, 2, inline=True)]
+    try:
+        assert isinstance(pools[0], LockstepPool) and isinstance(pools[0].answer, InferenceServer)
+        assert all(isinstance(pool, LocalPool) for pool in pools[1:])
+    finally:
+        for pool in pools:
+            pool.close()
+    assert pool_for(learned, 1, inline=True) is None and pool_for(expert, 1, inline=True) is None
+    with pytest.raises(UrbanDriveError, match="unknown backend 'spark'"):
+        pool_for(learned, 2, backend="spark")
 
 
 @pytest.mark.slow

@@ -40,12 +40,11 @@ from urbandrive.data.collect import CollectConfig, collect, resolve_weathers
 from urbandrive.data.frames import frame_table
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
-from urbandrive.policy.batched import policy_pool
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.model import PolicyConfig
 from urbandrive.policy.train import TrainConfig, camera_config, train
 from urbandrive.rollouts.drivers import ExpertFactory
-from urbandrive.rollouts.pool import make_pool
+from urbandrive.rollouts.pool import pool_for
 
 DONE = "done.json"
 
@@ -69,7 +68,7 @@ def _finish(folder: Path, result: dict) -> dict:
 class Study:
     def __init__(self, config: StudyConfig, root: Path, *, resume: bool = False, progress: bool = True,
                  backend: str = "local", address: str | None = None):
-        """``backend`` / ``address``: where rollouts run (``make_pool``); not a setting of the study, so a
+        """``backend`` / ``address``: where rollouts run (``pool_for``); not a setting of the study, so a
         study begun on one backend resumes on another with the same results."""
         self.config, self.root, self.progress = config, Path(root), progress
         self.backend, self.address = backend, address
@@ -104,19 +103,17 @@ class Study:
             tqdm.write(line)
 
     def pool(self, factory):
-        """The workers that drive ``factory``'s episodes; they live across stages. Learned drivers get
-        a lockstep pool with their policies batched here; the expert's on the local backend get None
-        (each stage starts its own processes), on Ray the study's actors."""
-        if isinstance(factory, PolicyFactory):
-            if self._policy_pool is None:
-                self.close()  # one set of workers at a time: a cluster's CPUs hold `workers` actors
-                self._policy_pool = policy_pool(self.config.workers, backend=self.backend, address=self.address,
-                                                log=self.log, device=self.config.device)
-            return self._policy_pool
-        if self._pool is None and (self.backend != "local" or self.address):
-            self.close()
-            self._pool = make_pool(self.backend, self.config.workers, address=self.address, log=self.log)
-        return self._pool
+        """The workers that drive ``factory``'s episodes (``pool_for`` chooses them), kept across
+        stages: one pool for learned drivers (their policies batched here) and, on Ray, one for the
+        expert's; the expert's on the local backend get None (each stage starts its own processes)."""
+        learned = isinstance(factory, PolicyFactory)
+        if learned and self._policy_pool is None or not learned and self._pool is None and (
+                self.backend != "local" or self.address):
+            self.close()  # one set of workers at a time: a cluster's CPUs hold `workers` actors
+            pool = pool_for(factory, self.config.workers, backend=self.backend, address=self.address, log=self.log,
+                            device=self.config.device)
+            self._policy_pool, self._pool = (pool, None) if learned else (None, pool)
+        return self._policy_pool if learned else self._pool
 
     def close(self) -> None:
         for pool in (self._pool, self._policy_pool):

@@ -33,17 +33,18 @@ from urbandrive.data.frames import FrameDataset, frame_table
 from urbandrive.data.store import SHARD_SUFFIX, EpisodeStore
 from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.forkserver import start_fork_server
-from urbandrive.rollouts.pool import make_pool
+from urbandrive.rollouts.pool import pool_for
 
 BATCH = 128
 
 
 def _collect_rate(config: CollectConfig, out: Path, workers: int, backend: str = "local",
                   address: str | None = None) -> float:
-    pool = make_pool(backend, workers, address=address)  # Ray itself starts here, outside the timing
+    expert = ExpertFactory()
+    pool = pool_for(expert, workers, backend=backend, address=address)  # Ray itself starts here, outside the timing
     try:
         t0 = time.perf_counter()
-        summary = collect(config, ExpertFactory(), out, pool=pool, progress=False, driver_spec="expert")
+        summary = collect(config, expert, out, pool=pool, progress=False, driver_spec="expert")
         return summary["frames"] / (time.perf_counter() - t0)
     finally:
         pool.close()

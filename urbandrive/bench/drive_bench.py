@@ -1,8 +1,8 @@
 """`urbandrive bench drive`: a policy driving dense town01 with 1 env and with 8 envs in one batch.
 
 The policy is an untrained CILRS of the chosen backbone (its speed does not depend on its weights),
-saved to a temporary run folder; it drives through ``policy_pool`` (local env processes, one batched
-forward pass here per step). Episodes are random routes and restart when they end. Both figures come
+saved to a temporary run folder; it drives through a ``LockstepPool`` (local env processes, one
+batched forward pass here per step, timed). Episodes are random routes and restart when they end. Both figures come
 from this call, one after the other, counting env steps per second of wall time from the first
 answered step (every env process is up and reset by then).
 """

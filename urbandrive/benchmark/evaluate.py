@@ -26,13 +26,12 @@ from urbandrive.benchmark.trace import Trace, trace_path
 from urbandrive.env.driving_env import FAILURES, INFRACTIONS, EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
-from urbandrive.policy.batched import policy_pool
 from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.rollouts.pool import (
     WorkerPool,
-    make_pool,
+    pool_for,
     reset_worker,
     worker_driver,
     worker_env,
@@ -144,9 +143,9 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
              timeout_cap: float = 0.0, backend: str = "local", address: str | None = None,
              pool: WorkerPool | None = None, progress: bool = True, trace: bool = False) -> dict:
     """Drive every episode of ``specs``; returns the summary (also written to ``out``). Episodes are
-    jobs of ``pool`` if given; else a learned driver drives ``envs`` simulations at once with one
-    batched policy here (``envs`` > 1, see ``policy_pool``), and other drivers run in ``workers``
-    processes (1 = in this process), on ``backend``. ``trace``: write each episode's per-step trace,
+    jobs of ``pool`` if given, else of ``pool_for``'s: a learned driver drives ``envs`` simulations at
+    once with one batched policy here, other drivers run in ``workers`` processes, on ``backend``
+    (one local simulation: in this process). ``trace``: write each episode's per-step trace,
     a learned driver's with the expert's label of every step. A learned driver sees the camera it was
     trained with (``image_size``, if given, must match it); other drivers ``image_size`` px (default 64)."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
@@ -191,10 +190,10 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
                          factory, trace)
             for s in specs if _key(s) not in done]
     own_pool = pool is None
-    if pool is None and isinstance(factory, PolicyFactory) and envs > 1:
-        pool = policy_pool(min(envs, max(len(jobs), 1)), backend=backend, address=address, log=tqdm.write)
-    elif pool is None and (backend != "local" or address or workers > 1):
-        pool = make_pool(backend, workers, address=address, log=tqdm.write)
+    if own_pool:
+        at_once = envs if isinstance(factory, PolicyFactory) else workers
+        pool = pool_for(factory, min(at_once, max(len(jobs), 1)), backend=backend, address=address, log=tqdm.write,
+                        inline=True)
     if pool is not None:
         results = pool.map_unordered(drive_benchmark_episode, jobs)
     else:

@@ -31,7 +31,7 @@ from urbandrive.env.weather import load_weather, weather_names
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import writable_folder
 from urbandrive.rollouts.drivers import DriverFactory
-from urbandrive.rollouts.pool import WorkerPool, make_pool, worker_driver, worker_env
+from urbandrive.rollouts.pool import WorkerPool, pool_for, worker_driver, worker_env
 from urbandrive.rollouts.record import RecoveryConfig, record_episode
 from urbandrive.sim.town import load_town
 
@@ -130,7 +130,8 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
             pool: WorkerPool | None = None, backend: str = "local", address: str | None = None,
             progress: bool = True, driver_spec: str | None = None) -> dict:
     """Fill the store at ``out`` up to ``config.frames`` kept frames; returns a summary. The episodes
-    are driven by ``pool``, or by a pool of ``workers`` on ``backend`` (see ``make_pool``)."""
+    are driven by ``pool``, or by ``pool_for``'s pool of ``workers`` on ``backend`` (a learned driver's
+    policy batched here)."""
     if config.frames < 1:
         raise UrbanDriveError(f"--frames must be at least 1, got {config.frames}")
     if config.every < 1:
@@ -186,7 +187,7 @@ def _fill(store: EpisodeStore, config: CollectConfig, driver: DriverFactory, env
 
     in_flight: set[int] = set()
     own_pool = pool is None
-    pool = pool or make_pool(backend, workers, address=address, log=log)
+    pool = pool or pool_for(driver, workers, backend=backend, address=address, log=log)
 
     def jobs():
         """Next unfinished episodes, while the frames expected from what is finished and in flight

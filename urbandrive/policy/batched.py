@@ -1,11 +1,10 @@
 """Learned drivers in many simulations at once, with one batched policy in this process.
 
-A single-image ResNet pass wastes most of a CPU core and nearly all of a GPU. ``policy_pool`` gives a
-``LockstepPool`` (``urbandrive/rollouts/lockstep.py``) whose workers drive with ``PolicyFactory``
-drivers as usual - benchmark episodes, on-policy rollouts with expert labels, mixtures - while their
-networks' predictions come from ``InferenceServer`` here: every step, the questions of all workers
-become one forward pass per ensemble on ``device`` (the GPU when there is one). Used by ``evaluate``
-and the study for every learned driver, on either backend.
+A single-image ResNet pass wastes most of a CPU core and nearly all of a GPU. The workers of a
+``LockstepPool`` (``urbandrive/rollouts/lockstep.py``) drive with ``PolicyFactory`` drivers as usual -
+benchmark episodes, on-policy rollouts with expert labels, mixtures - while their networks' predictions come from ``InferenceServer`` here: every step, the questions of all workers
+become one forward pass per ensemble on ``device`` (the GPU when there is one). ``pool_for``
+(``urbandrive/rollouts/pool.py``) gives every learned driver such a pool, on either backend.
 """
 
 from __future__ import annotations
@@ -17,8 +16,7 @@ import torch
 
 from urbandrive.policy.driver import Ensemble, load_ensemble
 from urbandrive.policy.train import pick_device
-from urbandrive.rollouts.lockstep import LockstepPool
-from urbandrive.rollouts.pool import MAX_DRIVERS, Log
+from urbandrive.rollouts.pool import MAX_DRIVERS
 
 
 class InferenceServer:
@@ -65,9 +63,3 @@ class InferenceServer:
                 start += n
         self.images += sum(q[0] == "predict" for q in questions)
         return answers
-
-
-def policy_pool(workers: int, *, backend: str = "local", address: str | None = None, log: Log | None = None,
-                device: str | torch.device = "auto") -> LockstepPool:
-    """``workers`` simulations driven by learned drivers whose policies run batched here."""
-    return LockstepPool(workers, InferenceServer(device), backend=backend, address=address, log=log)

@@ -172,6 +172,13 @@ class PolicyFactory:
         """The camera settings every member was trained with (``policy_camera``)."""
         return policy_camera(self.files())
 
+    def inference_server(self, device: str = "auto"):
+        """What answers this driver's workers in a lockstep pool (``rollouts.pool.pool_for``): every
+        step's questions of all workers as one batched forward pass here, on ``device``."""
+        from urbandrive.policy.batched import InferenceServer  # it builds on this module
+
+        return InferenceServer(device)
+
     def __call__(self) -> PolicyDriver:
         remote = in_lockstep_worker()
         members = [RemoteEnsemble(m) if remote else load_ensemble(m, self.device) for m in self.members]

@@ -14,7 +14,8 @@ simulation; a worker that dies is replaced (the executor is rebuilt) and its job
 ``RayPool`` (``urbandrive.rollouts.ray_pool``) implements the same two methods with Ray actors;
 ``make_pool`` picks the backend. ``LockstepPool`` (``urbandrive.rollouts.lockstep``) is the pool
 for learned drivers: its workers ask the caller's process for the policy's answers (``ask_caller``),
-which batches them.
+which batches them. ``pool_for`` is the one place that decides which of them a job gets: every
+caller (collection, the benchmark, the study, the benchmarks of speed) asks it.
 
 A pool tells its caller whether the workers write into the caller's folders (``shares_disk``): local
 workers do; Ray actors may run on other machines, so they return what they made and the caller writes
@@ -224,6 +225,23 @@ class LocalPool:
         if self._executor is not None:
             self._executor.shutdown(wait=True, cancel_futures=True)
             self._executor = None
+
+
+def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", address: str | None = None,
+             log: Log | None = None, device: str = "auto", inline: bool = False) -> WorkerPool | None:
+    """The workers that drive ``factory``'s episodes, ``workers`` simulations at once on ``backend``.
+    A factory that serves its networks batched (``factory.inference_server(device)``, learned drivers)
+    gets a ``LockstepPool`` whose workers' questions become one forward pass here; any other a
+    ``make_pool`` pool. ``inline``: None for one local worker, the caller then drives in its own
+    process (a benchmark of one episode at a time)."""
+    if inline and backend == "local" and not address and workers == 1:
+        return None
+    server = getattr(factory, "inference_server", None)
+    if server is not None:
+        from urbandrive.rollouts.lockstep import LockstepPool  # it builds on this module
+
+        return LockstepPool(workers, server(device), backend=backend, address=address, log=log)
+    return make_pool(backend, workers, address=address, log=log)
 
 
 def make_pool(backend: str, workers: int, *, address: str | None = None, log: Log | None = None) -> WorkerPool:
