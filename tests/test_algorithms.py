@@ -131,14 +131,56 @@ def test_variant_names_and_presets_are_validated(tmp_path):
         load_preset("smoke", ["routes=2"])  # its final policies would get fewer episodes than the others
     with pytest.raises(UrbanDriveError, match="iter_epochs must be > 0"):
         load_preset("smoke", ["iter_epochs=0"])
-    ablation = load_preset("smoke", ["pool=flatten", "speed_input=false"])
-    assert ablation.pool == "flatten" and ablation.speed_input is False
-    with pytest.raises(UrbanDriveError, match="preset smoke: unknown pool 'max'"):
-        load_preset("smoke", ["pool=max"])
+    ablation = load_preset("smoke", ["policy.pool=flatten", "policy.speed_input=false"])
+    assert ablation.policy.pool == "flatten" and ablation.policy.speed_input is False
+    with pytest.raises(UrbanDriveError, match=r"smoke.toml \[policy\]: unknown pool 'max'"):
+        load_preset("smoke", ["policy.pool=max"])
     with pytest.raises(UrbanDriveError, match="speed_input=no: give true or false"):
-        load_preset("smoke", ["speed_input=no"])
+        load_preset("smoke", ["policy.speed_input=no"])
     with pytest.raises(UrbanDriveError, match="preset smoke: onpolicy_cap and timeout_cap are seconds >= 0"):
         load_preset("smoke", ["onpolicy_cap=-5"])
+
+
+def test_presets_are_nested_tables_of_the_library_configs(tmp_path):
+    """[data], [policy], [train] and [gate] are CollectConfig, PolicyConfig, TrainConfig and Gate:
+    their defaults are those classes' own, a key of theirs is checked by them, ``--set table.key``
+    overrides one, and what the study sets itself is refused with where it comes from."""
+    import dataclasses
+
+    from urbandrive.data.collect import CollectConfig
+    from urbandrive.policy.config import Gate, PolicyConfig, TrainConfig
+
+    quick = load_preset("quick")
+    assert isinstance(quick.data, CollectConfig) and isinstance(quick.policy, PolicyConfig)
+    assert isinstance(quick.train, TrainConfig) and quick.gate == Gate()
+    assert (quick.data.frames, quick.data.every, quick.data.recovery_views) == (12000, 4, 2)
+    assert (quick.train.epochs, quick.train.lr, quick.train.command_balance) == (12, 5e-4, 0.5)
+    # keys the preset leaves out are the classes' defaults, written there only
+    assert quick.data.town == CollectConfig.town and quick.train.batch_size == TrainConfig.batch_size
+    assert quick.policy == PolicyConfig() and quick.train.keep == "last"  # the study keeps the last epoch
+    paper = load_preset("paper")
+    assert paper.policy.image_size == paper.data.image_size == 88 and paper.policy.backbone == "resnet34"
+    tuned = load_preset("quick", ["train.lr=1e-4", "data.frames=600", "gate.steer=0.2", "data.weathers=wet_noon",
+                                  "policy.blocks=2,2,2,2", "iterations=1"])
+    assert (tuned.train.lr, tuned.data.frames, tuned.gate.steer, tuned.iterations) == (1e-4, 600, 0.2, 1)
+    assert tuned.data.weathers == ("wet_noon",) and tuned.policy.blocks == (2, 2, 2, 2)
+    assert tuned.train.epochs == 12 and dataclasses.replace(tuned, name="x").data.every == 4  # the rest stays
+    with pytest.raises(UrbanDriveError, match=r"\[train\] 'lrr=1': unknown key\(s\) lrr; give key=value with a key from epochs"):
+        load_preset("quick", ["train.lrr=1"])
+    with pytest.raises(UrbanDriveError, match="no table 'optim'; the tables are data, policy, train, gate"):
+        load_preset("quick", ["optim.lr=1"])
+    with pytest.raises(UrbanDriveError, match=r"\[data\] seed: set by the study \(from seed\)"):
+        load_preset("quick", ["data.seed=3"])
+    with pytest.raises(UrbanDriveError, match=r"\[policy\] image_size: set by the study \(from data.image_size\)"):
+        load_preset("quick", ["policy.image_size=88"])
+    with pytest.raises(UrbanDriveError, match="unknown weather 'monsoon'"):
+        load_preset("quick", ["data.weathers=monsoon"])
+    (tmp_path / "flat.toml").write_text('variants = ["cilrs+"]\nlr = 1e-4\n')  # a key of a table at the top
+    with pytest.raises(UrbanDriveError, match="unknown key.*lr.*valid keys are"):
+        load_preset(str(tmp_path / "flat.toml"))
+    (tmp_path / "gate.toml").write_text('variants = ["hg-dagger+"]\n[gate]\nsteer = -1.0\n')
+    with pytest.raises(UrbanDriveError, match=r"gate.toml \[gate\]: takeover gate"):
+        load_preset(str(tmp_path / "gate.toml"))
 
 
 def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
@@ -148,7 +190,7 @@ def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
     quick = load_preset("quick", five)
     w = work(quick)
     # one D0; iteration 1 rollouts shared by dagger+, da-cs+ and da-rb+; iterations 2-3 per variant
-    assert w["expert_frames"] == quick.expert_frames * quick.expert_every  # driven, not stored
+    assert w["expert_frames"] == quick.data.frames * quick.data.every  # driven, not stored
     assert w["policy_frames"] == (1 + 2 * 3) * quick.onpolicy_frames
     assert w["policies_benchmarked"] == 1 + 3 * 3 + 1  # iteration 0, three variants x 3, one ensemble
     # finals (cilrs+, three variants' last iterations, the ensemble) on final_routes, iterations 1-2 of

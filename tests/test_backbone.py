@@ -125,10 +125,10 @@ def test_the_cli_and_presets_pass_width_and_blocks():
     with pytest.raises(UrbanDriveError, match="--blocks 1,x"):
         _backbone_size(parser().parse_args(["train", "--data", "d", "--out", "o", "--backbone", "resnet",
                                             "--blocks", "1,x"]))
-    preset = load_preset("smoke", ["backbone=resnet", "width=16", "blocks=1,1,1,1"])
-    assert (preset.backbone, preset.width, preset.blocks) == ("resnet", 16, (1, 1, 1, 1))
-    with pytest.raises(UrbanDriveError, match="preset smoke: blocks must be"):
-        load_preset("smoke", ["backbone=resnet", "blocks=1,1"])
+    preset = load_preset("smoke", ["policy.backbone=resnet", "policy.width=16", "policy.blocks=1,1,1,1"])
+    assert (preset.policy.backbone, preset.policy.width, preset.policy.blocks) == ("resnet", 16, (1, 1, 1, 1))
+    with pytest.raises(UrbanDriveError, match=r"smoke.toml \[policy\]: blocks must be"):
+        load_preset("smoke", ["policy.backbone=resnet", "policy.blocks=1,1"])
 
 
 def test_bench_candidates_are_timed_side_by_side():

@@ -58,17 +58,17 @@ def work(config: StudyConfig) -> dict:
     def steps(episode_s: float) -> float:  # [steps] of one benchmark episode
         return (min(episode_s, c.timeout_cap) if c.timeout_cap > 0 else episode_s) * FPS
 
-    d0_rows = c.expert_frames * (1 + VIEWS_KEPT * c.recovery_views)
+    d0_rows = c.data.frames * (1 + VIEWS_KEPT * c.data.recovery_views)
     finals = c.seeds * len(variants)  # each variant's last iteration (cilrs+'s is DAgger's iteration 0)
     no_bc = d0s - {v.plus for v in variants if v.kind == "bc"}  # iteration 0 of these D0s is intermediate
     intermediate = c.seeds * (len(no_bc) + sum(c.iterations - 1 for v in trained if v.iterative))
     # later iterations train iter_epochs over their set: D0 plus i iterations' frames (all kept: an upper bound)
     later_rows = sum(d0_rows + i * c.onpolicy_frames for i in range(1, c.iterations + 1))
     return {
-        "expert_frames": c.expert_frames * c.expert_every * len(d0s)  # steps driven (D0 stores every N-th)
+        "expert_frames": c.data.frames * c.data.every * len(d0s)  # steps driven (D0 stores every N-th)
         + c.seeds * sum(c.iterations for v in iterative if v.kind == "dart") * c.onpolicy_frames,
         "policy_frames": c.seeds * (first + later * len(iterative)) * c.onpolicy_frames,
-        "train_samples": c.seeds * (len(d0s) * c.iter0_epochs * d0_rows + len(iterative) * c.iter_epochs * later_rows),
+        "train_samples": c.seeds * (len(d0s) * c.train.epochs * d0_rows + len(iterative) * c.iter_epochs * later_rows),
         "benchmark_steps": (c.final_routes * steps(EPISODE_S)  # the expert
                             + (finals * c.final_routes + intermediate * c.routes) * steps(LEARNER_EPISODE_S))
         * len(c.conditions) * c.repetitions,
@@ -84,7 +84,7 @@ def estimate(config: StudyConfig, rates: Rates = Rates(), cores: int = 2) -> dic
     sim_steps = w["expert_frames"] + w["policy_frames"] + w["benchmark_steps"]
     sim_core_h = sim_steps / rates.sim_steps_per_s_per_core / 3600
     net_h = ((w["policy_frames"] + w["benchmark_steps"]) / rates.inference_steps_per_s
-             + w["train_samples"] / rates.training(config.backbone)) / 3600
+             + w["train_samples"] / rates.training(config.policy.backbone)) / 3600
     return {"preset": config.name, **{k: int(v) for k, v in w.items()}, "rates": asdict(rates),
             "sim_core_hours": round(sim_core_h, 1), "network_hours": round(net_h, 1),
             "wall_hours_on_cores": round(sim_core_h / cores + net_h, 1), "cores": cores}

@@ -2,19 +2,31 @@
 
 from __future__ import annotations
 
+import dataclasses
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from urbandrive.algorithms.criteria import CRITERIA
 from urbandrive.algorithms.variants import parse_variant
 from urbandrive.benchmark.protocol import CONDITIONS, ROUTES_PER_TOWN
 from urbandrive.config import assignments, from_dict
+from urbandrive.data.collect import CollectConfig, resolve_weathers
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
-from urbandrive.policy.config import Gate, PolicyConfig
+from urbandrive.policy.config import Gate, PolicyConfig, TrainConfig
 
 PRESETS = SCENARIOS / "presets"
+
+
+#: the nested tables of a preset and the config each is; ``[data]`` is D0's collection
+SECTIONS = {"data": CollectConfig, "policy": PolicyConfig, "train": TrainConfig, "gate": Gate}
+#: keys of those tables the study sets itself (from its own keys), so a preset may not
+SET_BY_STUDY = {"data": {"seed": "seed", "keep_failed": "the kind of collection",
+                         "timeout_cap": "timeout_cap and onpolicy_cap"},
+                "policy": {"image_size": "data.image_size"},
+                "train": {"seed": "seed and the run's name", "split_seed": "seed", "steps": "iter_epochs",
+                          "checkpoint_every": "the study (none)"}}
 
 
 @dataclass(frozen=True)
@@ -25,46 +37,24 @@ class StudyConfig:
     iterations: int = 3
     seeds: int = 1  # training seeds (each its own chain of iterations; D0 is shared)
     seed: int = 0  # master seed of data collection and evaluation
-    # data
-    expert_frames: int = 10_000  # |D0| (10 frames per second of driving / expert_every) and the buffer size
-    expert_every: int = 1  # D0 stores every N-th step: the same frames span N x the driving
+    # D0: its frames are |D0| and the buffer's size; on-policy collections drive its town, weathers,
+    # density, routes and camera, store every step, try no recovery views and keep failed episodes
+    data: CollectConfig = field(default_factory=CollectConfig)
     onpolicy_frames: int = 15_000  # frames driven per iteration (the paper: 15 h against 10 h of D0)
     onpolicy_cap: float = 0.0  # [s] > 0: on-policy episodes end after this long, so a learner that stalls
     # spends the iteration's frames on more starts and junctions, not one long wait; 0: NoCrash's timeout
-    town: str = "town01"  # where data is collected (the training town)
-    weathers: str = "train"
-    density: str = "dense"
-    min_route: float = 250.0  # [m] random routes of data collection
-    max_route: float = 600.0  # [m]
-    image_size: int = 64  # [px]
-    trail: float = 0.0  # [s] EnvConfig.trail of every collection (and so of every policy's camera); 0: none
-    recovery_views: int = 0  # recovery views per stored D0 step (CollectConfig.recovery_views; 0: none)
-    recovery_lateral: float = 1.0  # [m] their sideways displacement range
-    recovery_yaw: float = 0.25  # [rad] their yaw range
-    # training
-    backbone: str = PolicyConfig.backbone  # resnet (sized by the next two), resnet18 or resnet34
-    width: int = PolicyConfig.width  # channels of the first stage of backbone "resnet"
-    blocks: tuple = PolicyConfig.blocks  # BasicBlocks per stage of backbone "resnet"
-    pool: str = "avg"  # PolicyConfig.pool: "avg" (CILRS) or "flatten"
-    speed_input: bool = True  # False: the policies never see the measured speed (PolicyConfig.speed_input)
-    iter0_epochs: int = 10  # BC on D0
-    keep: str = "last"  # which epoch becomes the policy: "last", or "best" on D0's held-out episodes (their
-    # loss stopped the quick preset's BC at epoch 1 while driving kept improving to epoch 12)
-    standstill_keep: float = 1.0  # share of standing frames in each epoch (TrainConfig.standstill_keep)
-    command_balance: float = 0.0  # TrainConfig.command_balance (1: equal command shares in every epoch)
+    policy: PolicyConfig = field(default_factory=PolicyConfig)  # its image_size is data.image_size
+    # iteration 0 (BC on D0); "last" epoch, not "best": D0's held-out loss stopped the quick preset's BC
+    # at epoch 1 while driving kept improving to epoch 12
+    train: TrainConfig = field(default_factory=lambda: TrainConfig(keep="last"))
     iter_epochs: float = 2.0  # later iterations: epochs of their training set (rows, recovery views
     # included), from the previous policy, so the budget grows with the aggregated data (at least 1 step)
-    batch_size: int = 120
-    lr: float = 2e-4
-    device: str = "auto"
     # sampling
     target_share: float = 0.13  # kept share of on-policy frames in iteration 1 (2 h of 15 h)
     floor_share: float = 0.03  # stop when the kept share falls below this (0.5 h of 15 h)
     unc_passes: int = 100  # dropout passes of the unc criterion
     beta: float = 0.0  # DAgger's expert share of control (0: the learner drives, as the paper's code)
-    depart_steer: float = Gate.steer  # HG-DAgger / SafeDAgger: the learner departs from the expert when
-    depart_pedal: float = Gate.pedal  # their steers, or pedals (throttle - brake), differ by more than these
-    hg_lateral: float = Gate.lateral  # [m] HG-DAgger: ... or the car is this far off the route's centre line
+    gate: Gate = field(default_factory=Gate)  # HG-DAgger's takeovers and SafeDAgger's head's target
     safety_steps: int = 400  # SafeDAgger: Adam steps of the safety head on the policy's frozen features
     smile_rate: float = 0.3  # SMILe's mixing rate a (our choice; the paper does not give it)
     dart_trace: float = 0.0  # > 0: rescale DART's covariance to this trace (its prior); 0: as fitted
@@ -95,19 +85,14 @@ class StudyConfig:
             raise UrbanDriveError(f"preset {self.name}: onpolicy_cap and timeout_cap are seconds >= 0 (0: no cap)")
         if not 0 < self.floor_share < self.target_share < 1:
             raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
-        try:
-            self.gate()
-            PolicyConfig(backbone=self.backbone, width=self.width, blocks=self.blocks, image_size=self.image_size,
-                         pool=self.pool)
-        except UrbanDriveError as exc:
-            raise UrbanDriveError(f"preset {self.name}: {exc}") from None
-        for key in ("iterations", "seeds", "expert_frames", "expert_every", "onpolicy_frames", "workers", "repetitions"):
+        if self.policy.image_size != self.data.image_size:
+            raise UrbanDriveError(f"preset {self.name}: policy.image_size {self.policy.image_size} is set by "
+                                  f"data.image_size ({self.data.image_size}); set that one")
+        for key in ("iterations", "seeds", "onpolicy_frames", "workers", "repetitions"):
             if getattr(self, key) < 1:
                 raise UrbanDriveError(f"preset {self.name}: {key} must be at least 1")
-
-    def gate(self) -> Gate:
-        """When the learner departs from the expert (HG-DAgger's takeovers, SafeDAgger's head's target)."""
-        return Gate(self.depart_steer, self.depart_pedal, self.hg_lateral)
+        if self.data.frames < 1 or self.data.every < 1:
+            raise UrbanDriveError(f"preset {self.name}: data.frames and data.every must be at least 1")
 
     def criteria(self) -> list[str]:
         return sorted({parse_variant(v).criterion for v in self.variants} - {""}, key=CRITERIA.index)
@@ -118,7 +103,8 @@ def preset_names() -> list[str]:
 
 
 def load_preset(name_or_path: str, overrides: list[str] = ()) -> StudyConfig:
-    """A preset by name (``scenarios/presets``) or path, with ``key=value`` overrides."""
+    """A preset by name (``scenarios/presets``) or path, with ``key=value`` overrides; a key of a nested
+    table is written ``table.key`` (``train.lr=1e-4``)."""
     path = Path(name_or_path)
     if path.suffix != ".toml":
         path = PRESETS / f"{name_or_path}.toml"
@@ -130,10 +116,48 @@ def load_preset(name_or_path: str, overrides: list[str] = ()) -> StudyConfig:
     except tomllib.TOMLDecodeError as exc:
         raise UrbanDriveError(f"{path}: {exc}") from exc
     data.setdefault("name", path.stem)
-    data.update(assignments(overrides, "--set", StudyConfig))
+    return study_config(data, overrides, str(path))
+
+
+def study_config(data: dict, overrides: list[str] = (), where: str = "study config") -> StudyConfig:
+    """A StudyConfig from a preset's dict (nested tables as dicts) with ``--set`` overrides."""
+    data = {k: dict(v) if k in SECTIONS and isinstance(v, dict) else v for k, v in data.items()}
+    top = [o for o in overrides if "." not in o.partition("=")[0]]
+    data.update(assignments(top, "--set", StudyConfig))
+    for item in overrides:
+        key, _, value = item.partition("=")
+        section, dot, sub = key.strip().partition(".")
+        if not dot:
+            continue
+        if section not in SECTIONS:
+            raise UrbanDriveError(f"--set {item!r}: no table {section!r}; the tables are {', '.join(SECTIONS)}")
+        table = data.setdefault(section, {})
+        if not isinstance(table, dict):
+            raise UrbanDriveError(f"{where}: {section} must be a table of keys")
+        table.update(assignments([f"{sub}={value}"], f"--set [{section}]", SECTIONS[section]))
     for key in ("variants", "conditions"):
         if key in data:
             data[key] = tuple(data[key])
-    if isinstance(data.get("blocks"), (list, tuple)):  # "--set blocks=1,1,1,1" gives strings
-        data["blocks"] = tuple(int(b) if isinstance(b, str) and b.isdigit() else b for b in data["blocks"])
-    return from_dict(StudyConfig, data, str(path))
+    for section, cls in SECTIONS.items():
+        table = data.get(section, {})
+        if not isinstance(table, dict):
+            raise UrbanDriveError(f"{where}: {section} must be a table ([{section}] with keys of {cls.__name__})")
+        taken = sorted(set(table) & set(SET_BY_STUDY.get(section, {})))
+        if taken:
+            raise UrbanDriveError(f"{where}: [{section}] {', '.join(taken)}: set by the study (from "
+                                  f"{'; '.join(SET_BY_STUDY[section][k] for k in taken)}), not by a preset")
+        if "weathers" in table:  # "train", "new", "all" or names (each checked)
+            names = table["weathers"]
+            table["weathers"] = resolve_weathers(names if isinstance(names, str) else ",".join(map(str, names)))
+        if isinstance(table.get("blocks"), (list, tuple)):  # "--set policy.blocks=1,1,1,1" gives strings
+            table["blocks"] = tuple(int(b) if isinstance(b, str) and b.isdigit() else b for b in table["blocks"])
+        base = StudyConfig.__dataclass_fields__[section].default_factory()
+        if section == "policy":  # after "data" (SECTIONS' order), which is a CollectConfig by now
+            table["image_size"] = data["data"].image_size
+        try:
+            data[section] = from_dict(cls, {**dataclasses.asdict(base), **table}, f"{where} [{section}]")
+        except UrbanDriveError as exc:
+            if f"[{section}]" in str(exc):
+                raise
+            raise UrbanDriveError(f"{where} [{section}]: {exc}") from None
+    return from_dict(StudyConfig, data, where)

@@ -31,27 +31,40 @@ import pandas as pd
 from tqdm import tqdm
 
 from urbandrive.algorithms import buffer
-from urbandrive.algorithms.preset import StudyConfig
+from urbandrive.algorithms.preset import SECTIONS, StudyConfig
 from urbandrive.algorithms.strategies import Iteration, strategy
 from urbandrive.algorithms.variants import Variant, parse_variant
 from urbandrive.benchmark.evaluate import evaluate, with_infractions
 from urbandrive.benchmark.protocol import episodes
-from urbandrive.data.collect import CollectConfig, collect, resolve_weathers
+from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import frame_table
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
 from urbandrive.policy.driver import PolicyFactory
-from urbandrive.policy.model import PolicyConfig
-from urbandrive.policy.train import TrainConfig, camera_config, train
+from urbandrive.policy.train import camera_config, train
 from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.pool import pool_for
 
 DONE = "done.json"
 
 
+def _with_defaults(saved: dict, path: Path) -> dict:
+    """A saved study config with the defaults of keys added since it was written, in its nested tables too."""
+    if "data" not in saved:
+        raise UrbanDriveError(f"{path} was written by a version whose presets had no [data] table; finish that "
+                              "study with that version, or start anew with another --out")
+    defaults = json.loads(json.dumps({f.name: f.default if f.default is not dataclasses.MISSING
+                                      else dataclasses.asdict(f.default_factory())
+                                      for f in dataclasses.fields(StudyConfig) if f.name != "name"}))
+    have = {**defaults, **saved}
+    for key in SECTIONS:
+        have[key] = {**defaults[key], **saved.get(key, {})}
+    return have
+
+
 def iteration_steps(config: StudyConfig, rows: int) -> int:
     """Optimiser steps of a later iteration: ``iter_epochs`` passes over its ``rows`` training frames."""
-    return max(1, round(config.iter_epochs * rows / config.batch_size))
+    return max(1, round(config.iter_epochs * rows / config.train.batch_size))
 
 
 def _done(folder: Path) -> dict | None:
@@ -77,9 +90,7 @@ class Study:
         saved = self.root / "study.json"
         wanted = dataclasses.asdict(config)
         if saved.is_file():
-            defaults = {f.name: f.default for f in dataclasses.fields(StudyConfig)
-                        if f.default is not dataclasses.MISSING}  # keys added since the study began
-            have = {**json.loads(json.dumps(defaults)), **json.loads(saved.read_text())}
+            have = _with_defaults(json.loads(saved.read_text()), saved)
             if not resume:
                 raise UrbanDriveError(f"{self.root} holds a study; pass --resume to continue it or choose another --out")
             wanted_json = json.loads(json.dumps(wanted))
@@ -111,7 +122,7 @@ class Study:
                 self.backend != "local" or self.address):
             self.close()  # one set of workers at a time: a cluster's CPUs hold `workers` actors
             pool = pool_for(factory, self.config.workers, backend=self.backend, address=self.address, log=self.log,
-                            device=self.config.device)
+                            device=self.config.train.device)
             self._policy_pool, self._pool = (pool, None) if learned else (None, pool)
         return self._policy_pool if learned else self._pool
 
@@ -138,11 +149,10 @@ class Study:
         ``timeout_cap`` (each 0 = no cap)."""
         c = self.config
         caps = [cap for cap in (c.onpolicy_cap, c.timeout_cap) if cap > 0]
-        recovery = {} if keep_failed else {"recovery_views": c.recovery_views, "recovery_lateral": c.recovery_lateral,
-                                           "recovery_yaw": c.recovery_yaw}
-        return CollectConfig(town=c.town, weathers=resolve_weathers(c.weathers), density=c.density, frames=frames,
-                             every=every, seed=seed, keep_failed=keep_failed, image_size=c.image_size, trail=c.trail,
-                             min_route=c.min_route, max_route=c.max_route, timeout_cap=min(caps) if keep_failed and caps else 0.0, **recovery)
+        if not keep_failed:
+            return dataclasses.replace(c.data, frames=frames, every=every, seed=seed)
+        return dataclasses.replace(c.data, frames=frames, every=every, seed=seed, keep_failed=True, recovery_views=0,
+                                   timeout_cap=min(caps) if caps else 0.0)
 
     def seed(self, *parts) -> int:
         text = "/".join(map(str, (self.config.seed, *parts)))
@@ -151,15 +161,11 @@ class Study:
     def _train(self, folder: Path, table: pd.DataFrame, seed: int, init: Path | None, what: str) -> Path:
         c = self.config
         env = camera_config(table["root"].unique())
-        common = {"batch_size": c.batch_size, "lr": c.lr, "seed": seed, "split_seed": c.seed, "device": c.device,
-                  "keep": c.keep, "standstill_keep": c.standstill_keep, "command_balance": c.command_balance}
-        cfg = (TrainConfig(epochs=c.iter0_epochs, **common) if init is None
-               else TrainConfig(steps=iteration_steps(c, len(table)), **common))
-        policy = PolicyConfig(backbone=c.backbone, width=c.width, blocks=c.blocks, image_size=c.image_size,
-                              pool=c.pool, speed_input=c.speed_input)
+        base = dataclasses.replace(c.train, seed=seed, split_seed=c.seed)
+        cfg = base if init is None else dataclasses.replace(base, steps=iteration_steps(c, len(table)))
 
         def run() -> dict:
-            result = train(table, folder, config=cfg, policy=policy, env=env, init=init, resume=True,
+            result = train(table, folder, config=cfg, policy=c.policy, env=env, init=init, resume=True,
                            progress=self.progress)
             return {"policy": str(folder), **{k: result[k] for k in ("epoch", "step", "best", "frames")}}
 
@@ -172,11 +178,11 @@ class Study:
         kind = "expert+triangular" if plus else "expert"
 
         def run() -> dict:
-            return collect(self._collect_config(self.config.expert_frames, self.seed("d0"), False,
-                                                self.config.expert_every),
+            return collect(self._collect_config(self.config.data.frames, self.seed("d0"), False,
+                                                self.config.data.every),
                            ExpertFactory(kind), folder, workers=self.config.workers, resume=True,
                            pool=self.pool(ExpertFactory(kind)), progress=self.progress, driver_spec=kind)
-        self.stage(folder, f"D0 ({kind}, {self.config.expert_frames} frames)", run)
+        self.stage(folder, f"D0 ({kind}, {self.config.data.frames} frames)", run)
         return folder
 
     def d0_table(self, plus: bool) -> pd.DataFrame:
@@ -211,7 +217,7 @@ class Study:
             if learned:
                 self.close()  # the benchmark starts its own `eval_envs` workers
             return evaluate(factory, specs, density=c.eval_density, out=folder, resume=True,
-                            image_size=c.image_size, workers=c.workers, envs=c.eval_envs, timeout_cap=c.timeout_cap,
+                            image_size=c.data.image_size, workers=c.workers, envs=c.eval_envs, timeout_cap=c.timeout_cap,
                             backend=self.backend, address=self.address,
                             pool=None if learned else self.pool(factory),
                             progress=self.progress)

@@ -35,20 +35,23 @@ PAPER_TABLE2 = {("dagger", "train"): (46, 46, 36), ("da-rb+", "train"): (47, 63,
 PAPER_CONDITIONS = ("train", "nw", "nt", "ntw")
 
 
-def _d0_hours(config: dict) -> str:
-    every = int(config.get("expert_every", 1))
-    hours = config["expert_frames"] * every / 36000
-    views = int(config.get("recovery_views", 0))
+def _d0_hours(data: dict) -> str:
+    """D0 as driven, of a study config's ``data`` table (a CollectConfig)."""
+    every = int(data["every"])
+    hours = data["frames"] * every / 36000
+    views = int(data["recovery_views"])
     return (f"{hours:.2f} h of driving at 10 fps" + (f", one step in {every} stored" if every > 1 else "")
             + (f"; up to {views} recovery views per stored frame (poses displaced up to "
-               f"±{config.get('recovery_lateral', 1.0):g} m and ±{config.get('recovery_yaw', 0.25):g} rad, "
-               "labelled by the expert) in every variant's D0, as the paper's side cameras" if views else ""))
+               f"±{data['recovery_lateral']:g} m and ±{data['recovery_yaw']:g} rad, "
+               "labelled by the expert) in every variant's D0, as the paper's side cameras" if views else "")
+            + (f"; other road users also drawn where they were {data['trail']:g} s before" if data.get("trail")
+               else ""))
 
 
-def _backbone(config: dict) -> str:
-    if config.get("backbone") != "resnet":
-        return str(config.get("backbone"))
-    return f"resnet of width {config.get('width')} and blocks {tuple(config.get('blocks', ()))}"
+def _backbone(policy: dict) -> str:
+    if policy["backbone"] != "resnet":
+        return str(policy["backbone"])
+    return f"resnet of width {policy['width']} and blocks {tuple(policy['blocks'])}"
 
 
 def _md(table: pd.DataFrame) -> str:
@@ -200,9 +203,9 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         f"{config.get('description', '')}",
         "",
         (f"Variants: {', '.join(config['variants'])}; {config['iterations']} iterations; {config['seeds']} training "
-        f"seed(s); D0 = {config['expert_frames']} frames ({_d0_hours(config)}), "
-        f"{config['onpolicy_frames']} on-policy frames per iteration; {config['image_size']} px images, "
-        f"{_backbone(config)}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
+        f"seed(s); D0 = {config['data']['frames']} frames ({_d0_hours(config['data'])}), "
+        f"{config['onpolicy_frames']} on-policy frames per iteration; {config['data']['image_size']} px images, "
+        f"{_backbone(config['policy'])}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
         f"with {config.get('final_routes', config['routes'])} routes per condition for final policies and the "
         f"expert, {config['routes']} for intermediate iterations, x {config['repetitions']} repetition(s)."),
         "",

@@ -19,7 +19,7 @@ def expert_frames(candidates: pd.DataFrame, sel: dict) -> pd.DataFrame:
 
 class HGDAgger(Strategy):
     def collect(self, study, it: Iteration) -> tuple[pd.DataFrame, dict]:
-        factory = PolicyFactory(((str(it.prev),),), label=True, gate=self.config.gate())
+        factory = PolicyFactory(((str(it.prev),),), label=True, gate=self.config.gate)
         frames = study.rollouts(f"{it.prev_key}-hg", factory, self.config.onpolicy_frames, keep_failed=True)
         return frames, collection(frames)
 

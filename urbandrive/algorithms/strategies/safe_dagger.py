@@ -32,8 +32,8 @@ class SafeDAgger(Strategy):
 
         def run() -> dict:
             held_out = it.d0[split_episodes(it.d0, TrainConfig.val_share, c.seed)]
-            return train_safety(it.prev, held_out, folder / SAFETY_FILE, gate=c.gate(), steps=c.safety_steps,
+            return train_safety(it.prev, held_out, folder / SAFETY_FILE, gate=c.gate, steps=c.safety_steps,
                                 seed=study.seed("safety", self.variant.name, it.seed, it.i),
-                                device=str(pick_device(c.device)))
+                                device=str(pick_device(c.train.device)))
         study.stage(folder, f"{self.variant.name} s{it.seed} safety head for iteration {it.i}", run)
         return folder / SAFETY_FILE
