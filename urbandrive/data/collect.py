@@ -47,10 +47,10 @@ class CollectConfig:
     every: int = 1  # store every N-th step of an episode (1: all of them, 10 Hz)
     seed: int = 0
     keep_failed: bool = False  # False for expert data (as the paper's code), True for on-policy data
-    image_size: int = 64  # [px]
-    trail: float = 0.0  # [s] EnvConfig.trail: other road users also drawn, faded, where they were this long ago
-    min_route: float = 250.0  # [m]
-    max_route: float = 600.0  # [m]
+    image_size: int = EnvConfig.image_size  # [px]
+    trail: float = EnvConfig.trail  # [s] other road users also drawn, faded, where they were this long ago
+    min_route: float = EnvConfig.min_route  # [m]
+    max_route: float = EnvConfig.max_route  # [m]
     timeout_cap: float = 0.0  # [s] > 0: cap episode length (smoke runs)
     recovery_views: int = 0  # recovery views tried per stored step (RecoveryConfig.views)
     recovery_lateral: float = RecoveryConfig.lateral  # [m] their sideways displacement range

@@ -6,6 +6,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from urbandrive.env.driving_env import EnvConfig
 from urbandrive.errors import UrbanDriveError
 
 BACKBONES = ("resnet18", "resnet34", "resnet")  # "resnet": sized by PolicyConfig.width / blocks
@@ -25,7 +26,7 @@ class PolicyConfig:
     blocks: tuple = (1, 1, 1, 1)  # backbone "resnet": BasicBlocks in each of the 4 stages (width 16,
     # blocks 1,1,1,1: 11 x ResNet18's training samples/s on 2 CPU cores, docs/policy.md). Both are
     # ignored by resnet18 / resnet34, whose sizes are fixed (64 and (2, 2, 2, 2) / (3, 4, 6, 3))
-    image_size: int = 64  # [px] square input, the env's observation size
+    image_size: int = EnvConfig.image_size  # [px] square input, the env's observation size
     dropout: float = 0.5  # on the branch hidden layers
     pretrained: str = ""  # path to a torchvision state dict of the backbone ("" = from scratch)
     speed_input: bool = True  # False: the measured speed is withheld (its MLP sees 0); the speed branch
