@@ -114,6 +114,33 @@ def test_a_trail_draws_where_others_were_and_changes_nothing_else(make_env, expe
         make_env(trail=-1.0)
 
 
+def test_walker_size_draws_larger_walkers_and_changes_nothing_else(make_env, expert):
+    """``walker_size``: the same dense episode drawn with 0.7 m and 2.0 m walker squares; the larger
+    squares cover more pixels in the walkers' colour, and every pixel neither draws a walker on is
+    the same."""
+    from urbandrive.env.weather import PALETTE_KEYS
+
+    frames = {}
+    for size in (0.7, 2.0):
+        env = make_env(density="dense", weather="clear_noon", supersample=1, walker_size=size)
+        obs, _ = env.reset(seed=3)
+        frames[size] = [obs["image"]]
+        for _ in range(40):
+            obs, *_ = env.step(expert.act(env.world_view()))
+            frames[size].append(obs["image"])
+    walker = env.weather.colours[PALETTE_KEYS.index("pedestrian")]
+    counts = {}
+    for size, images in frames.items():
+        counts[size] = sum(int((im == walker).all(axis=2).sum()) for im in images)
+    assert counts[0.7] > 0, "no walker in view: the episode tests nothing"
+    assert counts[2.0] > 2 * counts[0.7]
+    for small, large in zip(frames[0.7], frames[2.0], strict=True):
+        free = ~(small == walker).all(axis=2) & ~(large == walker).all(axis=2)
+        assert np.array_equal(small[free], large[free])
+    with pytest.raises(UrbanDriveError, match="walker_size"):
+        make_env(walker_size=0.0)
+
+
 def test_render_gives_a_larger_frame(make_env):
     env = make_env(density="empty", render_mode="rgb_array", render_size=200)
     env.reset(seed=0)

@@ -158,7 +158,7 @@ def test_curves_train_to_checkpoints_drive_them_and_probe_the_views(store, tmp_p
     model, payload = load_policy(ckpt)
     assert (model.config.width, model.config.blocks) == (8, (1, 1, 1, 1))
     assert PolicyFactory(((str(ckpt),),)).camera() == {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0,
-                                                       "supersample": 4, "trail": 0.0}
+                                                       "supersample": 4, "trail": 0.0, "walker_size": 0.7}
     episodes = out / "evals" / "step_0000004-empty" / "episodes.parquet"
     assert pd.read_parquet(episodes)["duration"].max() <= 4.0 + 1e-6
     # run again: the finished training and evaluations are reused, not driven again

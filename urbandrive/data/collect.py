@@ -49,6 +49,7 @@ class CollectConfig:
     keep_failed: bool = False  # False for expert data (as the paper's code), True for on-policy data
     image_size: int = EnvConfig.image_size  # [px]
     trail: float = EnvConfig.trail  # [s] other road users also drawn, faded, where they were this long ago
+    walker_size: float = EnvConfig.walker_size  # [m] side of the square a walker is drawn as
     min_route: float = EnvConfig.min_route  # [m]
     max_route: float = EnvConfig.max_route  # [m]
     timeout_cap: float = 0.0  # [s] > 0: cap episode length (smoke runs)
@@ -146,7 +147,7 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     for w in config.weathers:
         load_weather(w)
     env_config = EnvConfig(town=config.town, density=config.density, image_size=config.image_size,
-                           trail=config.trail, min_route=config.min_route, max_route=config.max_route, timeout_cap=config.timeout_cap)
+                           trail=config.trail, walker_size=config.walker_size, min_route=config.min_route, max_route=config.max_route, timeout_cap=config.timeout_cap)
     meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},
             "driver": driver_spec or repr(driver), "env": dataclasses.asdict(env_config)}
     fresh = not (Path(out) / "store.json").exists()

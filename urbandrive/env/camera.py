@@ -177,7 +177,8 @@ class Camera:
     """Renders square frames of ``size`` px showing ``ahead`` m in front of the ego, ``behind`` m behind,
     drawn at ``supersample`` x the size and area-averaged down (1: drawn at the size itself)."""
 
-    def __init__(self, town: Town, size: int, ahead: float, behind: float, supersample: int = 1):
+    def __init__(self, town: Town, size: int, ahead: float, behind: float, supersample: int = 1,
+                 walker_size: float = 0.7):
         if supersample < 1:
             raise ValueError(f"supersample {supersample}: an integer >= 1")
         self.size = size
@@ -196,7 +197,7 @@ class Camera:
         self.dist = np.hypot(fwd, right).astype(np.float32)  # [m] per pixel, for fog and night
         self.ahead = (fwd / (self.dist + 1e-6)).astype(np.float32)  # cos of the bearing
         self._light_maps: dict[str, tuple[np.ndarray, np.ndarray] | None] = {}  # per weather name
-        half = max(1.0, 0.35 * self._draw_ppm)  # [px as drawn] half side of a walker's square
+        half = max(1.0, walker_size / 2 * self._draw_ppm)  # [px as drawn] half side of a walker's square
         self._walker_square = np.array([[-half, -half], [half, -half], [half, half], [-half, half]])
 
     def _world_to_px(self, xy: np.ndarray, pos: np.ndarray, heading: float) -> np.ndarray:

@@ -50,6 +50,7 @@ CONTACT = (np.hypot(LENGTH, WIDTH) + np.hypot(NPC_LENGTH, NPC_WIDTH)) / 2 + 0.1
 # are the simulator's, not the driver's, so a pedestrian collision needs the ego to be moving.
 STANDING = 0.2  # [m/s]
 MAX_TRAIL = 3.0  # [s] of EnvConfig.trail
+MAX_WALKER_SIZE = 3.0  # [m] of EnvConfig.walker_size
 FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout")
 INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light",  # counters in info
                "sidewalk")
@@ -70,6 +71,8 @@ class EnvConfig:
     # (anti-aliasing: urbandrive.env.camera); 1 = nearest-neighbour at image_size
     trail: float = 0.0  # [s] > 0: every vehicle and walker is also drawn, faded, where it was this long ago
     # (motion a single frame cannot show: a car ahead that starts, a walker stepping out); 0 = no trail
+    walker_size: float = 0.7  # [m] side of the square a walker is drawn as (0.7: about a person's shoulders;
+    # at 64 px and a 32 m view that is 1.4 px, so larger values make walkers easier to see)
     jaywalk_share: float = 0.1  # share of pedestrians that cross mid-block
     warmup_s: float = 20.0  # [s] traffic runs before the ego starts
     sense_radius: float = 40.0  # [m] vehicles / pedestrians within this reach the world view
@@ -100,8 +103,12 @@ class UrbanDriveEnv(gym.Env):
             raise UrbanDriveError(f"supersample {cfg.supersample}: an integer in 1..8 (4 = anti-aliased, 1 = none)")
         if not 0.0 <= cfg.trail <= MAX_TRAIL:
             raise UrbanDriveError(f"trail {cfg.trail}: seconds in 0..{MAX_TRAIL} (0 = no trail)")
-        self.camera = Camera(self.town, cfg.image_size, cfg.view_ahead, cfg.view_behind, cfg.supersample)
-        self._render_camera = (Camera(self.town, cfg.render_size, cfg.view_ahead, cfg.view_behind)
+        if not 0.2 <= cfg.walker_size <= MAX_WALKER_SIZE:
+            raise UrbanDriveError(f"walker_size {cfg.walker_size}: metres in 0.2..{MAX_WALKER_SIZE} (default 0.7)")
+        self.camera = Camera(self.town, cfg.image_size, cfg.view_ahead, cfg.view_behind, cfg.supersample,
+                             walker_size=cfg.walker_size)
+        self._render_camera = (Camera(self.town, cfg.render_size, cfg.view_ahead, cfg.view_behind,
+                                      walker_size=cfg.walker_size)
                                if render_mode else None)
         self.map = town_map(self.town)
         self.observation_space = gym.spaces.Dict({

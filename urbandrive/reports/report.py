@@ -45,6 +45,8 @@ def _d0_hours(data: dict) -> str:
                f"±{data['recovery_lateral']:g} m and ±{data['recovery_yaw']:g} rad, "
                "labelled by the expert) in every variant's D0, as the paper's side cameras" if views else "")
             + (f"; other road users also drawn where they were {data['trail']:g} s before" if data.get("trail")
+               else "")
+            + (f"; walkers drawn as {data['walker_size']:g} m squares" if data.get("walker_size", 0.7) != 0.7
                else ""))
 
 
