@@ -141,6 +141,22 @@ def test_walker_size_draws_larger_walkers_and_changes_nothing_else(make_env, exp
         make_env(walker_size=0.0)
 
 
+def test_an_ego_that_stands_past_sumos_teleport_time_on_its_last_edge_stays(make_env):
+    """SUMO teleports a vehicle that stood 60 s in front of a junction to its route's next edge, and
+    removes one with no edge left; the ego, standing 65 s on a one-edge route, stays in the episode
+    where it stood (its SUMO route goes on past the goal)."""
+    env = make_env(density="empty", warmup_s=1.0)
+    env.reset(seed=0, options={"route": {"edges": ["n01ton02"], "goal_pos": 1000.0}})
+    start = env.car.position.copy()
+    assert env.timeout > 65.0
+    for _ in range(650):
+        env.world_view()
+        *_, terminated, truncated, _ = env.step(np.array([0.0, 0.0, 1.0]))
+        assert not (terminated or truncated)
+    np.testing.assert_allclose(env.car.position, start)
+    assert env.world_view().ego_speed == 0.0
+
+
 def test_render_gives_a_larger_frame(make_env):
     env = make_env(density="empty", render_mode="rgb_array", render_size=200)
     env.reset(seed=0)

@@ -29,7 +29,7 @@ from libsumo import constants as tc
 from urbandrive.config import from_dict
 from urbandrive.env import infractions
 from urbandrive.env.camera import Camera, signal_class, town_map
-from urbandrive.env.route import Route, build_route, random_route
+from urbandrive.env.route import Route, build_route, continuation, random_route
 from urbandrive.env.vehicle import LENGTH, MAX_STEER, WIDTH, EgoCar, box_corners
 from urbandrive.env.weather import load_weather
 from urbandrive.env.world import DRIVABLE, Signal, WorldView
@@ -43,6 +43,7 @@ EGO_TYPE = "ego_car"
 GOAL_RADIUS = 2.0  # [m] NoCrash success
 TIMEOUT_SPEED = 5.0 / 3.6  # [m/s] NoCrash: route length at 5 km/h ...
 TIMEOUT_EXTRA = 20.0  # [s] ... plus 20 s
+ROUTE_BEYOND = 300.0  # [m] the ego's SUMO route goes on this far past its last edge (see reset)
 NPC_LENGTH, NPC_WIDTH = 4.5, 1.8  # [m] matches urbandrive.sim.traffic's NPC type
 # [m] centres farther apart than the two boxes' half diagonals (+ 0.1 m) cannot overlap
 CONTACT = (np.hypot(LENGTH, WIDTH) + np.hypot(NPC_LENGTH, NPC_WIDTH)) / 2 + 0.1
@@ -155,7 +156,11 @@ class UrbanDriveEnv(gym.Env):
         libsumo.vehicletype.copy("DEFAULT_VEHTYPE", EGO_TYPE)
         libsumo.vehicletype.setLength(EGO_TYPE, LENGTH)
         libsumo.vehicletype.setWidth(EGO_TYPE, WIDTH)
-        libsumo.route.add("ego_route", self.route.edges)
+        # SUMO teleports a vehicle that stood 60 s in front of a junction to the next edge of its route
+        # and removes one that reaches its route's end: the ego's SUMO route goes on past the goal, so a
+        # standing ego is only teleported (and placed back the next step), never removed
+        libsumo.route.add("ego_route", [*self.route.edges,
+                                        *continuation(self.town, self.route.edges[-1], ROUTE_BEYOND)])
         libsumo.vehicle.add(EGO, "ego_route", typeID=EGO_TYPE, departPos=str(s0), departSpeed="0")
         libsumo.vehicle.setSpeedMode(EGO, 0)
         libsumo.vehicle.setLaneChangeMode(EGO, 0)

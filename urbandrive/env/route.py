@@ -190,6 +190,24 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
     return Route(tuple(edges), points, s, tuple(junctions), start_s, goal_s, turn / ds)
 
 
+def continuation(town: Town, edge: str, length: float) -> list[str]:
+    """Road edges that follow ``edge`` for at least ``length`` [m] (fewer where the network ends),
+    straight on where a junction allows it, else the next edge first by id, never a U-turn."""
+    roads = set(town.road_edges)
+    out: list[str] = []
+    current, covered = town.net.getEdge(edge), 0.0
+    while covered < length and len(out) < 50:
+        nexts = sorted((all(c.getDirection() != "s" for c in conns), to.getID(), to)
+                       for to, conns in current.getOutgoing().items()
+                       if to.getID() in roads and all(c.getDirection() != "t" for c in conns))
+        if not nexts:
+            break
+        current = nexts[0][2]
+        out.append(current.getID())
+        covered += current.getLength()
+    return out
+
+
 def random_route(town: Town, rng: np.random.Generator, min_length: float, max_length: float,
                  tries: int = 500) -> Route:
     """A random start -> goal route of ``min_length``..``max_length`` [m] with at least one junction."""
