@@ -66,6 +66,22 @@ def test_a_finished_evaluation_is_never_overwritten_and_resumes_only_with_its_se
     assert (out / "episodes.partial.jsonl").read_text() == ""
 
 
+def test_an_evaluation_begun_before_a_camera_key_existed_resumes_as_drawn_with_its_default(tmp_path):
+    """evaluation.json of a policy's evaluation records its camera; one written before ``trail`` and
+    ``walker_size`` existed resumes with their defaults and is refused with other values."""
+    from urbandrive.benchmark.evaluate import SETTINGS, _check_settings
+    from urbandrive.errors import UrbanDriveError
+    from urbandrive.policy.checkpoint import CAMERA_DEFAULTS
+
+    old = {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0, "supersample": 4}
+    settings = {"driver": "policy:run", "density": "empty", "timeout_cap": 0.0, "episodes": []}
+    (tmp_path / SETTINGS).write_text(json.dumps({**settings, "camera": old}))
+    now = {**old, "trail": CAMERA_DEFAULTS["trail"], "walker_size": CAMERA_DEFAULTS["walker_size"]}
+    _check_settings(tmp_path, {**settings, "camera": now})
+    with pytest.raises(UrbanDriveError, match="camera differ"):
+        _check_settings(tmp_path, {**settings, "camera": {**now, "walker_size": 2.0}})
+
+
 @pytest.mark.parametrize("argv, words", [
     (["evaluate", "--conditions", ","], ["no condition"]),
     (["evaluate", "--timeout-cap", "-5"], ["--timeout-cap -5"]),

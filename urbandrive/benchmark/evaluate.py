@@ -26,6 +26,7 @@ from urbandrive.benchmark.trace import Trace, trace_path
 from urbandrive.env.driving_env import FAILURES, INFRACTIONS, EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
+from urbandrive.policy.checkpoint import CAMERA_DEFAULTS
 from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
@@ -119,6 +120,8 @@ def _check_settings(out: Path, settings: dict) -> None:
                               "choose another --out")
     have = json.loads(path.read_text())
     want = json.loads(json.dumps(settings))
+    if isinstance(have.get("camera"), dict):  # one begun before a camera key existed was drawn with its default
+        have["camera"] = {**{k: v for k, v in CAMERA_DEFAULTS.items() if k in want["camera"]}, **have["camera"]}
     diff = sorted(k for k in set(have) | set(want) if have.get(k) != want.get(k))
     if diff:
         raise UrbanDriveError(f"{out} holds an evaluation with other settings ({', '.join(diff)} differ); "
