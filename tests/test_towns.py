@@ -86,3 +86,31 @@ def test_any_network_with_sidewalks_is_a_town(tmp_path, make_env, expert):
         if term or trunc:
             break
     assert info["distance"] > 5.0
+
+
+@pytest.mark.slow
+def test_a_survey_drives_the_expert_on_generated_towns_and_refuses_two_lane_ones_up_front(tmp_path, capsys):
+    """netgenerate's grid with one lane per direction drives (the expert reaches the goal of its first
+    route); with two lanes it is refused before any episode, in one line naming what is missing."""
+    import pandas as pd
+
+    from urbandrive.benchmark.survey import survey, town_set
+    from urbandrive.cli import main
+    from urbandrive.sim.generate import TownSpec
+
+    specs = town_set(layouts=("grid",), junctions=("traffic_light",), lanes=(1, 2))
+    table = survey(specs, tmp_path, density="empty", routes=1, progress=False)
+    one, two = table.to_dict("records")
+    assert (one["town"], one["refused"], one["episodes"], one["success"]) == ("grid-traffic_light-1lane-s0", "",
+                                                                               1, 1.0)
+    assert Town(tmp_path / "towns" / f"{one['town']}.net.xml").walk_edges  # sidewalks guessed
+    assert "several lanes per direction" in two["refused"] and "\n" not in two["refused"]
+    assert not (tmp_path / "evals" / f"{two['town']}-empty").exists()  # refused before any episode
+    assert pd.read_csv(tmp_path / "survey.csv")["town"].tolist() == [one["town"], two["town"]]
+    with pytest.raises(UrbanDriveError, match="unknown layout 'hex'"):
+        TownSpec(layout="hex")
+    assert main(["towns", "generate", "--layouts", "spider", "--junctions", "priority", "--out",
+                 str(tmp_path / "gen")]) == 0
+    assert Town(tmp_path / "gen" / "spider-priority-1lane-s0.net.xml").road_edges
+    assert main(["towns", "generate", "--lanes", "x", "--out", str(tmp_path)]) == 2
+    assert "--lanes" in capsys.readouterr().err

@@ -22,6 +22,61 @@ def _towns_build_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("towns", nargs="*", help="town names (default: all shipped towns)")
 
 
+def _town_specs(args) -> list:
+    from urbandrive.benchmark.survey import town_set
+
+    def listed(text: str, cast=str) -> tuple:
+        return tuple(cast(v.strip()) for v in text.split(",") if v.strip())
+
+    try:
+        lanes, seeds = listed(args.lanes, int), listed(args.seeds, int)
+    except ValueError as exc:
+        raise UrbanDriveError(f"--lanes / --seeds take comma lists of integers ({exc})") from exc
+    return town_set(listed(args.layouts), listed(args.junctions), lanes, seeds)
+
+
+def _town_spec_flags(p: argparse.ArgumentParser, lanes: str) -> None:
+    from urbandrive.sim.generate import JUNCTIONS, LAYOUTS
+
+    p.add_argument("--layouts", default=",".join(LAYOUTS), help=f"comma list of {', '.join(LAYOUTS)} (default all)")
+    p.add_argument("--junctions", default=",".join(JUNCTIONS),
+                   help=f"comma list of {', '.join(JUNCTIONS)} (netgenerate's junction types; default all)")
+    p.add_argument("--lanes", default=lanes, help=f"comma list of lanes per direction, 1..3 (default {lanes})")
+    p.add_argument("--seeds", default="0", help="comma list of netgenerate seeds (default 0)")
+    p.add_argument("--out", required=True, help="folder for the networks (and the survey's evaluations)")
+
+
+def _towns_generate(args) -> dict:
+    from urbandrive.sim.generate import generate_town
+
+    return {"generated": [str(generate_town(spec, Path(args.out))) for spec in _town_specs(args)]}
+
+
+def _towns_survey(args) -> dict:
+    from urbandrive.benchmark.survey import SURVEY_FILE, survey
+
+    table = survey(_town_specs(args), Path(args.out), density=args.density, routes=args.routes,
+                   workers=args.workers, progress=not args.no_progress)
+    for row in table.itertuples():
+        print(f"{row.town}: refused: {row.refused}" if row.refused else
+              f"{row.town}: success {row.success:.0%} of {row.episodes} ({row.density}); failures: vehicle "
+              f"{row.failure_collision_vehicle}, pedestrian {row.failure_collision_pedestrian}, static world "
+              f"{row.failure_collision_other}, timeout {row.failure_timeout}; sidewalk incursions {row.sidewalk}")
+    return {"survey": str(Path(args.out) / SURVEY_FILE)}
+
+
+def _towns_generate_flags(p: argparse.ArgumentParser) -> None:
+    _town_spec_flags(p, lanes="1")
+
+
+def _towns_survey_flags(p: argparse.ArgumentParser) -> None:
+    _town_spec_flags(p, lanes="1,2")
+    p.add_argument("--density", default="regular", help="empty, regular or dense (default regular)")
+    p.add_argument("--routes", type=int, default=25, help="benchmark routes per town (1..25; default 25)")
+    p.add_argument("--workers", type=int, default=1, help="episodes driven in parallel processes (default 1)")
+    p.add_argument("--no-progress", action="store_true")
+
+
 def _routes_make(args) -> dict:
     from urbandrive.benchmark.protocol import make_routes, write_routes
     from urbandrive.paths import ROUTES
@@ -561,6 +616,10 @@ def _backend_args(p: argparse.ArgumentParser) -> None:
 COMMANDS = (
     (('towns', 'build'), "rebuild town networks from their sources (netconvert)",
      _towns_build_flags, _towns_build, {}),
+    (('towns', 'generate'), "make towns with SUMO's netgenerate (grid, spider, random layouts; sidewalks and "
+                            "crossings guessed)", _towns_generate_flags, _towns_generate, {}),
+    (('towns', 'survey'), "generate towns and drive the expert on each; a table of success and failures per town",
+     _towns_survey_flags, _towns_survey, {"local_workers": True}),
     (('routes', 'make'), "(re)make the seeded route lists in scenarios/routes/",
      _routes_make_flags, _routes_make, {}),
     ('evaluate', "drive the NoCrash-like benchmark",
@@ -593,7 +652,7 @@ COMMANDS = (
     (('bench', 'drive'), "policy steps/s driving 1 and 8 envs with one batched policy",
      _bench_drive_flags, _bench_drive, {"json": True, "local_workers": True}),
 )
-GROUPS = {"towns": "shipped SUMO towns", "routes": "benchmark routes", "data": "inspect episode stores",
+GROUPS = {"towns": "SUMO towns: shipped and generated", "routes": "benchmark routes", "data": "inspect episode stores",
           "bench": "speed benchmarks (JSON figures)"}  # help of each command group
 
 

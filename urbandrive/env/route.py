@@ -166,8 +166,11 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
         conns = [c for c in net.getEdge(eid).getOutgoing().get(net.getEdge(edges[i + 1]), [])
                  if c.getFromLane().getID() == lane.getID()]
         if not conns:
+            lanes = sum(ln.allows("passenger") for ln in net.getEdge(eid).getLanes())
+            why = (f"; edge {eid!r} has {lanes} lanes for cars and urbandrive drives only the rightmost one "
+                   "(roads with several lanes per direction are not supported yet)" if lanes > 1 else "")
             raise UrbanDriveError(f"route edges {eid!r} -> {edges[i + 1]!r} are not connected for cars "
-                                  f"in town {town.name}")
+                                  f"in town {town.name}{why}")
         conn = conns[0]
         s_enter = length
         via = conn.getViaLaneID()
