@@ -105,7 +105,7 @@ def test_a_survey_drives_the_expert_on_generated_towns_and_refuses_two_lane_ones
                                                                                1, 1.0)
     assert Town(tmp_path / "towns" / f"{one['town']}.net.xml").walk_edges  # sidewalks guessed
     assert "several lanes per direction" in two["refused"] and "\n" not in two["refused"]
-    assert not (tmp_path / "evals" / f"{two['town']}-empty").exists()  # refused before any episode
+    assert [p.name for p in (tmp_path / "evals").iterdir()] == [f"{one['town']}-empty-1routes"]  # none for two
     assert pd.read_csv(tmp_path / "survey.csv")["town"].tolist() == [one["town"], two["town"]]
     with pytest.raises(UrbanDriveError, match="unknown layout 'hex'"):
         TownSpec(layout="hex")

@@ -59,9 +59,10 @@ def _towns_survey(args) -> dict:
                    workers=args.workers, progress=not args.no_progress)
     for row in table.itertuples():
         print(f"{row.town}: refused: {row.refused}" if row.refused else
-              f"{row.town}: success {row.success:.0%} of {row.episodes} ({row.density}); failures: vehicle "
-              f"{row.failure_collision_vehicle}, pedestrian {row.failure_collision_pedestrian}, static world "
-              f"{row.failure_collision_other}, timeout {row.failure_timeout}; sidewalk incursions {row.sidewalk}")
+              f"{row.town}: success {row.success:.0%} of {row.episodes:.0f} ({row.density}); failures: vehicle "
+              f"{row.failure_collision_vehicle:.0f}, pedestrian {row.failure_collision_pedestrian:.0f}, static "
+              f"world {row.failure_collision_other:.0f}, timeout {row.failure_timeout:.0f}; sidewalk incursions "
+              f"{row.sidewalk:.0f}")
     return {"survey": str(Path(args.out) / SURVEY_FILE)}
 
 

@@ -35,16 +35,16 @@ def survey(specs: list[TownSpec], out: Path, *, density: str = "regular", routes
         row = {"town": spec.name, "layout": spec.layout, "junctions": spec.junctions, "lanes": spec.lanes,
                "seed": spec.seed, "density": density}
         net = out / "towns" / f"{spec.name}.net.xml"
+        if not net.is_file():
+            generate_town(spec, net.parent)
         try:
-            if not net.is_file():
-                generate_town(spec, net.parent)
             town_routes(load_town(str(net)))  # refused here, before any episode, when it cannot be used
-            summary = evaluate("expert", episodes(["train"], routes=routes, town=str(net)), density=density,
-                               out=out / "evals" / f"{spec.name}-{density}", resume=True, workers=workers,
-                               progress=progress)
         except UrbanDriveError as exc:
             rows.append({**row, "refused": str(exc)})
             continue
+        summary = evaluate("expert", episodes(["train"], routes=routes, town=str(net)), density=density,
+                           out=out / "evals" / f"{spec.name}-{density}-{routes}routes", resume=True,
+                           workers=workers, progress=progress)
         rows.append({**row, "refused": "", "episodes": summary["episodes"], "success": summary["success_rate"],
                      "route_completion": summary["route_completion"],
                      **{f"failure_{k}": v for k, v in summary["failures"].items()},
