@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from urbandrive.errors import UrbanDriveError
-from urbandrive.sim.town import Town
+from urbandrive.sim.town import CAR, Town
 
 # High-level commands (CILRS's four branches; CARLA numbers them 2..5).
 FOLLOW, LEFT, RIGHT, STRAIGHT = 0, 1, 2, 3
@@ -166,7 +166,7 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
         conns = [c for c in net.getEdge(eid).getOutgoing().get(net.getEdge(edges[i + 1]), [])
                  if c.getFromLane().getID() == lane.getID()]
         if not conns:
-            lanes = sum(ln.allows("passenger") for ln in net.getEdge(eid).getLanes())
+            lanes = sum(ln.allows(CAR) for ln in net.getEdge(eid).getLanes())
             why = (f"; edge {eid!r} has {lanes} lanes for cars and urbandrive drives only the rightmost one "
                    "(roads with several lanes per direction are not supported yet)" if lanes > 1 else "")
             raise UrbanDriveError(f"route edges {eid!r} -> {edges[i + 1]!r} are not connected for cars "
