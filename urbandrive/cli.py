@@ -194,8 +194,8 @@ def _collect_config(args):
         raise UrbanDriveError("give exactly one of --frames N or --hours H")
     # the flags left out take CollectConfig's defaults (written there only)
     given = {k: getattr(args, k) for k in ("town", "density", "every", "seed", "image_size", "trail", "walker_size",
-                                           "min_route",
-                                           "max_route", "recovery_views", "recovery_lateral", "recovery_yaw")
+                                           "min_route", "max_route", "recovery_views", "recovery_lateral",
+                                           "recovery_yaw")
              if getattr(args, k) is not None}
     if args.weathers is not None:
         given["weathers"] = resolve_weathers(args.weathers)

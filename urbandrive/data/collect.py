@@ -147,7 +147,8 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     for w in config.weathers:
         load_weather(w)
     env_config = EnvConfig(town=config.town, density=config.density, image_size=config.image_size,
-                           trail=config.trail, walker_size=config.walker_size, min_route=config.min_route, max_route=config.max_route, timeout_cap=config.timeout_cap)
+                           trail=config.trail, walker_size=config.walker_size, min_route=config.min_route,
+                           max_route=config.max_route, timeout_cap=config.timeout_cap)
     meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},
             "driver": driver_spec or repr(driver), "env": dataclasses.asdict(env_config)}
     fresh = not (Path(out) / "store.json").exists()

@@ -175,10 +175,11 @@ def signal_class(ch: str) -> str:
 
 class Camera:
     """Renders square frames of ``size`` px showing ``ahead`` m in front of the ego, ``behind`` m behind,
-    drawn at ``supersample`` x the size and area-averaged down (1: drawn at the size itself)."""
+    drawn at ``supersample`` x the size and area-averaged down (1: drawn at the size itself), walkers
+    as squares ``walker_size`` [m] wide."""
 
-    def __init__(self, town: Town, size: int, ahead: float, behind: float, supersample: int = 1,
-                 walker_size: float = 0.7):
+    def __init__(self, town: Town, size: int, ahead: float, behind: float, supersample: int = 1, *,
+                 walker_size: float):
         if supersample < 1:
             raise ValueError(f"supersample {supersample}: an integer >= 1")
         self.size = size

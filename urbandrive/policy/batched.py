@@ -2,8 +2,9 @@
 
 A single-image ResNet pass wastes most of a CPU core and nearly all of a GPU. The workers of a
 ``LockstepPool`` (``urbandrive/rollouts/lockstep.py``) drive with ``PolicyFactory`` drivers as usual -
-benchmark episodes, on-policy rollouts with expert labels, mixtures - while their networks' predictions come from ``InferenceServer`` here: every step, the questions of all workers
-become one forward pass per ensemble on ``device`` (the GPU when there is one). ``pool_for``
+benchmark episodes, on-policy rollouts with expert labels, mixtures - while their networks'
+predictions come from ``InferenceServer`` here: every step, the questions of all workers become one
+forward pass per ensemble on ``device`` (the GPU when there is one). ``pool_for``
 (``urbandrive/rollouts/pool.py``) gives every learned driver such a pool, on either backend.
 """
 

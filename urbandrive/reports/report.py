@@ -13,7 +13,7 @@ from pathlib import Path
 import pandas as pd
 
 from urbandrive.algorithms.variants import parse_variant
-from urbandrive.env.driving_env import INFRACTIONS
+from urbandrive.env.driving_env import INFRACTIONS, EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
 from urbandrive.reports import plots
@@ -46,8 +46,8 @@ def _d0_hours(data: dict) -> str:
                "labelled by the expert) in every variant's D0, as the paper's side cameras" if views else "")
             + (f"; other road users also drawn where they were {data['trail']:g} s before" if data.get("trail")
                else "")
-            + (f"; walkers drawn as {data['walker_size']:g} m squares" if data.get("walker_size", 0.7) != 0.7
-               else ""))
+            + (f"; walkers drawn as {data['walker_size']:g} m squares"
+               if data.get("walker_size", EnvConfig.walker_size) != EnvConfig.walker_size else ""))
 
 
 def _backbone(policy: dict) -> str:

@@ -5,14 +5,11 @@ several lanes per direction)."""
 
 from __future__ import annotations
 
-import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
-import sumolib
-
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write
+from urbandrive.sim.town import run_net_tool
 
 LAYOUTS = ("grid", "spider", "random")
 JUNCTIONS = ("traffic_light", "priority", "right_before_left")  # netgenerate's --default-junction-type
@@ -57,13 +54,6 @@ class TownSpec:
 
 def generate_town(spec: TownSpec, folder: Path) -> Path:
     """Build ``spec``'s network into ``folder`` / ``spec.name``.net.xml (atomically) and return its path."""
-    binary = sumolib.checkBinary("netgenerate")
-
-    def run(tmp: Path) -> None:
-        done = subprocess.run([binary, *spec.args(), "-o", str(tmp)], check=False, capture_output=True, text=True)
-        if done.returncode != 0:
-            raise UrbanDriveError(f"netgenerate failed for town {spec.name}: {done.stderr.strip()[-500:]}")
-
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    return atomic_write(folder / f"{spec.name}.net.xml", run)
+    return run_net_tool("netgenerate", spec.args(), folder / f"{spec.name}.net.xml", spec.name)

@@ -62,16 +62,22 @@ def build_town(name: str, dest: Path | None = None) -> Path:
     spec = tomllib.loads((folder / "build.toml").read_text())
     if spec["tool"] not in ("netgenerate", "netconvert"):
         raise UrbanDriveError(f"{folder / 'build.toml'}: tool must be netgenerate or netconvert")
-    binary = sumolib.checkBinary(spec["tool"])
-    def run(tmp: Path) -> None:
-        # relative to the town folder, so the net's header records no machine's absolute path
-        out = os.path.relpath(tmp.resolve(), folder)
-        done = subprocess.run([binary, *spec["args"], "-o", out], check=False, cwd=folder,
-                              capture_output=True, text=True)
-        if done.returncode != 0:
-            raise UrbanDriveError(f"{spec['tool']} failed for town {name}: {done.stderr.strip()[-500:]}")
+    return run_net_tool(spec["tool"], spec["args"], Path(dest or folder) / spec["output"], name, cwd=folder)
 
-    return atomic_write(Path(dest or folder) / spec["output"], run)
+
+def run_net_tool(tool: str, args: list[str], path: Path, name: str, cwd: Path | None = None) -> Path:
+    """Write ``path`` (atomically) with SUMO's ``tool`` (netconvert / netgenerate) and ``args``; in
+    ``cwd`` if given, with the output named relative to it, so the net's header records no machine's
+    absolute path. A failure names the town ``name`` and the tool's last words."""
+    binary = sumolib.checkBinary(tool)
+
+    def run(tmp: Path) -> None:
+        out = os.path.relpath(tmp.resolve(), cwd) if cwd is not None else str(tmp)
+        done = subprocess.run([binary, *args, "-o", out], check=False, cwd=cwd, capture_output=True, text=True)
+        if done.returncode != 0:
+            raise UrbanDriveError(f"{tool} failed for town {name}: {done.stderr.strip()[-500:]}")
+
+    return atomic_write(path, run)
 
 
 @dataclass(frozen=True)
