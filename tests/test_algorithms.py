@@ -183,6 +183,22 @@ def test_presets_are_nested_tables_of_the_library_configs(tmp_path):
         load_preset(str(tmp_path / "gate.toml"))
 
 
+def test_the_new_town_of_nt_and_ntw_is_a_preset_key():
+    """``new_town`` moves nt and ntw (only) to town03 or any network; an unknown town is named with the key."""
+    from urbandrive.benchmark.protocol import episodes
+
+    assert load_preset("quick").new_town == "town02"
+    ring = load_preset("quick", ["new_town=town03"])
+    specs = episodes(["train", "nw", "nt", "ntw"], routes=2, new_town=ring.new_town)
+    assert [s.town for s in specs] == ["town01"] * 4 + ["town03"] * 4
+    plain = episodes(["nt", "ntw"], routes=2)
+    assert [s.town for s in plain] == ["town02"] * 4
+    assert [(s.weather, s.seed) for s in plain] == [(s.weather, s.seed) for s in specs[4:]]  # same episodes otherwise
+    assert {s.town for s in episodes(["nt"], routes=1, town="town01", new_town="town03")} == {"town01"}
+    with pytest.raises(UrbanDriveError, match="preset quick: new_town: unknown town 'town99'; shipped towns are town01, town02, town03"):
+        load_preset("quick", ["new_town=town99"])
+
+
 def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
     from urbandrive.algorithms.cost import Rates, estimate, work
 

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import math
 import subprocess
 from collections import Counter
 
+import numpy as np
 import pytest
 import sumolib
 
@@ -22,8 +24,8 @@ def arms(town: Town) -> Counter:
 
 
 def test_shipped_towns_have_what_the_env_needs():
-    assert {"town01", "town02"} <= set(shipped_towns())
-    for name in ("town01", "town02"):
+    assert {"town01", "town02", "town03"} <= set(shipped_towns())
+    for name in ("town01", "town02", "town03"):
         town = load_town(name)
         kinds = Counter(ln.kind for ln in town.lanes)
         assert kinds["sidewalk"] > 0 and kinds["crossing"] > 0 and kinds["road"] > 0
@@ -36,6 +38,32 @@ def test_towns_differ_in_layout_and_size():
     assert arms(b)[3] > arms(a)[3]
     assert 0.5 < b.road_length / a.road_length < 0.8  # NoCrash's second town is smaller
     assert a.bbox != b.bbox
+
+
+def junction_angles(town: Town) -> list[float]:
+    """[deg] the angle between each two neighbouring road arms of each junction, at the junction."""
+    angles = []
+    for node in town.net.getNodes():
+        centre = np.array(node.getCoord())
+        bearings = set()
+        for edge in node.getOutgoing():
+            if edge.getID() in town.road_edges:
+                x, y = np.array(edge.getShape()[1]) - centre  # the arm's first shape point past the junction
+                bearings.add(round(math.degrees(math.atan2(y, x)) % 360, 1))
+        if len(bearings) >= 3:
+            b = sorted(bearings)
+            angles += [(later - earlier) % 360 for earlier, later in zip(b, b[1:] + b[:1])]
+    return angles
+
+
+def test_town03_is_a_ring_town_not_a_lattice():
+    """town03's roads meet at other angles than town01's / town02's right angles, and it is smaller."""
+    lattice = junction_angles(load_town("town01")) + junction_angles(load_town("town02"))
+    ring = junction_angles(load_town("town03"))
+    off_right = [a for a in ring if min(abs(a - 90), abs(a - 180)) > 10]
+    assert all(min(abs(a - 90), abs(a - 180)) < 2 for a in lattice)
+    assert len(off_right) >= 12 and min(off_right) < 70  # the outer ring's T-junctions: 67.5 / 112.5 degrees
+    assert 0.4 < load_town("town03").road_length / load_town("town01").road_length < 0.8
 
 
 def test_rebuild_reproduces_the_committed_network(tmp_path):

@@ -5,7 +5,7 @@ Importing the package registers its gymnasium environments (as ``import highway_
 the simulator is loaded only when an environment is made.
 """
 
-ENV_IDS = {"UrbanDrive-Town01-v0": "town01", "UrbanDrive-Town02-v0": "town02"}
+ENV_IDS = {"UrbanDrive-Town01-v0": "town01", "UrbanDrive-Town02-v0": "town02", "UrbanDrive-Town03-v0": "town03"}
 
 
 def register_envs() -> None:

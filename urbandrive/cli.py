@@ -106,7 +106,8 @@ def _evaluate(args) -> dict:
     conditions = (list(CONDITIONS) if args.conditions is None
                   else [c.strip() for c in args.conditions.split(",") if c.strip()])
     routes = {"routes": args.routes} if args.routes is not None else {}
-    specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=args.seed, town=args.town)
+    specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=args.seed, town=args.town,
+                     new_town=args.new_town)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
     given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap") if getattr(args, k) is not None}
     summary = evaluate(args.driver, specs, density=density, out=out, resume=args.resume, backend=args.backend,
@@ -129,6 +130,7 @@ def _evaluate_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--conditions", default=None, help="comma list of train, nw, nt, ntw (default all four)")
     p.add_argument("--density", default=None, help="empty, regular or dense (default dense)")
     p.add_argument("--town", default=None, help="replace the town of every condition (name or .net.xml)")
+    p.add_argument("--new-town", default=None, help="the town of nt and ntw (default town02; town03 or a .net.xml)")
     p.add_argument("--routes", type=int, default=None, help="routes per condition (1..25; default 25)")
     p.add_argument("--repetitions", type=int, default=1, help="passes over the routes (weathers rotate)")
     p.add_argument("--seed", type=int, default=0)

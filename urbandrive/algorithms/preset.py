@@ -15,6 +15,7 @@ from urbandrive.data.collect import CollectConfig, resolve_weathers
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
 from urbandrive.policy.config import Gate, PolicyConfig, TrainConfig
+from urbandrive.sim.town import resolve_town
 
 PRESETS = SCENARIOS / "presets"
 
@@ -60,6 +61,7 @@ class StudyConfig:
     dart_trace: float = 0.0  # > 0: rescale DART's covariance to this trace (its prior); 0: as fitted
     # benchmark
     conditions: tuple = ("train", "nw", "nt", "ntw")
+    new_town: str = "town02"  # the town of nt and ntw: town02, town03 (the ring town) or a .net.xml
     eval_density: str = "dense"
     routes: int = 10  # per condition, for intermediate iterations' policies
     final_routes: int = 25  # per condition, for each variant's final policy and the expert
@@ -74,6 +76,10 @@ class StudyConfig:
         bad = [c for c in self.conditions if c not in CONDITIONS]
         if bad:
             raise UrbanDriveError(f"preset {self.name}: unknown condition(s) {bad}; choose from {', '.join(CONDITIONS)}")
+        try:
+            resolve_town(self.new_town)
+        except UrbanDriveError as exc:
+            raise UrbanDriveError(f"preset {self.name}: new_town: {exc}") from exc
         if not 1 <= self.routes <= self.final_routes <= ROUTES_PER_TOWN:
             raise UrbanDriveError(f"preset {self.name}: need 1 <= routes <= final_routes <= {ROUTES_PER_TOWN} "
                                   f"(routes per condition of intermediate and of final policies), not routes = "

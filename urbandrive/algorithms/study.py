@@ -212,7 +212,7 @@ class Study:
 
         def run() -> dict:
             specs = episodes(list(c.conditions), routes=c.final_routes if final else c.routes,
-                             repetitions=c.repetitions, seed=c.seed)
+                             repetitions=c.repetitions, seed=c.seed, new_town=c.new_town)
             learned = isinstance(factory, PolicyFactory)
             if learned:
                 self.close()  # the benchmark starts its own `eval_envs` workers

@@ -24,9 +24,10 @@ ROUTES_PER_TOWN = 25  # NoCrash
 ROUTE_SEED = 0
 MIN_ROUTE, MAX_ROUTE = 250.0, 700.0  # [m]
 
-#: condition -> (town, weather split)
+#: condition -> (town, weather split); the new town of nt / ntw can be another (``new_town``)
 CONDITIONS = {"train": ("town01", "train"), "nw": ("town01", "new"),
               "nt": ("town02", "train"), "ntw": ("town02", "new")}
+NEW_TOWN_CONDITIONS = ("nt", "ntw")
 
 
 @dataclass(frozen=True)
@@ -69,10 +70,11 @@ def town_routes(town: Town) -> list[Route]:
 
 
 def episodes(conditions: list[str], *, routes: int = ROUTES_PER_TOWN, repetitions: int = 1, seed: int = 0,
-             town: str | None = None) -> list[EpisodeSpec]:
+             town: str | None = None, new_town: str | None = None) -> list[EpisodeSpec]:
     """The episodes of ``conditions``: route i of repetition r drives in weather (i + r) mod the
-    condition's weathers, seeded from (seed, condition, route, repetition). ``town`` replaces the
-    town of every condition (then the conditions only choose the weathers)."""
+    condition's weathers, seeded from (seed, condition, route, repetition). ``new_town`` replaces the
+    town of nt and ntw (town02: town03, or any network), ``town`` that of every condition (then the
+    conditions only choose the weathers)."""
     if not conditions:
         raise UrbanDriveError(f"no condition given; choose one or more of {', '.join(CONDITIONS)} (comma list)")
     unknown = [c for c in conditions if c not in CONDITIONS]
@@ -85,6 +87,8 @@ def episodes(conditions: list[str], *, routes: int = ROUTES_PER_TOWN, repetition
     out = []
     for cond in conditions:
         town_name, split = CONDITIONS[cond]
+        if new_town and cond in NEW_TOWN_CONDITIONS:
+            town_name = new_town
         town_name = town or town_name
         load_town(town_name)  # fail early on a bad town
         weathers = weather_names(split)

@@ -76,6 +76,12 @@ def _infraction_cells(t: pd.DataFrame) -> pd.DataFrame:
 POOLED = "all"  # the condition name of every condition's episodes together
 
 
+def _towns(results: pd.DataFrame, conditions: list[str]) -> str:
+    """'TRAIN town01, NT town03, ...': the town each condition drove."""
+    towns = results.groupby("condition")["town"].unique()
+    return ", ".join(f"{c.upper()} {'/'.join(sorted(towns[c]))}" for c in conditions if c in towns.index)
+
+
 def _rate(results: pd.DataFrame, variant: str, condition: str, iteration: int | None = None) -> tuple[int, int]:
     """Successes and episodes of ``variant`` in ``condition`` (``POOLED``: in all of them)."""
     r = results[(results["variant"] == variant) & ((results["condition"] == condition) | (condition == POOLED))]
@@ -209,7 +215,8 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         f"{config['onpolicy_frames']} on-policy frames per iteration; {config['data']['image_size']} px images, "
         f"{_backbone(config['policy'])}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
         f"with {config.get('final_routes', config['routes'])} routes per condition for final policies and the "
-        f"expert, {config['routes']} for intermediate iterations, x {config['repetitions']} repetition(s)."),
+        f"expert, {config['routes']} for intermediate iterations, x {config['repetitions']} repetition(s); "
+        f"towns: {_towns(results, conditions)}."),
         "",
         ("Cells are success % as mean ± std over evaluation repetitions (and seeds) with the 95 % Wilson interval "
         f"in brackets. With about {n_per_cell} episodes per cell an interval is roughly "
