@@ -52,6 +52,14 @@ class ExpertConfig:
     reach_accel: float = 1.5  # [m/s^2] how fast the ego could close in on a predicted conflict
     scan: float = 35.0  # how far along the route obstacles are looked for
     speed_gain: float = 1.5  # [1/s] acceleration per m/s of speed error
+    # wide right turns: a junction lane bent right tighter than tight_radius (netgenerate's 4 m
+    # corners; the shipped towns' tightest is 5 m) is entered on the concentric arc of wide_radius,
+    # the path shifted outwards (at most max_shift), the shift ramped in over shift_ramp before the
+    # turn and out from its middle to its end (cars wait at the stop line of the road turned into)
+    tight_radius: float = 4.5
+    wide_radius: float = 5.0
+    max_shift: float = 2.0
+    shift_ramp: float = 8.0
 
 
 class RuleBasedExpert:
@@ -61,6 +69,7 @@ class RuleBasedExpert:
         self.config = config or ExpertConfig()
         self._time_cache: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
         self._curves: tuple[Route, np.ndarray] | None = None
+        self._shifts: tuple[Route, np.ndarray] | None = None
 
     def act(self, view: WorldView) -> np.ndarray:
         steer, heading_error = self._steer(view)
@@ -74,7 +83,13 @@ class RuleBasedExpert:
         look = _clamp(cfg.lookahead_min + cfg.lookahead_time * view.ego_speed, cfg.lookahead_min,
                       cfg.lookahead_max)
         # aim further ahead when far off the line, so the car rejoins it at a shallow angle
-        target = view.route.point_at(view.route_s + max(look, abs(view.lateral_offset)))
+        route = view.route
+        s_target = view.route_s + max(look, abs(self._off_line(view)))
+        target = route.point_at(s_target)
+        side = float(np.interp(s_target, route.s, self._shift(route)))
+        if side:  # a wide turn: the target moves off the centre-line, left positive
+            h = route.heading_at(s_target)
+            target = target + side * np.array([-math.sin(h), math.cos(h)])
         d = target - view.ego_position
         c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
         fwd, left = d[0] * c + d[1] * s, -d[0] * s + d[1] * c
@@ -102,7 +117,7 @@ class RuleBasedExpert:
         target = cfg.cruise_speed
         # off the line or pointing the wrong way: slow down while correcting
         target = min(target, max(2.0, cfg.cruise_speed * (1.0 - abs(heading_error) / (np.pi / 2))))
-        if abs(view.lateral_offset) > 1.5:
+        if abs(self._off_line(view)) > 1.5:
             target = min(target, 3.0)
         route = view.route
         lo, hi = bisect.bisect_left(route.s, view.route_s), bisect.bisect_left(route.s, view.route_s + 30.0)
@@ -124,6 +139,36 @@ class RuleBasedExpert:
             return 0.0, -np.inf
         need = max(braking)
         return target, (-need if need > 0.5 * decel else np.inf)
+
+    def _off_line(self, view: WorldView) -> float:
+        """[m] the ego's lateral offset (left positive) from the line it drives (``_shift``)."""
+        return view.lateral_offset - float(np.interp(view.route_s, view.route.s, self._shift(view.route)))
+
+    def _shift(self, route: Route) -> np.ndarray:
+        """Per route point the sideways shift [m, left positive] of the line the car drives: zero but
+        around right turns tighter than ``tight_radius``, which the car's centre enters on a concentric
+        arc of ``wide_radius`` so that its inner rear corner, which runs inside the centre's path,
+        stays off the kerb (a left turn has the junction on its inside, no kerb). Cached for the last
+        route: it is the same every step of an episode."""
+        if self._shifts is not None and self._shifts[0] is route:
+            return self._shifts[1]
+        cfg = self.config
+        shift = np.zeros(len(route.s))
+        if len(route.s) > 2:
+            seg = np.diff(route.points, axis=0)
+            heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+            bend = np.gradient(np.append(heading, heading[-1])) / np.maximum(np.gradient(route.s), 1e-6)
+            bend = np.convolve(bend, np.ones(3) / 3, mode="same")  # [1/m] signed, left positive
+            tight = bend < -1.0 / cfg.tight_radius
+            edges = np.flatnonzero(np.diff(np.concatenate([[0], tight.astype(np.int8), [0]])))
+            for a, b in zip(edges[::2], edges[1::2]):  # each run of tight points: one turn
+                size = min(cfg.wide_radius + 1.0 / bend[a:b].min(), cfg.max_shift)  # outwards: left
+                start, mid, end = route.s[a], (route.s[a] + route.s[b - 1]) / 2, route.s[b - 1]
+                ramp_in = np.clip(1.0 - (start - route.s) / cfg.shift_ramp, 0.0, 1.0)
+                ramp_out = np.clip((end - route.s) / max(end - mid, 1e-6), 0.0, 1.0)
+                shift = np.maximum(shift, size * np.minimum(ramp_in, ramp_out))
+        self._shifts = (route, shift)
+        return shift
 
     def _curve_limits(self, route: Route) -> np.ndarray:
         """Per route point the squared speed [m^2/s^2] that keeps the lateral acceleration within
@@ -158,6 +203,11 @@ class RuleBasedExpert:
         path = view.route_ahead(cfg.scan, step=1.0)
         if len(path) < 2:
             return out
+        shift = np.interp(view.route_s + np.arange(len(path)), view.route.s, self._shift(view.route))
+        if shift.any():  # a wide turn ahead: look for obstacles on the line the car will drive
+            d = np.gradient(path, axis=0)
+            path = path + shift[:, None] * np.stack([-d[:, 1], d[:, 0]], axis=1) / (
+                np.hypot(d[:, 0], d[:, 1])[:, None] + 1e-9)
         arcs = np.arange(len(path), dtype=np.float64)  # [m] from the ego's centre
         # inside a junction the car is committed: predictions no longer hold it back, only what is
         # in its way now (stopping there would block the junction for everyone)

@@ -3,25 +3,100 @@
 from __future__ import annotations
 
 import dataclasses
+import subprocess
 
 import libsumo
 import numpy as np
 import pytest
+import sumolib
 
+from experts.rule_based import ExpertConfig, RuleBasedExpert
 from urbandrive.benchmark.protocol import town_routes
+from urbandrive.env.route import RIGHT
 from urbandrive.rollouts.drivers import ExpertDriver
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.sim.town import load_town
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("town", ["town01", "town02"])
-def test_expert_completes_routes_in_both_towns(make_env, town):
+@pytest.mark.parametrize("town", ["town01", "town02", "town03"])
+def test_expert_completes_routes_in_every_shipped_town(make_env, town):
     env = make_env(town=town, density="regular")
     routes = town_routes(load_town(town))
     infos = [run_episode(env, ExpertDriver(), seed=1, options={"route": routes[i]}) for i in range(3)]
     assert sum(i["success"] for i in infos) >= 2, infos
     assert all(i["red_light"] == 0 for i in infos)
+
+
+def test_a_right_turn_tighter_than_the_car_swings_wide_and_keeps_the_corners_off_the_kerb(make_env):
+    """town03's ring meets its radial roads at 67.5 degrees: SUMO's lane through the right turn there
+    bends at a 3.5 m radius, inside which the car's rear corner, running inside the centre's path,
+    mounts the kerb. The expert swings wide instead, entering on a 5 m arc: no sidewalk incursion."""
+    env = make_env(town="town03", density="empty")
+    route = town_routes(load_town("town03"))[1]
+    turn = route.junctions[0]
+    assert turn.command == RIGHT
+    incursions = {}
+    for shift in (0.0, ExpertConfig.max_shift):  # the lane as SUMO drew it, then the wide turn
+        expert = ExpertDriver(config=ExpertConfig(max_shift=shift))
+        obs, info = env.reset(seed=0, options={"route": route})
+        inside = 0.0  # [m] how far right of the lane's centre the car's centre came in the junction
+        while env.s < turn.s_exit + 15.0:
+            obs, _, term, _trunc, info = env.step(expert.act(obs, env.world_view()).action)
+            assert not term, info
+            if turn.s_enter <= env.s <= turn.s_exit:
+                inside = min(inside, info["lateral_offset"])
+        incursions[shift] = (info["sidewalk"], inside)
+    assert incursions[0.0][0] >= 1 and incursions[ExpertConfig.max_shift][0] == 0, incursions
+    assert incursions[ExpertConfig.max_shift][1] > incursions[0.0][1] + 0.3, incursions  # it kept wide
+
+
+def test_the_shipped_lattices_have_no_turn_the_expert_widens():
+    """town01 / town02's tightest junction lanes bend at 5 m: the expert drives them as SUMO drew them,
+    so their expert data are what they were before wide turns existed."""
+    expert = RuleBasedExpert()
+    for town in ("town01", "town02"):
+        assert all(not expert._shift(r).any() for r in town_routes(load_town(town)))
+    assert any(expert._shift(r).any() for r in town_routes(load_town("town03")))
+
+
+def test_at_an_unsignalised_junction_the_expert_yields_to_the_main_road_and_then_goes(make_env, tmp_path):
+    """A priority junction, no signal: the ego comes up the minor road and turns left onto the main
+    road, a car on the main road arrives at the same time. SUMO reports it as the ego's foe; the expert
+    waits at the line until it has passed, then turns. Without that car it drives straight through."""
+    (tmp_path / "t.nod.xml").write_text('<nodes><node id="J" x="0" y="0"/><node id="W" x="-150" y="0"/>'
+                                        '<node id="E" x="150" y="0"/><node id="S" x="0" y="-100"/></nodes>')
+    roads = (("W", "J", 3), ("J", "W", 3), ("J", "E", 3), ("E", "J", 3), ("S", "J", 1), ("J", "S", 1))
+    (tmp_path / "t.edg.xml").write_text("<edges>" + "".join(
+        f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="11.11" priority="{p}"/>' for u, v, p in roads)
+        + "</edges>")
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "t.nod.xml"), "-e", str(tmp_path / "t.edg.xml"),
+                    "--no-turnarounds", "true", "--sidewalks.guess", "true", "--crossings.guess", "true",
+                    "--default-junction-type", "priority", "-o", str(tmp_path / "t.net.xml")], check=True, capture_output=True)
+    env = make_env(town=str(tmp_path / "t.net.xml"), density="empty", warmup_s=0.0)
+    expert = RuleBasedExpert()
+    crossed = {}
+    for main_road_car in (False, True):
+        env.reset(seed=0, options={"route": {"edges": ["SJ", "JW"], "start_pos": 50.0, "goal_pos": 60.0}})
+        line = env.route.junctions[0].s_enter
+        junction_x = libsumo.junction.getPosition("J")[0]
+        if main_road_car:  # 120 m from the junction at 11 m/s: there when the ego is
+            libsumo.route.add("main", ["EJ", "JW"])
+            libsumo.vehicle.add("npc", "main", departPos="30", departSpeed="max")
+        waited = False
+        for _ in range(400):
+            view = env.world_view()
+            _, _, term, trunc, info = env.step(expert.act(view))
+            waited |= view.must_yield and env.car.speed < 0.1
+            if env.s > line and main_road_car not in crossed:
+                crossed[main_road_car] = env.t
+                if main_road_car:  # the car on the main road is already through
+                    assert libsumo.vehicle.getPosition("npc")[0] < junction_x - 5.0
+            if term or trunc:
+                break
+        assert info["success"], info
+        assert waited == main_road_car
+    assert crossed[True] > crossed[False] + 2.0
 
 
 @pytest.mark.parametrize("offset", [(1.5, 0.3, 3.0), (1.0, -0.4, 0.0)])  # [m, rad, m/s]

@@ -118,23 +118,26 @@ def test_any_network_with_sidewalks_is_a_town(tmp_path, make_env, expert):
 
 @pytest.mark.slow
 def test_a_survey_drives_the_expert_on_generated_towns_and_refuses_two_lane_ones_up_front(tmp_path, capsys):
-    """netgenerate's grid with one lane per direction drives (the expert reaches the goal of its first
-    route); with two lanes it is refused before any episode, in one line naming what is missing."""
+    """netgenerate's grid, spider and random layouts with one lane per direction drive (the expert
+    reaches the goals of their first two routes); with two lanes a town is refused before any episode,
+    in one line naming what is missing."""
     import pandas as pd
 
     from urbandrive.benchmark.survey import survey, town_set
     from urbandrive.cli import main
     from urbandrive.sim.generate import TownSpec
 
-    specs = town_set(layouts=("grid",), junctions=("traffic_light",), lanes=(1, 2))
-    table = survey(specs, tmp_path, density="empty", routes=1, progress=False)
-    one, two = table.to_dict("records")
-    assert (one["town"], one["refused"], one["episodes"], one["success"]) == ("grid-traffic_light-1lane-s0", "",
-                                                                               1, 1.0)
-    assert Town(tmp_path / "towns" / f"{one['town']}.net.xml").walk_edges  # sidewalks guessed
+    specs = (town_set(layouts=("grid", "spider", "random"), junctions=("traffic_light",), lanes=(1,))
+             + town_set(layouts=("grid",), junctions=("priority",), lanes=(2,)))
+    table = survey(specs, tmp_path, density="empty", routes=2, progress=False)
+    *ones, two = table.to_dict("records")
+    assert [(r["town"], r["refused"], r["episodes"], r["success"]) for r in ones] == [
+        (f"{layout}-traffic_light-1lane-s0", "", 2, 1.0) for layout in ("grid", "spider", "random")]
+    assert all(Town(tmp_path / "towns" / f"{r['town']}.net.xml").walk_edges for r in ones)  # sidewalks guessed
     assert "several lanes per direction" in two["refused"] and "\n" not in two["refused"]
-    assert [p.name for p in (tmp_path / "evals").iterdir()] == [f"{one['town']}-empty-1routes"]  # none for two
-    assert pd.read_csv(tmp_path / "survey.csv")["town"].tolist() == [one["town"], two["town"]]
+    assert sorted(p.name for p in (tmp_path / "evals").iterdir()) == sorted(f"{r['town']}-empty-2routes"
+                                                                            for r in ones)  # none for two
+    assert pd.read_csv(tmp_path / "survey.csv")["town"].tolist() == [r["town"] for r in ones] + [two["town"]]
     with pytest.raises(UrbanDriveError, match="unknown layout 'hex'"):
         TownSpec(layout="hex")
     assert main(["towns", "generate", "--layouts", "spider", "--junctions", "priority", "--out",
