@@ -72,9 +72,9 @@ def town_routes(town: Town) -> list[Route]:
 def episodes(conditions: list[str], *, routes: int = ROUTES_PER_TOWN, repetitions: int = 1, seed: int = 0,
              town: str | None = None, new_town: str | None = None) -> list[EpisodeSpec]:
     """The episodes of ``conditions``: route i of repetition r drives in weather (i + r) mod the
-    condition's weathers, seeded from (seed, condition, route, repetition). ``new_town`` replaces the
-    town of nt and ntw (town02: town03, or any network), ``town`` that of every condition (then the
-    conditions only choose the weathers)."""
+    condition's weathers, seeded from (seed, condition, route, repetition). ``new_town`` replaces
+    town02 as the town of nt and ntw (town03 or any network), ``town`` the town of every condition
+    (then the conditions only choose the weathers)."""
     if not conditions:
         raise UrbanDriveError(f"no condition given; choose one or more of {', '.join(CONDITIONS)} (comma list)")
     unknown = [c for c in conditions if c not in CONDITIONS]
