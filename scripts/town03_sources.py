@@ -1,10 +1,11 @@
 """Write the plain-XML sources of town03, the ring town (scenarios/towns/town03/town03.{nod,edg}.xml).
 
-Rerun after changing the geometry, then ``urbandrive towns build town03`` and ``urbandrive routes make town03``.
-Layout, centre (250, 250) m: an outer ring of straight roads (an octagon of radius 230 m, so its roads meet
-at 135 degrees, its corners without a junction rounded and the radial roads meet it at 67.5 / 112.5 degrees), an inner ring road (a circle of
-radius 100 m), six radial roads between them (none at 45 and 225 degrees: T-junctions on both rings) and
-four spokes from the inner ring to an X-junction at the centre. One lane per direction, 40 km/h.
+Rerun after changing the geometry, then ``urbandrive towns build town03`` and ``urbandrive routes make
+town03``. Layout, centre (250, 250) m: an outer ring of straight roads (an octagon of radius 230 m: its
+roads meet at 135 degrees, its corners without a junction are rounded, the radial roads meet it at
+67.5 / 112.5 degrees), an inner ring road (a circle of radius 100 m), six radial roads between them
+(none at 45 and 225 degrees: T-junctions on both rings) and four spokes from the inner ring to an
+X-junction at the centre. One lane per direction, 40 km/h.
 """
 
 from __future__ import annotations

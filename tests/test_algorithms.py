@@ -195,7 +195,8 @@ def test_the_new_town_of_nt_and_ntw_is_a_preset_key():
     assert [s.town for s in plain] == ["town02"] * 4
     assert [(s.weather, s.seed) for s in plain] == [(s.weather, s.seed) for s in specs[4:]]  # same episodes otherwise
     assert {s.town for s in episodes(["nt"], routes=1, town="town01", new_town="town03")} == {"town01"}
-    with pytest.raises(UrbanDriveError, match="preset quick: new_town: unknown town 'town99'; shipped towns are town01, town02, town03"):
+    with pytest.raises(UrbanDriveError,
+                       match="preset quick: new_town: unknown town 'town99'; shipped towns are town01, town02, town03"):
         load_preset("quick", ["new_town=town99"])
 
 

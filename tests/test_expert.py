@@ -70,9 +70,10 @@ def test_at_an_unsignalised_junction_the_expert_yields_to_the_main_road_and_then
     (tmp_path / "t.edg.xml").write_text("<edges>" + "".join(
         f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="11.11" priority="{p}"/>' for u, v, p in roads)
         + "</edges>")
-    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "t.nod.xml"), "-e", str(tmp_path / "t.edg.xml"),
-                    "--no-turnarounds", "true", "--sidewalks.guess", "true", "--crossings.guess", "true",
-                    "--default-junction-type", "priority", "-o", str(tmp_path / "t.net.xml")], check=True, capture_output=True)
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "t.nod.xml"),
+                    "-e", str(tmp_path / "t.edg.xml"), "--no-turnarounds", "true", "--sidewalks.guess", "true",
+                    "--crossings.guess", "true", "--default-junction-type", "priority",
+                    "-o", str(tmp_path / "t.net.xml")], check=True, capture_output=True)
     env = make_env(town=str(tmp_path / "t.net.xml"), density="empty", warmup_s=0.0)
     expert = RuleBasedExpert()
     crossed = {}

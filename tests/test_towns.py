@@ -66,10 +66,11 @@ def test_town03_is_a_ring_town_not_a_lattice():
     assert 0.4 < load_town("town03").road_length / load_town("town01").road_length < 0.8
 
 
-def test_rebuild_reproduces_the_committed_network(tmp_path):
-    built = build_town("town02", dest=tmp_path)
+@pytest.mark.parametrize("name", ["town02", "town03"])
+def test_rebuild_reproduces_the_committed_network(tmp_path, name):
+    built = build_town(name, dest=tmp_path)
     fresh = sumolib.net.readNet(str(built))
-    shipped = load_town("town02").net
+    shipped = load_town(name).net
     assert sorted(e.getID() for e in fresh.getEdges()) == sorted(e.getID() for e in shipped.getEdges(withInternal=False))
     assert len(fresh.getTrafficLights()) == len(shipped.getTrafficLights())
 
