@@ -155,10 +155,7 @@ class RuleBasedExpert:
         cfg = self.config
         shift = np.zeros(len(route.s))
         if len(route.s) > 2:
-            seg = np.diff(route.points, axis=0)
-            heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
-            bend = np.gradient(np.append(heading, heading[-1])) / np.maximum(np.gradient(route.s), 1e-6)
-            bend = np.convolve(bend, np.ones(3) / 3, mode="same")  # [1/m] signed, left positive
+            bend = np.convolve(route.bend, np.ones(3) / 3, mode="same")  # [1/m] smoothed over 3 points
             tight = bend < -1.0 / cfg.tight_radius
             edges = np.flatnonzero(np.diff(np.concatenate([[0], tight.astype(np.int8), [0]])))
             for a, b in zip(edges[::2], edges[1::2]):  # each run of tight points: one turn

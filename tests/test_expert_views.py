@@ -21,7 +21,7 @@ def straight_view(*, speed: float = 7.0, lateral: float = 0.0, signal: Signal | 
     x = np.arange(0.0, 300.5, 0.5)
     points = np.stack([x, np.full_like(x, -LANE)], axis=1)
     route = Route(edges=("e",), points=points, s=x.copy(), junctions=(), start_s=5.0, goal_s=295.0,
-                  curvature=np.zeros_like(x))
+                  bend=np.zeros_like(x))
     road = np.full((int(20 / MAP_RES), int(300 / MAP_RES)), ROAD, np.uint8)  # 20 m wide, all road
     return WorldView(ego_position=np.array([50.0, -LANE + lateral]), ego_heading=0.0, ego_speed=speed,
                      ego_length=4.5, ego_width=1.8, max_steer=0.8, friction=1.0, route=route, route_s=50.0,

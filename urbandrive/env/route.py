@@ -49,7 +49,12 @@ class Route:
     junctions: tuple[Junction, ...]
     start_s: float  # [m] where the ego starts
     goal_s: float  # [m] where the goal is
-    curvature: np.ndarray  # (n,) |d heading / ds| at each point [1/m]
+    bend: np.ndarray  # (n,) d heading / ds at each point [1/m], left turns positive
+
+    @functools.cached_property
+    def curvature(self) -> np.ndarray:
+        """(n,) |d heading / ds| at each point [1/m] (computed once; treat as read-only)."""
+        return np.abs(self.bend)
 
     @property
     def length(self) -> float:
@@ -188,7 +193,7 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
     s = s * scale
     seg = np.diff(points, axis=0)
     heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
-    turn = np.abs(np.gradient(np.concatenate([heading, heading[-1:]]))) if len(heading) > 1 else np.zeros(len(s))
+    turn = np.gradient(np.concatenate([heading, heading[-1:]])) if len(heading) > 1 else np.zeros(len(s))
     ds = np.maximum(np.gradient(s), 1e-6) if len(s) > 1 else np.ones(len(s))
     return Route(tuple(edges), points, s, tuple(junctions), start_s, goal_s, turn / ds)
 
