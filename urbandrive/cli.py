@@ -22,17 +22,19 @@ def _towns_build_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("towns", nargs="*", help="town names (default: all shipped towns)")
 
 
+def _listed(text: str, cast=str) -> tuple:
+    """The items of a comma list flag, stripped, empty ones left out, each through ``cast``."""
+    return tuple(cast(v.strip()) for v in text.split(",") if v.strip())
+
+
 def _town_specs(args) -> list:
     from urbandrive.benchmark.survey import town_set
 
-    def listed(text: str, cast=str) -> tuple:
-        return tuple(cast(v.strip()) for v in text.split(",") if v.strip())
-
     try:
-        lanes, seeds = listed(args.lanes, int), listed(args.seeds, int)
+        lanes, seeds = _listed(args.lanes, int), _listed(args.seeds, int)
     except ValueError as exc:
         raise UrbanDriveError(f"--lanes / --seeds take comma lists of integers ({exc})") from exc
-    return town_set(listed(args.layouts), listed(args.junctions), lanes, seeds)
+    return town_set(_listed(args.layouts), _listed(args.junctions), lanes, seeds)
 
 
 def _town_spec_flags(p: argparse.ArgumentParser, lanes: str) -> None:
@@ -103,8 +105,7 @@ def _evaluate(args) -> dict:
 
     # the flags left out take the library's defaults (written there only)
     density = args.density or EnvConfig.density
-    conditions = (list(CONDITIONS) if args.conditions is None
-                  else [c.strip() for c in args.conditions.split(",") if c.strip()])
+    conditions = list(CONDITIONS) if args.conditions is None else list(_listed(args.conditions))
     routes = {"routes": args.routes} if args.routes is not None else {}
     specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=args.seed, town=args.town,
                      new_town=args.new_town)
@@ -378,7 +379,7 @@ def _curves(args) -> dict:
     from urbandrive.reports.plots import learning_curves as plot_curves
 
     table, config, policy, env = _training_setup(args)
-    curves = CurvesConfig(densities=tuple(d.strip() for d in args.densities.split(",") if d.strip()),
+    curves = CurvesConfig(densities=_listed(args.densities),
                           condition=args.condition, routes=args.routes, timeout_cap=args.timeout_cap, envs=args.envs,
                           seed=args.eval_seed)
     out = Path(args.out)
