@@ -6,8 +6,9 @@ learner drives into (off-centre, wrong heading, too fast), as DAgger needs.
 Speed planner: the target speed is the least of the cruise speed, a curvature limit on the route
 ahead, a limit for a large heading or lateral error, and, for every reason to stop (a red or yellow
 signal, a foe SUMO reports at the ego's minor link, a vehicle or pedestrian in the path now or
-predicted there soon, a walker on the road right at the car), the speed from which the car can still
-stop before it. Pedals come from inverting the ego's longitudinal model.
+predicted there soon, a walker on the road right at the car, a lane change whose target lane has a
+vehicle beside the car or closing in from behind), the speed from which the car can still stop
+before it. Pedals come from inverting the ego's longitudinal model.
 """
 
 from __future__ import annotations
@@ -60,6 +61,13 @@ class ExpertConfig:
     wide_radius: float = 5.0
     max_shift: float = 2.0
     shift_ramp: float = 8.0
+    # lane changes (the route's LaneChange): within change_look of its start the car checks the
+    # target lane and waits at the start while a vehicle there is less than change_ahead in front of
+    # its centre or less than change_behind + its speed x change_time behind (our choice of numbers)
+    change_look: float = 15.0
+    change_ahead: float = 6.5
+    change_behind: float = 7.5
+    change_time: float = 1.5  # [s]
 
 
 class RuleBasedExpert:
@@ -197,6 +205,9 @@ class RuleBasedExpert:
                 else self._pedestrian_points(view, _SOON)[0])
         if self._someone_at_the_car(view, soon):
             out.append(-1.0)  # a walker next to the car (SUMO's walkers do not avoid it): stay put
+        wait = self._lane_change_wait(view)
+        if wait is not None:
+            out.append(wait)
         path = view.route_ahead(cfg.scan, step=1.0)
         if len(path) < 2:
             return out
@@ -247,6 +258,31 @@ class RuleBasedExpert:
             if hit[group].any():
                 out.append(float(arc[group][hit[group]].min()) - front - gap)
         return out
+
+    def _lane_change_wait(self, view: WorldView) -> float | None:
+        """[m] from the ego's centre to the start of the route's next lane change while its target
+        lane is not clear beside and behind the car (vehicles there going its way, SUMO's drivers do
+        not see a car that is about to move over); None once it is clear, the change has begun, or it
+        is more than ``change_look`` ahead. Vehicles in front along the changing line are the path
+        check's."""
+        cfg = self.config
+        route = view.route
+        change = next((c for c in route.lane_changes if c.s_begin > view.route_s), None)
+        if change is None or change.s_begin - view.route_s > cfg.change_look:
+            return None
+        half_lane = abs(change.lateral) / 2
+        c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
+        for x, y, heading, speed, _length, _width in view.vehicles.tolist():
+            dx, dy = x - view.ego_position[0], y - view.ego_position[1]
+            if dx * dx + dy * dy > 60.0 ** 2 or math.cos(heading - view.ego_heading) < 0.5:
+                continue  # far, or another direction
+            along = dx * c + dy * s  # [m] ahead of the ego's centre, behind negative
+            if not -(cfg.change_behind + speed * cfg.change_time) < along < cfg.change_ahead:
+                continue
+            _, lat = route.project(np.array([x, y]), view.route_s)
+            if abs(lat - change.lateral) < half_lane:
+                return change.s_begin - view.route_s
+        return None
 
     def _someone_at_the_car(self, view: WorldView, at: np.ndarray) -> bool:
         """A pedestrian on the road within ``pedestrian_clearance`` of the ego's box, now or within a

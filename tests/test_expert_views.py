@@ -8,24 +8,29 @@ import pytest
 
 from experts import RuleBasedExpert
 from urbandrive.env.camera import MAP_RES, ROAD, TownMap
-from urbandrive.env.route import Route
+from urbandrive.env.route import LaneChange, Route
 from urbandrive.env.world import Signal, WorldView
 
 LANE = 1.75  # [m] the route's centre-line lies this far right of the road's axis (y = 0)
 
 
+CHANGE = LaneChange(s_begin=55.0, s_end=80.0, lateral=3.2, lane_from="e_1", lane_to="e_2")
+
+
 def straight_view(*, speed: float = 7.0, lateral: float = 0.0, signal: Signal | None = None,
-                  vehicles: list[tuple] = (), pedestrians: list[tuple] = ()) -> WorldView:
+                  vehicles: list[tuple] = (), pedestrians: list[tuple] = (), change: bool = False) -> WorldView:
     """The ego at x = 50 m on a 300 m straight road along +x (right-hand traffic: its lane is y = -LANE),
-    ``lateral`` [m] left of its line, with the given agents (VEHICLE_COLUMNS / PEDESTRIAN_COLUMNS)."""
+    ``lateral`` [m] left of its line, with the given agents (VEHICLE_COLUMNS / PEDESTRIAN_COLUMNS);
+    with ``change`` the route moves one lane (3.2 m) to the left over x = 55-80 m (``CHANGE``)."""
     x = np.arange(0.0, 300.5, 0.5)
-    points = np.stack([x, np.full_like(x, -LANE)], axis=1)
+    u = np.clip((x - CHANGE.s_begin) / (CHANGE.s_end - CHANGE.s_begin), 0.0, 1.0) if change else 0.0 * x
+    points = np.stack([x, -LANE + CHANGE.lateral * u * u * (3.0 - 2.0 * u)], axis=1)
     route = Route(edges=("e",), points=points, s=x.copy(), junctions=(), start_s=5.0, goal_s=295.0,
-                  bend=np.zeros_like(x))
+                  bend=np.zeros_like(x), lane_changes=(CHANGE,) if change else ())
     road = np.full((int(20 / MAP_RES), int(300 / MAP_RES)), ROAD, np.uint8)  # 20 m wide, all road
     return WorldView(ego_position=np.array([50.0, -LANE + lateral]), ego_heading=0.0, ego_speed=speed,
                      ego_length=4.5, ego_width=1.8, max_steer=0.8, friction=1.0, route=route, route_s=50.0,
-                     lateral_offset=lateral, vehicles=np.array(vehicles, float).reshape(-1, 6),
+                     lateral_offset=lateral, lane="e_1", lane_index=0, vehicles=np.array(vehicles, float).reshape(-1, 6),
                      pedestrians=np.array(pedestrians, float).reshape(-1, 4), signal=signal, must_yield=False,
                      dt=0.1, town_map=TownMap(road, x0=0.0, y1=10.0))
 
@@ -55,6 +60,25 @@ def test_the_expert_brakes_for_what_is_in_its_way_and_only_for_that(case, view, 
     else:
         assert brake > 0.0 and throttle == 0.0, (case, throttle, brake)
     assert -1.0 <= steer <= 1.0
+
+
+TARGET = -LANE + CHANGE.lateral  # [m] y of the target lane's centre
+LANE_CHANGE_CASES = [
+    ("target lane clear", [], "go"),
+    ("a car closing in from 10 m behind in the target lane", [(40.0, TARGET, 0.0, 8.0, 4.5, 1.8)], "brake"),
+    ("a car beside it in the target lane", [(50.0, TARGET, 0.0, 7.0, 4.5, 1.8)], "brake"),
+    ("a car 40 m behind in the target lane", [(10.0, TARGET, 0.0, 7.0, 4.5, 1.8)], "go"),
+    ("a car standing 6 m behind in its own lane", [(44.0, -LANE, 0.0, 0.0, 4.5, 1.8)], "go"),
+    ("an oncoming car beside it", [(50.0, LANE, np.pi, 7.0, 4.5, 1.8)], "go"),
+]
+
+
+@pytest.mark.parametrize("case, vehicles, expected", LANE_CHANGE_CASES, ids=[c[0] for c in LANE_CHANGE_CASES])
+def test_before_a_lane_change_it_waits_for_a_gap_in_the_target_lane(case, vehicles, expected):
+    """5 m before the route moves to the left lane, at 7 m/s: a vehicle there beside the car or
+    closing in from behind makes it brake to wait at the change's start; anything else does not."""
+    _, throttle, brake = RuleBasedExpert().act(straight_view(vehicles=vehicles, change=True))
+    assert (throttle > 0.0 and brake == 0.0) if expected == "go" else (brake > 0.0 and throttle == 0.0), case
 
 
 @pytest.mark.parametrize("lateral, sign", [(0.6, 1.0), (-0.6, -1.0)])

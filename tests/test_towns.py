@@ -118,10 +118,9 @@ def test_any_network_with_sidewalks_is_a_town(tmp_path, make_env, expert):
 
 
 @pytest.mark.slow
-def test_a_survey_drives_the_expert_on_generated_towns_and_refuses_two_lane_ones_up_front(tmp_path, capsys):
-    """netgenerate's grid, spider and random layouts with one lane per direction drive (the expert
-    reaches the goals of their first two routes); with two lanes a town is refused before any episode,
-    in one line naming what is missing."""
+def test_a_survey_drives_the_expert_on_generated_towns_of_every_layout_and_two_lanes(tmp_path, capsys):
+    """netgenerate's grid, spider and random layouts with one lane per direction, and a grid with two,
+    drive: the expert reaches the goals of their first two routes, and the table says so."""
     import pandas as pd
 
     from urbandrive.benchmark.survey import survey, town_set
@@ -131,14 +130,14 @@ def test_a_survey_drives_the_expert_on_generated_towns_and_refuses_two_lane_ones
     specs = (town_set(layouts=("grid", "spider", "random"), junctions=("traffic_light",), lanes=(1,))
              + town_set(layouts=("grid",), junctions=("priority",), lanes=(2,)))
     table = survey(specs, tmp_path, density="empty", routes=2, progress=False)
-    *ones, two = table.to_dict("records")
-    assert [(r["town"], r["refused"], r["episodes"], r["success"]) for r in ones] == [
-        (f"{layout}-traffic_light-1lane-s0", "", 2, 1.0) for layout in ("grid", "spider", "random")]
-    assert all(Town(tmp_path / "towns" / f"{r['town']}.net.xml").walk_edges for r in ones)  # sidewalks guessed
-    assert "several lanes per direction" in two["refused"] and "\n" not in two["refused"]
+    rows = table.to_dict("records")
+    assert [(r["town"], r["refused"], r["episodes"], r["success"]) for r in rows] == [
+        *((f"{layout}-traffic_light-1lane-s0", "", 2, 1.0) for layout in ("grid", "spider", "random")),
+        ("grid-priority-2lane-s0", "", 2, 1.0)]
+    assert all(Town(tmp_path / "towns" / f"{r['town']}.net.xml").walk_edges for r in rows)  # sidewalks guessed
     assert sorted(p.name for p in (tmp_path / "evals").iterdir()) == sorted(f"{r['town']}-empty-2routes"
-                                                                            for r in ones)  # none for two
-    assert pd.read_csv(tmp_path / "survey.csv")["town"].tolist() == [r["town"] for r in ones] + [two["town"]]
+                                                                            for r in rows)
+    assert pd.read_csv(tmp_path / "survey.csv")["town"].tolist() == [r["town"] for r in rows]
     with pytest.raises(UrbanDriveError, match="unknown layout 'hex'"):
         TownSpec(layout="hex")
     assert main(["towns", "generate", "--layouts", "spider", "--junctions", "priority", "--out",

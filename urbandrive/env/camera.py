@@ -29,6 +29,7 @@ OFFROAD, ROAD, SIDEWALK, CROSSING, MARKING = 0, 1, 2, 3, 4
 MAP_RES = 0.2  # [m/px] of the static class map
 MARGIN = 40.0  # [m] of off-road around the town's bounding box
 MARKING_WIDTH = 0.6  # [m] centre line: >= one output pixel at 64 px over 32 m (0.5 m/px)
+DASH, DASH_GAP = 3.0, 3.0  # [m] painted / open lengths of the dashed divider between lanes of one direction
 _COLOUR = {k: i for i, k in enumerate(PALETTE_KEYS)}
 _SIGNAL_COLOUR = {"r": _COLOUR["red"], "y": _COLOUR["yellow"], "g": _COLOUR["green"]}
 
@@ -114,12 +115,23 @@ def town_map(town: Town) -> TownMap:
             for t in np.arange(0.25, length - 0.25, 1.0):
                 p, q = a + (b - a) * t / length, a + (b - a) * min(t + 0.5, length) / length
                 fill(band(np.stack([p, q]), ln.width), CROSSING)
-    for ln in lanes:  # centre line between the directions
-        if ln.kind == "road" and ln.leftmost and len(ln.shape) >= 2:
+    thickness = max(1, round(MARKING_WIDTH / MAP_RES))
+    for ln in lanes:  # centre line between the directions, dashed dividers between lanes of one
+        if ln.kind == "road" and (ln.leftmost or ln.divider) and len(ln.shape) >= 2:
             line = offset_polyline(ln.shape, ln.width / 2)
-            cv2.polylines(classes, [px(line)], False, MARKING, shift=3,
-                          thickness=max(1, round(MARKING_WIDTH / MAP_RES)))
+            cv2.polylines(classes, [px(p) for p in (_dashes(line) if ln.divider else [line])], False, MARKING,
+                          shift=3, thickness=thickness)
     return tmap
+
+
+def _dashes(line: np.ndarray) -> list[np.ndarray]:
+    """``line`` cut into DASH-long pieces DASH_GAP apart, from its start."""
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(line, axis=0), axis=1))])
+    out = []
+    for a in np.arange(0.0, arc[-1], DASH + DASH_GAP):
+        at = np.concatenate([[a], arc[(arc > a) & (arc < a + DASH)], [min(a + DASH, arc[-1])]])
+        out.append(np.stack([np.interp(at, arc, line[:, 0]), np.interp(at, arc, line[:, 1])], axis=1))
+    return out
 
 
 @dataclass(frozen=True)

@@ -186,8 +186,7 @@ class UrbanDriveEnv(gym.Env):
         self.success = False
         self._tls_cache: dict[str, str] = {}
         self._history.clear()
-        self._route_links = {self.town.car_lane(self.route.edges[i]): (j.tls, j.link)
-                             for i, j in enumerate(self.route.junctions) if j.tls}
+        self._route_links = {j.lane: (j.tls, j.link) for j in self.route.junctions if j.tls}
         self._sense()
         self._ego_corners = self.car.corners()
         self._on_sidewalk = infractions.footprint_contact(self.map, self._ego_corners) == infractions.ON_SIDEWALK
@@ -330,10 +329,11 @@ class UrbanDriveEnv(gym.Env):
     def world_view(self) -> WorldView:
         """The privileged state of the current step (see ``urbandrive.env.world``)."""
         sumo.require(self)
+        lane, lane_index = self.route.lane_at(self.s)
         return WorldView(
             ego_position=self.car.position.copy(), ego_heading=self.car.heading, ego_speed=self.car.speed,
             ego_length=LENGTH, ego_width=WIDTH, max_steer=MAX_STEER, friction=self.weather.friction,
-            route=self.route, route_s=self.s, lateral_offset=self.lateral,
+            route=self.route, route_s=self.s, lateral_offset=self.lateral, lane=lane, lane_index=lane_index,
             vehicles=self._vehicles.copy(), pedestrians=self._peds.copy(), signal=self._next_signal(self.s),
             must_yield=self._must_yield(),
             dt=self.dt, town_map=self.map)
@@ -355,8 +355,9 @@ class UrbanDriveEnv(gym.Env):
         if not self._box_free(pos, heading, corners):
             return None
         s, lat = self.route.project(pos, self.s)
+        lane, lane_index = self.route.lane_at(s)
         view = dataclasses.replace(view or self.world_view(), ego_position=pos, ego_heading=heading, route_s=s,
-                                   lateral_offset=lat, signal=self._next_signal(s))
+                                   lateral_offset=lat, lane=lane, lane_index=lane_index, signal=self._next_signal(s))
         return self._frame(self.camera, rng, pos, heading, corners), view
 
     def pose_free(self, pos: np.ndarray, heading: float) -> bool:

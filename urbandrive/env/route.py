@@ -1,7 +1,13 @@
 """Routes: the centre-line an episode drives from start to goal, and the high-level command planner.
 
-A route is a list of road edges. Its centre-line chains the car lane of each edge with the internal
+A route is a list of road edges. Its centre-line chains one car lane of each edge with the internal
 junction lanes SUMO connects them by, so pure pursuit and progress both use one polyline.
+
+Roads with several lanes per direction: each edge's lane is one from which SUMO connects the edge to
+the next one of the route (a left turn is often only made from the left lane). The lane the car
+enters an edge on is kept where it can be; where it cannot, the centre-line changes lanes on that
+edge (a ``LaneChange``: a smooth sideways blend between the two lanes' centre-lines), and the
+junction's command is announced from where that change begins, so the turn explains the change.
 """
 
 from __future__ import annotations
@@ -25,6 +31,10 @@ COMMAND_AHEAD = 20.0  # [m] the planner announces a junction's command this far 
 # [m] ... and holds it this far past the junction's exit, so a wide or late turn is not cut short by
 # "follow lane" while the car is still turning (our choice, not a number from CARLA).
 COMMAND_AFTER = 5.0
+# Lane changes (our choice of numbers): a change starts CHANGE_START past the edge's first point
+# (clear of the junction and crossing behind), lasts CHANGE_LENGTH, and ends at least CHANGE_CLEAR
+# before the edge's last point (the stop line); shorter edges get shorter changes, down to CHANGE_MIN.
+CHANGE_START, CHANGE_LENGTH, CHANGE_CLEAR, CHANGE_MIN = 8.0, 25.0, 8.0, 6.0  # [m]
 
 
 @dataclass(frozen=True)
@@ -37,6 +47,20 @@ class Junction:
     tls: str  # traffic light id, "" if unsignalised
     link: int  # index of the route's link in that light's state string, -1 if none
     via: str  # SUMO's first internal lane of the route's connection through the junction
+    lane: str = ""  # SUMO's lane the route comes from (the lane the car waits on at the stop line)
+    announce: float = math.inf  # [m] where the command starts: COMMAND_AHEAD before the stop line,
+    # or earlier where a lane change for this junction starts earlier
+
+
+@dataclass(frozen=True)
+class LaneChange:
+    """A move from one lane of an edge to another of the same direction, in arc length of the route."""
+
+    s_begin: float  # [m] the centre-line leaves the lane it came on here
+    s_end: float  # [m] ... and runs on the target lane from here
+    lateral: float  # [m] from the first lane's centre to the target lane's, left positive
+    lane_from: str  # SUMO lane ids
+    lane_to: str
 
 
 @dataclass(frozen=True)
@@ -50,6 +74,9 @@ class Route:
     start_s: float  # [m] where the ego starts
     goal_s: float  # [m] where the goal is
     bend: np.ndarray  # (n,) d heading / ds at each point [1/m], left turns positive
+    lane_changes: tuple[LaneChange, ...] = ()
+    lane_spans: tuple[tuple[float, str, int], ...] = ()  # (s where it starts [m], SUMO lane id, index
+    # among the edge's car lanes counted from the right) of every lane the centre-line runs on, in order
 
     @functools.cached_property
     def curvature(self) -> np.ndarray:
@@ -91,12 +118,25 @@ class Route:
         return float(np.arctan2(d[1], d[0]))
 
     def command_at(self, s: float) -> int:
-        """The planner's command at progress ``s``: a junction's turn from COMMAND_AHEAD before it to
-        COMMAND_AFTER past its exit."""
+        """The planner's command at progress ``s``: a junction's turn from COMMAND_AHEAD before it (or
+        from the start of the lane change that prepares it) to COMMAND_AFTER past its exit."""
         for j in self.junctions:
-            if j.s_enter - COMMAND_AHEAD <= s <= j.s_exit + COMMAND_AFTER:
+            if min(j.announce, j.s_enter - COMMAND_AHEAD) <= s <= j.s_exit + COMMAND_AFTER:
                 return j.command
         return FOLLOW
+
+    def lane_at(self, s: float) -> tuple[str, int]:
+        """(SUMO lane id, index among its edge's car lanes from the right) of the centre-line at
+        ``s``; in a lane change the target lane from the change's middle on. ("", 0) for a route
+        built without lanes."""
+        if not self.lane_spans:
+            return "", 0
+        i = max(bisect.bisect_right(self._span_starts, s) - 1, 0)
+        return self.lane_spans[i][1], self.lane_spans[i][2]
+
+    @functools.cached_property
+    def _span_starts(self) -> list[float]:
+        return [span[0] for span in self.lane_spans]
 
     def project(self, pos: np.ndarray, s_hint: float, window: tuple[float, float] = (-15.0, 40.0)
                 ) -> tuple[float, float]:
@@ -135,20 +175,106 @@ def _densify(points: np.ndarray, step: float = 1.0) -> np.ndarray:
     return np.concatenate(out)
 
 
+def _car_lanes(edge) -> list:
+    """``edge``'s lanes that cars may use, rightmost first."""
+    return [ln for ln in edge.getLanes() if ln.allows(CAR)]
+
+
+def _polyline_at(shape: np.ndarray, arc: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """Points of the polyline ``shape`` (arc lengths ``arc``) at arc lengths ``at`` [m]."""
+    return np.stack([np.interp(at, arc, shape[:, 0]), np.interp(at, arc, shape[:, 1])], axis=1)
+
+
+def _arc(shape: np.ndarray) -> np.ndarray:
+    return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(shape, axis=0), axis=1))])
+
+
+def _lane_change(town: Town, eid: str, a, b, why: str) -> tuple[np.ndarray, float, float, float]:
+    """The centre-line along edge ``eid`` from lane ``a`` to lane ``b`` (sumolib lanes): ``a``'s
+    shape, a smoothstep blend into ``b``'s, then ``b``'s; with the blend's start and end [m along the
+    returned line] and ``b``'s lateral offset from ``a`` [m, left positive]."""
+    pa, pb = np.asarray(a.getShape(), np.float64), np.asarray(b.getShape(), np.float64)
+    arc_a, arc_b = _arc(pa), _arc(pb)
+    total = float(arc_a[-1])
+    length = min(CHANGE_LENGTH, total - CHANGE_START - CHANGE_CLEAR)
+    start = CHANGE_START
+    if length < CHANGE_MIN:
+        length, start = CHANGE_MIN, (total - CHANGE_MIN) / 2
+        if start < 1.0:
+            raise UrbanDriveError(f"route edge {eid!r} of town {town.name} is {total:.1f} m long, too short to "
+                                  f"change from lane {a.getID()!r} to {b.getID()!r} ({why}); choose another route")
+    t = np.unique(np.concatenate([np.arange(0.0, total, 1.0), arc_a, [start, start + length]]))
+    on_a = _polyline_at(pa, arc_a, t)
+    on_b = _polyline_at(pb, arc_b, t * (arc_b[-1] / max(total, 1e-9)))
+    u = np.clip((t - start) / length, 0.0, 1.0)
+    points = on_a + (u * u * (3.0 - 2.0 * u))[:, None] * (on_b - on_a)
+    arc = _arc(points)
+    d = _polyline_at(pa, arc_a, np.array([start, start + 0.5]))
+    h = d[1] - d[0]
+    off = on_b[np.searchsorted(t, start)] - on_a[np.searchsorted(t, start)]
+    lateral = float((-h[1] * off[0] + h[0] * off[1]) / (np.hypot(*h) + 1e-12))
+    return points, float(np.interp(start, t, arc)), float(np.interp(start + length, t, arc)), lateral
+
+
+def _plan_lanes(town: Town, edges) -> list[tuple[object, object, object]]:
+    """Per route edge (lane the car enters it on, lane it leaves it from, SUMO connection to the next
+    edge or None): each leaving lane one SUMO connects to the next edge, the entering lane kept where
+    it is one, else the nearest such lane; the connection whose arrival lane is nearest to the lanes
+    the next edge needs, the rightmost on ties."""
+    net = town.net
+    conns, needed = [], []
+    for i, eid in enumerate(edges):
+        edge = net.getEdge(eid)
+        if i == len(edges) - 1:
+            conns.append([])
+            needed.append(_car_lanes(edge))
+            continue
+        ok = [c for c in edge.getOutgoing().get(net.getEdge(edges[i + 1]), [])
+              if c.getFromLane().allows(CAR) and c.getToLane().allows(CAR)]
+        if not ok:
+            raise UrbanDriveError(f"route edges {eid!r} -> {edges[i + 1]!r} are not connected for cars "
+                                  f"in town {town.name}")
+        conns.append(ok)
+        needed.append(sorted({c.getFromLane() for c in ok}, key=lambda ln: ln.getIndex()))
+
+    def nearest(lanes, lane):
+        return min(lanes, key=lambda ln: (abs(ln.getIndex() - lane.getIndex()), ln.getIndex()))
+
+    plan = []
+    entering = needed[0][0]
+    for i in range(len(edges)):
+        leaving = entering if entering in needed[i] else nearest(needed[i], entering)
+        conn = None
+        if conns[i]:
+            from_here = [c for c in conns[i] if c.getFromLane() == leaving]
+            conn = min(from_here, key=lambda c: (min(abs(c.getToLane().getIndex() - ln.getIndex())
+                                                     for ln in needed[i + 1]), c.getToLane().getIndex()))
+        plan.append((entering, leaving, conn))
+        if conn is not None:
+            entering = conn.getToLane()
+    return plan
+
+
 def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float = 5.0,
                 goal_pos: float | None = None) -> Route:
     """The route along ``edges`` starting ``start_pos`` [m] into the first edge and ending
     ``goal_pos`` [m] into the last (default: its middle)."""
     if not edges:
         raise UrbanDriveError("a route needs at least one edge")
+    for eid in edges:
+        if eid not in town.road_edges:
+            raise UrbanDriveError(f"route edge {eid!r} is not a road of town {town.name}")
     net = town.net
     pieces: list[np.ndarray] = []
     junctions: list[Junction] = []
+    changes: list[LaneChange] = []
+    spans: list[tuple[float, str, int]] = []
     length = 0.0
     start_s = goal_s = 0.0
 
-    def add(shape) -> float:
+    def add(shape, lane) -> float:
         nonlocal length
+        spans.append((length, lane.getID(), _car_lanes(lane.getEdge()).index(lane)))
         pts = np.asarray(shape, dtype=np.float64)
         if pieces and np.allclose(pieces[-1][-1], pts[0]):
             pts = pts[1:]
@@ -157,36 +283,33 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
         pieces.append(pts)
         return length
 
-    for i, eid in enumerate(edges):
-        if eid not in town.road_edges:
-            raise UrbanDriveError(f"route edge {eid!r} is not a road of town {town.name}")
-        lane = net.getLane(town.car_lane(eid))
+    for i, (eid, (entering, leaving, conn)) in enumerate(zip(edges, _plan_lanes(town, edges), strict=True)):
         begin = length
-        add(lane.getShape())
+        announce = math.inf
+        if entering == leaving:
+            add(entering.getShape(), entering)
+        else:
+            why = f"needed for the connection to {edges[i + 1]!r}"
+            shape, a, b, lateral = _lane_change(town, eid, entering, leaving, why)
+            add(shape, entering)
+            spans.append((begin + (a + b) / 2, leaving.getID(), _car_lanes(leaving.getEdge()).index(leaving)))
+            changes.append(LaneChange(begin + a, begin + b, lateral, entering.getID(), leaving.getID()))
+            announce = begin + a
         if i == 0:
-            start_s = begin + min(start_pos, lane.getLength() - 1.0)
-        if i == len(edges) - 1:
-            goal_s = begin + (lane.getLength() / 2 if goal_pos is None else min(goal_pos, lane.getLength()))
+            start_s = begin + min(start_pos, leaving.getLength() - 1.0)
+        if conn is None:
+            goal_s = begin + (leaving.getLength() / 2 if goal_pos is None else min(goal_pos, leaving.getLength()))
             break
-        conns = [c for c in net.getEdge(eid).getOutgoing().get(net.getEdge(edges[i + 1]), [])
-                 if c.getFromLane().getID() == lane.getID()]
-        if not conns:
-            lanes = sum(ln.allows(CAR) for ln in net.getEdge(eid).getLanes())
-            why = (f"; edge {eid!r} has {lanes} lanes for cars and urbandrive drives only the rightmost one "
-                   "(roads with several lanes per direction are not supported yet)" if lanes > 1 else "")
-            raise UrbanDriveError(f"route edges {eid!r} -> {edges[i + 1]!r} are not connected for cars "
-                                  f"in town {town.name}{why}")
-        conn = conns[0]
         s_enter = length
         via = conn.getViaLaneID()
         while via:  # a left turn may pass through an internal junction: follow the chain
             via_lane = net.getLane(via)
-            add(via_lane.getShape())
+            add(via_lane.getShape(), via_lane)
             nxt = via_lane.getOutgoing()
             via = nxt[0].getViaLaneID() if nxt else ""
         junctions.append(Junction(s_enter, length, _DIRECTION.get(conn.getDirection(), STRAIGHT),
                                   conn.getTLSID() or "", conn.getTLLinkIndex() if conn.getTLSID() else -1,
-                                  conn.getViaLaneID() or ""))
+                                  conn.getViaLaneID() or "", leaving.getID(), announce))
     points = _densify(np.concatenate(pieces))
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
     scale = length / s[-1] if s[-1] > 0 else 1.0  # densifying keeps vertices, so lengths agree
@@ -195,7 +318,8 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
     heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
     turn = np.gradient(np.concatenate([heading, heading[-1:]])) if len(heading) > 1 else np.zeros(len(s))
     ds = np.maximum(np.gradient(s), 1e-6) if len(s) > 1 else np.ones(len(s))
-    return Route(tuple(edges), points, s, tuple(junctions), start_s, goal_s, turn / ds)
+    return Route(tuple(edges), points, s, tuple(junctions), start_s, goal_s, turn / ds, tuple(changes),
+                 tuple(spans))
 
 
 def continuation(town: Town, edge: str, length: float) -> list[str]:
@@ -220,14 +344,19 @@ def random_route(town: Town, rng: np.random.Generator, min_length: float, max_le
                  tries: int = 500) -> Route:
     """A random start -> goal route of ``min_length``..``max_length`` [m] with at least one junction."""
     edges = town.road_edges
+    last = ""
     for _ in range(tries):
         a = town.net.getEdge(edges[rng.integers(len(edges))])
         b = town.net.getEdge(edges[rng.integers(len(edges))])
         path, _ = town.net.getShortestPath(a, b, vClass="passenger")
         if not path or len(path) < 2:
             continue
-        route = build_route(town, [e.getID() for e in path])
+        try:
+            route = build_route(town, [e.getID() for e in path])
+        except UrbanDriveError as exc:  # e.g. a lane change on an edge too short for it: draw another
+            last = f"; the last route tried: {exc}"
+            continue
         if min_length <= route.length <= max_length:
             return route
     raise UrbanDriveError(f"town {town.name}: no route of {min_length:.0f}-{max_length:.0f} m found in "
-                          f"{tries} tries; the network may be too small or not connected")
+                          f"{tries} tries; the network may be too small or not connected{last}")

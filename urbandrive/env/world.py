@@ -43,6 +43,8 @@ class WorldView:
     route: Route  # the whole start -> goal route
     route_s: float  # [m] the ego's progress along ``route.s``
     lateral_offset: float  # [m] from the route's centre-line, left positive
+    lane: str  # SUMO's id of the lane the route runs on at the ego's progress (``Route.lane_at``)
+    lane_index: int  # ... its place among its road's car lanes, 0 = the rightmost
     vehicles: np.ndarray  # (N, 6) nearby NPC vehicles, VEHICLE_COLUMNS, centre positions
     pedestrians: np.ndarray  # (M, 4) nearby pedestrians (walkers and jaywalkers), PEDESTRIAN_COLUMNS
     signal: Signal | None  # next traffic light on the route, None if none ahead

@@ -89,6 +89,8 @@ class LaneGeom:
     width: float  # [m]
     kind: str  # "road", "internal", "sidewalk", "crossing", "walkingarea"
     leftmost: bool  # the road lane next to the opposite direction (draws the centre marking)
+    divider: bool = False  # a road lane with another car lane of its direction on its left (draws
+    # the dashed lane divider between them)
 
 
 class Town:
@@ -143,16 +145,11 @@ class Town:
                     kind = "sidewalk"
                 else:
                     continue
-                leftmost = kind == "road" and lane.getIndex() == len(edge.getLanes()) - 1
-                out.append(LaneGeom(lane.getID(), shape, lane.getWidth(), kind, leftmost))
+                lanes = edge.getLanes()
+                leftmost = kind == "road" and lane.getIndex() == len(lanes) - 1
+                divider = kind == "road" and not leftmost and lanes[lane.getIndex() + 1].allows(CAR)
+                out.append(LaneGeom(lane.getID(), shape, lane.getWidth(), kind, leftmost, divider))
         return out
-
-    def car_lane(self, edge_id: str) -> str:
-        """The rightmost lane of ``edge_id`` that cars may use (lane 0 is the sidewalk)."""
-        for lane in self.net.getEdge(edge_id).getLanes():
-            if lane.allows(CAR):
-                return lane.getID()
-        raise UrbanDriveError(f"edge {edge_id!r} of {self.name} has no lane for cars")
 
 
 @functools.lru_cache(maxsize=8)
