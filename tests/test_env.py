@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 
 import gymnasium as gym
+import libsumo
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
@@ -344,3 +346,31 @@ def test_a_turn_command_spans_the_approach_the_junction_and_a_little_past_it():
     after = first.s_exit + COMMAND_AFTER + 1.0  # town01's blocks are long: the next approach is further
     assert len(route.junctions) == 1 or route.junctions[1].s_enter - COMMAND_AHEAD > after
     assert route.command_at(after) == FOLLOW
+
+
+def test_no_npc_behind_the_start_is_too_close_to_stop_for_the_standing_ego(make_env, tmp_path):
+    """netgenerate's random town, dense: on this route's start edge an NPC at 14.7 m/s came up 25 m
+    behind the standing ego and hit it 2.4 s in. At reset every NPC going the ego's way behind it is
+    farther than its braking distance plus a margin (or taken out), and the start is safe."""
+    from urbandrive.benchmark.evaluate import benchmark_options
+    from urbandrive.benchmark.protocol import episodes
+    from urbandrive.sim.generate import TownSpec, generate_town
+    from urbandrive.sim.traffic import CLOSING_MARGIN, NPC_DECEL
+
+    net = str(generate_town(TownSpec("random", "traffic_light"), tmp_path))
+    spec = episodes(["train"], town=net)[7]
+    env = make_env(town=net, density="dense")
+    env.reset(seed=spec.seed, options=benchmark_options(spec))
+    x0, y0, h0 = *env.car.position, env.car.heading
+    for vid in libsumo.vehicle.getIDList():
+        if vid == "ego":
+            continue
+        x, y = libsumo.vehicle.getPosition(vid)
+        h = math.radians(90.0 - libsumo.vehicle.getAngle(vid))
+        ahead = (x0 - x) * math.cos(h) + (y0 - y) * math.sin(h)
+        beside = abs(-(x0 - x) * math.sin(h) + (y0 - y) * math.cos(h))
+        if math.cos(h - h0) > 0.87 and beside < 2.0 and ahead > 0.0:
+            assert ahead >= libsumo.vehicle.getSpeed(vid) ** 2 / (2 * NPC_DECEL) + CLOSING_MARGIN, vid
+    for _ in range(50):  # 5 s standing: nobody drives into it
+        *_, info = env.step(np.array([0.0, 0.0, 1.0]))
+        assert info["collision_vehicle"] == 0

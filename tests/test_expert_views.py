@@ -18,17 +18,19 @@ CHANGE = LaneChange(s_begin=55.0, s_end=80.0, lateral=3.2, lane_from="e_1", lane
 
 
 def straight_view(*, speed: float = 7.0, lateral: float = 0.0, signal: Signal | None = None,
-                  vehicles: list[tuple] = (), pedestrians: list[tuple] = (), change: bool = False) -> WorldView:
+                  vehicles: list[tuple] = (), pedestrians: list[tuple] = (), change: bool = False,
+                  heading: float = 0.0) -> WorldView:
     """The ego at x = 50 m on a 300 m straight road along +x (right-hand traffic: its lane is y = -LANE),
     ``lateral`` [m] left of its line, with the given agents (VEHICLE_COLUMNS / PEDESTRIAN_COLUMNS);
-    with ``change`` the route moves one lane (3.2 m) to the left over x = 55-80 m (``CHANGE``)."""
+    with ``change`` the route moves one lane (3.2 m) to the left over x = 55-80 m (``CHANGE``);
+    ``heading`` [rad] turns the car away from its line."""
     x = np.arange(0.0, 300.5, 0.5)
     u = np.clip((x - CHANGE.s_begin) / (CHANGE.s_end - CHANGE.s_begin), 0.0, 1.0) if change else 0.0 * x
     points = np.stack([x, -LANE + CHANGE.lateral * u * u * (3.0 - 2.0 * u)], axis=1)
     route = Route(edges=("e",), points=points, s=x.copy(), junctions=(), start_s=5.0, goal_s=295.0,
                   bend=np.zeros_like(x), lane_changes=(CHANGE,) if change else ())
     road = np.full((int(20 / MAP_RES), int(300 / MAP_RES)), ROAD, np.uint8)  # 20 m wide, all road
-    return WorldView(ego_position=np.array([50.0, -LANE + lateral]), ego_heading=0.0, ego_speed=speed,
+    return WorldView(ego_position=np.array([50.0, -LANE + lateral]), ego_heading=heading, ego_speed=speed,
                      ego_length=4.5, ego_width=1.8, max_steer=0.8, friction=1.0, route=route, route_s=50.0,
                      lateral_offset=lateral, lane="e_1", lane_index=0, vehicles=np.array(vehicles, float).reshape(-1, 6),
                      pedestrians=np.array(pedestrians, float).reshape(-1, 4), signal=signal, must_yield=False,
@@ -79,6 +81,38 @@ def test_before_a_lane_change_it_waits_for_a_gap_in_the_target_lane(case, vehicl
     closing in from behind makes it brake to wait at the change's start; anything else does not."""
     _, throttle, brake = RuleBasedExpert().act(straight_view(vehicles=vehicles, change=True))
     assert (throttle > 0.0 and brake == 0.0) if expected == "go" else (brake > 0.0 and throttle == 0.0), case
+
+
+def tight_turn_view(vehicles: list[tuple] = ()) -> WorldView:
+    """A right turn of 3 m radius, tighter than the car can steer (about 5 m at full lock): the car is
+    0.8 rad into it, 1 m outside the line, its heading 0.6 rad behind the line's, at 2 m/s."""
+    radius, phi = 3.0, 0.8
+    a = np.arange(0.0, 1.5 * np.pi, 0.05)
+    points = np.concatenate([np.stack([np.arange(-50.0, 0.0, 0.5), np.zeros(100)], axis=1),
+                             np.stack([radius * np.sin(a), radius * (np.cos(a) - 1.0)], axis=1)])
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
+    heading = np.unwrap(np.arctan2(*np.diff(points, axis=0).T[::-1]))
+    bend = np.gradient(np.append(heading, heading[-1])) / np.gradient(s)
+    route = Route(edges=("e",), points=points, s=s, junctions=(), start_s=5.0, goal_s=float(s[-1]) - 1.0, bend=bend)
+    road = np.full((int(80 / MAP_RES), int(120 / MAP_RES)), ROAD, np.uint8)
+    return WorldView(ego_position=(radius + 1.0) * np.array([np.sin(phi), np.cos(phi)]) - [0.0, radius],
+                     ego_heading=-phi + 0.6, ego_speed=2.0, ego_length=4.5, ego_width=1.8, max_steer=0.8,
+                     friction=1.0, route=route, route_s=50.0 + radius * phi, lateral_offset=1.0, lane="e_0",
+                     lane_index=0, vehicles=np.array(vehicles, float).reshape(-1, 6), pedestrians=np.zeros((0, 4)),
+                     signal=None, must_yield=False, dt=0.1, town_map=TownMap(road, x0=-60.0, y1=40.0))
+
+
+def test_in_a_turn_it_cannot_steer_it_looks_for_obstacles_where_its_body_goes():
+    """At full lock in a turn tighter than the car can follow, the car runs wide of its line: a car
+    standing 4 m ahead along its heading, 4 m from the line, is in its way (brake); with the road
+    clear it drives on."""
+    clear = tight_turn_view()
+    steer, throttle, brake = RuleBasedExpert().act(clear)
+    assert steer > 0.95 and throttle > 0.0 and brake == 0.0  # full lock to the right, going
+    ahead = clear.ego_position + 4.0 * np.array([np.cos(clear.ego_heading), np.sin(clear.ego_heading)])
+    assert np.hypot(*(clear.route.points - ahead).T).min() > 3.5  # far outside the line's corridor
+    _, throttle, brake = RuleBasedExpert().act(tight_turn_view([(*ahead, clear.ego_heading + 2.6, 0.0, 4.5, 1.8)]))
+    assert brake > 0.0 and throttle == 0.0
 
 
 @pytest.mark.parametrize("lateral, sign", [(0.6, 1.0), (-0.6, -1.0)])

@@ -152,7 +152,7 @@ class UrbanDriveEnv(gym.Env):
         h0 = self.route.heading_at(s0)
         p0 = self.route.point_at(s0) + lat * np.array([-np.sin(h0), np.cos(h0)])
         self.traffic.keep_clear = set(self.route.edges)
-        self.traffic.remove_near(p0, 15.0)
+        self.traffic.remove_near(p0, 15.0, heading=h0 + dh)
         libsumo.vehicletype.copy("DEFAULT_VEHTYPE", EGO_TYPE)
         libsumo.vehicletype.setLength(EGO_TYPE, LENGTH)
         libsumo.vehicletype.setWidth(EGO_TYPE, WIDTH)

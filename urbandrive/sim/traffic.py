@@ -26,6 +26,8 @@ YIELD_GAP = 3.0  # [m] an NPC keeps this much room in front of the ego ...
 YIELD_TIME = 1.5  # [s] ... plus its speed times this
 TELEPORT_CLEAR = 15.0  # [m]
 YIELD_DECEL = 6.0  # [m/s^2] how hard it brakes for the ego
+NPC_DECEL = 4.5  # [m/s^2] SUMO's default deceleration of a passenger car (DEFAULT_VEHTYPE, NPC_TYPE's base)
+CLOSING_MARGIN = 10.0  # [m] room an NPC behind the ego's start needs beyond its braking distance
 HOLD_LIMIT = 15.0  # [s] held this long for the ego, an NPC is respawned elsewhere
 
 
@@ -211,16 +213,28 @@ class Traffic:
         self.removed.add(vid)
         self._spawn_vehicle("random_free")
 
-    def remove_near(self, point: np.ndarray, radius: float) -> int:
-        """Take out (and respawn elsewhere) NPC vehicles within ``radius`` [m] of ``point``: clears the ego's start."""
+    def remove_near(self, point: np.ndarray, radius: float, heading: float | None = None) -> int:
+        """Take out (and respawn elsewhere) NPC vehicles within ``radius`` [m] of ``point``: clears the
+        ego's start. With ``heading`` [rad] also those behind ``point`` going that way (within 30
+        degrees) that could not stop for a car standing there: closer than their braking distance at
+        NPC_DECEL plus CLOSING_MARGIN (a car appearing in front of one at speed is not a fair start)."""
         near = []
         for vid in sorted(self._vehicles):
             try:
                 x, y = libsumo.vehicle.getPosition(vid)
             except libsumo.TraCIException:
                 continue  # not yet inserted
-            if (x - point[0]) ** 2 + (y - point[1]) ** 2 < radius ** 2:
+            dx, dy = point[0] - x, point[1] - y
+            if dx * dx + dy * dy < radius ** 2:
                 near.append(vid)
+            elif heading is not None:
+                h = math.radians(90.0 - libsumo.vehicle.getAngle(vid))  # SUMO: degrees clockwise from north
+                ahead = dx * math.cos(h) + dy * math.sin(h)  # [m] from the NPC's front bumper to the point
+                v = libsumo.vehicle.getSpeed(vid)
+                if (math.cos(h - heading) > math.cos(math.radians(30.0))
+                        and 0.0 < ahead < v * v / (2.0 * NPC_DECEL) + CLOSING_MARGIN
+                        and abs(-dx * math.sin(h) + dy * math.cos(h)) < 2.0):
+                    near.append(vid)
         for vid in near:
             self._replace(vid)
         return len(near)
