@@ -68,8 +68,7 @@ class ExpertConfig:
     change_ahead: float = 6.5
     change_behind: float = 7.5
     change_time: float = 1.5  # [s]
-    max_sweep: float = 1.0  # the widest the vehicle corridor grows in a bend (``_sweeps``)
-    rejoin: float = 10.0  # the obstacle corridor runs from the car's place to its line over this
+    max_sweep: float = 1.0  # the widest the obstacle corridor grows in a bend (``_sweeps``)
 
 
 class RuleBasedExpert:
@@ -83,15 +82,13 @@ class RuleBasedExpert:
         self._sweep: tuple[Route, np.ndarray] | None = None
 
     def act(self, view: WorldView) -> np.ndarray:
-        steer, heading_error, bend = self._steer(view)
-        target, accel_cap = self._longitudinal(view, heading_error, bend)
+        steer, heading_error = self._steer(view)
+        target, accel_cap = self._longitudinal(view, heading_error)
         throttle, brake = self._pedals(view, target, accel_cap)
         return np.array([steer, throttle, brake], dtype=np.float32)
 
     # ---------------------------------------------------------------------------------- lateral
-    def _steer(self, view: WorldView) -> tuple[float, float, float]:
-        """(steer, heading error to the target [rad], curvature [1/m, left positive] of the arc the
-        car's centre runs on with that steer)."""
+    def _steer(self, view: WorldView) -> tuple[float, float]:
         cfg = self.config
         look = _clamp(cfg.lookahead_min + cfg.lookahead_time * view.ego_speed, cfg.lookahead_min,
                       cfg.lookahead_max)
@@ -114,12 +111,10 @@ class RuleBasedExpert:
         length = view.ego_length
         beta = math.atan2(length * math.sin(alpha), dist + length * math.cos(alpha))
         delta = math.atan(2.0 * math.tan(beta))
-        steer = _clamp(-delta / view.max_steer, -1.0, 1.0)
-        beta = math.atan(math.tan(-steer * view.max_steer) / 2.0)  # at full lock the arc is wider
-        return steer, alpha, 2.0 * math.sin(beta) / length
+        return _clamp(-delta / view.max_steer, -1.0, 1.0), alpha
 
     # ---------------------------------------------------------------------------- longitudinal
-    def _longitudinal(self, view: WorldView, heading_error: float, bend: float) -> tuple[float, float]:
+    def _longitudinal(self, view: WorldView, heading_error: float) -> tuple[float, float]:
         """(target speed [m/s], acceleration cap [m/s^2]) from every speed limit ahead.
 
         A limit is a speed v_lim to be reached by a distance d ahead (curves: v^2 kappa <=
@@ -136,7 +131,7 @@ class RuleBasedExpert:
             target = min(target, 3.0)
         route = view.route
         lo, hi = bisect.bisect_left(route.s, view.route_s), bisect.bisect_left(route.s, view.route_s + 30.0)
-        stops = self._stops(view, bend)
+        stops = self._stops(view)
         fastest, braking = [], []  # per limit group: the fastest speed now [m/s], the braking it needs [m/s^2]
         if hi > lo:  # curves ahead: v^2 kappa <= lateral_accel
             d = np.maximum(route.s[lo:hi] - view.route_s - view.ego_length / 2, 0.0)
@@ -185,7 +180,7 @@ class RuleBasedExpert:
     def _sweeps(self, route: Route, length: float) -> np.ndarray:
         """Per route point how far [m] the body's outer front corner runs outside the centre's path
         in a bend: about (length / 2)^2 / (2 R), R from the curvature averaged over the car's length
-        (5 points), at most ``max_sweep``; the vehicle corridor widens by it (cached for the last route)."""
+        (5 points), at most ``max_sweep``; the obstacle corridor widens by it (cached for the last route)."""
         if self._sweep is None or self._sweep[0] is not route:
             mean = np.convolve(route.curvature, np.ones(5) / 5, mode="same") if len(route.s) > 5 else route.curvature
             self._sweep = (route, np.minimum(length * length / 8.0 * mean, self.config.max_sweep))
@@ -199,9 +194,8 @@ class RuleBasedExpert:
             self._curves = (route, lim ** 2)
         return self._curves[1]
 
-    def _stops(self, view: WorldView, bend: float) -> list[float]:
-        """Distances [m] from the ego's front bumper to each point it should stop before; ``bend``:
-        the curvature [1/m] of the arc the car now steers on."""
+    def _stops(self, view: WorldView) -> list[float]:
+        """Distances [m] from the ego's front bumper to each point it should stop before."""
         cfg = self.config
         front = view.ego_length / 2
         v = view.ego_speed
@@ -233,10 +227,6 @@ class RuleBasedExpert:
             d = np.gradient(path, axis=0)
             path = path + shift[:, None] * np.stack([-d[:, 1], d[:, 0]], axis=1) / (
                 np.hypot(d[:, 0], d[:, 1])[:, None] + 1e-9)
-        # the car is where it is, going where it steers: near the car the corridor follows the arc it
-        # steers on and joins the line over ``rejoin`` (off its line, or at full lock in a turn it
-        # cannot steer tightly enough, the car's body is not on the line)
-        path = self._rejoined(view, path, bend)
         arcs = np.arange(len(path), dtype=np.float64)  # [m] from the ego's centre
         # inside a junction the car is committed: predictions no longer hold it back, only what is
         # in its way now (stopping there would block the junction for everyone)
@@ -249,6 +239,7 @@ class RuleBasedExpert:
         n_veh = len(v_pts)
         v_limit = v_extra + (view.ego_width / 2 + veh_margin)
         p_limit = PEDESTRIAN_RADIUS + view.ego_width / 2 + cfg.pedestrian_margin
+        # in a bend the body's outer front corner sweeps outside the centre's path: the corridor widens
         sweep = np.interp(view.route_s + arcs, view.route.s, self._sweeps(view.route, view.ego_length))
         # a point farther from the path's bounding box than the widest limit cannot be in the
         # corridor: only the rest go into the (points x path) distance matrix
@@ -306,20 +297,6 @@ class RuleBasedExpert:
             if abs(lat - change.lateral) < half_lane:
                 return change.s_begin - view.route_s
         return None
-
-    def _rejoined(self, view: WorldView, path: np.ndarray, bend: float) -> np.ndarray:
-        """``path`` (k, 2), its points 1 m apart from the ego's progress, blended from the arc of
-        curvature ``bend`` [1/m] the car's centre now runs on (weight 1 at the car) into the path
-        (weight 0 from ``rejoin`` on)."""
-        a = np.arange(len(path), dtype=np.float64)
-        w = np.maximum(1.0 - a / self.config.rejoin, 0.0)
-        h0 = view.ego_heading + math.asin(_clamp(bend * view.ego_length / 2.0, -1.0, 1.0))  # heading + beta
-        if abs(bend) > 1e-6:
-            h = h0 + bend * a
-            arc = np.stack([(np.sin(h) - math.sin(h0)) / bend, (math.cos(h0) - np.cos(h)) / bend], axis=1)
-        else:
-            arc = a[:, None] * np.array([math.cos(h0), math.sin(h0)])
-        return path + w[:, None] * (view.ego_position + arc - path)
 
     def _someone_at_the_car(self, view: WorldView, at: np.ndarray) -> bool:
         """A pedestrian on the road within ``pedestrian_clearance`` of the ego's box, now or within a

@@ -83,38 +83,6 @@ def test_before_a_lane_change_it_waits_for_a_gap_in_the_target_lane(case, vehicl
     assert (throttle > 0.0 and brake == 0.0) if expected == "go" else (brake > 0.0 and throttle == 0.0), case
 
 
-def tight_turn_view(vehicles: list[tuple] = ()) -> WorldView:
-    """A right turn of 3 m radius, tighter than the car can steer (about 5 m at full lock): the car is
-    0.8 rad into it, 1 m outside the line, its heading 0.6 rad behind the line's, at 2 m/s."""
-    radius, phi = 3.0, 0.8
-    a = np.arange(0.0, 1.5 * np.pi, 0.05)
-    points = np.concatenate([np.stack([np.arange(-50.0, 0.0, 0.5), np.zeros(100)], axis=1),
-                             np.stack([radius * np.sin(a), radius * (np.cos(a) - 1.0)], axis=1)])
-    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
-    heading = np.unwrap(np.arctan2(*np.diff(points, axis=0).T[::-1]))
-    bend = np.gradient(np.append(heading, heading[-1])) / np.gradient(s)
-    route = Route(edges=("e",), points=points, s=s, junctions=(), start_s=5.0, goal_s=float(s[-1]) - 1.0, bend=bend)
-    road = np.full((int(80 / MAP_RES), int(120 / MAP_RES)), ROAD, np.uint8)
-    return WorldView(ego_position=(radius + 1.0) * np.array([np.sin(phi), np.cos(phi)]) - [0.0, radius],
-                     ego_heading=-phi + 0.6, ego_speed=2.0, ego_length=4.5, ego_width=1.8, max_steer=0.8,
-                     friction=1.0, route=route, route_s=50.0 + radius * phi, lateral_offset=1.0, lane="e_0",
-                     lane_index=0, vehicles=np.array(vehicles, float).reshape(-1, 6), pedestrians=np.zeros((0, 4)),
-                     signal=None, must_yield=False, dt=0.1, town_map=TownMap(road, x0=-60.0, y1=40.0))
-
-
-def test_in_a_turn_it_cannot_steer_it_looks_for_obstacles_where_its_body_goes():
-    """At full lock in a turn tighter than the car can follow, the car runs wide of its line: a car
-    standing 4 m ahead along its heading, 4 m from the line, is in its way (brake); with the road
-    clear it drives on."""
-    clear = tight_turn_view()
-    steer, throttle, brake = RuleBasedExpert().act(clear)
-    assert steer > 0.95 and throttle > 0.0 and brake == 0.0  # full lock to the right, going
-    ahead = clear.ego_position + 4.0 * np.array([np.cos(clear.ego_heading), np.sin(clear.ego_heading)])
-    assert np.hypot(*(clear.route.points - ahead).T).min() > 3.5  # far outside the line's corridor
-    _, throttle, brake = RuleBasedExpert().act(tight_turn_view([(*ahead, clear.ego_heading + 2.6, 0.0, 4.5, 1.8)]))
-    assert brake > 0.0 and throttle == 0.0
-
-
 @pytest.mark.parametrize("lateral, sign", [(0.6, 1.0), (-0.6, -1.0)])
 def test_off_its_line_it_steers_back(lateral, sign):
     """Left of the line (lateral > 0) it steers right (steer > 0 is right), and the other way round."""
