@@ -68,7 +68,6 @@ class ExpertConfig:
     change_ahead: float = 6.5
     change_behind: float = 7.5
     change_time: float = 1.5  # [s]
-    max_sweep: float = 1.0  # the widest the obstacle corridor grows in a bend (``_sweeps``)
 
 
 class RuleBasedExpert:
@@ -79,7 +78,6 @@ class RuleBasedExpert:
         self._time_cache: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
         self._curves: tuple[Route, np.ndarray] | None = None
         self._shifts: tuple[Route, np.ndarray] | None = None
-        self._sweep: tuple[Route, np.ndarray] | None = None
 
     def act(self, view: WorldView) -> np.ndarray:
         steer, heading_error = self._steer(view)
@@ -177,15 +175,6 @@ class RuleBasedExpert:
         self._shifts = (route, shift)
         return shift
 
-    def _sweeps(self, route: Route, length: float) -> np.ndarray:
-        """Per route point how far [m] the body's outer front corner runs outside the centre's path
-        in a bend: about (length / 2)^2 / (2 R), R from the curvature averaged over the car's length
-        (5 points), at most ``max_sweep``; the obstacle corridor widens by it (cached for the last route)."""
-        if self._sweep is None or self._sweep[0] is not route:
-            mean = np.convolve(route.curvature, np.ones(5) / 5, mode="same") if len(route.s) > 5 else route.curvature
-            self._sweep = (route, np.minimum(length * length / 8.0 * mean, self.config.max_sweep))
-        return self._sweep[1]
-
     def _curve_limits(self, route: Route) -> np.ndarray:
         """Per route point the squared speed [m^2/s^2] that keeps the lateral acceleration within
         ``lateral_accel`` (cached for the last route: it is the same every step of an episode)."""
@@ -239,11 +228,9 @@ class RuleBasedExpert:
         n_veh = len(v_pts)
         v_limit = v_extra + (view.ego_width / 2 + veh_margin)
         p_limit = PEDESTRIAN_RADIUS + view.ego_width / 2 + cfg.pedestrian_margin
-        # in a bend the body's outer front corner sweeps outside the centre's path: the corridor widens
-        sweep = np.interp(view.route_s + arcs, view.route.s, self._sweeps(view.route, view.ego_length))
         # a point farther from the path's bounding box than the widest limit cannot be in the
         # corridor: only the rest go into the (points x path) distance matrix
-        reach_out = max(v_limit, p_limit) + float(sweep.max())
+        reach_out = max(v_limit, p_limit)
         lo, hi = path.min(axis=0) - reach_out, path.max(axis=0) + reach_out
         pts = np.concatenate([v_pts, p_pts])
         near = ((pts[:, 0] > lo[0]) & (pts[:, 0] < hi[0]) & (pts[:, 1] > lo[1]) & (pts[:, 1] < hi[1])).nonzero()[0]
@@ -263,7 +250,6 @@ class RuleBasedExpert:
         k = d2.argmin(axis=1)
         lat = np.sqrt(d2[np.arange(len(k)), k])
         arc = arcs[k]
-        limit = limit + sweep[k]
         # in the corridor, ahead of the front bumper, and there by the time the ego could be
         reach = np.minimum(v * times + 0.5 * cfg.reach_accel * times ** 2, cfg.cruise_speed * times)
         hit = (lat < limit) & (arc > front - 0.5) & (arc <= front + reach + 5.0)

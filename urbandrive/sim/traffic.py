@@ -217,7 +217,8 @@ class Traffic:
         """Take out (and respawn elsewhere) NPC vehicles within ``radius`` [m] of ``point``: clears the
         ego's start. With ``heading`` [rad] also those behind ``point`` going that way (within 30
         degrees) that could not stop for a car standing there: closer than their braking distance at
-        NPC_DECEL plus CLOSING_MARGIN (a car appearing in front of one at speed is not a fair start)."""
+        NPC_DECEL plus CLOSING_MARGIN and within 2 m of its line sideways (a car appearing in front of
+        one at speed is not a fair start)."""
         near = []
         for vid in sorted(self._vehicles):
             try:
