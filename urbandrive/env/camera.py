@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from urbandrive.env.route import arc_lengths, polyline_at
 from urbandrive.env.weather import PALETTE_KEYS, Weather
 from urbandrive.sim.town import Town
 
@@ -126,11 +127,11 @@ def town_map(town: Town) -> TownMap:
 
 def _dashes(line: np.ndarray) -> list[np.ndarray]:
     """``line`` cut into DASH-long pieces DASH_GAP apart, from its start."""
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(line, axis=0), axis=1))])
+    arc = arc_lengths(line)
     out = []
     for a in np.arange(0.0, arc[-1], DASH + DASH_GAP):
         at = np.concatenate([[a], arc[(arc > a) & (arc < a + DASH)], [min(a + DASH, arc[-1])]])
-        out.append(np.stack([np.interp(at, arc, line[:, 0]), np.interp(at, arc, line[:, 1])], axis=1))
+        out.append(polyline_at(line, arc, at))
     return out
 
 

@@ -47,9 +47,9 @@ class Junction:
     tls: str  # traffic light id, "" if unsignalised
     link: int  # index of the route's link in that light's state string, -1 if none
     via: str  # SUMO's first internal lane of the route's connection through the junction
-    lane: str = ""  # SUMO's lane the route comes from (the lane the car waits on at the stop line)
-    announce: float = math.inf  # [m] where the command starts: COMMAND_AHEAD before the stop line,
-    # or earlier where a lane change for this junction starts earlier
+    lane: str  # SUMO's lane the route comes from (the lane the car waits on at the stop line)
+    announce: float  # [m] where the command starts: COMMAND_AHEAD before the stop line, or earlier
+    # where a lane change for this junction starts earlier
 
 
 @dataclass(frozen=True)
@@ -121,7 +121,7 @@ class Route:
         """The planner's command at progress ``s``: a junction's turn from COMMAND_AHEAD before it (or
         from the start of the lane change that prepares it) to COMMAND_AFTER past its exit."""
         for j in self.junctions:
-            if min(j.announce, j.s_enter - COMMAND_AHEAD) <= s <= j.s_exit + COMMAND_AFTER:
+            if j.announce <= s <= j.s_exit + COMMAND_AFTER:
                 return j.command
         return FOLLOW
 
@@ -180,12 +180,14 @@ def _car_lanes(edge) -> list:
     return [ln for ln in edge.getLanes() if ln.allows(CAR)]
 
 
-def _polyline_at(shape: np.ndarray, arc: np.ndarray, at: np.ndarray) -> np.ndarray:
-    """Points of the polyline ``shape`` (arc lengths ``arc``) at arc lengths ``at`` [m]."""
+def polyline_at(shape: np.ndarray, arc: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """Points of the polyline ``shape`` (n, 2) whose vertices lie at arc lengths ``arc`` (n,) [m], at
+    the arc lengths ``at`` [m]."""
     return np.stack([np.interp(at, arc, shape[:, 0]), np.interp(at, arc, shape[:, 1])], axis=1)
 
 
-def _arc(shape: np.ndarray) -> np.ndarray:
+def arc_lengths(shape: np.ndarray) -> np.ndarray:
+    """(n,) arc length [m] at each vertex of the polyline ``shape`` (n, 2), 0 at the first."""
     return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(shape, axis=0), axis=1))])
 
 
@@ -194,7 +196,7 @@ def _lane_change(town: Town, eid: str, a, b, why: str) -> tuple[np.ndarray, floa
     shape, a smoothstep blend into ``b``'s, then ``b``'s; with the blend's start and end [m along the
     returned line] and ``b``'s lateral offset from ``a`` [m, left positive]."""
     pa, pb = np.asarray(a.getShape(), np.float64), np.asarray(b.getShape(), np.float64)
-    arc_a, arc_b = _arc(pa), _arc(pb)
+    arc_a, arc_b = arc_lengths(pa), arc_lengths(pb)
     total = float(arc_a[-1])
     length = min(CHANGE_LENGTH, total - CHANGE_START - CHANGE_CLEAR)
     start = CHANGE_START
@@ -204,14 +206,15 @@ def _lane_change(town: Town, eid: str, a, b, why: str) -> tuple[np.ndarray, floa
             raise UrbanDriveError(f"route edge {eid!r} of town {town.name} is {total:.1f} m long, too short to "
                                   f"change from lane {a.getID()!r} to {b.getID()!r} ({why}); choose another route")
     t = np.unique(np.concatenate([np.arange(0.0, total, 1.0), arc_a, [start, start + length]]))
-    on_a = _polyline_at(pa, arc_a, t)
-    on_b = _polyline_at(pb, arc_b, t * (arc_b[-1] / max(total, 1e-9)))
+    on_a = polyline_at(pa, arc_a, t)
+    on_b = polyline_at(pb, arc_b, t * (arc_b[-1] / max(total, 1e-9)))
     u = np.clip((t - start) / length, 0.0, 1.0)
     points = on_a + (u * u * (3.0 - 2.0 * u))[:, None] * (on_b - on_a)
-    arc = _arc(points)
-    d = _polyline_at(pa, arc_a, np.array([start, start + 0.5]))
+    arc = arc_lengths(points)
+    d = polyline_at(pa, arc_a, np.array([start, start + 0.5]))
     h = d[1] - d[0]
-    off = on_b[np.searchsorted(t, start)] - on_a[np.searchsorted(t, start)]
+    k = np.searchsorted(t, start)
+    off = on_b[k] - on_a[k]
     lateral = float((-h[1] * off[0] + h[0] * off[1]) / (np.hypot(*h) + 1e-12))
     return points, float(np.interp(start, t, arc)), float(np.interp(start + length, t, arc)), lateral
 
@@ -285,7 +288,7 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
 
     for i, (eid, (entering, leaving, conn)) in enumerate(zip(edges, _plan_lanes(town, edges), strict=True)):
         begin = length
-        announce = math.inf
+        change_begin = math.inf
         if entering == leaving:
             add(entering.getShape(), entering)
         else:
@@ -294,7 +297,7 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
             add(shape, entering)
             spans.append((begin + (a + b) / 2, leaving.getID(), _car_lanes(leaving.getEdge()).index(leaving)))
             changes.append(LaneChange(begin + a, begin + b, lateral, entering.getID(), leaving.getID()))
-            announce = begin + a
+            change_begin = begin + a
         if i == 0:
             start_s = begin + min(start_pos, leaving.getLength() - 1.0)
         if conn is None:
@@ -309,9 +312,10 @@ def build_route(town: Town, edges: list[str] | tuple[str, ...], start_pos: float
             via = nxt[0].getViaLaneID() if nxt else ""
         junctions.append(Junction(s_enter, length, _DIRECTION.get(conn.getDirection(), STRAIGHT),
                                   conn.getTLSID() or "", conn.getTLLinkIndex() if conn.getTLSID() else -1,
-                                  conn.getViaLaneID() or "", leaving.getID(), announce))
+                                  conn.getViaLaneID() or "", leaving.getID(),
+                                  min(change_begin, s_enter - COMMAND_AHEAD)))
     points = _densify(np.concatenate(pieces))
-    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    s = arc_lengths(points)
     scale = length / s[-1] if s[-1] > 0 else 1.0  # densifying keeps vertices, so lengths agree
     s = s * scale
     seg = np.diff(points, axis=0)

@@ -135,7 +135,8 @@ class Town:
         out = []
         for edge in self.net.getEdges(withInternal=True):
             func = edge.getFunction()
-            for lane in edge.getLanes():
+            lanes = edge.getLanes()
+            for lane in lanes:
                 shape = np.asarray(lane.getShape(), dtype=np.float64)
                 if func in ("crossing", "walkingarea"):
                     kind = func
@@ -145,7 +146,6 @@ class Town:
                     kind = "sidewalk"
                 else:
                     continue
-                lanes = edge.getLanes()
                 leftmost = kind == "road" and lane.getIndex() == len(lanes) - 1
                 divider = kind == "road" and not leftmost and lanes[lane.getIndex() + 1].allows(CAR)
                 out.append(LaneGeom(lane.getID(), shape, lane.getWidth(), kind, leftmost, divider))
