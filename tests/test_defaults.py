@@ -27,7 +27,7 @@ def test_training_flags_default_to_the_configs():
     for command in ("train", "curves"):
         flags = defaults(command)
         for name in ("epochs", "steps", "batch_size", "lr", "keep", "standstill_keep", "braking_weight",
-                     "turning_weight", "command_balance", "seed", "device"):
+                     "turning_weight", "start_weight", "command_balance", "seed", "device"):
             assert flags[name] == getattr(train, name), (command, name)
         assert tuple(float(w) for w in flags["control_weights"].split(",")) == train.control_weights
         assert (flags["backbone"], flags["pool"]) == (policy.backbone, policy.pool)

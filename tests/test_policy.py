@@ -371,7 +371,11 @@ def test_braking_and_turning_frames_weigh_more_and_the_training_knobs_reach_trai
     np.testing.assert_allclose(turning, [1, 1, 1, 1, 1, 3])  # moving and |steer| > 0.3
     both = frame_weights(speed, labels, weight, TrainConfig(braking_weight=4.0, turning_weight=3.0))
     np.testing.assert_allclose(both, [1.0, 1.0, 2.0, 1.0, 1.0, 12.0])
-    for knob in ("braking_weight", "turning_weight"):
+    # setting off: throttle label > 0.3 below 1 m/s (standing, creeping); not at speed, not a light throttle
+    setting_off = frame_weights(np.array([0.0, 0.6, 0.0, 5.0]), np.array([[0.0, 0.9, 0.0], [0.2, 0.5, 0.0],
+                                [0.0, 0.2, 0.0], [0.0, 0.9, 0.0]]), np.ones(4), TrainConfig(start_weight=5.0))
+    np.testing.assert_allclose(setting_off, [5.0, 5.0, 1.0, 1.0])
+    for knob in ("braking_weight", "turning_weight", "start_weight"):
         with pytest.raises(UrbanDriveError, match=f"{knob} 0"):
             TrainConfig(**{knob: 0.0})
     frames = frame_table([store])
@@ -380,9 +384,9 @@ def test_braking_and_turning_frames_weigh_more_and_the_training_knobs_reach_trai
     heavy = train(frames, tmp_path / "heavy", config=TrainConfig(braking_weight=5.0, **cfg), env=ENV, progress=False)
     assert json.loads((tmp_path / "heavy" / "train.json").read_text())["train"]["braking_weight"] == 5.0
     assert main(["train", "--data", str(store), "--out", str(tmp_path / "cli"), "--steps", "2", "--batch-size", "16",
-                 "--braking-weight", "5", "--turning-weight", "3", "--no-progress"]) == 0
+                 "--braking-weight", "5", "--turning-weight", "3", "--start-weight", "2", "--no-progress"]) == 0
     saved = read_checkpoint(tmp_path / "cli")["train"]
-    assert (saved["braking_weight"], saved["turning_weight"]) == (5.0, 3.0)
+    assert (saved["braking_weight"], saved["turning_weight"], saved["start_weight"]) == (5.0, 3.0, 2.0)
     augmented = train(frames, tmp_path / "aug", config=TrainConfig(augment=True, **cfg), env=ENV, progress=False)
     # same seed, same frames: only the weights (the augmentation) differ
     assert heavy["last"]["val_loss"] != plain["last"]["val_loss"]

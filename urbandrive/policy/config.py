@@ -75,6 +75,9 @@ class TrainConfig:
     # (speed >= train.MOVING, brake label > train.BRAKING): few, and what BC gets most wrong (Prakash et al.)
     turning_weight: float = 1.0  # per-frame weight factor of frames in which the expert steers harder than
     # train.TURNING while moving: about 11 % of a D0, and a policy steers short of their labels
+    start_weight: float = 1.0  # per-frame weight factor of frames in which the expert sets off (throttle
+    # label > train.STARTING below train.MOVING): the expert waits many frames at a red light and sets off
+    # in one or two, so a policy learns to wait and not to go (docs/policy.md, runs N-P)
     command_balance: float = 0.0  # 0: frames drawn as they come; 1: each command an equal share of every
     # epoch (as Learning by Cheating samples its commands); between: that mix of the two shares
     recovery: bool = True  # train on the recovery views of the data too (False: only frames driven from)
@@ -99,7 +102,7 @@ class TrainConfig:
         if (not isinstance(w, tuple) or len(w) != 3 or not all(isinstance(x, (int, float)) and x >= 0 for x in w)
                 or sum(w) <= 0):
             raise UrbanDriveError(f"control_weights {w!r}: 3 weights >= 0 (steer, throttle, brake), not all 0")
-        for name in ("braking_weight", "turning_weight"):
+        for name in ("braking_weight", "turning_weight", "start_weight"):
             if not getattr(self, name) > 0.0:
                 raise UrbanDriveError(f"{name} {getattr(self, name)}: a weight > 0")
         if not 0.0 < self.standstill_keep <= 1.0:

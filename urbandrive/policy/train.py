@@ -45,6 +45,7 @@ CHECKPOINTS = "checkpoints"  # folder of the run's step checkpoints (TrainConfig
 STANDSTILL = 0.1  # [m/s] below this a frame counts as standing
 MOVING, BRAKING = 1.0, 0.05  # [m/s], brake label: a frame of braking while moving (braking_weight)
 TURNING = 0.3  # |steer label| above this while moving: a frame of a turn (turning_weight)
+STARTING = 0.3  # throttle label above this below MOVING: a frame in which the expert sets off (start_weight)
 AUGMENT = Augment()
 METRICS = ("epoch", "step", "lr", "train_loss", "val_loss", "val_control_l1", "samples_per_s")
 
@@ -116,11 +117,13 @@ def balanced_order(frames: np.ndarray, command: np.ndarray, balance: float, seed
 
 def frame_weights(speed: np.ndarray, labels: np.ndarray, weight: np.ndarray, config: TrainConfig) -> np.ndarray:
     """Per-frame loss weights: ``weight`` times ``braking_weight`` where the expert brakes while moving,
-    times ``turning_weight`` where it steers harder than TURNING while moving. ``speed`` [m/s] and
-    ``labels`` (N, 3) [steer, throttle, brake] per frame."""
+    times ``turning_weight`` where it steers harder than TURNING while moving, times ``start_weight``
+    where it sets off (throttle above STARTING below MOVING). ``speed`` [m/s] and ``labels`` (N, 3)
+    [steer, throttle, brake] per frame."""
     moving = speed >= MOVING
     out = np.where(moving & (labels[:, 2] > BRAKING), weight * config.braking_weight, weight)
-    return np.where(moving & (np.abs(labels[:, 0]) > TURNING), out * config.turning_weight, out)
+    out = np.where(moving & (np.abs(labels[:, 0]) > TURNING), out * config.turning_weight, out)
+    return np.where(~moving & (labels[:, 1] > STARTING), out * config.start_weight, out)
 
 
 def loss_fn(out: dict, batch: dict, cfg: TrainConfig, device) -> tuple[torch.Tensor, torch.Tensor]:

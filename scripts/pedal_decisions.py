@@ -1,0 +1,70 @@
+"""Open-loop stop / go decisions of a policy on the held-out driven frames of a store.
+
+The frames (no recovery views) of the episodes a training run held out (``split_episodes`` with the
+training defaults: 10 %, split seed 0) are grouped by what the expert did - braking hard (> 0.5) while
+moving (>= 1 m/s), braking a little, throttling, holding the car, starting - and per group the
+policy's controls after the drive-time rules are averaged, with the shares of frames in which it brakes
+(> 0.3) and in which it goes (throttle > 0.3).
+
+    python scripts/pedal_decisions.py STORE POLICY
+
+Prints one JSON object (docs/policy.md quotes it).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.utils.data import DataLoader
+
+from urbandrive.data.frames import FrameDataset, frame_table
+from urbandrive.data.store import recovery_views
+from urbandrive.policy.checkpoint import load_policy
+from urbandrive.policy.config import TrainConfig
+from urbandrive.policy.driver import drive_rules
+from urbandrive.policy.train import split_episodes
+
+MOVING = 1.0  # [m/s]
+
+
+@torch.no_grad()
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("store")
+    p.add_argument("policy", help="a run folder or a .pt checkpoint")
+    args = p.parse_args()
+    table = frame_table([Path(args.store)])
+    defaults = TrainConfig()
+    held = split_episodes(table, defaults.val_share, defaults.split_seed) & ~recovery_views(table)
+    frames = table[held].reset_index(drop=True)
+    model, _ = load_policy(Path(args.policy))
+    data = FrameDataset(frames)
+    pred = drive_rules(np.concatenate([model(b["image"], b["speed"], b["command"])["controls"].numpy()
+                                       for b in DataLoader(data, batch_size=256)]))
+    label = data.target.numpy()
+    moving = frames["speed"].to_numpy() >= MOVING
+    groups = {
+        "moving, the expert brakes hard": moving & (label[:, 2] > 0.5),
+        "moving, the expert brakes a little": moving & (label[:, 2] > 0.05) & (label[:, 2] <= 0.5),
+        "moving, the expert throttles": moving & (label[:, 1] > 0.3),
+        "standing, the expert holds the car": ~moving & (label[:, 2] > 0.05),
+        "standing, the expert starts": ~moving & (label[:, 1] > 0.3),
+    }
+    out = {}
+    for name, m in groups.items():
+        if m.any():
+            out[name] = {"frames": int(m.sum()), "label_throttle": round(float(label[m, 1].mean()), 2),
+                         "label_brake": round(float(label[m, 2].mean()), 2),
+                         "throttle": round(float(pred[m, 1].mean()), 2), "brake": round(float(pred[m, 2].mean()), 2),
+                         "brakes": round(float(np.mean(pred[m, 2] > 0.3)), 2),
+                         "goes": round(float(np.mean(pred[m, 1] > 0.3)), 2)}
+    print(json.dumps({"store": args.store, "policy": args.policy, "held_out_frames": len(frames), "groups": out},
+                     indent=1))
+
+
+if __name__ == "__main__":
+    main()
