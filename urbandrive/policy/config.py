@@ -77,7 +77,7 @@ class TrainConfig:
     # train.TURNING while moving: about 11 % of a D0, and a policy steers short of their labels
     start_weight: float = 1.0  # per-frame weight factor of frames in which the expert sets off (throttle
     # label > train.STARTING below train.MOVING): the expert waits many frames at a red light and sets off
-    # in one or two, so a policy learns to wait and not to go (docs/policy.md, runs N-P)
+    # in one or two, so a policy learns to wait and not to go (docs/policy.md, runs N, O, S)
     command_balance: float = 0.0  # 0: frames drawn as they come; 1: each command an equal share of every
     # epoch (as Learning by Cheating samples its commands); between: that mix of the two shares
     recovery: bool = True  # train on the recovery views of the data too (False: only frames driven from)
