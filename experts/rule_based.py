@@ -27,6 +27,15 @@ from urbandrive.env.world import WorldView
 _SOON = (0.0, 0.5, 1.0)  # [s] times a walker next to the car is predicted at
 
 
+def followers(view: WorldView) -> np.ndarray:
+    """(N,) bool per vehicle of ``view``: a follower, its centre behind the ego's and its heading within
+    60 degrees of the ego's (the expert does not stop for one: ``_vehicle_points``)."""
+    veh = view.vehicles
+    c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
+    along = (veh[:, 0] - view.ego_position[0]) * c + (veh[:, 1] - view.ego_position[1]) * s
+    return (along < 0.0) & (np.cos(veh[:, 2] - view.ego_heading) >= 0.5)
+
+
 def _clamp(x: float, lo: float, hi: float) -> float:
     """``x`` limited to [lo, hi], as a plain float (np.clip costs microseconds on scalars)."""
     return float(min(max(x, lo), hi))
@@ -301,16 +310,13 @@ class RuleBasedExpert:
         """Centre and corner points of every vehicle but the followers at each prediction time
         (constant velocity), their times [s], and the vehicles' half width [m].
 
-        A follower (its centre behind the ego's, heading within 60 degrees of the ego's) is left out:
-        predicted at its speed while the ego's path stays where it is now, a car closing in from behind
+        A follower (``followers``) is left out: predicted at its speed while the ego's path stays where it is now, a car closing in from behind
         lands in front of the ego and made it brake hard for something behind it (94 % of its hard
         braking while moving on dense town01, all of it out of the camera's view; docs/policy.md).
         Keeping its distance is the follower's part, as SUMO's drivers do."""
         veh = view.vehicles
         if len(veh):
-            c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
-            along = (veh[:, 0] - view.ego_position[0]) * c + (veh[:, 1] - view.ego_position[1]) * s
-            veh = veh[(along >= 0.0) | (np.cos(veh[:, 2] - view.ego_heading) < 0.5)]
+            veh = veh[~followers(view)]
         if not len(veh):
             return np.zeros((0, 2)), np.zeros(0), 0.0
         t, times = self._times(horizon, len(veh), 3)

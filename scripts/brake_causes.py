@@ -3,7 +3,7 @@
 For every step of N expert episodes in which the car moves (>= 1 m/s) and the expert brakes harder
 than 0.5, each cause is removed from the step's world view in turn and the expert asked again; a cause
 whose removal ends the hard braking is counted. Causes: the signal, SUMO's foe at a minor link, the
-followers (vehicles whose centre is behind the ego's, heading within 60 degrees of it), the other
+followers (``experts.rule_based.followers``), the other
 vehicles, the pedestrians; for the last two also whether the ones the camera shows suffice (taking out
 only those in its frame ends the braking). A label BC can learn has a cause in view.
 
@@ -23,11 +23,12 @@ import math
 import numpy as np
 
 from experts import RuleBasedExpert
+from experts.rule_based import followers
 from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
 from urbandrive.env.world import WorldView
+from urbandrive.policy.train import MOVING  # [m/s]
 
 HARD = 0.5  # brake label above which the expert counts as braking hard
-MOVING = 1.0  # [m/s]
 
 
 def local(view: WorldView, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -54,8 +55,7 @@ def causes(expert: RuleBasedExpert, view: WorldView, config: EnvConfig) -> list[
         found.append("foe at a minor link")
     veh = view.vehicles
     if len(veh):
-        ahead, _ = local(view, veh[:, :2])
-        follower = (ahead < 0.0) & (np.cos(veh[:, 2] - view.ego_heading) >= 0.5)
+        follower = followers(view)
         if follower.any() and not brakes(vehicles=veh[~follower]):
             found.append("follower")
         elif not brakes(vehicles=veh[follower]):

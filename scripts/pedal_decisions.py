@@ -26,9 +26,9 @@ from urbandrive.data.store import recovery_views
 from urbandrive.policy.checkpoint import load_policy
 from urbandrive.policy.config import TrainConfig
 from urbandrive.policy.driver import drive_rules
-from urbandrive.policy.train import split_episodes
+from urbandrive.policy.train import BRAKING, MOVING, STARTING, split_episodes
 
-MOVING = 1.0  # [m/s]
+HARD = 0.5  # brake label above which the expert counts as braking hard
 
 
 @torch.no_grad()
@@ -48,11 +48,11 @@ def main() -> None:
     label = data.target.numpy()
     moving = frames["speed"].to_numpy() >= MOVING
     groups = {
-        "moving, the expert brakes hard": moving & (label[:, 2] > 0.5),
-        "moving, the expert brakes a little": moving & (label[:, 2] > 0.05) & (label[:, 2] <= 0.5),
-        "moving, the expert throttles": moving & (label[:, 1] > 0.3),
-        "standing, the expert holds the car": ~moving & (label[:, 2] > 0.05),
-        "standing, the expert starts": ~moving & (label[:, 1] > 0.3),
+        "moving, the expert brakes hard": moving & (label[:, 2] > HARD),
+        "moving, the expert brakes a little": moving & (label[:, 2] > BRAKING) & (label[:, 2] <= HARD),
+        "moving, the expert throttles": moving & (label[:, 1] > STARTING),
+        "standing, the expert holds the car": ~moving & (label[:, 2] > BRAKING),
+        "standing, the expert starts": ~moving & (label[:, 1] > STARTING),
     }
     out = {}
     for name, m in groups.items():
