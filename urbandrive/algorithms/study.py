@@ -296,7 +296,9 @@ class Study:
         its = pd.DataFrame(iterations).drop(columns=["covariance"], errors="ignore")
         atomic_write(self.root / "results.parquet", lambda p: res.to_parquet(p, index=False))
         atomic_write(self.root / "iterations.parquet", lambda p: its.astype({"policy": str}).to_parquet(p, index=False))
-        self.log(f"study finished: {len(res)} benchmark episodes, {self.stages_done} stages run now")
+        driven = len(res.drop_duplicates(["policy", "condition", "route", "repetition"]))  # iteration 0 is shared
+        self.log(f"study finished: {driven} benchmark episodes ({len(res)} result rows), {self.stages_done} stages "
+                 "run now")
         return {"out": str(self.root), "episodes": len(res), "stages_run": self.stages_done,
                 "minutes": (time.time() - self.t0) / 60}
 

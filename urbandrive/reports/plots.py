@@ -9,6 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import pandas as pd
+from matplotlib.ticker import MaxNLocator
 
 from urbandrive.env.driving_env import FAILURES
 from urbandrive.files import atomic_write
@@ -39,6 +40,7 @@ def success_vs_iteration(results: pd.DataFrame, conditions: list[str], path: Pat
             ax.axhline(expert[cond] * 100, color="k", ls="--", lw=1, label="expert")
         ax.set_title(cond.upper())
         ax.set_xlabel("iteration")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_ylim(-5, 105)
     axes[0][0].set_ylabel(f"{metric.replace('_', ' ')} [%]")
     axes[0][-1].legend(fontsize=7, loc="best")
@@ -98,7 +100,9 @@ def kept_share(iterations: pd.DataFrame, path: Path) -> Path:
         g = g.groupby("iteration")["kept_share"].mean() * 100
         ax.plot(g.index, g.values, marker="o", label=variant)
     ax.set_xlabel("iteration")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_ylabel("on-policy frames kept [%]")
+    ax.set_ylim(bottom=0)
     if len(data):
         ax.legend(fontsize=7)
     return _save(fig, path)
