@@ -202,7 +202,7 @@ def test_the_new_town_of_nt_and_ntw_is_a_preset_key():
 
 
 def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
-    from urbandrive.algorithms.cost import Rates, estimate, work
+    from urbandrive.algorithms.cost import EPISODE_S, LEARNER_EPISODE_S, Rates, estimate, work
 
     five = ["variants=cilrs+,dagger+,da-cs+,da-rb+,da-rb+(e)", "iterations=3"]
     quick = load_preset("quick", five)
@@ -213,13 +213,13 @@ def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
     assert w["policies_benchmarked"] == 1 + 3 * 3 + 1  # iteration 0, three variants x 3, one ensemble
     # finals (cilrs+, three variants' last iterations, the ensemble) on final_routes, iterations 1-2 of
     # three variants on routes; the expert on final_routes
-    learner = (5 * quick.final_routes + 3 * 2 * quick.routes) * 160.0
-    assert w["benchmark_steps"] == (quick.final_routes * 205.0 + learner) * 10 * len(quick.conditions)
+    learner = (5 * quick.final_routes + 3 * 2 * quick.routes) * LEARNER_EPISODE_S
+    assert w["benchmark_steps"] == (quick.final_routes * EPISODE_S + learner) * 10 * len(quick.conditions)
     alone = work(load_preset("quick", [*five, "variants=da-rb+"]))  # its iteration 0 is intermediate now
     assert alone["policies_benchmarked"] == 1 + 3
     two = work(load_preset("quick", [*five, "seeds=2"]))
     assert two["train_samples"] == 2 * w["train_samples"] and two["expert_frames"] == w["expert_frames"]
-    slow, fast = estimate(quick), estimate(quick, Rates(train_samples_per_s=1710.0))
+    slow, fast = estimate(quick), estimate(quick, Rates(train_samples_per_s=3000.0))
     assert fast["network_hours"] < slow["network_hours"] and fast["sim_core_hours"] == slow["sim_core_hours"]
     assert main(["study", "--preset", "paper", "--estimate", "--cores", "64", "--json"]) == 0
     assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["cores"] == 64

@@ -22,9 +22,9 @@ from urbandrive.algorithms.variants import parse_variant
 from urbandrive.data.store import FPS
 from urbandrive.errors import UrbanDriveError
 
-EPISODE_S = 205.0  # [s] mean dense benchmark episode of the expert (the quick study's 12)
-LEARNER_EPISODE_S = 160.0  # [s] ... of a learner: 161 s over BC's 25 dense Train episodes (docs/policy.md, run
-# A at 2,500 steps: 5 goals, 13 collisions that end early, 7 timeouts of 250-470 s)
+EPISODE_S = 185.0  # [s] mean dense benchmark episode of the expert (its 100 in the quick study, docs/study.md)
+LEARNER_EPISODE_S = 105.0  # [s] ... of a learner: 95-115 s over the quick study's three final policies (100
+# dense episodes each; most end early in a collision, 14-22 at the timeout)
 VIEWS_KEPT = 0.79  # recovery views kept per one tried (the rest off the road or on someone; docs/policy.md)
 
 
@@ -35,7 +35,8 @@ class Rates:
     sim_steps_per_s_per_core: float = 280.0  # env + expert + image: `bench collect` 560 frames/s, 2 workers
     inference_steps_per_s: float = 390.0  # policy forward per env step, 8 envs batched, width-16 ResNet: a
     # dense benchmark of 25 episodes drove 27,117 steps in 118 s on 2 cores (230 steps/s with the simulation)
-    train_samples_per_s: float = 850.0  # training from the store, backbone resnet width 16 blocks 1,1,1,1, 64 px, CPU
+    train_samples_per_s: float = 1530.0  # training from the store, backbone resnet width 16 blocks 1,1,1,1, 64 px,
+    # CPU: the quick study's iteration 0 alone on the machine (5,148 steps of 120 samples in 6.7 min)
     resnet18_samples_per_s: float = 171.0  # ... ResNet18 (`bench train`; ResNet34 counts half of it)
 
     def training(self, backbone: str) -> float:
