@@ -73,6 +73,9 @@ def test_smoke_study_killed_resumed_and_reported(smoke):
         assert (report / png).stat().st_size > 1000
     results = pd.read_parquet(report / "results.parquet")
     assert len(results) == 2 * (1 + 1 + 3 + results[results["variant"] == "da-rb+"]["iteration"].nunique() + 1)
+    driven = len(results.drop_duplicates(["policy", "condition", "route", "repetition"]))
+    assert driven < len(results)  # iteration 0 is a row of every variant, driven once
+    assert f"study finished: {driven} benchmark episodes ({len(results)} result rows)" in log
 
 
 def test_study_list_shows_presets_and_variants(capsys):

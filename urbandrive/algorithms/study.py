@@ -299,7 +299,7 @@ class Study:
         driven = len(res.drop_duplicates(["policy", "condition", "route", "repetition"]))  # iteration 0 is shared
         self.log(f"study finished: {driven} benchmark episodes ({len(res)} result rows), {self.stages_done} stages "
                  "run now")
-        return {"out": str(self.root), "episodes": len(res), "stages_run": self.stages_done,
+        return {"out": str(self.root), "episodes": driven, "result_rows": len(res), "stages_run": self.stages_done,
                 "minutes": (time.time() - self.t0) / 60}
 
     @staticmethod
