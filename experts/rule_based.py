@@ -31,8 +31,7 @@ def followers(view: WorldView) -> np.ndarray:
     """(N,) bool per vehicle of ``view``: a follower, its centre behind the ego's and its heading within
     60 degrees of the ego's (the expert does not stop for one: ``_vehicle_points``)."""
     veh = view.vehicles
-    c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
-    along = (veh[:, 0] - view.ego_position[0]) * c + (veh[:, 1] - view.ego_position[1]) * s
+    along, _ = view.ego_frame(veh[:, :2])
     return (along < 0.0) & (np.cos(veh[:, 2] - view.ego_heading) >= 0.5)
 
 
@@ -299,10 +298,8 @@ class RuleBasedExpert:
         pedestrian at each of the times ``_SOON``."""
         if not len(at):
             return False
-        c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
         room = self.config.pedestrian_clearance
-        d = at - view.ego_position
-        fwd, lat = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
+        fwd, lat = view.ego_frame(at)
         close = (np.abs(fwd) < view.ego_length / 2 + room) & (np.abs(lat) < view.ego_width / 2 + room)
         return bool(close.any() and view.on_road(at[close]).any())
 

@@ -18,7 +18,6 @@ import argparse
 import collections
 import dataclasses
 import json
-import math
 
 import numpy as np
 
@@ -31,20 +30,13 @@ from urbandrive.policy.train import MOVING  # [m/s]
 HARD = 0.5  # brake label above which the expert counts as braking hard
 
 
-def local(view: WorldView, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(ahead, left) [m] of points ``xy`` (N, 2) in the ego's frame."""
-    c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
-    d = xy - view.ego_position
-    return d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
-
-
 def causes(expert: RuleBasedExpert, view: WorldView, config: EnvConfig) -> list[str]:
     """The causes whose removal ends the expert's hard braking in ``view``."""
     def brakes(**change) -> bool:
         return bool(expert.act(dataclasses.replace(view, **change))[2] > HARD)
 
     def in_frame(xy: np.ndarray) -> np.ndarray:
-        ahead, left = local(view, xy)
+        ahead, left = view.ego_frame(xy)
         return (ahead >= -config.view_behind) & (ahead <= config.view_ahead) & (np.abs(left) <= (
             config.view_ahead + config.view_behind) / 2)
 

@@ -101,3 +101,10 @@ def test_it_is_stateless_the_same_view_gives_the_same_action():
     first = expert.act(view)
     expert.act(straight_view(speed=0.0))
     assert np.array_equal(first, expert.act(view))
+
+
+def test_the_world_view_puts_points_in_the_ego_frame_ahead_and_left():
+    view = straight_view(heading=np.pi / 2)  # the car at (50, -LANE) facing +y
+    ahead, left = view.ego_frame(np.array([[50.0, 3.0 - LANE], [48.0, -LANE], [51.0, -1.0 - LANE]]))
+    np.testing.assert_allclose(ahead, [3.0, 0.0, -1.0], atol=1e-12)
+    np.testing.assert_allclose(left, [0.0, 2.0, -1.0], atol=1e-12)

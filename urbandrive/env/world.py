@@ -6,6 +6,7 @@ are copies: changing them changes nothing in the simulation.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -52,6 +53,13 @@ class WorldView:
     # is approaching it (False once SUMO counts the ego inside that junction)
     dt: float  # [s] control period
     town_map: TownMap  # the static layout: road, sidewalk, crossings
+
+    def ego_frame(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(ahead, left) [m] of points ``xy`` (N, 2) in the ego's frame: from its centre, along its heading
+        (behind negative) and to its left (right negative)."""
+        c, s = math.cos(self.ego_heading), math.sin(self.ego_heading)
+        d = xy - self.ego_position
+        return d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
 
     def on_road(self, xy: np.ndarray) -> np.ndarray:
         """(...,) bool: is each point of ``xy`` (..., 2) [m] where cars drive (road or crossing)."""
