@@ -25,15 +25,13 @@ from experts import RuleBasedExpert
 from experts.rule_based import followers
 from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
 from urbandrive.env.world import WorldView
-from urbandrive.policy.train import MOVING  # [m/s]
-
-HARD = 0.5  # brake label above which the expert counts as braking hard
+from urbandrive.policy.train import HARD_BRAKING, MOVING  # brake label, [m/s]
 
 
 def causes(expert: RuleBasedExpert, view: WorldView, config: EnvConfig) -> list[str]:
     """The causes whose removal ends the expert's hard braking in ``view``."""
     def brakes(**change) -> bool:
-        return bool(expert.act(dataclasses.replace(view, **change))[2] > HARD)
+        return bool(expert.act(dataclasses.replace(view, **change))[2] > HARD_BRAKING)
 
     def in_frame(xy: np.ndarray) -> np.ndarray:
         ahead, left = view.ego_frame(xy)
@@ -80,7 +78,7 @@ def main() -> None:
             action = expert.act(view)
             if view.ego_speed >= MOVING:
                 moving += 1
-                if action[2] > HARD:
+                if action[2] > HARD_BRAKING:
                     hard += 1
                     counts.update([" + ".join(causes(expert, view, config))])
             _, _, terminated, truncated, _ = env.step(action)

@@ -4,7 +4,8 @@ The frames (no recovery views) of the episodes a training run held out (``split_
 training defaults: 10 %, split seed 0) are grouped by what the expert did - braking hard (> 0.5) while
 moving (>= 1 m/s), braking a little, throttling, holding the car, starting - and per group the
 policy's controls after the drive-time rules are averaged, with the shares of frames in which it brakes
-(> 0.3) and in which it goes (throttle > 0.3).
+(brake > 0.05, the threshold that makes a label a braking one), brakes hard (> 0.5) and goes (throttle
+> 0.3).
 
     python scripts/pedal_decisions.py STORE POLICY
 
@@ -26,9 +27,7 @@ from urbandrive.data.store import recovery_views
 from urbandrive.policy.checkpoint import load_policy
 from urbandrive.policy.config import TrainConfig
 from urbandrive.policy.driver import drive_rules
-from urbandrive.policy.train import BRAKING, MOVING, STARTING, split_episodes
-
-HARD = 0.5  # brake label above which the expert counts as braking hard
+from urbandrive.policy.train import BRAKING, HARD_BRAKING, MOVING, STARTING, split_episodes
 
 
 @torch.no_grad()
@@ -48,8 +47,8 @@ def main() -> None:
     label = data.target.numpy()
     moving = frames["speed"].to_numpy() >= MOVING
     groups = {
-        "moving, the expert brakes hard": moving & (label[:, 2] > HARD),
-        "moving, the expert brakes a little": moving & (label[:, 2] > BRAKING) & (label[:, 2] <= HARD),
+        "moving, the expert brakes hard": moving & (label[:, 2] > HARD_BRAKING),
+        "moving, the expert brakes a little": moving & (label[:, 2] > BRAKING) & (label[:, 2] <= HARD_BRAKING),
         "moving, the expert throttles": moving & (label[:, 1] > STARTING),
         "standing, the expert holds the car": ~moving & (label[:, 2] > BRAKING),
         "standing, the expert starts": ~moving & (label[:, 1] > STARTING),
@@ -60,7 +59,8 @@ def main() -> None:
             out[name] = {"frames": int(m.sum()), "label_throttle": round(float(label[m, 1].mean()), 2),
                          "label_brake": round(float(label[m, 2].mean()), 2),
                          "throttle": round(float(pred[m, 1].mean()), 2), "brake": round(float(pred[m, 2].mean()), 2),
-                         "brakes": round(float(np.mean(pred[m, 2] > 0.3)), 2),
+                         "brakes": round(float(np.mean(pred[m, 2] > BRAKING)), 2),
+                         "brakes_hard": round(float(np.mean(pred[m, 2] > HARD_BRAKING)), 2),
                          "goes": round(float(np.mean(pred[m, 1] > 0.3)), 2)}
     print(json.dumps({"store": args.store, "policy": args.policy, "held_out_frames": len(frames), "groups": out},
                      indent=1))

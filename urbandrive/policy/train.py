@@ -44,6 +44,7 @@ LAST_FILE = "last.pt"
 CHECKPOINTS = "checkpoints"  # folder of the run's step checkpoints (TrainConfig.checkpoint_every)
 STANDSTILL = 0.1  # [m/s] below this a frame counts as standing
 MOVING, BRAKING = 1.0, 0.05  # [m/s], brake label: a frame of braking while moving (braking_weight)
+HARD_BRAKING = 0.5  # brake label above which a frame counts as braking hard (the probes in scripts/)
 TURNING = 0.3  # |steer label| above this while moving: a frame of a turn (turning_weight)
 STARTING = 0.3  # throttle label above this below MOVING: a frame in which the expert sets off (start_weight)
 AUGMENT = Augment()

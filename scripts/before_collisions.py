@@ -1,0 +1,62 @@
+"""What the expert asked for, and what the learner did, in the seconds before each collision of
+learner-driven episodes.
+
+The store must hold on-policy episodes recorded with the expert's labels alongside (a study's
+``rollouts/<policy>-onpolicy`` store, every step). For every episode that ends in a collision with a
+vehicle or a pedestrian, over its last ``--window`` seconds: the speed, the mean expert brake label and
+the share of frames in which it brakes hard (> 0.5), the learner's mean throttle and brake (its own
+prediction, before the drive-time rules), and how long before the end the expert's hard braking began
+(its last unbroken run of hard-brake labels). Recovery views, if any, are left out.
+
+    python scripts/before_collisions.py STORE [--window 2.0]
+
+Prints one JSON object (docs/policy.md quotes it).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+from urbandrive.data.frames import frame_table
+from urbandrive.data.store import FPS, recovery_views
+from urbandrive.policy.train import HARD_BRAKING
+
+COLLISIONS = ("collision_vehicle", "collision_pedestrian")
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("store")
+    p.add_argument("--window", type=float, default=2.0, help="[s] before the end of each episode")
+    args = p.parse_args()
+    table = frame_table([Path(args.store)])
+    table = table[~recovery_views(table)]
+    n = max(1, round(args.window * FPS))
+    rows = []
+    for episode, g in table.groupby("episode"):
+        if g["failure"].iloc[0] not in COLLISIONS:
+            continue
+        g = g.sort_values("step")
+        last = g.tail(n)
+        hard = (g["expert_brake"].to_numpy() > HARD_BRAKING)[::-1]
+        run = int(np.argmin(hard)) if not hard.all() else len(hard)  # frames of hard braking at the end
+        rows.append({"episode": episode, "failure": g["failure"].iloc[0],
+                     "speed_at_end": round(float(g["speed"].iloc[-1]), 2),
+                     "speed_mean": round(float(last["speed"].mean()), 2),
+                     "expert_brake": round(float(last["expert_brake"].mean()), 2),
+                     "expert_hard_share": round(float((last["expert_brake"] > HARD_BRAKING).mean()), 2),
+                     "learner_throttle": round(float(last["learner_throttle"].mean()), 2),
+                     "learner_brake": round(float(last["learner_brake"].mean()), 2),
+                     "expert_hard_for_s": round(run / FPS, 1)})
+    keys = ("speed_mean", "expert_brake", "expert_hard_share", "learner_throttle", "learner_brake", "expert_hard_for_s")
+    summary = {k: round(float(np.mean([r[k] for r in rows])), 2) for k in keys} if rows else {}
+    print(json.dumps({"store": args.store, "window_s": args.window, "episodes": int(table["episode"].nunique()),
+                      "collisions": len(rows), "mean": summary, "per_episode": rows}, indent=1))
+
+
+if __name__ == "__main__":
+    main()
