@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -44,6 +46,24 @@ def test_a_recovery_view_is_the_frame_and_the_label_of_its_displaced_pose(make_e
         assert view.lateral_offset == pytest.approx(there.lateral_offset, abs=1e-6)
         np.testing.assert_allclose(label, expert.act(there), atol=1e-6)
         assert abs(label[0]) > 0.05 and np.sign(label[0]) == np.sign(lateral)  # steers back (> 0: right)
+
+
+def test_a_view_moved_ahead_is_the_frame_and_the_label_of_a_start_that_much_further(make_env):
+    """Moved 3 m forward (and 0.4 m left) on the straight start of a route, the view equals the first frame of
+    the same route started 3 m further on, at that offset, and its label the expert's action there."""
+    expert = RuleBasedExpert()
+    route = _route()
+    env = make_env(density="empty")
+    env.reset(seed=4, options={"route": route})
+    image, view = env.displaced(0.4, 0.0, np.random.default_rng(0), ahead=3.0)
+    assert view.route_s == pytest.approx(route.start_s + 3.0, abs=1e-3)
+    further = make_env(density="empty")
+    obs, _ = further.reset(seed=4, options={"route": dataclasses.replace(route, start_s=route.start_s + 3.0),
+                                            "start_offset": (0.4, 0.0, 0.0)})
+    there = further.world_view()
+    np.testing.assert_allclose(view.ego_position, there.ego_position, atol=1e-6)
+    assert np.array_equal(image, obs["image"])
+    np.testing.assert_allclose(expert.act(view), expert.act(there), atol=1e-6)
 
 
 def test_poses_off_the_road_or_on_someone_are_not_used(make_env):
@@ -106,7 +126,8 @@ def test_lateral_offsets_a_quarter_metre_apart_give_different_images(make_env):
 def test_recording_with_recovery_views_keeps_the_driven_frames_and_labels_each_view(make_env, tmp_path):
     env = make_env(density="regular", min_route=100.0, max_route=160.0)
     plain = record_episode(env, ExpertFactory()(), seed=7, every=3)
-    rec = record_episode(env, ExpertFactory()(), seed=7, every=3, recovery=RecoveryConfig(views=2, lateral=1.0))
+    rec = record_episode(env, ExpertFactory()(), seed=7, every=3,
+                         recovery=RecoveryConfig(views=2, lateral=1.0, ahead=3.0))
     views = recovery_views(rec.frames)
     assert views.sum() > len(plain.frames)  # nearly two per driven frame
     assert np.array_equal(rec.images[~views], plain.images)  # the driven frames are as without views
@@ -115,6 +136,8 @@ def test_recording_with_recovery_views_keeps_the_driven_frames_and_labels_each_v
     assert (driven["step"] % 3 == 0).all()
     shifted = rec.frames[views]
     assert shifted["view_lateral"].abs().max() <= 1.0 and shifted["view_yaw"].abs().max() <= 0.25
+    assert shifted["view_ahead"].between(-3.0, 3.0).all() and shifted["view_ahead"].std() > 1.0
+    assert (driven["view_ahead"] == 0).all()
     # a view left of the line (or turned left) is labelled with steer to the right (> 0)
     assert np.corrcoef(shifted["view_lateral"] + 2 * shifted["view_yaw"], shifted["expert_steer"])[0, 1] > 0.5
     # every view comes after the driven frame it was made from and carries its step

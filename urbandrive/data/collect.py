@@ -56,10 +56,11 @@ class CollectConfig:
     recovery_views: int = 0  # recovery views tried per stored step (RecoveryConfig.views)
     recovery_lateral: float = RecoveryConfig.lateral  # [m] their sideways displacement range
     recovery_yaw: float = RecoveryConfig.yaw  # [rad] their yaw range
+    recovery_ahead: float = RecoveryConfig.ahead  # [m] their forward shift range (0: none)
 
     @property
     def recovery(self) -> RecoveryConfig:
-        return RecoveryConfig(self.recovery_views, self.recovery_lateral, self.recovery_yaw)
+        return RecoveryConfig(self.recovery_views, self.recovery_lateral, self.recovery_yaw, self.recovery_ahead)
 
 
 def resolve_weathers(spec: str) -> tuple:

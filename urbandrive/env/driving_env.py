@@ -338,18 +338,22 @@ class UrbanDriveEnv(gym.Env):
             must_yield=self._must_yield(),
             dt=self.dt, town_map=self.map)
 
-    def displaced(self, lateral: float, yaw: float, rng: np.random.Generator, view: WorldView | None = None
-                  ) -> tuple[np.ndarray, WorldView] | None:
+    def displaced(self, lateral: float, yaw: float, rng: np.random.Generator, view: WorldView | None = None,
+                  ahead: float = 0.0) -> tuple[np.ndarray, WorldView] | None:
         """The camera image and the world view of this step as seen from the ego's pose moved
-        ``lateral`` [m] to its left (negative: right) and turned ``yaw`` [rad] counter-clockwise, the
-        rest of the world as it is: the bird's-eye form of CILRS's side cameras (recovery views).
+        ``lateral`` [m] to its left (negative: right) and ``ahead`` [m] forward along its heading
+        (negative: back), and turned ``yaw`` [rad] counter-clockwise, at the ego's speed, the rest of the
+        world as it is: the bird's-eye form of CILRS's side cameras (recovery views), and, moved ahead,
+        the car closer to whoever is in front than the expert lets it come. The signal ahead is the moved
+        pose's; SUMO's yield flag (``must_yield``) stays the step's, as SUMO knows only the real car.
         None where that pose is not a place the car could be: a corner off the road (sidewalk or
         beyond) or the box touching a vehicle or a pedestrian. ``rng`` draws the weather's noise;
         ``view``: this step's ``world_view()`` if the caller has it (else it is built). The simulation
         is not changed."""
         sumo.require(self)
         h = self.car.heading
-        pos = self.car.position + lateral * np.array([-math.sin(h), math.cos(h)])
+        pos = self.car.position + lateral * np.array([-math.sin(h), math.cos(h)]) + ahead * np.array(
+            [math.cos(h), math.sin(h)])
         heading = h + yaw
         corners = box_corners(pos, heading, LENGTH, WIDTH)
         if not self._box_free(pos, heading, corners):

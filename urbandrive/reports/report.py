@@ -42,8 +42,9 @@ def _d0_hours(data: dict) -> str:
     views = int(data["recovery_views"])
     return (f"{hours:.2f} h of driving at 10 fps" + (f", one step in {every} stored" if every > 1 else "")
             + (f"; up to {views} recovery views per stored frame (poses displaced up to "
-               f"±{data['recovery_lateral']:g} m and ±{data['recovery_yaw']:g} rad, "
-               "labelled by the expert) in every variant's D0, as the paper's side cameras" if views else "")
+               f"±{data['recovery_lateral']:g} m and ±{data['recovery_yaw']:g} rad"
+               + (f" and ±{data['recovery_ahead']:g} m along the heading" if data.get("recovery_ahead") else "")
+               + ", labelled by the expert) in every variant's D0, as the paper's side cameras" if views else "")
             + (f"; other road users also drawn where they were {data['trail']:g} s before" if data.get("trail")
                else "")
             + (f"; walkers drawn as {data['walker_size']:g} m squares"

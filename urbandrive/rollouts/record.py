@@ -9,6 +9,12 @@ about +-1 m and +-5 degrees and moves the targets with them): frames that show t
 with the label that brings it back. Each is a frame of its own, after the frame it was made from, with
 ``view_lateral`` / ``view_yaw`` giving its displacement (0 / 0 on the frames the driver saw, which are
 identical with recovery views on or off: the views draw from generators of their own).
+
+With ``RecoveryConfig.ahead`` > 0 each view is also moved along the ego's heading (at the ego's speed),
+forward or back: forward, the car closer to the car, walker or stop line in front than the expert ever
+lets it come, with the expert's label there (braking harder), the states a learner that brakes late
+drives into; back, a car standing short of where the expert stops, which the expert moves up.
+``view_ahead`` records that shift.
 """
 
 from __future__ import annotations
@@ -27,7 +33,7 @@ from urbandrive.rollouts.episode import run_episode
 
 COLUMNS = ["command", "speed", "expert_steer", "expert_throttle", "expert_brake", "steer", "throttle", "brake",
            "learner_steer", "learner_throttle", "learner_brake", "noise", "by_expert", *INFRACTIONS,
-           "x", "y", "heading", "route_s", "step", "view_lateral", "view_yaw"]
+           "x", "y", "heading", "route_s", "step", "view_lateral", "view_yaw", "view_ahead"]
 
 
 @dataclass(frozen=True)
@@ -38,11 +44,12 @@ class RecoveryConfig:
     # someone is skipped, so fewer may be kept
     lateral: float = 1.0  # [m] displacement sideways drawn from [-lateral, lateral] (LBC: about 1 m)
     yaw: float = 0.25  # [rad] (~14 degrees) turn drawn from [-yaw, yaw]
+    ahead: float = 0.0  # [m] > 0: each view also moved forward (negative: back) by a shift drawn from [-ahead, ahead]
 
     def __post_init__(self):
-        if self.views < 0 or self.lateral < 0 or self.yaw < 0:
-            raise UrbanDriveError(f"recovery views {self.views}, lateral {self.lateral} m, yaw {self.yaw} rad: "
-                                  "each must be >= 0")
+        if self.views < 0 or self.lateral < 0 or self.yaw < 0 or self.ahead < 0:
+            raise UrbanDriveError(f"recovery views {self.views}, lateral {self.lateral} m, yaw {self.yaw} rad, "
+                                  f"ahead {self.ahead} m: each must be >= 0")
 
 
 @dataclass
@@ -73,7 +80,8 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
             return
         for _ in range(recovery.views):
             lateral, yaw = draw.uniform(-1, 1, 2) * (recovery.lateral, recovery.yaw)
-            seen = env.displaced(float(lateral), float(yaw), noise, view)
+            ahead = draw.uniform(-1, 1) * recovery.ahead if recovery.ahead else 0.0  # no draw: views as without it
+            seen = env.displaced(float(lateral), float(yaw), noise, view, ahead=float(ahead))
             if seen is None:
                 continue
             image, shifted = seen
@@ -82,7 +90,7 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
                    **Decision(action=label, expert=label).columns(),
                    "x": float(shifted.ego_position[0]), "y": float(shifted.ego_position[1]),
                    "heading": float(shifted.ego_heading), "route_s": float(shifted.route_s), "step": step,
-                   "view_lateral": float(lateral), "view_yaw": float(yaw)}
+                   "view_lateral": float(lateral), "view_yaw": float(yaw), "view_ahead": float(ahead)}
             pending.append((image, row))
 
     def keep(obs: dict, view: WorldView, d: Decision, info: dict) -> None:
@@ -97,7 +105,7 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
         rows.append({"command": int(obs["command"]), "speed": float(obs["speed"][0]), **d.columns(), **happened,
                      "x": float(view.ego_position[0]), "y": float(view.ego_position[1]),
                      "heading": float(view.ego_heading), "route_s": float(view.route_s), "step": step,
-                     "view_lateral": 0.0, "view_yaw": 0.0})
+                     "view_lateral": 0.0, "view_yaw": 0.0, "view_ahead": 0.0})
         before.update((k, info[k]) for k in INFRACTIONS)
         for image, row in pending:
             images.append(image)
