@@ -153,7 +153,9 @@ def test_presets_are_nested_tables_of_the_library_configs(tmp_path):
     quick = load_preset("quick")
     assert isinstance(quick.data, CollectConfig) and isinstance(quick.policy, PolicyConfig)
     assert isinstance(quick.train, TrainConfig) and quick.gate == Gate()
-    assert (quick.data.frames, quick.data.every, quick.data.recovery_views) == (12000, 4, 2)
+    assert (quick.data.frames, quick.data.every, quick.data.recovery_views, quick.data.recovery_ahead) == (
+        12000, 4, 2, 6.0)
+    assert quick.data.recovery.ahead == 6.0  # what the collector is given
     assert (quick.train.epochs, quick.train.lr, quick.train.command_balance, quick.train.start_weight) == (
         22, 5e-4, 0.5, 5.0)
     # keys the preset leaves out are the classes' defaults, written there only
