@@ -106,9 +106,8 @@ class RuleBasedExpert:
         if side:  # a wide turn: the target moves off the centre-line, left positive
             h = route.heading_at(s_target)
             target = target + side * np.array([-math.sin(h), math.cos(h)])
-        d = target - view.ego_position
-        c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
-        fwd, left = d[0] * c + d[1] * s, -d[0] * s + d[1] * c
+        (fwd,), (left,) = view.ego_frame(target[None])
+        fwd, left = float(fwd), float(left)
         alpha = math.atan2(left, fwd)
         dist = max(math.hypot(fwd, left), 1e-3)
         # highway-env's bicycle moves its centre along heading + beta, beta = atan(tan(delta) / 2), on a
@@ -279,12 +278,11 @@ class RuleBasedExpert:
         if change is None or change.s_begin - view.route_s > cfg.change_look:
             return None
         half_lane = abs(change.lateral) / 2
-        c, s = math.cos(view.ego_heading), math.sin(view.ego_heading)
-        for x, y, heading, speed, _length, _width in view.vehicles.tolist():
+        ahead, _ = view.ego_frame(view.vehicles[:, :2])  # [m] of each centre, behind negative
+        for (x, y, heading, speed, _length, _width), along in zip(view.vehicles.tolist(), ahead.tolist()):
             dx, dy = x - view.ego_position[0], y - view.ego_position[1]
             if dx * dx + dy * dy > 60.0 ** 2 or math.cos(heading - view.ego_heading) < 0.5:
                 continue  # far, or another direction
-            along = dx * c + dy * s  # [m] ahead of the ego's centre, behind negative
             if not -(cfg.change_behind + speed * cfg.change_time) < along < cfg.change_ahead:
                 continue
             _, lat = route.project(np.array([x, y]), view.route_s)
