@@ -243,5 +243,9 @@ def test_bad_collect_input_is_refused(tmp_path, capsys):
     assert (tmp_path / "c" / "notes.txt").read_text() == "mine"
     assert main(["collect", "--weathers", "tornado", "--frames", "10", "--out", str(tmp_path / "d")]) == 2
     assert "tornado" in capsys.readouterr().err
+    assert main(["collect", "--recovery-views", "1", "--recovery-speed", "8", "--trail", "1", "--frames", "10",
+                 "--out", str(tmp_path / "e")]) == 2
+    assert "--recovery-speed 8.0 with --trail 1.0" in capsys.readouterr().err
+    assert not (tmp_path / "e").exists()
     with pytest.raises(UrbanDriveError, match="not an episode store"):
         EpisodeStore.open(tmp_path / "nothing")

@@ -147,6 +147,29 @@ def test_recording_with_recovery_views_keeps_the_driven_frames_and_labels_each_v
     assert (source < view_at).all() and (step_of[source] == step_of[view_at]).all()
 
 
+def test_views_at_drawn_speeds_carry_that_speed_and_the_experts_label_at_it(make_env):
+    """With ``speed`` the views' speed inputs are drawn from [0, speed] (recorded as ``view_dspeed``) and
+    labelled at that speed: the faster a view, the less throttle; the driven frames stay as they were."""
+    env = make_env(density="empty", min_route=100.0, max_route=160.0)
+    plain = record_episode(env, ExpertFactory()(), seed=7, every=3)
+    rec = record_episode(env, ExpertFactory()(), seed=7, every=3, recovery=RecoveryConfig(views=2, speed=9.0))
+    views = recovery_views(rec.frames)
+    driven = rec.frames[~views].reset_index(drop=True)
+    assert driven[["expert_throttle", "speed", "step"]].equals(plain.frames[["expert_throttle", "speed", "step"]])
+    assert (driven["view_dspeed"] == 0).all()
+    shifted = rec.frames[views]
+    assert shifted["speed"].between(0.0, 9.0).all() and shifted["speed"].std() > 2.0
+    ego_speed = driven.set_index("step")["speed"]
+    np.testing.assert_allclose(shifted["view_dspeed"], shifted["speed"] - ego_speed[shifted["step"]].to_numpy(),
+                               atol=1e-6)
+    # an empty road: where the car drives on (faster than 4 m/s), a view slowed to a crawl is labelled
+    # with setting off; the expert throttles less the faster a view, and not at all above its cruise speed
+    moving = shifted["speed"] - shifted["view_dspeed"] > 4.0
+    assert shifted.loc[moving & (shifted["speed"] < 1.0), "expert_throttle"].min() > 0.3
+    assert np.corrcoef(shifted["speed"], shifted["expert_throttle"])[0, 1] < -0.5
+    assert (shifted.loc[shifted["speed"] > 8.0, "expert_throttle"] == 0).all()
+
+
 @pytest.fixture(scope="module")
 def store(tmp_path_factory):
     out = tmp_path_factory.mktemp("recovery") / "d"

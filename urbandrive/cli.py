@@ -198,7 +198,7 @@ def _collect_config(args):
     # the flags left out take CollectConfig's defaults (written there only)
     given = {k: getattr(args, k) for k in ("town", "density", "every", "seed", "image_size", "trail", "walker_size",
                                            "min_route", "max_route", "recovery_views", "recovery_lateral",
-                                           "recovery_yaw", "recovery_ahead")
+                                           "recovery_yaw", "recovery_ahead", "recovery_speed")
              if getattr(args, k) is not None}
     if args.weathers is not None:
         given["weathers"] = resolve_weathers(args.weathers)
@@ -247,6 +247,8 @@ def _collect_flags(p: argparse.ArgumentParser) -> None:
                    help="[rad] their yaw displacement is drawn from [-R, R] (default 0.25)")
     p.add_argument("--recovery-ahead", type=float, default=None,
                    help="[m] each view also moved forward or back by up to A m (default 0)")
+    p.add_argument("--recovery-speed", type=float, default=None,
+                   help="[m/s] each view labelled at a speed drawn from [0, S] instead of the ego's (default 0)")
     p.add_argument("--out", required=True, help="the store folder")
     p.add_argument("--resume", action="store_true", help="continue an interrupted collection in --out")
     p.add_argument("--no-progress", action="store_true")

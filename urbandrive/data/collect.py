@@ -57,10 +57,12 @@ class CollectConfig:
     recovery_lateral: float = RecoveryConfig.lateral  # [m] their sideways displacement range
     recovery_yaw: float = RecoveryConfig.yaw  # [rad] their yaw range
     recovery_ahead: float = RecoveryConfig.ahead  # [m] their forward shift range (0: none)
+    recovery_speed: float = RecoveryConfig.speed  # [m/s] their speeds drawn from [0, this] (0: the ego's)
 
     @property
     def recovery(self) -> RecoveryConfig:
-        return RecoveryConfig(self.recovery_views, self.recovery_lateral, self.recovery_yaw, self.recovery_ahead)
+        return RecoveryConfig(self.recovery_views, self.recovery_lateral, self.recovery_yaw, self.recovery_ahead,
+                              self.recovery_speed)
 
 
 def resolve_weathers(spec: str) -> tuple:
@@ -144,6 +146,9 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
         raise UrbanDriveError(f"--min-route {config.min_route} / --max-route {config.max_route}: route lengths "
                               "[m] with 0 < min <= max")
     _ = config.recovery  # fail early on bad recovery settings
+    if config.recovery_speed and config.trail:
+        raise UrbanDriveError(f"--recovery-speed {config.recovery_speed} with --trail {config.trail}: the trails "
+                              "show the car's real motion, not the views' drawn speeds; use one of the two")
     load_town(config.town)  # fail early on a bad town
     for w in config.weathers:
         load_weather(w)

@@ -54,12 +54,14 @@ FRAME_COLUMNS = (
     "step",  # the episode's step (10 Hz) the frame was recorded at
     "view_lateral", "view_yaw", "view_ahead",  # [m, rad, m] a recovery view's displacement from the ego's pose
     # (sideways, in yaw, forward; 0, 0, 0: the frame driven from)
+    "view_dspeed",  # [m/s] a recovery view's speed input minus the ego's (0: the ego's)
     "success", "failure", "route_completion",  # episode outcome, repeated on every frame
     "shard_sha256",
 )
 #: columns added to FRAME_COLUMNS after stores were written, with the value their older index files read as
 #: ("sidewalk": before sidewalk incursions were counted, a corner on the sidewalk ended the episode)
-LATER_COLUMNS = {"sidewalk": False, "step": -1, "view_lateral": 0.0, "view_yaw": 0.0, "view_ahead": 0.0}
+LATER_COLUMNS = {"sidewalk": False, "step": -1, "view_lateral": 0.0, "view_yaw": 0.0, "view_ahead": 0.0,
+                 "view_dspeed": 0.0}
 
 
 def recovery_views(index: pd.DataFrame) -> np.ndarray:
@@ -67,8 +69,11 @@ def recovery_views(index: pd.DataFrame) -> np.ndarray:
     a driver drove from."""
     if "view_lateral" not in index:
         return np.zeros(len(index), bool)
-    ahead = index["view_ahead"] != 0 if "view_ahead" in index else False
-    return ((index["view_lateral"] != 0) | (index["view_yaw"] != 0) | ahead).to_numpy()
+    moved = (index["view_lateral"] != 0) | (index["view_yaw"] != 0)
+    for later in ("view_ahead", "view_dspeed"):
+        if later in index:
+            moved |= index[later] != 0
+    return moved.to_numpy()
 
 
 @dataclass(frozen=True)

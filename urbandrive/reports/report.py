@@ -44,6 +44,7 @@ def _d0_hours(data: dict) -> str:
             + (f"; up to {views} recovery views per stored frame (poses displaced up to "
                f"±{data['recovery_lateral']:g} m and ±{data['recovery_yaw']:g} rad"
                + (f" and ±{data['recovery_ahead']:g} m along the heading" if data.get("recovery_ahead") else "")
+               + (f", at speeds drawn from 0-{data['recovery_speed']:g} m/s" if data.get("recovery_speed") else "")
                + ", labelled by the expert) in every variant's D0, as the paper's side cameras" if views else "")
             + (f"; other road users also drawn where they were {data['trail']:g} s before" if data.get("trail")
                else "")

@@ -15,11 +15,19 @@ forward or back: forward, the car closer to the car, walker or stop line in fron
 lets it come, with the expert's label there (braking harder), the states a learner that brakes late
 drives into; back, a car standing short of where the expert stops, which the expert moves up.
 ``view_ahead`` records that shift.
+
+With ``RecoveryConfig.speed`` > 0 each view is also labelled at a speed drawn from [0, speed] instead
+of the ego's, and carries that speed as its input: the expert's action where the car, seen from the same
+place, went slower or faster, so the speed input alone no longer tells the action (a standing car at a
+green light, which the expert's own driving hardly shows, is labelled with setting off). ``view_dspeed``
+records the view's speed minus the ego's. The image does not depend on the ego's speed (without trails).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+import dataclasses
 
 import numpy as np
 import pandas as pd
@@ -33,7 +41,7 @@ from urbandrive.rollouts.episode import run_episode
 
 COLUMNS = ["command", "speed", "expert_steer", "expert_throttle", "expert_brake", "steer", "throttle", "brake",
            "learner_steer", "learner_throttle", "learner_brake", "noise", "by_expert", *INFRACTIONS,
-           "x", "y", "heading", "route_s", "step", "view_lateral", "view_yaw", "view_ahead"]
+           "x", "y", "heading", "route_s", "step", "view_lateral", "view_yaw", "view_ahead", "view_dspeed"]
 
 
 @dataclass(frozen=True)
@@ -45,11 +53,12 @@ class RecoveryConfig:
     lateral: float = 1.0  # [m] displacement sideways drawn from [-lateral, lateral] (LBC: about 1 m)
     yaw: float = 0.25  # [rad] (~14 degrees) turn drawn from [-yaw, yaw]
     ahead: float = 0.0  # [m] > 0: each view also moved forward (negative: back) by a shift drawn from [-ahead, ahead]
+    speed: float = 0.0  # [m/s] > 0: each view labelled at a speed drawn from [0, speed] instead of the ego's
 
     def __post_init__(self):
-        if self.views < 0 or self.lateral < 0 or self.yaw < 0 or self.ahead < 0:
+        if self.views < 0 or self.lateral < 0 or self.yaw < 0 or self.ahead < 0 or self.speed < 0:
             raise UrbanDriveError(f"recovery views {self.views}, lateral {self.lateral} m, yaw {self.yaw} rad, "
-                                  f"ahead {self.ahead} m: each must be >= 0")
+                                  f"ahead {self.ahead} m, speed {self.speed} m/s: each must be >= 0")
 
 
 @dataclass
@@ -85,12 +94,17 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
             if seen is None:
                 continue
             image, shifted = seen
+            speed = float(obs["speed"][0])  # [m/s] the view's speed input: the ego's, as observed ...
+            if recovery.speed:  # ... or drawn (no draw without it: views as before)
+                speed = float(np.float32(draw.uniform(0.0, recovery.speed)))
+                shifted = dataclasses.replace(shifted, ego_speed=speed)
             label = expert.act(shifted)
-            row = {"command": int(obs["command"]), "speed": float(obs["speed"][0]),
+            row = {"command": int(obs["command"]), "speed": speed,
                    **Decision(action=label, expert=label).columns(),
                    "x": float(shifted.ego_position[0]), "y": float(shifted.ego_position[1]),
                    "heading": float(shifted.ego_heading), "route_s": float(shifted.route_s), "step": step,
-                   "view_lateral": float(lateral), "view_yaw": float(yaw), "view_ahead": float(ahead)}
+                   "view_lateral": float(lateral), "view_yaw": float(yaw), "view_ahead": float(ahead),
+                   "view_dspeed": speed - float(obs["speed"][0])}
             pending.append((image, row))
 
     def keep(obs: dict, view: WorldView, d: Decision, info: dict) -> None:
@@ -105,7 +119,7 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
         rows.append({"command": int(obs["command"]), "speed": float(obs["speed"][0]), **d.columns(), **happened,
                      "x": float(view.ego_position[0]), "y": float(view.ego_position[1]),
                      "heading": float(view.ego_heading), "route_s": float(view.route_s), "step": step,
-                     "view_lateral": 0.0, "view_yaw": 0.0, "view_ahead": 0.0})
+                     "view_lateral": 0.0, "view_yaw": 0.0, "view_ahead": 0.0, "view_dspeed": 0.0})
         before.update((k, info[k]) for k in INFRACTIONS)
         for image, row in pending:
             images.append(image)
