@@ -143,6 +143,36 @@ def test_walker_size_draws_larger_walkers_and_changes_nothing_else(make_env, exp
         make_env(walker_size=0.0)
 
 
+def test_a_deeper_stop_bar_paints_more_of_the_signal_in_front_of_a_waiting_car(make_env, expert):
+    """``bar_depth``: the same empty-road episode drawn with the 0.8 m line and a 3 m bar; stopped at
+    its first red light, the car sees the red over at least twice the pixels, all of them ahead of
+    its nose, and the frames differ nowhere but in the signals' colours."""
+    from urbandrive.env.weather import PALETTE_KEYS
+
+    frames = {}
+    for depth in (0.8, 3.0):
+        env = make_env(density="empty", weather="clear_noon", supersample=1, bar_depth=depth,
+                       min_route=100.0, max_route=160.0)
+        env.reset(seed=7)
+        for _ in range(140):  # the expert stands at a red light from step ~130 on (test_recovery's route)
+            obs, *_ = env.step(expert.act(env.world_view()))
+        assert env.world_view().ego_speed < 0.1 and env.world_view().signal.state == "r"
+        frames[depth] = obs["image"]
+    colours = env.weather.colours
+    red = colours[PALETTE_KEYS.index("red")]
+    lit = {d: (im == red).all(axis=2) for d, im in frames.items()}
+    assert lit[3.0].sum() >= 2 * lit[0.8].sum() > 0
+    rows = np.flatnonzero(lit[3.0].any(axis=1))
+    assert rows.max() < env.camera.ego_px[1] - 2.25 * env.camera.ppm  # ahead of the nose (half a 4.5 m car)
+    signals = np.zeros_like(lit[0.8])
+    for key in ("red", "yellow", "green"):
+        for im in frames.values():
+            signals |= (im == colours[PALETTE_KEYS.index(key)]).all(axis=2)
+    assert np.array_equal(frames[0.8][~signals], frames[3.0][~signals])
+    with pytest.raises(UrbanDriveError, match="bar_depth"):
+        make_env(bar_depth=0.1)
+
+
 def test_an_ego_that_stands_past_sumos_teleport_time_on_its_last_edge_stays(make_env):
     """SUMO teleports a vehicle that stood 60 s in front of a junction to its route's next edge, and
     removes one with no edge left; the ego, standing 65 s on a one-edge route, stays in the episode

@@ -219,10 +219,11 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
     with pytest.raises(UrbanDriveError, match=r"old lacks the camera settings \['view_behind'\]"):
         agreed_camera({"old": {"image_size": 64, "view_ahead": 28.0}}, "stores were collected")
     assert camera_config([store, store]) == {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0,
-                                             "supersample": 4, "trail": 0.0, "walker_size": 0.7}
+                                             "supersample": 4, "trail": 0.0, "walker_size": 0.7,
+                                             "bar_depth": 0.8}
     # data and checkpoints made before the anti-aliased camera (trails, walker sizes) read as drawn without them
     old = agreed_camera({"old": {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}}, "x")
-    assert (old["supersample"], old["trail"], old["walker_size"]) == (1, 0.0, 0.7)
+    assert (old["supersample"], old["trail"], old["walker_size"], old["bar_depth"]) == (1, 0.0, 0.7, 0.8)
     # a checkpoint without its config, an empty dataset, a missing run
     payload = torch.load(run / "policy.pt", weights_only=False)
     del payload["env"]

@@ -16,6 +16,7 @@ from urbandrive.data.frames import frame_table
 from urbandrive.data.store import recovery_views
 from urbandrive.env.camera import MARKING
 from urbandrive.env.route import FOLLOW
+from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.checkpoint import load_policy
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.train import balanced_order, command_shares
@@ -170,6 +171,23 @@ def test_views_at_drawn_speeds_carry_that_speed_and_the_experts_label_at_it(make
     assert (shifted.loc[shifted["speed"] > 8.0, "expert_throttle"] == 0).all()
 
 
+def test_a_collection_over_two_densities_drives_each_in_every_weather(tmp_path):
+    """``density = "empty,dense"``: with two weathers, episodes 0-1 drive on empty roads and 2-3 in dense
+    traffic (each in both weathers); the frames say which, and the dense ones see other road users."""
+    config = CollectConfig(density="empty,dense", weathers=("clear_noon", "wet_noon"), frames=120, seed=1,
+                           min_route=100.0, max_route=140.0, every=5)
+    summary = collect(config, ExpertFactory(), tmp_path / "d", workers=1, progress=False)
+    assert summary["frames"] >= 120
+    table = frame_table([tmp_path / "d"])
+    per = table.groupby("episode")[["density", "weather"]].first()
+    expected = [config.episode_density(int(ep)) for ep in per.index]
+    assert per["density"].tolist() == expected and set(expected) == {"empty", "dense"}
+    assert [config.episode_density(i) for i in range(6)] == ["empty", "empty", "dense", "dense", "empty", "empty"]
+    with pytest.raises(UrbanDriveError, match="unknown density 'rush'"):
+        collect(dataclasses.replace(config, density="dense,rush"), ExpertFactory(), tmp_path / "e", workers=1,
+                progress=False)
+
+
 @pytest.fixture(scope="module")
 def store(tmp_path_factory):
     out = tmp_path_factory.mktemp("recovery") / "d"
@@ -204,7 +222,7 @@ def test_curves_train_to_checkpoints_drive_them_and_probe_the_views(store, tmp_p
     model, payload = load_policy(ckpt)
     assert (model.config.width, model.config.blocks) == (8, (1, 1, 1, 1))
     assert PolicyFactory(((str(ckpt),),)).camera() == {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0,
-                                                       "supersample": 4, "trail": 0.0, "walker_size": 0.7}
+                                                       "supersample": 4, "trail": 0.0, "walker_size": 0.7, "bar_depth": 0.8}
     episodes = out / "evals" / "step_0000004-empty" / "episodes.parquet"
     assert pd.read_parquet(episodes)["duration"].max() <= 4.0 + 1e-6
     # run again: the finished training and evaluations are reused, not driven again

@@ -196,7 +196,7 @@ def _collect_config(args):
     if (args.frames is None) == (args.hours is None):
         raise UrbanDriveError("give exactly one of --frames N or --hours H")
     # the flags left out take CollectConfig's defaults (written there only)
-    given = {k: getattr(args, k) for k in ("town", "density", "every", "seed", "image_size", "trail", "walker_size",
+    given = {k: getattr(args, k) for k in ("town", "density", "every", "seed", "image_size", "trail", "walker_size", "bar_depth",
                                            "min_route", "max_route", "recovery_views", "recovery_lateral",
                                            "recovery_yaw", "recovery_ahead", "recovery_speed")
              if getattr(args, k) is not None}
@@ -235,6 +235,8 @@ def _collect_flags(p: argparse.ArgumentParser) -> None:
                    help="[s] draw other road users also where they were this long ago, faded (default 0: no trail)")
     p.add_argument("--walker-size", type=float, default=None,
                    help="[m] side of the square each walker is drawn as (default 0.7)")
+    p.add_argument("--bar-depth", type=float, default=None,
+                   help="[m] paint each signal's stop bar this deep along its lane (default 0.8: a line)")
     p.add_argument("--min-route", type=float, default=None, help="[m] shortest random route (default 250)")
     p.add_argument("--max-route", type=float, default=None, help="[m] longest random route (default 600)")
     p.add_argument("--keep-failed", action="store_true", help="keep failed episodes (default: drop them)")

@@ -1,7 +1,8 @@
 """Collecting a dataset: drive seeded episodes in worker processes and add them to an episode store.
 
 The plan is an endless, seeded list of episodes: episode i drives a random route of the town in weather
-``weathers[i % len(weathers)]`` with seed ``SeedSequence([seed, i])``. The dataset is the shortest
+``weathers[i % len(weathers)]`` with seed ``SeedSequence([seed, i])`` (with a comma list of densities, in
+traffic ``densities[(i // len(weathers)) % len(densities)]``: each density meets every weather). The dataset is the shortest
 prefix of that plan whose kept frames reach the target, so the same seed gives the same dataset
 whatever the number of workers, and an interrupted collection resumes (``resume=True``) with the
 episodes it has not yet finished. Failed episodes are dropped (``keep_failed=False``, the rule for
@@ -34,6 +35,7 @@ from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.pool import WorkerPool, pool_for, worker_driver, worker_env
 from urbandrive.rollouts.record import RecoveryConfig, record_episode
 from urbandrive.sim.town import load_town
+from urbandrive.sim.traffic import density_for
 
 GIVE_UP = 20  # episodes: when this many finished and none was kept, the collection stops with an error
 
@@ -42,7 +44,7 @@ GIVE_UP = 20  # episodes: when this many finished and none was kept, the collect
 class CollectConfig:
     town: str = "town01"
     weathers: tuple = field(default_factory=lambda: tuple(weather_names("train")))  # the 4 training weathers
-    density: str = "dense"
+    density: str = "dense"  # a density, or a comma list: episode i drives densities[(i // len(weathers)) % n]
     frames: int = 10_000  # target of kept frames (10 per second of driving, divided by ``every``)
     every: int = 1  # store every N-th step of an episode (1: all of them, 10 Hz)
     seed: int = 0
@@ -50,6 +52,7 @@ class CollectConfig:
     image_size: int = EnvConfig.image_size  # [px]
     trail: float = EnvConfig.trail  # [s] other road users also drawn, faded, where they were this long ago
     walker_size: float = EnvConfig.walker_size  # [m] side of the square a walker is drawn as
+    bar_depth: float = EnvConfig.bar_depth  # [m] a signal's stop bar along its lane
     min_route: float = EnvConfig.min_route  # [m]
     max_route: float = EnvConfig.max_route  # [m]
     timeout_cap: float = 0.0  # [s] > 0: cap episode length (smoke runs)
@@ -58,6 +61,14 @@ class CollectConfig:
     recovery_yaw: float = RecoveryConfig.yaw  # [rad] their yaw range
     recovery_ahead: float = RecoveryConfig.ahead  # [m] their forward shift range (0: none)
     recovery_speed: float = RecoveryConfig.speed  # [m/s] their speeds drawn from [0, this] (0: the ego's)
+
+    @property
+    def densities(self) -> tuple[str, ...]:
+        return tuple(d.strip() for d in self.density.split(",") if d.strip())
+
+    def episode_density(self, i: int) -> str:
+        """Episode ``i``'s traffic: every weather in turn at each density, the densities in turn."""
+        return self.densities[(i // len(self.weathers)) % len(self.densities)]
 
     @property
     def recovery(self) -> RecoveryConfig:
@@ -91,6 +102,7 @@ class EpisodeJob:
     every: int = 1  # store every N-th step
     write: bool = True  # False: the worker does not share the store's disk and returns the episode
     recovery: RecoveryConfig = RecoveryConfig()
+    density: str = ""  # this episode's traffic when it is not the env's
 
     def __str__(self) -> str:
         return f"episode {self.episode}"
@@ -104,7 +116,8 @@ def drive_and_store(job: EpisodeJob) -> dict:
     """Worker side: drive the episode and write it (or its drop note) into the store, or, with
     ``job.write`` False, return it encoded for the caller to write (see ``store_result``)."""
     env = worker_env(job.env)
-    rec = record_episode(env, worker_driver(job.driver), seed=job.seed, options={"weather": job.weather},
+    options = {"weather": job.weather, **({"density": job.density} if job.density else {})}
+    rec = record_episode(env, worker_driver(job.driver), seed=job.seed, options=options,
                          every=job.every, recovery=job.recovery)
     driven = int((~recovery_views(rec.frames)).sum())
     outcome = {"success": bool(rec.info["success"]), "failure": rec.info["failure"], "frames": driven}
@@ -149,11 +162,16 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     if config.recovery_speed and config.trail:
         raise UrbanDriveError(f"--recovery-speed {config.recovery_speed} with --trail {config.trail}: the trails "
                               "show the car's real motion, not the views' drawn speeds; use one of the two")
-    load_town(config.town)  # fail early on a bad town
+    town = load_town(config.town)  # fail early on a bad town
     for w in config.weathers:
         load_weather(w)
-    env_config = EnvConfig(town=config.town, density=config.density, image_size=config.image_size,
-                           trail=config.trail, walker_size=config.walker_size, min_route=config.min_route,
+    if not config.densities:
+        raise UrbanDriveError("--density is empty; give empty, regular, dense or a comma list of them")
+    for d in config.densities:
+        density_for(town, d)  # raises naming the density and the valid ones
+    env_config = EnvConfig(town=config.town, density=config.densities[0], image_size=config.image_size,
+                           trail=config.trail, walker_size=config.walker_size, bar_depth=config.bar_depth,
+                           min_route=config.min_route,
                            max_route=config.max_route, timeout_cap=config.timeout_cap)
     meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},
             "driver": driver_spec or repr(driver), "env": dataclasses.asdict(env_config)}
@@ -208,7 +226,8 @@ def _fill(store: EpisodeStore, config: CollectConfig, driver: DriverFactory, env
             in_flight.add(i)
             yield EpisodeJob(store.root, f"{i:06d}", episode_seed(config.seed, i),
                              config.weathers[i % len(config.weathers)], env_config, driver, config.keep_failed,
-                             every=config.every, write=pool.shares_disk, recovery=config.recovery)
+                             every=config.every, write=pool.shares_disk, recovery=config.recovery,
+                             density=config.episode_density(i) if len(config.densities) > 1 else "")
 
     bar = tqdm(total=config.frames, initial=min(sum(finished.values()), config.frames), unit="frame",
                desc=f"collect {store.name}", disable=not progress)

@@ -135,6 +135,9 @@ def _dashes(line: np.ndarray) -> list[np.ndarray]:
     return out
 
 
+BAR_LINE = 0.8  # [m] depth of a stop bar drawn as a line (the default)
+
+
 @dataclass(frozen=True)
 class StopBar:
     """Where a signal's state is painted: across the end of the incoming lane."""
@@ -144,6 +147,7 @@ class StopBar:
     a: np.ndarray  # (2,) one end [m]
     b: np.ndarray  # (2,) other end [m]
     lane: str
+    back: np.ndarray  # (2,) unit vector from the bar back along its lane, against the direction of travel
 
     @functools.cached_property
     def ends(self) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -173,7 +177,7 @@ def stop_bars(town: Town) -> tuple[StopBar, ...]:
         d /= np.linalg.norm(d) + 1e-12
         n = np.array([-d[1], d[0]]) * lane.getWidth() / 2
         end = shape[-1] - d * 0.3
-        bars.append(StopBar(tls, link, end + n, end - n, lane_id))
+        bars.append(StopBar(tls, link, end + n, end - n, lane_id, -d))
     return tuple(bars)
 
 
@@ -189,10 +193,12 @@ def signal_class(ch: str) -> str:
 class Camera:
     """Renders square frames of ``size`` px showing ``ahead`` m in front of the ego, ``behind`` m behind,
     drawn at ``supersample`` x the size and area-averaged down (1: drawn at the size itself), walkers
-    as squares ``walker_size`` [m] wide."""
+    as squares ``walker_size`` [m] wide, a signal's stop bar ``bar_depth`` [m] deep along its lane
+    (BAR_LINE: a line across the lane's end; deeper, painted in the signal's colour from the same rear
+    edge forward, over the crossing)."""
 
     def __init__(self, town: Town, size: int, ahead: float, behind: float, supersample: int = 1, *,
-                 walker_size: float):
+                 walker_size: float, bar_depth: float = 0.8):
         if supersample < 1:
             raise ValueError(f"supersample {supersample}: an integer >= 1")
         self.size = size
@@ -204,6 +210,7 @@ class Camera:
         self._draw_ego = self.ego_px * supersample
         self.map = town_map(town)
         self.bars = stop_bars(town)
+        self.bar_depth = bar_depth
         self.bar_mid = np.array([(b.a + b.b) / 2 for b in self.bars]).reshape(-1, 2)
         self.radius = float(np.hypot(size / 2, size) / self.ppm)  # [m] farther than anything in view
         v, u = np.mgrid[0:size, 0:size].astype(np.float64) + 0.5
@@ -242,14 +249,22 @@ class Camera:
         classes = cv2.warpAffine(self.map.classes, m, (side, side), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
                                  borderMode=cv2.BORDER_CONSTANT, borderValue=OFFROAD)
         img = cv2.applyColorMap(classes, weather.colour_lut)  # the palette lookup, RGB order kept
-        if bars:
-            width = max(1, round(0.8 * ppm))
+        if bars and self.bar_depth == BAR_LINE:
+            width = max(1, round(BAR_LINE * ppm))
             for bar, state in bars:  # a few bars: plain floats beat tiny arrays
                 ends = []
                 for ex, ey in bar.ends:
                     dx, dy = ex - x, ey - y
                     ends.append((round(u + (dx * s - dy * c) * ppm), round(v - (dx * c + dy * s) * ppm)))
                 cv2.line(img, ends[0], ends[1], colours[_SIGNAL_COLOUR[state]].tolist(), width)
+        elif bars:  # from the line's rear edge (BAR_LINE / 2 before its centre) bar_depth forward, over the
+            # crossing: in front of a car standing at the line, not under it
+            front, rear = BAR_LINE / 2 - self.bar_depth, BAR_LINE / 2
+            for bar, state in bars:
+                quad = np.array([bar.a + front * bar.back, bar.b + front * bar.back,
+                                 bar.b + rear * bar.back, bar.a + rear * bar.back])
+                px = np.round(self._world_to_px(quad, pos, heading) * (1 << 3)).astype(np.int32)
+                cv2.fillPoly(img, [px], colours[_SIGNAL_COLOUR[state]].tolist(), shift=3)
         shift = 3
         if ghosts is not None:
             road = colours[_COLOUR["road"]].astype(np.int32)

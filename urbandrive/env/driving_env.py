@@ -52,6 +52,7 @@ CONTACT = (np.hypot(LENGTH, WIDTH) + np.hypot(NPC_LENGTH, NPC_WIDTH)) / 2 + 0.1
 STANDING = 0.2  # [m/s]
 MAX_TRAIL = 3.0  # [s] of EnvConfig.trail
 MAX_WALKER_SIZE = 3.0  # [m] of EnvConfig.walker_size
+MAX_BAR_DEPTH = 6.0  # [m] of EnvConfig.bar_depth
 FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout")
 INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light",  # counters in info
                "sidewalk")
@@ -74,6 +75,8 @@ class EnvConfig:
     # (motion a single frame cannot show: a car ahead that starts, a walker stepping out); 0 = no trail
     walker_size: float = 0.7  # [m] side of the square a walker is drawn as (0.7: about a person's shoulders;
     # at 64 px and a 32 m view that is 1.4 px, so larger values make walkers easier to see)
+    bar_depth: float = 0.8  # [m] a signal's stop bar along its lane (0.8: a line, 1.6 px; deeper, painted
+    # from the line forward over the crossing, so the colour covers more pixels in front of a waiting car)
     jaywalk_share: float = 0.1  # share of pedestrians that cross mid-block
     warmup_s: float = 20.0  # [s] traffic runs before the ego starts
     sense_radius: float = 40.0  # [m] vehicles / pedestrians within this reach the world view
@@ -98,6 +101,7 @@ class UrbanDriveEnv(gym.Env):
         self.config = cfg
         self.render_mode = render_mode
         self.town = load_town(cfg.town)
+        self.density_name = cfg.density  # this episode's traffic (reset's ``density`` option)
         self.density = density_for(self.town, cfg.density)
         self.weather = load_weather(cfg.weather)
         if not 1 <= cfg.supersample <= 8:
@@ -106,10 +110,12 @@ class UrbanDriveEnv(gym.Env):
             raise UrbanDriveError(f"trail {cfg.trail}: seconds in 0..{MAX_TRAIL} (0 = no trail)")
         if not 0.2 <= cfg.walker_size <= MAX_WALKER_SIZE:
             raise UrbanDriveError(f"walker_size {cfg.walker_size}: metres in 0.2..{MAX_WALKER_SIZE} (default 0.7)")
+        if not 0.4 <= cfg.bar_depth <= MAX_BAR_DEPTH:
+            raise UrbanDriveError(f"bar_depth {cfg.bar_depth}: metres in 0.4..{MAX_BAR_DEPTH} (default 0.8)")
         self.camera = Camera(self.town, cfg.image_size, cfg.view_ahead, cfg.view_behind, cfg.supersample,
-                             walker_size=cfg.walker_size)
+                             walker_size=cfg.walker_size, bar_depth=cfg.bar_depth)
         self._render_camera = (Camera(self.town, cfg.render_size, cfg.view_ahead, cfg.view_behind,
-                                      walker_size=cfg.walker_size)
+                                      walker_size=cfg.walker_size, bar_depth=cfg.bar_depth)
                                if render_mode else None)
         self.map = town_map(self.town)
         self.observation_space = gym.spaces.Dict({
@@ -127,15 +133,19 @@ class UrbanDriveEnv(gym.Env):
     # ----------------------------------------------------------------------------------- episode start
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         """Start an episode. ``options``: ``route`` (a Route, or a dict with ``edges`` and optional
-        ``start_pos`` / ``goal_pos`` [m]), ``weather`` (name), ``start_offset`` ((lateral [m, left
-        positive], heading [rad], speed [m/s]) added to the start pose: a perturbed start)."""
+        ``start_pos`` / ``goal_pos`` [m]), ``weather`` (name), ``density`` (name: this episode's
+        traffic instead of the config's), ``start_offset`` ((lateral [m, left positive], heading [rad],
+        speed [m/s]) added to the start pose: a perturbed start)."""
         super().reset(seed=seed)
         options = dict(options or {})
-        unknown = set(options) - {"route", "weather", "start_offset"}
+        unknown = set(options) - {"route", "weather", "density", "start_offset"}
         if unknown:
-            raise UrbanDriveError(f"unknown reset option(s) {sorted(unknown)}; valid: route, weather, start_offset")
+            raise UrbanDriveError(f"unknown reset option(s) {sorted(unknown)}; valid: route, weather, density, "
+                                  "start_offset")
         rng = self.np_random
         self.weather = load_weather(options.get("weather", self.config.weather))
+        self.density_name = options.get("density", self.config.density)
+        self.density = density_for(self.town, self.density_name)
         seeds = rng.integers(0, 2**31 - 1, size=3)
         self._image_rng = np.random.default_rng(int(seeds[1]))
         self._render_rng = np.random.default_rng(int(seeds[2]))

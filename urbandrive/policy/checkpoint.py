@@ -18,9 +18,9 @@ from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig, load_torch_
 
 FORMAT = "urbandrive-policy"
 POLICY_FILE = "policy.pt"
-CAMERA_KEYS = ("image_size", "view_ahead", "view_behind", "supersample", "trail", "walker_size")  # the env
+CAMERA_KEYS = ("image_size", "view_ahead", "view_behind", "supersample", "trail", "walker_size", "bar_depth")  # the env
 # settings a policy depends on
-CAMERA_DEFAULTS = {"supersample": 1, "trail": 0.0, "walker_size": 0.7}  # what data and checkpoints made before a key existed were drawn with
+CAMERA_DEFAULTS = {"supersample": 1, "trail": 0.0, "walker_size": 0.7, "bar_depth": 0.8}  # what data and checkpoints made before a key existed were drawn with
 
 
 def save_policy(path: Path, model: CILRS, *, env: dict, train: dict, extra: dict | None = None) -> Path:

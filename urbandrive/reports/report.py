@@ -40,7 +40,9 @@ def _d0_hours(data: dict) -> str:
     every = int(data["every"])
     hours = data["frames"] * every / 36000
     views = int(data["recovery_views"])
+    densities = [d.strip() for d in str(data.get("density", "")).split(",") if d.strip()]
     return (f"{hours:.2f} h of driving at 10 fps" + (f", one step in {every} stored" if every > 1 else "")
+            + (f", in {' and '.join(densities)} traffic in turn" if len(densities) > 1 else "")
             + (f"; up to {views} recovery views per stored frame (poses displaced up to "
                f"±{data['recovery_lateral']:g} m and ±{data['recovery_yaw']:g} rad"
                + (f" and ±{data['recovery_ahead']:g} m along the heading" if data.get("recovery_ahead") else "")
@@ -49,7 +51,9 @@ def _d0_hours(data: dict) -> str:
             + (f"; other road users also drawn where they were {data['trail']:g} s before" if data.get("trail")
                else "")
             + (f"; walkers drawn as {data['walker_size']:g} m squares"
-               if data.get("walker_size", EnvConfig.walker_size) != EnvConfig.walker_size else ""))
+               if data.get("walker_size", EnvConfig.walker_size) != EnvConfig.walker_size else "")
+            + (f"; signals painted {data['bar_depth']:g} m deep along their lanes"
+               if data.get("bar_depth", EnvConfig.bar_depth) != EnvConfig.bar_depth else ""))
 
 
 def _backbone(policy: dict) -> str:

@@ -128,7 +128,7 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
     info = run_episode(env, driver, seed=seed, options=options, on_view=look, on_step=keep)
     frames = pd.DataFrame(rows, columns=COLUMNS)
     for name, value in (("town", env.town.name), ("weather", env.weather.name),
-                        ("density", env.config.density), ("driver", driver.name)):
+                        ("density", env.density_name), ("driver", driver.name)):
         frames[name] = value
     frames["success"] = bool(info["success"])
     frames["failure"] = info["failure"]
