@@ -25,9 +25,8 @@ records the view's speed minus the ego's. The image does not depend on the ego's
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import dataclasses
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
