@@ -14,16 +14,14 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 
 import numpy as np
-import torch
 
 from urbandrive.benchmark.protocol import episodes, town_routes
 from urbandrive.env import UrbanDriveEnv
 from urbandrive.env.route import FOLLOW, LEFT, RIGHT, STRAIGHT
-from urbandrive.policy.checkpoint import CAMERA_DEFAULTS, CAMERA_KEYS, load_policy
-from urbandrive.policy.driver import drive_rules
+from urbandrive.policy.checkpoint import policy_camera
+from urbandrive.policy.driver import drive_rules, load_ensemble
 from urbandrive.sim.town import load_town
 
 STANDING = 0.05  # [m/s]
@@ -48,22 +46,18 @@ def stand_until_green(env: UrbanDriveEnv, obs: dict, act, limit: int = 3000):
     return None
 
 
-@torch.no_grad()
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("policy", help="a run folder or a .pt checkpoint")
     p.add_argument("--route", type=int, default=0)
     args = p.parse_args()
-    model, payload = load_policy(Path(args.policy))
-    camera = {k: {**CAMERA_DEFAULTS, **payload["env"]}[k] for k in CAMERA_KEYS}
+    model = load_ensemble((args.policy,))
 
     def ask(image, speed, command):
-        out = model(torch.as_tensor(image[None]), torch.tensor([speed], dtype=torch.float32),
-                    torch.tensor([command]))
-        return drive_rules(out["controls"].numpy())[0]
+        return drive_rules(model.predict(image[None], np.array([speed]), np.array([command])))[0]
 
     spec = episodes(["train"])[args.route]
-    env = UrbanDriveEnv(density="empty", weather=spec.weather, **camera)
+    env = UrbanDriveEnv(density="empty", weather=spec.weather, **policy_camera([args.policy]))
     obs, _ = env.reset(seed=spec.seed, options={"route": town_routes(load_town(spec.town))[spec.route]})
     obs = stand_until_green(env, obs, lambda o: ask(o["image"], float(o["speed"][0]), o["command"]))
     if obs is None:

@@ -19,18 +19,15 @@ import json
 from pathlib import Path
 
 import numpy as np
-import torch
-from torch.utils.data import DataLoader
 
-from urbandrive.data.frames import FrameDataset, frame_table
+from urbandrive.algorithms.scoring import predict
+from urbandrive.data.frames import LABELS, frame_table
 from urbandrive.data.store import recovery_views
-from urbandrive.policy.checkpoint import load_policy
 from urbandrive.policy.config import TrainConfig
 from urbandrive.policy.driver import drive_rules
 from urbandrive.policy.train import BRAKING, HARD_BRAKING, MOVING, STARTING, split_episodes
 
 
-@torch.no_grad()
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("store")
@@ -40,11 +37,8 @@ def main() -> None:
     defaults = TrainConfig()
     held = split_episodes(table, defaults.val_share, defaults.split_seed) & ~recovery_views(table)
     frames = table[held].reset_index(drop=True)
-    model, _ = load_policy(Path(args.policy))
-    data = FrameDataset(frames)
-    pred = drive_rules(np.concatenate([model(b["image"], b["speed"], b["command"])["controls"].numpy()
-                                       for b in DataLoader(data, batch_size=256)]))
-    label = data.target.numpy()
+    pred = drive_rules(predict(Path(args.policy), frames))
+    label = frames[list(LABELS)].to_numpy()
     moving = frames["speed"].to_numpy() >= MOVING
     groups = {
         "moving, the expert brakes hard": moving & (label[:, 2] > HARD_BRAKING),

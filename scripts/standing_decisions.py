@@ -19,12 +19,10 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import torch
-from torch.utils.data import DataLoader
 
-from urbandrive.data.frames import FrameDataset, frame_table
+from urbandrive.algorithms.scoring import predict
+from urbandrive.data.frames import LABELS, frame_table
 from urbandrive.data.store import recovery_views
-from urbandrive.policy.checkpoint import load_policy
 from urbandrive.policy.driver import drive_rules
 from urbandrive.policy.train import BRAKING, STARTING
 
@@ -47,7 +45,6 @@ def groups(frames: pd.DataFrame) -> dict[str, np.ndarray]:
     }
 
 
-@torch.no_grad()
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("store")
@@ -55,11 +52,8 @@ def main() -> None:
     args = p.parse_args()
     table = frame_table([Path(args.store)])
     frames = table[table["speed"] < STANDING].reset_index(drop=True)
-    model, _ = load_policy(Path(args.policy))
-    data = FrameDataset(frames)
-    pred = drive_rules(np.concatenate([model(b["image"], b["speed"], b["command"])["controls"].numpy()
-                                       for b in DataLoader(data, batch_size=256)]))
-    label = data.target.numpy()
+    pred = drive_rules(predict(Path(args.policy), frames))
+    label = frames[list(LABELS)].to_numpy()
     out = {}
     for name, m in groups(frames).items():
         if m.any():
