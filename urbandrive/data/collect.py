@@ -96,13 +96,13 @@ class EpisodeJob:
     episode: str
     seed: int
     weather: str
+    density: str
     env: EnvConfig
     driver: DriverFactory
     keep_failed: bool
     every: int = 1  # store every N-th step
     write: bool = True  # False: the worker does not share the store's disk and returns the episode
     recovery: RecoveryConfig = RecoveryConfig()
-    density: str = ""  # this episode's traffic when it is not the env's
 
     def __str__(self) -> str:
         return f"episode {self.episode}"
@@ -116,8 +116,8 @@ def drive_and_store(job: EpisodeJob) -> dict:
     """Worker side: drive the episode and write it (or its drop note) into the store, or, with
     ``job.write`` False, return it encoded for the caller to write (see ``store_result``)."""
     env = worker_env(job.env)
-    options = {"weather": job.weather, **({"density": job.density} if job.density else {})}
-    rec = record_episode(env, worker_driver(job.driver), seed=job.seed, options=options,
+    rec = record_episode(env, worker_driver(job.driver), seed=job.seed,
+                         options={"weather": job.weather, "density": job.density},
                          every=job.every, recovery=job.recovery)
     driven = int((~recovery_views(rec.frames)).sum())
     outcome = {"success": bool(rec.info["success"]), "failure": rec.info["failure"], "frames": driven}
@@ -225,9 +225,9 @@ def _fill(store: EpisodeStore, config: CollectConfig, driver: DriverFactory, env
                 return
             in_flight.add(i)
             yield EpisodeJob(store.root, f"{i:06d}", episode_seed(config.seed, i),
-                             config.weathers[i % len(config.weathers)], env_config, driver, config.keep_failed,
-                             every=config.every, write=pool.shares_disk, recovery=config.recovery,
-                             density=config.episode_density(i) if len(config.densities) > 1 else "")
+                             config.weathers[i % len(config.weathers)], config.episode_density(i), env_config,
+                             driver, config.keep_failed, every=config.every, write=pool.shares_disk,
+                             recovery=config.recovery)
 
     bar = tqdm(total=config.frames, initial=min(sum(finished.values()), config.frames), unit="frame",
                desc=f"collect {store.name}", disable=not progress)

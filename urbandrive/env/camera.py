@@ -198,7 +198,7 @@ class Camera:
     edge forward, over the crossing)."""
 
     def __init__(self, town: Town, size: int, ahead: float, behind: float, supersample: int = 1, *,
-                 walker_size: float, bar_depth: float = 0.8):
+                 walker_size: float, bar_depth: float = BAR_LINE):
         if supersample < 1:
             raise ValueError(f"supersample {supersample}: an integer >= 1")
         self.size = size

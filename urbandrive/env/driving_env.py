@@ -144,8 +144,9 @@ class UrbanDriveEnv(gym.Env):
                                   "start_offset")
         rng = self.np_random
         self.weather = load_weather(options.get("weather", self.config.weather))
-        self.density_name = options.get("density", self.config.density)
-        self.density = density_for(self.town, self.density_name)
+        density = options.get("density", self.config.density)
+        if density != self.density_name:  # traffic.toml is read only when the density changes
+            self.density, self.density_name = density_for(self.town, density), density
         seeds = rng.integers(0, 2**31 - 1, size=3)
         self._image_rng = np.random.default_rng(int(seeds[1]))
         self._render_rng = np.random.default_rng(int(seeds[2]))
