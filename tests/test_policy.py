@@ -347,6 +347,18 @@ def test_the_plateau_rule_never_cuts_the_rate_below_its_floor(store, tmp_path):
     assert (rates >= 2e-3 * 0.3 - 1e-12).all()
 
 
+def test_the_cosine_schedule_falls_every_epoch_and_reaches_zero_at_the_last_step(store, tmp_path):
+    table = frame_table([store])
+    cfg = TrainConfig(epochs=4, batch_size=32, lr=1e-3, keep="last", schedule="cosine")
+    train(table, tmp_path / "run", config=cfg, env=ENV, progress=False)
+    metrics = pd.read_csv(tmp_path / "run" / "metrics.csv")
+    rates = metrics["lr"].to_numpy()
+    assert (np.diff(rates) < 0).all() and rates[0] < 1e-3  # stepped within the first epoch already
+    assert rates[-1] == pytest.approx(0.0, abs=1e-12)  # the run's step count was foreseen exactly
+    with pytest.raises(UrbanDriveError, match="schedule 'linear'"):
+        TrainConfig(schedule="linear")
+
+
 def test_standstill_thinning_draws_a_share_of_the_standing_frames_anew_each_epoch():
     speed = np.array([0.0, 5.0, 0.05, 3.0, 0.0, 0.0, 0.0, 7.0, 0.0, 0.0] * 10)
     idx = np.arange(0, 100, dtype=np.int64)

@@ -63,3 +63,26 @@ def test_green_light_stops_where_the_car_stands_at_a_light_turned_green(make_env
     view = env.world_view()
     assert view.ego_speed < 0.05 and view.signal.state == "g" and view.signal.distance < 6.0
     assert expert.act(view)[1] > 0.3  # and the expert sets off there
+
+
+def test_compare_evaluations_counts_failures_and_collisions_per_km_against_the_first(tmp_path):
+    def evaluation(name: str, success: list[bool], failure: list[str], distance: list[float]) -> Path:
+        folder = tmp_path / name
+        folder.mkdir()
+        n = len(success)
+        pd.DataFrame({"success": success, "failure": failure, "distance": distance,
+                      "route_completion": [1.0 if s else 0.5 for s in success],
+                      "collision_vehicle": [int(f == "collision_vehicle") for f in failure],
+                      "collision_pedestrian": [int(f == "collision_pedestrian") for f in failure],
+                      "collision_other": [0] * n, "red_light": [1] * n}).to_parquet(folder / "episodes.parquet")
+        return folder
+
+    a = evaluation("a", [True] * 10 + [False] * 10, [""] * 10 + ["collision_vehicle"] * 10, [100.0] * 20)
+    b = evaluation("b", [True] * 2 + [False] * 18, [""] * 2 + ["collision_pedestrian"] * 8 + ["timeout"] * 10,
+                   [200.0] * 20)
+    table = script("compare_evaluations").compare([a, b]).set_index("evaluation")
+    assert table.loc[str(a), "success"] == 0.5 and table.loc[str(b), "goals"] == 2
+    assert table.loc[str(a), "collisions_per_km"] == pytest.approx(10 / 2.0)
+    assert table.loc[str(b), "collisions_per_km"] == pytest.approx(8 / 4.0)
+    assert table.loc[str(b), ["collision_pedestrian", "timeout", "red_light"]].tolist() == [8, 10, 20]
+    assert table.loc[str(a), "fisher_p"] == 1.0 and table.loc[str(b), "fisher_p"] < 0.05

@@ -352,6 +352,7 @@ def _training_setup(args) -> tuple:
     _outside_stores(Path(args.out))
     env = camera_config(roots)
     config = TrainConfig(epochs=args.epochs, steps=args.steps, batch_size=args.batch_size, lr=args.lr, keep=args.keep,
+                         schedule=args.schedule,
                          control_weights=_numbers(args.control_weights, 3, "--control-weights"),
                          standstill_keep=args.standstill_keep, augment=args.augment,
                          braking_weight=args.braking_weight, turning_weight=args.turning_weight,
@@ -595,6 +596,9 @@ def _training_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--lr", type=float, default=tr.lr)
     p.add_argument("--control-weights", default=",".join(map(str, tr.control_weights)),
                    help="loss weights of steer, throttle, brake (CILRS's 0.5,0.45,0.05)")
+    p.add_argument("--schedule", default=tr.schedule,
+                   help="learning rate: plateau (cut after epochs without improvement) or cosine (down to 0 "
+                        "over the run's steps)")
     p.add_argument("--keep", default=tr.keep, help="policy.pt: best (validation loss, early stopping) or last epoch")
     p.add_argument("--standstill-keep", type=float, default=tr.standstill_keep,
                    help="share of standing frames drawn into each epoch (0.25: a quarter, fewer 'stay stopped' frames)")

@@ -51,6 +51,9 @@ class PolicyConfig:
                                   f"backbone, e.g. (1, 1, 1, 1); (2, 2, 2, 2) is resnet18's), not {self.blocks!r}")
 
 
+SCHEDULES = ("plateau", "cosine")
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     epochs: int = 10
@@ -66,6 +69,9 @@ class TrainConfig:
     plateau_floor: float = 0.01  # the rate never falls below lr x this (without it, a long run with
     # keep = "last" cut 5e-4 to 5e-9 within 3,000 steps and stopped learning: docs/policy.md, run F)
     early_stop: int = 3  # [epochs] without improvement before stopping
+    schedule: str = "plateau"  # the learning rate: "plateau" (lr x plateau_factor after plateau_patience epochs
+    # without improvement) or "cosine" (from lr down to 0 along half a cosine over the run's steps, so the
+    # last weights are not one noisy iterate of a constant rate)
     standstill_keep: float = 1.0  # share of standing frames (speed < train.STANDSTILL) drawn into each epoch:
     # most of them say "keep braking", which teaches a policy that a stopped car stays stopped
     keep: str = "best"  # policy.pt: "best" validation epoch, or "last" epoch (no early stop; lr plateau on
@@ -111,6 +117,8 @@ class TrainConfig:
             raise UrbanDriveError(f"checkpoint_every {self.checkpoint_every}: steps >= 0 (0: none)")
         if not 0.0 <= self.command_balance <= 1.0:
             raise UrbanDriveError(f"command_balance {self.command_balance}: a share in [0, 1]")
+        if self.schedule not in SCHEDULES:
+            raise UrbanDriveError(f"schedule {self.schedule!r}: choose one of {', '.join(SCHEDULES)}")
         if self.keep not in ("best", "last"):
             raise UrbanDriveError(f"keep {self.keep!r}: choose best (validation) or last (final epoch)")
 

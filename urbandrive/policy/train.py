@@ -201,9 +201,15 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         model.load_state_dict(prev.state_dict())
     model.to(device)
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)
-    scheduler = torch.optim.lr_scheduler.ReduceLROnPlateau(optimiser, factor=config.plateau_factor,
-                                                           patience=config.plateau_patience,
-                                                           min_lr=config.lr * config.plateau_floor)
+    per_epoch = len(epoch_frames(train_idx, dataset.speed, config.standstill_keep, 0))  # same size every epoch
+    batches = per_epoch // config.batch_size if per_epoch > config.batch_size else 1  # the loader drops the last
+    total_steps = config.steps if config.steps > 0 else config.epochs * batches
+    if config.schedule == "cosine":  # stepped after every optimiser step
+        scheduler = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, T_max=total_steps)
+    else:  # stepped after every epoch
+        scheduler = torch.optim.lr_scheduler.ReduceLROnPlateau(optimiser, factor=config.plateau_factor,
+                                                               patience=config.plateau_patience,
+                                                               min_lr=config.lr * config.plateau_floor)
     amp = device.type == "cuda"
     scaler = torch.amp.GradScaler("cuda", enabled=amp)
     state = {"epoch": 0, "step": 0, "best": float("inf"), "bad_epochs": 0, "done": False, "history": []}
@@ -225,9 +231,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     writer = SummaryWriter(str(out / "tb"))
     metrics_file = out / "metrics.csv"
     max_epochs = config.epochs if config.steps <= 0 else 10**9
-    per_epoch = len(epoch_frames(train_idx, dataset.speed, config.standstill_keep, 0))  # same size every epoch
-    bar = tqdm(total=config.steps if config.steps > 0 else config.epochs * -(-per_epoch // config.batch_size),
-               initial=state["step"], unit="step", desc=f"train {out.name}", disable=not progress)
+    bar = tqdm(total=total_steps, initial=state["step"], unit="step", desc=f"train {out.name}",
+               disable=not progress)
     while not state["done"] and state["epoch"] < max_epochs:
         epoch = state["epoch"]
         torch.manual_seed(config.seed * 100003 + epoch)  # dropout and shuffling of this epoch
@@ -257,6 +262,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             scaler.step(optimiser)
             scaler.update()
             state["step"] += 1
+            if config.schedule == "cosine":
+                scheduler.step()
             seen += len(batch["command"])
             running += loss.detach() * len(batch["command"])  # summed on the device: no sync per step
             bar.update(1)
@@ -269,7 +276,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         running = float(running)
         rate = seen / (time.perf_counter() - t0)
         val_loss, val_l1 = _evaluate(model, val_loader, config, device) if len(val_idx) else (running / max(seen, 1), float("nan"))
-        scheduler.step(running / max(seen, 1) if config.keep == "last" else val_loss)
+        if config.schedule == "plateau":
+            scheduler.step(running / max(seen, 1) if config.keep == "last" else val_loss)
         state["epoch"] = epoch + 1
         row = {"epoch": epoch + 1, "step": state["step"], "lr": optimiser.param_groups[0]["lr"],
                "train_loss": running / max(seen, 1), "val_loss": val_loss, "val_control_l1": val_l1,
