@@ -154,10 +154,11 @@ def test_presets_are_nested_tables_of_the_library_configs(tmp_path):
     assert isinstance(quick.data, CollectConfig) and isinstance(quick.policy, PolicyConfig)
     assert isinstance(quick.train, TrainConfig) and quick.gate == Gate()
     assert (quick.data.frames, quick.data.every, quick.data.recovery_views, quick.data.recovery_ahead) == (
-        12000, 4, 2, 6.0)
+        36000, 4, 2, 6.0)
+    assert quick.data.trail == 1.0 and load_preset("standard").data.trail == 1.0
     assert quick.data.recovery.ahead == 6.0  # what the collector is given
     assert (quick.train.epochs, quick.train.lr, quick.train.command_balance, quick.train.start_weight) == (
-        22, 5e-4, 0.5, 5.0)
+        15, 5e-4, 0.5, 5.0)
     # keys the preset leaves out are the classes' defaults, written there only
     assert quick.data.town == CollectConfig.town and quick.train.batch_size == TrainConfig.batch_size
     assert quick.policy == PolicyConfig() and quick.train.keep == "last"  # the study keeps the last epoch
@@ -167,7 +168,7 @@ def test_presets_are_nested_tables_of_the_library_configs(tmp_path):
                                   "policy.blocks=2,2,2,2", "iterations=1"])
     assert (tuned.train.lr, tuned.data.frames, tuned.gate.steer, tuned.iterations) == (1e-4, 600, 0.2, 1)
     assert tuned.data.weathers == ("wet_noon",) and tuned.policy.blocks == (2, 2, 2, 2)
-    assert tuned.train.epochs == 22 and dataclasses.replace(tuned, name="x").data.every == 4  # the rest stays
+    assert tuned.train.epochs == 15 and dataclasses.replace(tuned, name="x").data.every == 4  # the rest stays
     with pytest.raises(UrbanDriveError, match=r"\[train\] 'lrr=1': unknown key\(s\) lrr; give key=value with a key from epochs"):
         load_preset("quick", ["train.lrr=1"])
     with pytest.raises(UrbanDriveError, match="no table 'optim'; the tables are data, policy, train, gate"):
