@@ -17,36 +17,33 @@ from pathlib import Path
 import pandas as pd
 
 from urbandrive.env.driving_env import FAILURES
-from urbandrive.reports.tables import fisher_p
+from urbandrive.reports.tables import fisher_p, infractions
 
 COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_other")
 
 
-def summary(episodes: pd.DataFrame) -> dict:
-    """One evaluation's figures from its episode table."""
-    km = float(episodes["distance"].sum()) / 1000.0  # [km] driven
-    row = {"episodes": len(episodes), "goals": int(episodes["success"].sum()),
-           "success": float(episodes["success"].mean()),
-           "route_completion": float(episodes["route_completion"].mean()), "km": km}
-    row.update({f: int((episodes["failure"] == f).sum()) for f in FAILURES})
-    collisions = int(episodes[list(COLLISIONS)].sum().sum())
-    row["collisions_per_km"] = collisions / km if km > 0 else float("nan")
-    row["red_light"] = int(episodes["red_light"].sum())
-    return row
-
-
 def compare(folders: list[Path]) -> pd.DataFrame:
-    rows = []
+    """One row per evaluation folder, in the order given."""
+    tables = []
     for folder in folders:
         path = Path(folder) / "episodes.parquet"
         if not path.exists():
             raise SystemExit(f"{path} is missing: give folders written by `urbandrive evaluate --out`")
-        rows.append({"evaluation": str(folder), **summary(pd.read_parquet(path))})
-    table = pd.DataFrame(rows)
+        tables.append(pd.read_parquet(path).assign(evaluation=str(folder)))
+    episodes = pd.concat(tables, ignore_index=True)
+    g = episodes.groupby("evaluation", sort=False)
+    counted = infractions(episodes, ["evaluation"]).set_index("evaluation")  # km and per-km counters
+    table = pd.DataFrame({"episodes": g.size(), "goals": g["success"].sum().astype(int),
+                          "success": g["success"].mean(), "route_completion": g["route_completion"].mean(),
+                          "km": counted["km"]})
+    for f in FAILURES:
+        table[f] = g["failure"].apply(lambda x, f=f: int((x == f).sum()))
+    table["collisions_per_km"] = counted[list(COLLISIONS)].sum(axis=1) / counted["km"].where(counted["km"] > 0)
+    table["red_light"] = counted["red_light"]
     first = table.iloc[0]
     table["fisher_p"] = [fisher_p(int(r.goals), int(r.episodes), int(first.goals), int(first.episodes))
                          for r in table.itertuples()]
-    return table
+    return table.reset_index()
 
 
 def main() -> None:

@@ -18,12 +18,13 @@ import json
 
 import numpy as np
 
-from experts import RuleBasedExpert
-from urbandrive.benchmark.protocol import episodes, town_routes
+from urbandrive.benchmark.evaluate import benchmark_options
+from urbandrive.benchmark.protocol import episodes
 from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
 from urbandrive.env.route import LEFT
 from urbandrive.env.world import WorldView
-from urbandrive.sim.town import load_town
+from urbandrive.rollouts.drivers import ExpertDriver
+from urbandrive.rollouts.episode import run_episode
 
 MOVING = 1.0  # [m/s] a vehicle faster than this moves
 NEAR_LINE = 6.0  # [m] of the car's centre to the stop line
@@ -31,40 +32,37 @@ NEAR_LINE = 6.0  # [m] of the car's centre to the stop line
 
 def in_frame(view: WorldView, config: EnvConfig) -> np.ndarray:
     """Which of ``view.vehicles`` have their centre inside the camera's frame (ego-up, square)."""
-    c, s = np.cos(view.ego_heading), np.sin(view.ego_heading)
-    rel = view.vehicles[:, :2] - view.ego_position
-    ahead, left = rel @ np.array([c, s]), rel @ np.array([-s, c])
+    ahead, left = view.ego_frame(view.vehicles[:, :2])
     half = (config.view_ahead + config.view_behind) / 2
     return (ahead > -config.view_behind) & (ahead < config.view_ahead) & (np.abs(left) < half)
 
 
 def left_turn_waits(routes: int, density: str, cap: float) -> dict:
-    expert = RuleBasedExpert()
-    frames = held = by_yield = seen = 0
+    counts = {"frames": 0, "held": 0, "held_by_yield_flag": 0, "of_those_a_moving_vehicle_in_frame": 0}
+
+    def count(obs: dict, view: WorldView, decision, info: dict) -> None:
+        if not (view.ego_speed < 0.1 and view.signal is not None and view.signal.state == "g"
+                and view.signal.distance < NEAR_LINE and int(obs["command"]) == LEFT):
+            return
+        counts["frames"] += 1
+        _, throttle, brake = decision.action
+        if brake > throttle:
+            counts["held"] += 1
+            if view.must_yield:
+                counts["held_by_yield_flag"] += 1
+                moving = in_frame(view, config) & (view.vehicles[:, 3] > MOVING)
+                counts["of_those_a_moving_vehicle_in_frame"] += bool(moving.any())
+
     for spec in episodes(["train"])[:routes]:
-        config = EnvConfig(town=spec.town, density=density, weather=spec.weather, timeout_cap=cap)
+        config = EnvConfig(town=spec.town, density=density, timeout_cap=cap)
         env = UrbanDriveEnv(config)
         try:
-            obs, _ = env.reset(seed=spec.seed, options={"route": town_routes(load_town(spec.town))[spec.route]})
-            done = False
-            while not done:
-                view = env.world_view()
-                action = expert.act(view)
-                if (view.ego_speed < 0.1 and view.signal is not None and view.signal.state == "g"
-                        and view.signal.distance < NEAR_LINE and int(obs["command"]) == LEFT):
-                    frames += 1
-                    if action[2] > action[1]:
-                        held += 1
-                        if view.must_yield:
-                            by_yield += 1
-                            seen += bool((in_frame(view, config) & (view.vehicles[:, 3] > MOVING)).any())
-                obs, _, terminated, truncated, _ = env.step(action)
-                done = terminated or truncated
+            run_episode(env, ExpertDriver(), seed=spec.seed, options=benchmark_options(spec), on_step=count)
         finally:
             env.close()
-    return {"routes": routes, "density": density, "cap_s": cap, "frames": frames, "held": held,
-            "held_by_yield_flag": by_yield, "of_those_a_moving_vehicle_in_frame": seen,
-            "share_in_frame": seen / by_yield if by_yield else float("nan")}
+    by_yield = counts["held_by_yield_flag"]
+    return {"routes": routes, "density": density, "cap_s": cap, **counts,
+            "share_in_frame": counts["of_those_a_moving_vehicle_in_frame"] / by_yield if by_yield else float("nan")}
 
 
 def main() -> None:
