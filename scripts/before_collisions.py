@@ -20,6 +20,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from urbandrive.data.frames import frame_table
 from urbandrive.data.store import FPS, recovery_views
@@ -28,14 +29,9 @@ from urbandrive.policy.train import HARD_BRAKING
 COLLISIONS = ("collision_vehicle", "collision_pedestrian")
 
 
-def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("store")
-    p.add_argument("--window", type=float, default=2.0, help="[s] before the end of each episode")
-    args = p.parse_args()
-    table = frame_table([Path(args.store)])
-    table = table[~recovery_views(table)]
-    n = max(1, round(args.window * FPS))
+def before_collisions(table: pd.DataFrame, window: float) -> list[dict]:
+    """One row per episode that ends in a collision: its last ``window`` seconds [s] of frames."""
+    n = max(1, round(window * FPS))
     rows = []
     for episode, g in table.groupby("episode"):
         if g["failure"].iloc[0] not in COLLISIONS:
@@ -52,6 +48,17 @@ def main() -> None:
                      "learner_throttle": round(float(last["learner_throttle"].mean()), 2),
                      "learner_brake": round(float(last["learner_brake"].mean()), 2),
                      "expert_hard_for_s": round(run / FPS, 1)})
+    return rows
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("store")
+    p.add_argument("--window", type=float, default=2.0, help="[s] before the end of each episode")
+    args = p.parse_args()
+    table = frame_table([Path(args.store)])
+    table = table[~recovery_views(table)]
+    rows = before_collisions(table, args.window)
     keys = ("speed_mean", "expert_brake", "expert_hard_share", "learner_throttle", "learner_brake", "expert_hard_for_s")
     summary = {k: round(float(np.mean([r[k] for r in rows])), 2) for k in keys} if rows else {}
     print(json.dumps({"store": args.store, "window_s": args.window, "episodes": int(table["episode"].nunique()),

@@ -19,6 +19,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from urbandrive.algorithms.scoring import predict
 from urbandrive.data.frames import LABELS, frame_table
@@ -26,6 +27,19 @@ from urbandrive.data.store import recovery_views
 from urbandrive.policy.config import TrainConfig
 from urbandrive.policy.driver import drive_rules
 from urbandrive.policy.train import BRAKING, HARD_BRAKING, MOVING, STARTING, split_episodes
+
+
+def decision_groups(frames: pd.DataFrame) -> dict[str, np.ndarray]:
+    """Masks of the frames by what the expert did (a frame may be in none, or in a braking and a going group)."""
+    label = frames[list(LABELS)].to_numpy()
+    moving = frames["speed"].to_numpy() >= MOVING
+    return {
+        "moving, the expert brakes hard": moving & (label[:, 2] > HARD_BRAKING),
+        "moving, the expert brakes a little": moving & (label[:, 2] > BRAKING) & (label[:, 2] <= HARD_BRAKING),
+        "moving, the expert throttles": moving & (label[:, 1] > STARTING),
+        "standing, the expert holds the car": ~moving & (label[:, 2] > BRAKING),
+        "standing, the expert starts": ~moving & (label[:, 1] > STARTING),
+    }
 
 
 def main() -> None:
@@ -39,16 +53,8 @@ def main() -> None:
     frames = table[held].reset_index(drop=True)
     pred = drive_rules(predict(Path(args.policy), frames))
     label = frames[list(LABELS)].to_numpy()
-    moving = frames["speed"].to_numpy() >= MOVING
-    groups = {
-        "moving, the expert brakes hard": moving & (label[:, 2] > HARD_BRAKING),
-        "moving, the expert brakes a little": moving & (label[:, 2] > BRAKING) & (label[:, 2] <= HARD_BRAKING),
-        "moving, the expert throttles": moving & (label[:, 1] > STARTING),
-        "standing, the expert holds the car": ~moving & (label[:, 2] > BRAKING),
-        "standing, the expert starts": ~moving & (label[:, 1] > STARTING),
-    }
     out = {}
-    for name, m in groups.items():
+    for name, m in decision_groups(frames).items():
         if m.any():
             out[name] = {"frames": int(m.sum()), "label_throttle": round(float(label[m, 1].mean()), 2),
                          "label_brake": round(float(label[m, 2].mean()), 2),

@@ -97,3 +97,31 @@ def test_left_turn_waits_sees_a_vehicle_only_inside_the_camera_frame():
     assert in_frame(view, EnvConfig()).tolist() == [True, True, False, True, False]
     turned = straight_view(heading=np.pi / 2, vehicles=[(60.0, -LANE, 0.0, 5.0, 4.5, 1.8)])
     assert in_frame(turned, EnvConfig()).tolist() == [True]  # 10 m to its right now: inside 16 m
+
+
+def test_before_collisions_reads_the_last_seconds_of_each_collision_episode_only():
+    # episode 0: a vehicle collision after 10 frames, the expert braking hard in its last 3; episode 1: a goal
+    table = pd.DataFrame({
+        "episode": [0] * 10 + [1] * 5, "step": list(range(10)) + list(range(5)),
+        "failure": ["collision_vehicle"] * 10 + [""] * 5,
+        "speed": [5.0] * 8 + [4.0, 3.0] + [2.0] * 5,
+        "expert_brake": [0.0] * 7 + [1.0] * 3 + [1.0] * 5,
+        "learner_throttle": [0.6] * 15, "learner_brake": [0.0] * 15,
+    }).sample(frac=1.0, random_state=0)  # the rows out of step order, as shards may hand them
+    rows = script("before_collisions").before_collisions(table, window=0.5)  # the last 5 frames
+    assert [r["episode"] for r in rows] == [0]
+    (row,) = rows
+    assert row["speed_at_end"] == 3.0 and row["speed_mean"] == pytest.approx((5 * 3 + 4 + 3) / 5, abs=0.01)
+    assert row["expert_hard_share"] == 0.6 and row["expert_hard_for_s"] == pytest.approx(0.3)
+    assert row["learner_throttle"] == 0.6
+
+
+def test_pedal_decisions_groups_frames_by_motion_and_the_expert_pedal():
+    frames = pd.DataFrame({
+        "speed": [5.0, 5.0, 5.0, 0.0, 0.0, 0.5],
+        "expert_steer": [0.0] * 6,
+        "expert_throttle": [0.0, 0.0, 0.8, 0.0, 0.9, 0.1],
+        "expert_brake": [0.9, 0.2, 0.0, 1.0, 0.0, 0.0],
+    })
+    masks = {name: np.flatnonzero(m).tolist() for name, m in script("pedal_decisions").decision_groups(frames).items()}
+    assert list(masks.values()) == [[0], [1], [2], [3], [4]]  # frame 5 (creeping, no pedal) is in none

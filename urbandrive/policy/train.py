@@ -137,6 +137,11 @@ def loss_fn(out: dict, batch: dict, cfg: TrainConfig, device) -> tuple[torch.Ten
     return (per_frame * weight).sum() / weight.sum(), control.mean(1)
 
 
+def _drop_last(frames: int, batch_size: int) -> bool:
+    """Whether an epoch's loader drops its last, short batch: only when a full batch remains."""
+    return frames > batch_size
+
+
 def _to(batch: dict, device) -> dict:
     return {k: v.to(device, non_blocking=True) for k, v in batch.items()}
 
@@ -202,7 +207,7 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     model.to(device)
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)
     per_epoch = len(epoch_frames(train_idx, dataset.speed, config.standstill_keep, 0))  # same size every epoch
-    batches = per_epoch // config.batch_size if per_epoch > config.batch_size else 1  # the loader drops the last
+    batches = per_epoch // config.batch_size if _drop_last(per_epoch, config.batch_size) else 1
     total_steps = config.steps if config.steps > 0 else config.epochs * batches
     if config.schedule == "cosine":  # stepped after every optimiser step
         scheduler = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, T_max=total_steps)
@@ -246,7 +251,7 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             sampler = RandomSampler(frames, generator=torch.Generator().manual_seed(config.seed + epoch))
         loader = DataLoader(frames, batch_size=config.batch_size, sampler=sampler,
                             num_workers=workers, pin_memory=amp, prefetch_factor=4 if workers else None,
-                            drop_last=len(frames) > config.batch_size)
+                            drop_last=_drop_last(len(frames), config.batch_size))
         model.train()
         augment = torch.Generator().manual_seed(config.seed * 100003 + epoch + 1) if config.augment else None
         t0, seen, running = time.perf_counter(), 0, 0.0
