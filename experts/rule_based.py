@@ -170,7 +170,7 @@ class RuleBasedExpert:
         cfg = self.config
         shift = np.zeros(len(route.s))
         if len(route.s) > 2:
-            bend = np.convolve(route.bend, np.ones(3) / 3, mode="same")  # [1/m] smoothed over 3 points
+            bend = route.smooth_bend  # [1/m]
             tight = bend < -1.0 / cfg.tight_radius
             edges = np.flatnonzero(np.diff(np.concatenate([[0], tight.astype(np.int8), [0]])))
             for a, b in zip(edges[::2], edges[1::2]):  # each run of tight points: one turn

@@ -145,3 +145,35 @@ def test_a_survey_drives_the_expert_on_generated_towns_of_every_layout_and_two_l
     assert Town(tmp_path / "gen" / "spider-priority-1lane-s0.net.xml").road_edges
     assert main(["towns", "generate", "--lanes", "x", "--out", str(tmp_path)]) == 2
     assert "--lanes" in capsys.readouterr().err
+
+
+def test_random_routes_leave_out_right_turns_too_tight_for_the_car(tmp_path):
+    """netgenerate's spider bends some right-turn lanes tighter than 3 m, which the car cannot drive
+    without its front in the oncoming lane of a one-lane road it turns into. A route given by its edges
+    may take such a turn; the random route maker (the benchmark routes of a town given by path) never
+    does, and its routes still turn right elsewhere. With two lanes a direction the same turns stay
+    (the car swings into a lane going its way). town01 / town02 have none: their routes are as shipped."""
+    from urbandrive.benchmark.protocol import make_routes, town_routes
+    from urbandrive.env.route import RIGHT, TIGHTEST_RIGHT_TURN, build_route, random_route, tight_right_turns
+    from urbandrive.sim.generate import TownSpec, generate_town
+
+    found = {}
+    for lanes in (1, 2):
+        town = load_town(str(generate_town(TownSpec(layout="spider", junctions="priority", lanes=lanes), tmp_path)))
+        sharp = refused = 0
+        for eid in town.road_edges:
+            for to, conns in town.net.getEdge(eid).getOutgoing().items():
+                if to.getID() in town.road_edges and any(c.getDirection() == "r" for c in conns):
+                    route = build_route(town, [eid, to.getID()])
+                    sharp += bool(route.junctions) and float(route.smooth_bend.min()) < -1.0 / TIGHTEST_RIGHT_TURN
+                    refused += len(tight_right_turns(town, route))
+        found[lanes] = (sharp, refused)
+        if lanes == 1:
+            routes = [random_route(town, np.random.default_rng(seed), 150.0, 600.0) for seed in range(30)]
+            assert not any(tight_right_turns(town, r) for r in routes)
+            assert any(j.command == RIGHT for r in routes for j in r.junctions)
+    assert found[1][0] > 0 and found[1][1] == found[1][0], found  # every sharp turn refused on one lane
+    assert found[2][0] > 0 and found[2][1] == 0, found  # ... none on two
+    for name in ("town01", "town02"):
+        shipped, drawn = town_routes(load_town(name)), make_routes(load_town(name))
+        assert [r.edges for r in shipped] == [r.edges for r in drawn]

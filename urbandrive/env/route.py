@@ -35,6 +35,13 @@ COMMAND_AFTER = 5.0
 # (clear of the junction and crossing behind), lasts CHANGE_LENGTH, and ends at least CHANGE_CLEAR
 # before the edge's last point (the stop line); shorter edges get shorter changes, down to CHANGE_MIN.
 CHANGE_START, CHANGE_LENGTH, CHANGE_CLEAR, CHANGE_MIN = 8.0, 25.0, 8.0, 6.0  # [m]
+# [m] random routes take no right turn whose lane bends tighter than this into a road's leftmost lane
+# (``tight_right_turns``). The ego's centre turns on 4.9 m at full lock (urbandrive.env.vehicle);
+# through a tighter lane the expert swings up to 2 m wide (experts/rule_based.py), and below 3 m even
+# that leaves the car's front in the lane beside its own, on a one-lane road the oncoming one, where
+# in dense traffic cars queue at the stop line (the sharp turns of netgenerate's spider; docs/world.md).
+# SUMO's cars still drive such turns, and a route given by its edges may take one.
+TIGHTEST_RIGHT_TURN = 3.0
 
 
 @dataclass(frozen=True)
@@ -82,6 +89,12 @@ class Route:
     def curvature(self) -> np.ndarray:
         """(n,) |d heading / ds| at each point [1/m] (computed once; treat as read-only)."""
         return np.abs(self.bend)
+
+    @functools.cached_property
+    def smooth_bend(self) -> np.ndarray:
+        """(n,) ``bend`` averaged over three points [1/m]: a turn's curvature without one point's noise
+        (computed once; treat as read-only)."""
+        return np.convolve(self.bend, np.ones(3) / 3, mode="same") if len(self.s) > 2 else self.bend
 
     @property
     def length(self) -> float:
@@ -344,9 +357,25 @@ def continuation(town: Town, edge: str, length: float) -> list[str]:
     return out
 
 
+def tight_right_turns(town: Town, route: Route, radius: float = TIGHTEST_RIGHT_TURN) -> list[Junction]:
+    """The junctions of ``route`` that turn right through a lane bending tighter than ``radius`` [m]
+    (``smooth_bend``) into the leftmost lane of a road, whose left neighbour is the oncoming traffic
+    (on a road with more lanes a wide turn swings into a lane going its own way)."""
+    out = []
+    for j in route.junctions:
+        inside = route.smooth_bend[(route.s >= j.s_enter) & (route.s <= j.s_exit)]
+        if not len(inside) or float(inside.min()) >= -1.0 / radius:
+            continue
+        lane, index = route.lane_at(j.s_exit + 0.1)
+        if index == len(_car_lanes(town.net.getLane(lane).getEdge())) - 1:
+            out.append(j)
+    return out
+
+
 def random_route(town: Town, rng: np.random.Generator, min_length: float, max_length: float,
                  tries: int = 500) -> Route:
-    """A random start -> goal route of ``min_length``..``max_length`` [m] with at least one junction."""
+    """A random start -> goal route of ``min_length``..``max_length`` [m] with at least one junction
+    and no right turn that ``tight_right_turns`` names (a drawn route with one is drawn again)."""
     edges = town.road_edges
     last = ""
     for _ in range(tries):
@@ -360,7 +389,12 @@ def random_route(town: Town, rng: np.random.Generator, min_length: float, max_le
         except UrbanDriveError as exc:  # e.g. a lane change on an edge too short for it: draw another
             last = f"; the last route tried: {exc}"
             continue
-        if min_length <= route.length <= max_length:
+        if not min_length <= route.length <= max_length:
+            continue
+        tight = tight_right_turns(town, route)
+        if not tight:
             return route
+        last = (f"; the last route tried turns right through SUMO's lane {tight[0].via!r}, which bends "
+                f"tighter than {TIGHTEST_RIGHT_TURN:g} m (too tight for the car)")
     raise UrbanDriveError(f"town {town.name}: no route of {min_length:.0f}-{max_length:.0f} m found in "
                           f"{tries} tries; the network may be too small or not connected{last}")
