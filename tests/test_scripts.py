@@ -125,3 +125,27 @@ def test_pedal_decisions_groups_frames_by_motion_and_the_expert_pedal():
     })
     masks = {name: np.flatnonzero(m).tolist() for name, m in script("pedal_decisions").decision_groups(frames).items()}
     assert list(masks.values()) == [[0], [1], [2], [3], [4]]  # frame 5 (creeping, no pedal) is in none
+
+
+def test_expert_failures_reads_a_turn_and_places_a_car_in_the_frame_of_the_road_turned_into(monkeypatch):
+    from urbandrive.env.route import RIGHT, STRAIGHT, Junction, Route
+
+    monkeypatch.syspath_prepend(str(SCRIPTS))  # it reuses brake_causes.causes
+    failures = script("expert_failures")
+    # along +x to x = 50 m, a right turn on a 5 m quarter circle, then down -y; a straight crossing at 150-160 m
+    arc = np.linspace(0.0, np.pi / 2, 40)
+    points = np.concatenate([np.stack([np.arange(0.0, 50.0, 0.5), np.zeros(100)], axis=1),
+                             np.stack([50.0 + 5.0 * np.sin(arc), -5.0 + 5.0 * np.cos(arc)], axis=1),
+                             np.stack([np.full(200, 55.0), -5.5 - 0.5 * np.arange(200)], axis=1)])
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
+    heading = np.unwrap(np.arctan2(*np.diff(points, axis=0).T[::-1]))
+    bend = np.gradient(np.concatenate([heading, heading[-1:]])) / np.gradient(s)
+    turn = Junction(50.0, 50.0 + 2.5 * np.pi, RIGHT, "", -1, "", "", 30.0)
+    route = Route(("a", "b"), points, s, (turn, Junction(150.0, 160.0, STRAIGHT, "", -1, "", "", 130.0)),
+                  5.0, 200.0, bend)
+    smooth, sharp = failures.turn_radii(route, turn)
+    assert smooth == pytest.approx(5.0, abs=0.3) and sharp == pytest.approx(5.0, abs=0.3)
+    assert failures.turn_radii(route, route.junctions[1]) == (np.inf, np.inf)
+    up, left = failures.exit_frame(route, turn, np.array([[58.2, -8.0], [55.0, 0.0]]))
+    assert up == pytest.approx([3.0, -5.0], abs=0.05) and left == pytest.approx([3.2, 0.0], abs=0.05)
+    assert [failures.junction_near(route, x) for x in (48.0, 60.0, 100.0, 148.0)] == [0, 0, 0, 1]
