@@ -2,7 +2,7 @@
 
 For an evaluation folder made with ``--driver expert`` (``urbandrive evaluate`` or ``towns survey``), each
 episode that did not succeed is driven again (the same town, route, weather and seed give the same
-episode) and one JSON line is printed for it:
+episode, under the evaluation's timeout cap) and one JSON line is printed for it:
 - a vehicle collision: the junction the car was in or nearest to (its command, the lane's radius
   averaged over three points and at its sharpest point [m], how far past its stop line the car's centre
   was [m]), the car's speed and lateral offset, how long it stood in the 30 s before, and the vehicle it
@@ -30,7 +30,7 @@ from brake_causes import causes
 
 from experts import RuleBasedExpert
 from urbandrive.benchmark.protocol import town_routes
-from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
+from urbandrive.env.driving_env import STANDING, EnvConfig, UrbanDriveEnv  # STANDING [m/s]
 from urbandrive.env.infractions import boxes_overlap
 from urbandrive.env.route import Junction, Route
 from urbandrive.env.vehicle import box_corners
@@ -38,7 +38,6 @@ from urbandrive.rollouts.drivers import ExpertDriver
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.sim.town import load_town
 
-STANDING = 0.2  # [m/s]
 BEFORE = 30.0  # [s] looked back from a collision
 
 
@@ -79,9 +78,12 @@ def describe(folder: Path, routes: set[int] | None = None):
     env, expert = None, RuleBasedExpert()
     for row in rows.itertuples():
         if env is None or env.config.town != row.town:
-            env = UrbanDriveEnv(EnvConfig(town=row.town, density=settings["density"]))
+            if env is not None:
+                env.close()
+            env = UrbanDriveEnv(EnvConfig(town=row.town, density=settings["density"],
+                                          timeout_cap=settings.get("timeout_cap", 0.0)))
         route = town_routes(load_town(row.town))[row.route]
-        stood, where, recent = collections.Counter(), collections.Counter(), collections.deque(maxlen=int(BEFORE * 10))
+        stood, where, recent = collections.Counter(), collections.Counter(), collections.deque(maxlen=round(BEFORE / env.dt))
 
         def step(obs, view, decision, info, route=route, stood=stood, where=where, recent=recent):
             recent.append(view.ego_speed < STANDING)
@@ -110,6 +112,8 @@ def describe(folder: Path, routes: set[int] | None = None):
                              "heading_deg": round(float((math.degrees(h - route.heading_at(j.s_exit)) + 180) % 360 - 180)),
                              "speed": round(float(v), 1)} for u, lt, h, v in zip(up, left, veh[hit, 2], veh[hit, 3])])
         yield out
+    if env is not None:
+        env.close()
 
 
 def main() -> None:

@@ -149,3 +149,24 @@ def test_expert_failures_reads_a_turn_and_places_a_car_in_the_frame_of_the_road_
     up, left = failures.exit_frame(route, turn, np.array([[58.2, -8.0], [55.0, 0.0]]))
     assert up == pytest.approx([3.0, -5.0], abs=0.05) and left == pytest.approx([3.2, 0.0], abs=0.05)
     assert [failures.junction_near(route, x) for x in (48.0, 60.0, 100.0, 148.0)] == [0, 0, 0, 1]
+
+
+def test_expert_failures_drives_a_failed_expert_episode_again_as_it_was(tmp_path, monkeypatch):
+    """A real evaluation on disk (town01, one route, capped at 6 s so the expert times out) is driven
+    again under the same cap: one row, the same failure at the same time; a learner's evaluation is
+    refused."""
+    from urbandrive.benchmark.evaluate import evaluate
+
+    monkeypatch.syspath_prepend(str(SCRIPTS))
+    failures = script("expert_failures")
+    out = tmp_path / "eval"
+    evaluate("expert", episodes(["train"], routes=1), density="regular", out=out, timeout_cap=6.0, progress=False)
+    (row,) = failures.describe(out)
+    ep = pd.read_parquet(out / "episodes.parquet").iloc[0]
+    assert ep.failure == "timeout" and 6.0 <= ep.duration <= 6.15
+    assert (row["route"], row["failure"], row["t"]) == (0, ep.failure, round(ep.duration, 1))
+    assert set(row) >= {"stood_s", "stood_before_junction_s"} and "hit" not in row
+    settings = out / "evaluation.json"
+    settings.write_text(settings.read_text().replace('"driver": "expert"', '"driver": "policy:x"'))
+    with pytest.raises(SystemExit, match="policy:x"):
+        list(failures.describe(out))
