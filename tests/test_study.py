@@ -69,6 +69,9 @@ def test_smoke_study_killed_resumed_and_reported(smoke):
     infractions = pd.read_csv(report / "infractions_final.csv")  # every counter, sidewalk incursions included
     assert {"sidewalk", "sidewalk_per_km", "red_light", "collision_other"} <= set(infractions.columns)
     assert set(infractions["variant"]) == set(t3["variant"]) and "Infractions of the final policies" in text
+    weather = pd.read_csv(report / "weather_final.csv")  # the final policies weather by weather
+    assert set(weather["split"]) == {"train", "new"} and "weather by weather" in text
+    assert weather.groupby("variant")["successes"].sum().equals(t3.groupby("variant")["successes"].sum())
     for png in ("fig2_success_vs_iteration.png", "fig3_failures.png", "kept_share.png", "map_town01.png"):
         assert (report / png).stat().st_size > 1000
     results = pd.read_parquet(report / "results.parquet")

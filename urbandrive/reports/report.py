@@ -18,6 +18,7 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
 from urbandrive.reports import plots
 from urbandrive.reports.tables import (
+    by_weather,
     cells,
     detectable_difference,
     final_iterations,
@@ -80,6 +81,13 @@ def _infraction_cells(t: pd.DataFrame) -> pd.DataFrame:
 
 
 POOLED = "all"  # the condition name of every condition's episodes together
+
+
+def _weather_cells(t: pd.DataFrame) -> pd.DataFrame:
+    cells = t.assign(cell=[f"{s} / {n} · {o} · {w}" for s, n, o, w in
+                           zip(t["successes"], t["episodes"], t["collision_other"], t["sidewalk"])])
+    return cells.pivot_table(index=["split", "weather"], columns="variant", values="cell", aggfunc="first",
+                             sort=False)
 
 
 def _towns(results: pd.DataFrame, conditions: list[str]) -> str:
@@ -181,6 +189,8 @@ def write_report(run: Path, out: Path | None = None) -> Path:
              "table3_percent_of_expert.csv": ratio.reset_index()}
     t_inf = infractions(final, ["variant", "condition"])
     files["infractions_final.csv"] = t_inf
+    t_weather = by_weather(final)
+    files["weather_final.csv"] = t_weather
     seeds = results.loc[results["variant"] != "expert", "seed"].nunique()
     t4 = None
     if seeds > 1:
@@ -257,6 +267,14 @@ def write_report(run: Path, out: Path | None = None) -> Path:
          "per incursion) are counted and the episode goes on."),
         "",
         _md(_infraction_cells(t_inf)),
+        "",
+        "## The final policies weather by weather",
+        "",
+        ("Per weather (training weathers first, then the new ones) and final policy: goals / episodes · "
+         "static-world collisions · sidewalk incursions, over every condition driven in that weather "
+         "(`weather_final.csv` has route completion and km too)."),
+        "",
+        _md(_weather_cells(t_weather)),
         "",
     ]
     if t4 is not None:

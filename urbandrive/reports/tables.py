@@ -17,6 +17,7 @@ from scipy.stats import fisher_exact, norm
 
 from urbandrive.benchmark.evaluate import with_infractions
 from urbandrive.env.driving_env import INFRACTIONS
+from urbandrive.env.weather import weather_names
 
 Z95 = 1.959964
 
@@ -110,3 +111,19 @@ def percent_of_expert(final: pd.DataFrame) -> pd.DataFrame:
     overall = final.groupby("variant", sort=False)["success"].mean()
     ratio["overall"] = overall / overall["expert"] if overall["expert"] else np.nan
     return ratio
+
+
+def by_weather(final: pd.DataFrame) -> pd.DataFrame:
+    """One row per variant and weather of the final policies' episodes: the weather's split ("train",
+    "new", or "" for a weather not shipped), episodes, successes, success, mean route completion, km
+    driven, and the static-world collisions and sidewalk incursions summed (where a new-weather gap is:
+    a policy that no longer finds the road)."""
+    final = with_infractions(final)
+    g = final.groupby(["variant", "weather"], sort=False)
+    out = pd.DataFrame({"episodes": g.size(), "successes": g["success"].sum().astype(int),
+                        "success": g["success"].mean(), "route_completion": g["route_completion"].mean(),
+                        "km": g["distance"].sum() / 1000, "collision_other": g["collision_other"].sum().astype(int),
+                        "sidewalk": g["sidewalk"].sum().astype(int)}).reset_index()
+    train, new = set(weather_names("train")), set(weather_names("new"))
+    out.insert(2, "split", ["train" if w in train else "new" if w in new else "" for w in out["weather"]])
+    return out.sort_values(["split", "weather"], ascending=[False, True], kind="stable").reset_index(drop=True)
