@@ -5,7 +5,8 @@ learner drives into (off-centre, wrong heading, too fast), as DAgger needs.
 
 Speed planner: the target speed is the least of the cruise speed, a curvature limit on the route
 ahead, a limit for a large heading or lateral error, and, for every reason to stop (a red or yellow
-signal, a foe SUMO reports at the ego's minor link, a vehicle or pedestrian in the path now or
+signal, a foe SUMO reports at the ego's minor link (at an unsignalised one only until the car has
+waited there ``impatience``), a vehicle or pedestrian in the path now or
 predicted there soon, a walker on the road right at the car, a lane change whose target lane has a
 vehicle beside the car or closing in from behind), the speed from which the car can still stop
 before it. Pedals come from inverting the ego's longitudinal model.
@@ -21,7 +22,7 @@ import numpy as np
 
 from urbandrive.env import vehicle as ego_model
 from urbandrive.env.infractions import PEDESTRIAN_RADIUS
-from urbandrive.env.route import Route
+from urbandrive.env.route import Junction, Route
 from urbandrive.env.world import WorldView
 
 _SOON = (0.0, 0.5, 1.0)  # [s] times a walker next to the car is predicted at
@@ -56,6 +57,10 @@ class ExpertConfig:
     vehicle_margin: float = 0.6  # lateral clearance to vehicles beyond half widths
     junction_margin: float = 0.2  # ... inside a junction, where squeezing past beats a deadlock
     pedestrian_margin: float = 0.9  # lateral clearance to pedestrians beyond the ego's half width
+    # at an unsignalised junction, after standing this long [s] at the line for SUMO's yield flag
+    # (``yield_wait``), the car goes on its own look at the path: SUMO's queued foes can wait for it as
+    # it waits for them, and SUMO itself gives up on a standing car after 60 s (its teleport)
+    impatience: float = 20.0
     pedestrian_clearance: float = 0.6  # the car stays put while a walker is this close to its box
     horizon: tuple[float, ...] = (0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0)  # [s] times agents are predicted at
     reach_accel: float = 1.5  # [m/s^2] how fast the ego could close in on a predicted conflict
@@ -190,6 +195,11 @@ class RuleBasedExpert:
             self._curves = (route, lim ** 2)
         return self._curves[1]
 
+    def yields(self, view: WorldView, junction: Junction) -> bool:
+        """Whether the car waits at ``junction``'s line for SUMO's foe (``must_yield``; SUMO's own foes
+        ignore a moved ego): always at a signalised one, at another until it has waited ``impatience``."""
+        return view.must_yield and bool(junction.tls or view.yield_wait < self.config.impatience)
+
     def _stops(self, view: WorldView) -> list[float]:
         """Distances [m] from the ego's front bumper to each point it should stop before."""
         cfg = self.config
@@ -204,8 +214,8 @@ class RuleBasedExpert:
             if sig.state == "r" or (sig.state == "y" and to_line > 1.5 * hard):
                 out.append(to_line - cfg.stop_margin)
         ahead = [j for j in view.route.junctions if j.s_enter - front > view.route_s - 0.5]
-        if view.must_yield and ahead:  # a minor link with a foe coming: wait at the line (SUMO's own
-            out.append(ahead[0].s_enter - view.route_s - front - cfg.stop_margin)  # foes ignore a moved ego)
+        if ahead and self.yields(view, ahead[0]):  # a minor link with a foe coming: wait at the line
+            out.append(ahead[0].s_enter - view.route_s - front - cfg.stop_margin)
         p_pts, p_times = self._pedestrian_points(view, cfg.horizon)
         # the walkers' points at the times _SOON: the first rows of p_pts when the horizon starts so
         soon = (p_pts[:len(_SOON) * len(view.pedestrians)] if cfg.horizon[:len(_SOON)] == _SOON

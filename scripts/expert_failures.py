@@ -9,7 +9,8 @@ episode, under the evaluation's timeout cap) and one JSON line is printed for it
   hit in the frame of the road the junction leads to (``exit_frame``: metres up that road from the
   junction and left of the route's line, its heading against that road's [deg], its speed);
 - any failure: the seconds the car stood, per cause (``brake_causes.causes``: what, taken out of the
-  world view, lets the expert go), and the three junctions it stood before longest.
+  world view, lets the expert go), the three junctions it stood before longest, and the times [s] at
+  which it stopped waiting for SUMO's foe at an unsignalised minor link (``impatience``).
 
     python scripts/expert_failures.py EVALUATION_FOLDER [--routes 4,8]
 
@@ -84,9 +85,17 @@ def describe(folder: Path, routes: set[int] | None = None):
                                           timeout_cap=settings.get("timeout_cap", 0.0)))
         route = town_routes(load_town(row.town))[row.route]
         stood, where, recent = collections.Counter(), collections.Counter(), collections.deque(maxlen=round(BEFORE / env.dt))
+        gave_up: list[float] = []  # [s] each time the expert stopped waiting for SUMO's foe (impatience)
+        was = [False]
 
-        def step(obs, view, decision, info, route=route, stood=stood, where=where, recent=recent):
+        def step(obs, view, decision, info, route=route, stood=stood, where=where, recent=recent, gave_up=gave_up,
+                 was=was):
             recent.append(view.ego_speed < STANDING)
+            ahead = next((j for j in route.junctions if j.s_enter - view.ego_length / 2 > view.route_s - 0.5), None)
+            now = bool(view.must_yield and ahead is not None and not expert.yields(view, ahead))
+            if now and not was[0]:
+                gave_up.append(round(env.t, 1))
+            was[0] = now
             if view.ego_speed < STANDING:
                 for cause in causes(expert, view, env.config):
                     stood[cause] += env.dt
@@ -96,7 +105,8 @@ def describe(folder: Path, routes: set[int] | None = None):
                            on_step=step)
         out = {"route": int(row.route), "weather": row.weather, "failure": info["failure"], "t": round(env.t, 1),
                "stood_s": {k: round(v, 1) for k, v in stood.most_common()},
-               "stood_before_junction_s": {int(k): round(v, 1) for k, v in where.most_common(3)}}
+               "stood_before_junction_s": {int(k): round(v, 1) for k, v in where.most_common(3)},
+               "gave_up_waiting_at_s": gave_up}
         if info["failure"] == "collision_vehicle" and route.junctions:
             view = env.world_view()
             k = junction_near(route, view.route_s)

@@ -60,21 +60,26 @@ def test_the_shipped_lattices_have_no_turn_the_expert_widens():
     assert any(expert._shift(r).any() for r in town_routes(load_town("town03")))
 
 
+def _priority_t_junction(folder) -> str:
+    """A T-junction without a signal: a main road W-E (priority 3) and a minor road from the south (1)."""
+    (folder / "t.nod.xml").write_text('<nodes><node id="J" x="0" y="0"/><node id="W" x="-150" y="0"/>'
+                                        '<node id="E" x="150" y="0"/><node id="S" x="0" y="-100"/></nodes>')
+    roads = (("W", "J", 3), ("J", "W", 3), ("J", "E", 3), ("E", "J", 3), ("S", "J", 1), ("J", "S", 1))
+    (folder / "t.edg.xml").write_text("<edges>" + "".join(
+        f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="11.11" priority="{p}"/>' for u, v, p in roads)
+        + "</edges>")
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(folder / "t.nod.xml"),
+                    "-e", str(folder / "t.edg.xml"), "--no-turnarounds", "true", "--sidewalks.guess", "true",
+                    "--crossings.guess", "true", "--default-junction-type", "priority",
+                    "-o", str(folder / "t.net.xml")], check=True, capture_output=True)
+    return str(folder / "t.net.xml")
+
+
 def test_at_an_unsignalised_junction_the_expert_yields_to_the_main_road_and_then_goes(make_env, tmp_path):
     """A priority junction, no signal: the ego comes up the minor road and turns left onto the main
     road, a car on the main road arrives at the same time. SUMO reports it as the ego's foe; the expert
     waits at the line until it has passed, then turns. Without that car it drives straight through."""
-    (tmp_path / "t.nod.xml").write_text('<nodes><node id="J" x="0" y="0"/><node id="W" x="-150" y="0"/>'
-                                        '<node id="E" x="150" y="0"/><node id="S" x="0" y="-100"/></nodes>')
-    roads = (("W", "J", 3), ("J", "W", 3), ("J", "E", 3), ("E", "J", 3), ("S", "J", 1), ("J", "S", 1))
-    (tmp_path / "t.edg.xml").write_text("<edges>" + "".join(
-        f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="11.11" priority="{p}"/>' for u, v, p in roads)
-        + "</edges>")
-    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "t.nod.xml"),
-                    "-e", str(tmp_path / "t.edg.xml"), "--no-turnarounds", "true", "--sidewalks.guess", "true",
-                    "--crossings.guess", "true", "--default-junction-type", "priority",
-                    "-o", str(tmp_path / "t.net.xml")], check=True, capture_output=True)
-    env = make_env(town=str(tmp_path / "t.net.xml"), density="empty", warmup_s=0.0)
+    env = make_env(town=_priority_t_junction(tmp_path), density="empty", warmup_s=0.0)
     expert = RuleBasedExpert()
     crossed = {}
     for main_road_car in (False, True):
@@ -98,6 +103,36 @@ def test_at_an_unsignalised_junction_the_expert_yields_to_the_main_road_and_then
         assert info["success"], info
         assert waited == main_road_car
     assert crossed[True] > crossed[False] + 2.0
+
+
+def test_at_an_unsignalised_junction_the_expert_gives_up_waiting_after_impatience(make_env, tmp_path):
+    """A stream of cars on the main road, one every 4 s, keeps SUMO's yield flag raised for the ego on
+    the minor road. The expert waits at the line for ``impatience`` (the env counts ``yield_wait`` while
+    it stands there), then turns on its own look at the path and arrives without a collision; an expert
+    without impatience still stands at the line a minute later."""
+    env = make_env(town=_priority_t_junction(tmp_path), density="empty", warmup_s=0.0)
+    for patience in (ExpertConfig.impatience, np.inf):
+        expert = RuleBasedExpert(ExpertConfig(impatience=patience))
+        env.reset(seed=0, options={"route": {"edges": ["SJ", "JW"], "start_pos": 50.0, "goal_pos": 60.0}})
+        line = env.route.junctions[0].s_enter
+        libsumo.route.add("main", ["EJ", "JW"])
+        for i in range(25):
+            libsumo.vehicle.add(f"npc{i}", "main", depart=str(4.0 * i), departPos="0", departSpeed="max")
+        waited, crossed_at = 0.0, None
+        for _ in range(700):  # 70 s
+            view = env.world_view()
+            waited = max(waited, view.yield_wait)
+            _, _, term, trunc, info = env.step(expert.act(view))
+            if crossed_at is None and env.s > line:
+                crossed_at = env.t
+            if term or trunc:
+                break
+        if patience == np.inf:
+            assert crossed_at is None and env.car.speed < 0.1 and waited > 55.0, (crossed_at, waited)
+        else:
+            assert info["success"] and not env.failure, info
+            assert ExpertConfig.impatience <= waited < ExpertConfig.impatience + 1.0
+            assert crossed_at > ExpertConfig.impatience
 
 
 @pytest.mark.parametrize("offset", [(1.5, 0.3, 3.0), (1.0, -0.4, 0.0)])  # [m, rad, m/s]

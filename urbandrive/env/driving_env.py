@@ -50,6 +50,7 @@ CONTACT = (np.hypot(LENGTH, WIDTH) + np.hypot(NPC_LENGTH, NPC_WIDTH)) / 2 + 0.1
 # SUMO's walkers do not see the ego: they walk through a car that stands on a crossing. Such contacts
 # are the simulator's, not the driver's, so a pedestrian collision needs the ego to be moving.
 STANDING = 0.2  # [m/s]
+YIELD_NEAR = 4.0  # [m] front bumper to stop line: standing closer counts as waiting at that line
 MAX_TRAIL = 3.0  # [s] of EnvConfig.trail
 MAX_WALKER_SIZE = 3.0  # [m] of EnvConfig.walker_size
 MAX_BAR_DEPTH = 6.0  # [m] of EnvConfig.bar_depth
@@ -199,6 +200,8 @@ class UrbanDriveEnv(gym.Env):
         self._history.clear()
         self._route_links = {j.lane: (j.tls, j.link) for j in self.route.junctions if j.tls}
         self._sense()
+        self._yield_via, self._yield_wait = "", 0.0
+        self._update_yield()
         self._ego_corners = self.car.corners()
         self._on_sidewalk = infractions.footprint_contact(self.map, self._ego_corners) == infractions.ON_SIDEWALK
         self._goal = self.route.goal.tolist()
@@ -233,6 +236,7 @@ class UrbanDriveEnv(gym.Env):
             if j.tls and prev_s < j.s_enter <= self.s and self._signal_state(j.tls, j.link) == "r":
                 self.counts["red_light"] += 1
         self._sense()
+        self._update_yield()
         corners = self._ego_corners = self.car.corners()
         self.traffic.yield_to_ego(self._vehicle_ids, self._vehicles, corners)
         hit = ""
@@ -337,6 +341,19 @@ class UrbanDriveEnv(gym.Env):
         ahead = next((j for j in self.route.junctions if j.s_enter > self.s), None)
         return ahead is not None and links[0][4] == ahead.via
 
+    def _update_yield(self) -> None:
+        # SUMO's yield flag of this step, and how long the ego has stood with it set within
+        # YIELD_NEAR of the stop line of that same junction (the world view's ``yield_wait``)
+        self._yield_flag = self._must_yield()
+        ahead = next((j for j in self.route.junctions if j.s_enter > self.s), None)
+        if not self._yield_flag or ahead is None:
+            self._yield_via, self._yield_wait = "", 0.0
+            return
+        if ahead.via != self._yield_via:
+            self._yield_via, self._yield_wait = ahead.via, 0.0
+        if self.car.speed < STANDING and ahead.s_enter - self.s - LENGTH / 2 <= YIELD_NEAR:
+            self._yield_wait += self.dt
+
     def world_view(self) -> WorldView:
         """The privileged state of the current step (see ``urbandrive.env.world``)."""
         sumo.require(self)
@@ -346,7 +363,7 @@ class UrbanDriveEnv(gym.Env):
             ego_length=LENGTH, ego_width=WIDTH, max_steer=MAX_STEER, friction=self.weather.friction,
             route=self.route, route_s=self.s, lateral_offset=self.lateral, lane=lane, lane_index=lane_index,
             vehicles=self._vehicles.copy(), pedestrians=self._peds.copy(), signal=self._next_signal(self.s),
-            must_yield=self._must_yield(),
+            must_yield=self._yield_flag, yield_wait=self._yield_wait,
             dt=self.dt, town_map=self.map)
 
     def displaced(self, lateral: float, yaw: float, rng: np.random.Generator, view: WorldView | None = None,

@@ -51,6 +51,8 @@ class WorldView:
     signal: Signal | None  # next traffic light on the route, None if none ahead
     must_yield: bool  # SUMO: the link of the route's next junction is not a priority one and a foe
     # is approaching it (False once SUMO counts the ego inside that junction)
+    yield_wait: float  # [s] how long the ego has stood near that junction's stop line (the env's YIELD_NEAR) with
+    # ``must_yield`` set (0 when it is not set)
     dt: float  # [s] control period
     town_map: TownMap  # the static layout: road, sidewalk, crossings
 
