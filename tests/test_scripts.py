@@ -170,3 +170,15 @@ def test_expert_failures_drives_a_failed_expert_episode_again_as_it_was(tmp_path
     settings.write_text(settings.read_text().replace('"driver": "expert"', '"driver": "policy:x"'))
     with pytest.raises(SystemExit, match="policy:x"):
         list(failures.describe(out))
+
+
+def test_right_turns_finds_the_car_wider_out_of_its_lane_in_tighter_turns(monkeypatch):
+    """town03's right turns bend at 3.5 m, town01's at 5 m: the expert's car leaves SUMO's band farther in
+    town03's, and in both stays within the 0.7 m a car centred in the next lane leaves free (the bound
+    TIGHTEST_RIGHT_TURN was read off this measure)."""
+    monkeypatch.syspath_prepend(str(SCRIPTS))  # it reuses expert_failures.turn_radii
+    turns = script("right_turns")
+    ring, lattice = turns.intrusions("town03", turns=2), turns.intrusions("town01", turns=2)
+    assert len(ring) == len(lattice) == 2
+    assert all(3.5 <= r["radius"] < 4.5 for r in ring) and all(4.5 <= r["radius"] < 5.5 for r in lattice)
+    assert max(r["intrusion"] for r in lattice) < min(r["intrusion"] for r in ring) < 0.7

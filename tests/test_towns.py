@@ -148,8 +148,8 @@ def test_a_survey_drives_the_expert_on_generated_towns_of_every_layout_and_two_l
 
 
 def test_random_routes_leave_out_right_turns_too_tight_for_the_car(tmp_path):
-    """netgenerate's spider bends some right-turn lanes tighter than 3 m, which the car cannot drive
-    without its front in the oncoming lane of a one-lane road it turns into. A route given by its edges
+    """netgenerate's spider bends some right-turn lanes tighter than ``TIGHTEST_RIGHT_TURN``, which the car
+    cannot drive without its left side in the oncoming lane of a one-lane road it turns into. A route given by its edges
     may take such a turn; the random route maker (the benchmark routes of a town given by path) never
     does, and its routes still turn right elsewhere. With two lanes a direction the same turns stay
     (the car swings into a lane going its way). town01 / town02 have none: their routes are as shipped."""
