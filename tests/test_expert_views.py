@@ -33,7 +33,8 @@ def straight_view(*, speed: float = 7.0, lateral: float = 0.0, signal: Signal | 
     return WorldView(ego_position=np.array([50.0, -LANE + lateral]), ego_heading=heading, ego_speed=speed,
                      ego_length=4.5, ego_width=1.8, max_steer=0.8, friction=1.0, route=route, route_s=50.0,
                      lateral_offset=lateral, lane="e_1", lane_index=0, vehicles=np.array(vehicles, float).reshape(-1, 6),
-                     pedestrians=np.array(pedestrians, float).reshape(-1, 4), signal=signal, must_yield=False, yield_wait=0.0,
+                     pedestrians=np.array(pedestrians, float).reshape(-1, 4), signal=signal, must_yield=False,
+                     yield_wait=0.0,
                      dt=0.1, town_map=TownMap(road, x0=0.0, y1=10.0))
 
 

@@ -373,7 +373,8 @@ class UrbanDriveEnv(gym.Env):
         (negative: back), and turned ``yaw`` [rad] counter-clockwise, at the ego's speed, the rest of the
         world as it is: the bird's-eye form of CILRS's side cameras (recovery views), and, moved ahead,
         the car closer to whoever is in front than the expert lets it come. The signal ahead is the moved
-        pose's; SUMO's yield flag (``must_yield``) stays the step's, as SUMO knows only the real car.
+        pose's; SUMO's yield flag (``must_yield``, with ``yield_wait``) stays the step's, as SUMO knows
+        only the real car.
         None where that pose is not a place the car could be: a corner off the road (sidewalk or
         beyond) or the box touching a vehicle or a pedestrian. ``rng`` draws the weather's noise;
         ``view``: this step's ``world_view()`` if the caller has it (else it is built). The simulation
