@@ -28,6 +28,13 @@ from urbandrive.env.world import WorldView
 _SOON = (0.0, 0.5, 1.0)  # [s] times a walker next to the car is predicted at
 
 
+def junction_ahead(view: WorldView) -> Junction | None:
+    """The route's next junction whose stop line the car's front bumper is not more than 0.5 m past
+    (the one a minor link's wait is at), None after the last."""
+    front = view.ego_length / 2
+    return next((j for j in view.route.junctions if j.s_enter - front > view.route_s - 0.5), None)
+
+
 def followers(view: WorldView) -> np.ndarray:
     """(N,) bool per vehicle of ``view``: a follower, its centre behind the ego's and its heading within
     60 degrees of the ego's (the expert does not stop for one: ``_vehicle_points``)."""
@@ -213,9 +220,9 @@ class RuleBasedExpert:
             # red: stop (the centre has not crossed the line yet); yellow: stop if braking still can
             if sig.state == "r" or (sig.state == "y" and to_line > 1.5 * hard):
                 out.append(to_line - cfg.stop_margin)
-        ahead = [j for j in view.route.junctions if j.s_enter - front > view.route_s - 0.5]
-        if ahead and self.yields(view, ahead[0]):  # a minor link with a foe coming: wait at the line
-            out.append(ahead[0].s_enter - view.route_s - front - cfg.stop_margin)
+        ahead = junction_ahead(view)
+        if ahead is not None and self.yields(view, ahead):  # a minor link with a foe coming: wait at the line
+            out.append(ahead.s_enter - view.route_s - front - cfg.stop_margin)
         p_pts, p_times = self._pedestrian_points(view, cfg.horizon)
         # the walkers' points at the times _SOON: the first rows of p_pts when the horizon starts so
         soon = (p_pts[:len(_SOON) * len(view.pedestrians)] if cfg.horizon[:len(_SOON)] == _SOON

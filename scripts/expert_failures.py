@@ -30,6 +30,7 @@ import pandas as pd
 from brake_causes import causes
 
 from experts import RuleBasedExpert
+from experts.rule_based import junction_ahead
 from urbandrive.benchmark.protocol import town_routes
 from urbandrive.env.driving_env import STANDING, EnvConfig, UrbanDriveEnv  # STANDING [m/s]
 from urbandrive.env.infractions import boxes_overlap
@@ -91,7 +92,7 @@ def describe(folder: Path, routes: set[int] | None = None):
         def step(obs, view, decision, info, route=route, stood=stood, where=where, recent=recent, gave_up=gave_up,
                  was=was):
             recent.append(view.ego_speed < STANDING)
-            ahead = next((j for j in route.junctions if j.s_enter - view.ego_length / 2 > view.route_s - 0.5), None)
+            ahead = junction_ahead(view)
             now = bool(view.must_yield and ahead is not None and not expert.yields(view, ahead))
             if now and not was[0]:
                 gave_up.append(round(env.t, 1))

@@ -29,7 +29,7 @@ from libsumo import constants as tc
 from urbandrive.config import from_dict
 from urbandrive.env import infractions
 from urbandrive.env.camera import Camera, signal_class, town_map
-from urbandrive.env.route import Route, build_route, continuation, random_route
+from urbandrive.env.route import Junction, Route, build_route, continuation, random_route
 from urbandrive.env.vehicle import LENGTH, MAX_STEER, WIDTH, EgoCar, box_corners
 from urbandrive.env.weather import load_weather
 from urbandrive.env.world import DRIVABLE, Signal, WorldView
@@ -331,27 +331,28 @@ class UrbanDriveEnv(gym.Env):
                 return Signal(self._signal_state(j.tls, j.link), j.s_enter - s)
         return None
 
-    def _must_yield(self) -> bool:
+    def _yield_junction(self) -> Junction | None:
+        """The route's next junction when SUMO reports a foe at the ego's minor link into it, else None."""
         # (lane, has_priority, is_open, has_foe, via, state, direction, length), libsumo's order
         links = libsumo.vehicle.getNextLinks(EGO)
         if not links or links[0][1] or not links[0][3]:
-            return False
+            return None
         # SUMO places the ego by its front bumper: once the bumper is past a stop line, SUMO's next
         # link is the following junction's, which must not hold the car at this one
         ahead = next((j for j in self.route.junctions if j.s_enter > self.s), None)
-        return ahead is not None and links[0][4] == ahead.via
+        return ahead if ahead is not None and links[0][4] == ahead.via else None
 
     def _update_yield(self) -> None:
         # SUMO's yield flag of this step, and how long the ego has stood with it set within
         # YIELD_NEAR of the stop line of that same junction (the world view's ``yield_wait``)
-        self._yield_flag = self._must_yield()
-        ahead = next((j for j in self.route.junctions if j.s_enter > self.s), None)
-        if not self._yield_flag or ahead is None:
+        junction = self._yield_junction()
+        self._yield_flag = junction is not None
+        if junction is None:
             self._yield_via, self._yield_wait = "", 0.0
             return
-        if ahead.via != self._yield_via:
-            self._yield_via, self._yield_wait = ahead.via, 0.0
-        if self.car.speed < STANDING and ahead.s_enter - self.s - LENGTH / 2 <= YIELD_NEAR:
+        if junction.via != self._yield_via:
+            self._yield_via, self._yield_wait = junction.via, 0.0
+        if self.car.speed < STANDING and junction.s_enter - self.s - LENGTH / 2 <= YIELD_NEAR:
             self._yield_wait += self.dt
 
     def world_view(self) -> WorldView:
