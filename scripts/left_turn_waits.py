@@ -4,7 +4,7 @@ Drives the expert on the first N Train routes (their weathers, a density, episod
 every step in which the car stands (below 0.1 m/s) within 6 m of a green light's stop line under the
 "left" command: whether the expert holds it there (brake above throttle), whether SUMO's yield flag
 (a foe at the ego's permissive link) is set, and whether a vehicle moving faster than 1 m/s lies
-inside the camera's frame (the view's ahead / behind, as wide as it is long) at that step.
+inside the camera's frame (``UrbanDriveEnv.in_frame``) at that step.
 
     python scripts/left_turn_waits.py [--routes 6] [--density dense] [--cap 150]
 
@@ -16,8 +16,6 @@ from __future__ import annotations
 import argparse
 import json
 
-import numpy as np
-
 from urbandrive.benchmark.evaluate import benchmark_options
 from urbandrive.benchmark.protocol import episodes
 from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
@@ -25,16 +23,9 @@ from urbandrive.env.route import LEFT
 from urbandrive.env.world import WorldView
 from urbandrive.rollouts.drivers import ExpertDriver
 from urbandrive.rollouts.episode import run_episode
+from urbandrive.rollouts.record import MOVING
 
-MOVING = 1.0  # [m/s] a vehicle faster than this moves
 NEAR_LINE = 6.0  # [m] of the car's centre to the stop line
-
-
-def in_frame(view: WorldView, config: EnvConfig) -> np.ndarray:
-    """Which of ``view.vehicles`` have their centre inside the camera's frame (ego-up, square)."""
-    ahead, left = view.ego_frame(view.vehicles[:, :2])
-    half = (config.view_ahead + config.view_behind) / 2
-    return (ahead > -config.view_behind) & (ahead < config.view_ahead) & (np.abs(left) < half)
 
 
 def left_turn_waits(routes: int, density: str, cap: float) -> dict:
@@ -50,7 +41,7 @@ def left_turn_waits(routes: int, density: str, cap: float) -> dict:
             counts["held"] += 1
             if view.must_yield:
                 counts["held_by_yield_flag"] += 1
-                moving = in_frame(view, config) & (view.vehicles[:, 3] > MOVING)
+                moving = env.in_frame(view.vehicles[view.vehicles[:, 3] > MOVING, :2], view)
                 counts["of_those_a_moving_vehicle_in_frame"] += bool(moving.any())
 
     for spec in episodes(["train"])[:routes]:

@@ -3,25 +3,29 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from experts import RuleBasedExpert
-from urbandrive.benchmark.protocol import town_routes
+from urbandrive.benchmark.evaluate import benchmark_options
+from urbandrive.benchmark.protocol import episodes, town_routes
 from urbandrive.cli import main
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import frame_table
 from urbandrive.data.store import recovery_views
 from urbandrive.env.camera import MARKING
-from urbandrive.env.route import FOLLOW
+from urbandrive.env.route import FOLLOW, LEFT
 from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.checkpoint import load_policy
 from urbandrive.policy.driver import PolicyFactory
-from urbandrive.policy.train import balanced_order, command_shares
-from urbandrive.rollouts.drivers import ExpertFactory
-from urbandrive.rollouts.record import RecoveryConfig, record_episode
+from urbandrive.policy.config import PolicyConfig, TrainConfig
+from urbandrive.policy.train import balanced_order, camera_config, command_shares, train
+from urbandrive.rollouts.drivers import ExpertDriver, ExpertFactory
+from urbandrive.rollouts.episode import run_episode
+from urbandrive.rollouts.record import MOVING, RecoveryConfig, record_episode, unseen_foe
 from urbandrive.sim.town import load_town
 
 
@@ -186,6 +190,62 @@ def test_a_collection_over_two_densities_drives_each_in_every_weather(tmp_path):
     with pytest.raises(UrbanDriveError, match="unknown density 'rush'"):
         collect(dataclasses.replace(config, density="dense,rush"), ExpertFactory(), tmp_path / "e", workers=1,
                 progress=False)
+
+
+def test_the_camera_frame_ends_where_its_view_ends(make_env):
+    """``in_frame`` holds for points just inside the square the camera shows (28 m ahead, 4 m behind,
+    16 m to each side) and not for points just outside it, whichever way the car faces."""
+    env = make_env(density="empty")
+    env.reset(seed=4, options={"route": _route()})
+    view = env.world_view()
+    ahead, left = np.array([27.9, 28.1, -3.9, -4.1, 10.0, 10.0, 10.0, 10.0]), np.array([0, 0, 0, 0, 15.9, 16.1, -15.9, -16.1])
+    c, s = np.cos(view.ego_heading), np.sin(view.ego_heading)
+    xy = view.ego_position + np.stack([ahead * c - left * s, ahead * s + left * c], axis=1)
+    assert env.in_frame(xy, view).tolist() == [True, False, True, False, True, False, True, False]
+
+
+def test_unseen_foe_marks_the_waits_for_a_foe_the_frame_does_not_show(make_env):
+    """On the second Train route in dense traffic the expert waits at a red light, then at the green
+    before its left turn for SUMO's foe, first with no moving vehicle in the frame, then with one: only
+    the waits at the green without one are marked, and recording stores the same marks."""
+    spec = episodes(["train"])[1]
+    expert, marks, waits = RuleBasedExpert(), [], []
+
+    def look(obs, view, d, info):
+        mark = unseen_foe(env, view, d.expert, expert)
+        marks.append(mark)
+        if view.must_yield and d.expert[2] > d.expert[1]:
+            moving = env.in_frame(view.vehicles[view.vehicles[:, 3] > MOVING, :2], view).any()
+            waits.append((view.signal.state, int(obs["command"]), bool(moving), mark))
+        else:
+            assert not mark
+
+    env = make_env(town=spec.town, density="dense", weather=spec.weather, timeout_cap=31.0)
+    run_episode(env, ExpertDriver(), seed=spec.seed, options=benchmark_options(spec), on_step=look)
+    assert {command for _, command, _, _ in waits} == {LEFT}
+    red = [mark for state, _, _, mark in waits if state == "r"]
+    seen = [mark for state, _, moving, mark in waits if state == "g" and moving]
+    unseen = [mark for state, _, moving, mark in waits if state == "g" and not moving]
+    assert red and seen and not any(red + seen)  # the red light and a moving car explain these waits
+    assert sum(unseen) > 50
+    env = make_env(town=spec.town, density="dense", weather=spec.weather, timeout_cap=31.0)
+    frames = record_episode(env, ExpertDriver(), seed=spec.seed, options=benchmark_options(spec)).frames
+    assert frames["unseen_foe"].tolist() == marks and 50 < sum(marks) < len(marks) / 2
+
+
+def test_training_can_leave_out_or_weight_down_the_unseen_foe_waits(store, tmp_path):
+    root, _ = store
+    table = frame_table([root])
+    table["unseen_foe"] = np.arange(len(table)) % 5 == 0  # real frames, marked as if each waited for one
+    policy = PolicyConfig(backbone="resnet", width=8, blocks=(1, 1, 1, 1))
+    env = camera_config([root])
+    for weight, frames in ((0.0, len(table) - table["unseen_foe"].sum()), (0.5, len(table))):
+        out = tmp_path / f"w{weight}"
+        train(table, out, config=TrainConfig(steps=1, batch_size=8, unseen_foe_weight=weight, device="cpu"),
+              policy=policy, env=env, progress=False)
+        assert json.loads((out / "train.json").read_text())["train"]["frames"] == frames
+    with pytest.raises(UrbanDriveError, match="unseen_foe_weight -1"):
+        TrainConfig(unseen_foe_weight=-1)
 
 
 @pytest.fixture(scope="module")

@@ -88,17 +88,6 @@ def test_compare_evaluations_counts_failures_and_collisions_per_km_against_the_f
     assert table.loc[str(a), "fisher_p"] == 1.0 and table.loc[str(b), "fisher_p"] < 0.05
 
 
-def test_left_turn_waits_sees_a_vehicle_only_inside_the_camera_frame():
-    in_frame = script("left_turn_waits").in_frame
-    # 10 m ahead, 27 m ahead, 29 m ahead (beyond the 28 m view), 3 m behind, 20 m to the left (beyond 16 m)
-    view = straight_view(vehicles=[(60.0, -LANE, 0.0, 5.0, 4.5, 1.8), (77.0, -LANE, 0.0, 5.0, 4.5, 1.8),
-                                   (79.0, -LANE, 0.0, 5.0, 4.5, 1.8), (47.0, -LANE, 0.0, 5.0, 4.5, 1.8),
-                                   (60.0, 20.0, 0.0, 5.0, 4.5, 1.8)])
-    assert in_frame(view, EnvConfig()).tolist() == [True, True, False, True, False]
-    turned = straight_view(heading=np.pi / 2, vehicles=[(60.0, -LANE, 0.0, 5.0, 4.5, 1.8)])
-    assert in_frame(turned, EnvConfig()).tolist() == [True]  # 10 m to its right now: inside 16 m
-
-
 def test_before_collisions_reads_the_last_seconds_of_each_collision_episode_only():
     # episode 0: a vehicle collision after 10 frames, the expert braking hard in its last 3; episode 1: a goal
     table = pd.DataFrame({

@@ -356,7 +356,7 @@ def _training_setup(args) -> tuple:
                          control_weights=_numbers(args.control_weights, 3, "--control-weights"),
                          standstill_keep=args.standstill_keep, augment=args.augment,
                          braking_weight=args.braking_weight, turning_weight=args.turning_weight,
-                         start_weight=args.start_weight, seed=args.seed,
+                         start_weight=args.start_weight, unseen_foe_weight=args.unseen_foe_weight, seed=args.seed,
                          command_balance=args.command_balance, recovery=not args.no_recovery, device=args.device,
                          checkpoint_every=getattr(args, "checkpoint_every", 0))
     policy = PolicyConfig(backbone=args.backbone, **_backbone_size(args), image_size=int(env["image_size"]),
@@ -608,6 +608,9 @@ def _training_args(p: argparse.ArgumentParser) -> None:
                    help="loss weight of frames in which the expert steers harder than 0.3 while moving")
     p.add_argument("--start-weight", type=float, default=tr.start_weight,
                    help="loss weight of frames in which the expert sets off (throttle > 0.3 below 1 m/s)")
+    p.add_argument("--unseen-foe-weight", type=float, default=tr.unseen_foe_weight,
+                   help="loss weight of frames whose expert label waits for a foe the image does not show "
+                        "(the store's unseen_foe column; 0: leave them out)")
     p.add_argument("--pool", default=pol.pool,
                    help="how the backbone's last feature map reaches the heads: avg (CILRS's global "
                         "average) or flatten (kept whole, so the heads know where a thing is in the frame)")

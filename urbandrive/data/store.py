@@ -55,13 +55,14 @@ FRAME_COLUMNS = (
     "view_lateral", "view_yaw", "view_ahead",  # [m, rad, m] a recovery view's displacement from the ego's pose
     # (sideways, in yaw, forward; 0, 0, 0: the frame driven from)
     "view_dspeed",  # [m/s] a recovery view's speed input minus the ego's (0: the ego's)
+    "unseen_foe",  # the expert label waits for a foe of SUMO's that the image does not show (rollouts.record)
     "success", "failure", "route_completion",  # episode outcome, repeated on every frame
     "shard_sha256",
 )
 #: columns added to FRAME_COLUMNS after stores were written, with the value their older index files read as
 #: ("sidewalk": before sidewalk incursions were counted, a corner on the sidewalk ended the episode)
 LATER_COLUMNS = {"sidewalk": False, "step": -1, "view_lateral": 0.0, "view_yaw": 0.0, "view_ahead": 0.0,
-                 "view_dspeed": 0.0}
+                 "view_dspeed": 0.0, "unseen_foe": False}
 
 
 def recovery_views(index: pd.DataFrame) -> np.ndarray:

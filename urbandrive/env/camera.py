@@ -221,6 +221,11 @@ class Camera:
         half = max(1.0, walker_size / 2 * self._draw_ppm)  # [px as drawn] half side of a walker's square
         self._walker_square = np.array([[-half, -half], [half, -half], [half, half], [-half, half]])
 
+    def in_frame(self, xy: np.ndarray, pos: np.ndarray, heading: float) -> np.ndarray:
+        """(N,) bool: which points ``xy`` (N, 2) [m] lie inside the frame seen from ``pos`` / ``heading``."""
+        px = self._world_to_px(xy, pos, heading)
+        return ((px >= 0) & (px < self._draw_size)).all(-1)
+
     def _world_to_px(self, xy: np.ndarray, pos: np.ndarray, heading: float) -> np.ndarray:
         c, s = math.cos(heading), math.sin(heading)
         dx, dy = xy[..., 0] - pos[0], xy[..., 1] - pos[1]

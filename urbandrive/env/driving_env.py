@@ -394,6 +394,10 @@ class UrbanDriveEnv(gym.Env):
                                    lateral_offset=lat, lane=lane, lane_index=lane_index, signal=self._next_signal(s))
         return self._frame(self.camera, rng, pos, heading, corners), view
 
+    def in_frame(self, xy: np.ndarray, view: WorldView) -> np.ndarray:
+        """(N,) bool: which points ``xy`` (N, 2) [m] the camera shows from the ego pose of ``view``."""
+        return self.camera.in_frame(xy, view.ego_position, view.ego_heading)
+
     def pose_free(self, pos: np.ndarray, heading: float) -> bool:
         """Could the ego stand at ``pos`` [m] facing ``heading`` [rad] this step: every corner of its box
         on the road (not the sidewalk or beyond), the box touching no vehicle and no pedestrian."""

@@ -84,6 +84,8 @@ class TrainConfig:
     start_weight: float = 1.0  # per-frame weight factor of frames in which the expert sets off (throttle
     # label > train.STARTING below train.MOVING): the expert waits many frames at a red light and sets off
     # in one or two, so a policy learns to wait and not to go (docs/policy.md, runs N, O, S)
+    unseen_foe_weight: float = 1.0  # per-frame weight factor of frames whose expert label waits for a foe of
+    # SUMO's that the image does not show (the store's ``unseen_foe``); 0 leaves them out
     command_balance: float = 0.0  # 0: frames drawn as they come; 1: each command an equal share of every
     # epoch (as Learning by Cheating samples its commands); between: that mix of the two shares
     recovery: bool = True  # train on the recovery views of the data too (False: only frames driven from)
@@ -111,6 +113,8 @@ class TrainConfig:
         for name in ("braking_weight", "turning_weight", "start_weight"):
             if not getattr(self, name) > 0.0:
                 raise UrbanDriveError(f"{name} {getattr(self, name)}: a weight > 0")
+        if not self.unseen_foe_weight >= 0.0:
+            raise UrbanDriveError(f"unseen_foe_weight {self.unseen_foe_weight}: a weight >= 0 (0: leave the frames out)")
         if not 0.0 < self.standstill_keep <= 1.0:
             raise UrbanDriveError(f"standstill_keep {self.standstill_keep}: a share in (0, 1]")
         if self.checkpoint_every < 0:

@@ -2,7 +2,7 @@
 
 L1 on the commanded branch, per-control weights steer 0.5 / throttle 0.45 / brake 0.05, branch loss
 weight 0.95 and speed loss 0.05, optional per-frame weights (and factors on frames where the expert
-brakes, or steers hard, while moving), optional command-balanced epochs (``command_balance``),
+brakes, or steers hard, while moving, sets off, or waits for a foe the image does not show), optional command-balanced epochs (``command_balance``),
 recovery views in or out (``recovery``), optional photometric augmentation; Adam (lr 2e-4) with the
 learning rate x0.1 when validation stalls; validation frames are whole episodes; early stopping.
 Every epoch writes ``last.pt`` (model, optimiser, scheduler, counters), so an interrupted run resumes
@@ -185,8 +185,12 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     verify(table)  # a swapped, damaged or orphaned shard stops here, not mid-epoch
     if not config.recovery:
         table = table[~recovery_views(table)].reset_index(drop=True)
+    unseen = table["unseen_foe"].eq(True).to_numpy() if "unseen_foe" in table else np.zeros(len(table), bool)
+    if config.unseen_foe_weight == 0.0:
+        table, unseen = table[~unseen].reset_index(drop=True), unseen[~unseen]
     dataset = FrameDataset(table)
     dataset.weight = frame_weights(dataset.speed, dataset.target.numpy(), dataset.weight, config)
+    dataset.weight[unseen] *= config.unseen_foe_weight
     val_mask = split_episodes(table, config.val_share, config.split_seed)
     # validation on the frames driven from only, so its loss compares with and without recovery views
     train_idx, val_idx = np.flatnonzero(~val_mask), np.flatnonzero(val_mask & ~recovery_views(table))

@@ -16,6 +16,11 @@ lets it come, with the expert's label there (braking harder), the states a learn
 drives into; back, a car standing short of where the expert stops, which the expert moves up.
 ``view_ahead`` records that shift.
 
+Every frame also records ``unseen_foe``: its expert label holds the car (brake above throttle) for
+SUMO's yield flag alone (without it the expert would go) while no vehicle moving faster than MOVING is
+inside the camera's frame, a wait for a foe the image does not show (at a permissive left-turn green, an oncoming car still beyond the
+frame). Training can weight such frames down (``TrainConfig.unseen_foe_weight``).
+
 With ``RecoveryConfig.speed`` > 0 each view is also labelled at a speed drawn from [0, speed] instead
 of the ego's, and carries that speed as its input: the expert's action where the car, seen from the same
 place, went slower or faster, so the speed input alone no longer tells the action (a standing car at a
@@ -40,7 +45,21 @@ from urbandrive.rollouts.episode import run_episode
 
 COLUMNS = ["command", "speed", "expert_steer", "expert_throttle", "expert_brake", "steer", "throttle", "brake",
            "learner_steer", "learner_throttle", "learner_brake", "noise", "by_expert", *INFRACTIONS,
-           "x", "y", "heading", "route_s", "step", "view_lateral", "view_yaw", "view_ahead", "view_dspeed"]
+           "x", "y", "heading", "route_s", "step", "view_lateral", "view_yaw", "view_ahead", "view_dspeed",
+           "unseen_foe"]
+MOVING = 1.0  # [m/s] a vehicle faster than this moves (unseen_foe)
+
+
+def unseen_foe(env: UrbanDriveEnv, view: WorldView, label: np.ndarray | None, expert: RuleBasedExpert) -> bool:
+    """Does the expert's ``label`` ([steer, throttle, brake]; None: no expert ran) hold the car only for
+    SUMO's yield flag (``expert`` without the flag would go) while no vehicle moving faster than MOVING
+    is inside the camera's frame from ``view``?"""
+    if label is None or not view.must_yield or not label[2] > label[1]:
+        return False
+    free = expert.act(dataclasses.replace(view, must_yield=False, yield_wait=0.0))
+    if not free[1] > free[2]:
+        return False
+    return not env.in_frame(view.vehicles[view.vehicles[:, 3] > MOVING, :2], view).any()
 
 
 @dataclass(frozen=True)
@@ -76,7 +95,7 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
     before = dict.fromkeys(INFRACTIONS, 0)  # reset() starts every counter at 0
     streams = np.random.SeedSequence([seed, 2]).spawn(2)  # displacements, and the views' weather noise
     draw, noise = np.random.default_rng(streams[0]), np.random.default_rng(streams[1])
-    expert = RuleBasedExpert() if recovery.views else None
+    expert = RuleBasedExpert()  # labels the recovery views; tells the waits of unseen_foe
     step = -1
     pending: list[tuple[np.ndarray, dict]] = []  # this step's recovery views, stored after its frame
 
@@ -84,7 +103,7 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
         nonlocal step
         step += 1
         pending.clear()
-        if expert is None or step % every:
+        if not recovery.views or step % every:
             return
         for _ in range(recovery.views):
             lateral, yaw = draw.uniform(-1, 1, 2) * (recovery.lateral, recovery.yaw)
@@ -103,7 +122,7 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
                    "x": float(shifted.ego_position[0]), "y": float(shifted.ego_position[1]),
                    "heading": float(shifted.ego_heading), "route_s": float(shifted.route_s), "step": step,
                    "view_lateral": float(lateral), "view_yaw": float(yaw), "view_ahead": float(ahead),
-                   "view_dspeed": speed - float(obs["speed"][0])}
+                   "view_dspeed": speed - float(obs["speed"][0]), "unseen_foe": unseen_foe(env, shifted, label, expert)}
             pending.append((image, row))
 
     def keep(obs: dict, view: WorldView, d: Decision, info: dict) -> None:
@@ -118,7 +137,8 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
         rows.append({"command": int(obs["command"]), "speed": float(obs["speed"][0]), **d.columns(), **happened,
                      "x": float(view.ego_position[0]), "y": float(view.ego_position[1]),
                      "heading": float(view.ego_heading), "route_s": float(view.route_s), "step": step,
-                     "view_lateral": 0.0, "view_yaw": 0.0, "view_ahead": 0.0, "view_dspeed": 0.0})
+                     "view_lateral": 0.0, "view_yaw": 0.0, "view_ahead": 0.0, "view_dspeed": 0.0,
+                     "unseen_foe": unseen_foe(env, view, d.expert, expert)})
         before.update((k, info[k]) for k in INFRACTIONS)
         for image, row in pending:
             images.append(image)
