@@ -194,11 +194,12 @@ def test_a_collection_over_two_densities_drives_each_in_every_weather(tmp_path):
 
 def test_the_camera_frame_ends_where_its_view_ends(make_env):
     """``in_frame`` holds for points just inside the square the camera shows (28 m ahead, 4 m behind,
-    16 m to each side) and not for points just outside it, whichever way the car faces."""
+    16 m to each side) and not for points just outside it, in the car's own frame."""
     env = make_env(density="empty")
     env.reset(seed=4, options={"route": _route()})
     view = env.world_view()
-    ahead, left = np.array([27.9, 28.1, -3.9, -4.1, 10.0, 10.0, 10.0, 10.0]), np.array([0, 0, 0, 0, 15.9, 16.1, -15.9, -16.1])
+    ahead = np.array([27.9, 28.1, -3.9, -4.1, 10.0, 10.0, 10.0, 10.0])  # [m]
+    left = np.array([0.0, 0.0, 0.0, 0.0, 15.9, 16.1, -15.9, -16.1])  # [m]
     c, s = np.cos(view.ego_heading), np.sin(view.ego_heading)
     xy = view.ego_position + np.stack([ahead * c - left * s, ahead * s + left * c], axis=1)
     assert env.in_frame(xy, view).tolist() == [True, False, True, False, True, False, True, False]

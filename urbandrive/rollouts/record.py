@@ -18,8 +18,9 @@ drives into; back, a car standing short of where the expert stops, which the exp
 
 Every frame also records ``unseen_foe``: its expert label holds the car (brake above throttle) for
 SUMO's yield flag alone (without it the expert would go) while no vehicle moving faster than MOVING is
-inside the camera's frame, a wait for a foe the image does not show (at a permissive left-turn green, an oncoming car still beyond the
-frame). Training can weight such frames down (``TrainConfig.unseen_foe_weight``).
+inside the camera's frame, a wait for a foe the image does not show (at a permissive left-turn green,
+an oncoming car still beyond the frame). Training can weight such frames down or leave them out
+(``TrainConfig.unseen_foe_weight``).
 
 With ``RecoveryConfig.speed`` > 0 each view is also labelled at a speed drawn from [0, speed] instead
 of the ego's, and carries that speed as its input: the expert's action where the car, seen from the same
