@@ -4,7 +4,7 @@ Drives the expert on the first N Train routes (their weathers, a density, episod
 every step in which the car stands (below 0.1 m/s) within 6 m of a green light's stop line under the
 "left" command: whether the expert holds it there (brake above throttle), whether SUMO's yield flag
 (a foe at the ego's permissive link) is set, and whether a vehicle moving faster than 1 m/s lies
-inside the camera's frame (``UrbanDriveEnv.in_frame``) at that step.
+inside the camera's frame (``rollouts.record.moving_vehicle_in_frame``) at that step.
 
     python scripts/left_turn_waits.py [--routes 6] [--density dense] [--cap 150]
 
@@ -23,7 +23,7 @@ from urbandrive.env.route import LEFT
 from urbandrive.env.world import WorldView
 from urbandrive.rollouts.drivers import ExpertDriver
 from urbandrive.rollouts.episode import run_episode
-from urbandrive.rollouts.record import MOVING
+from urbandrive.rollouts.record import moving_vehicle_in_frame
 
 NEAR_LINE = 6.0  # [m] of the car's centre to the stop line
 
@@ -41,8 +41,7 @@ def left_turn_waits(routes: int, density: str, cap: float) -> dict:
             counts["held"] += 1
             if view.must_yield:
                 counts["held_by_yield_flag"] += 1
-                moving = env.in_frame(view.vehicles[view.vehicles[:, 3] > MOVING, :2], view)
-                counts["of_those_a_moving_vehicle_in_frame"] += bool(moving.any())
+                counts["of_those_a_moving_vehicle_in_frame"] += moving_vehicle_in_frame(env, view)
 
     for spec in episodes(["train"])[:routes]:
         config = EnvConfig(town=spec.town, density=density, timeout_cap=cap)

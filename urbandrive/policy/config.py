@@ -114,7 +114,8 @@ class TrainConfig:
             if not getattr(self, name) > 0.0:
                 raise UrbanDriveError(f"{name} {getattr(self, name)}: a weight > 0")
         if not self.unseen_foe_weight >= 0.0:
-            raise UrbanDriveError(f"unseen_foe_weight {self.unseen_foe_weight}: a weight >= 0 (0: leave the frames out)")
+            raise UrbanDriveError(f"unseen_foe_weight {self.unseen_foe_weight}: a weight >= 0 "
+                                  "(0: leave the frames out)")
         if not 0.0 < self.standstill_keep <= 1.0:
             raise UrbanDriveError(f"standstill_keep {self.standstill_keep}: a share in (0, 1]")
         if self.checkpoint_every < 0:

@@ -2,9 +2,10 @@
 
 L1 on the commanded branch, per-control weights steer 0.5 / throttle 0.45 / brake 0.05, branch loss
 weight 0.95 and speed loss 0.05, optional per-frame weights (and factors on frames where the expert
-brakes, or steers hard, while moving, sets off, or waits for a foe the image does not show), optional command-balanced epochs (``command_balance``),
-recovery views in or out (``recovery``), optional photometric augmentation; Adam (lr 2e-4) with the
-learning rate x0.1 when validation stalls; validation frames are whole episodes; early stopping.
+brakes, or steers hard, while moving, sets off, or waits for a foe the image does not show),
+optional command-balanced epochs (``command_balance``), recovery views in or out (``recovery``),
+optional photometric augmentation; Adam (lr 2e-4) with the learning rate x0.1 when validation stalls;
+validation frames are whole episodes; early stopping.
 Every epoch writes ``last.pt`` (model, optimiser, scheduler, counters), so an interrupted run resumes
 at the epoch it was in and, epochs being seeded by (seed, epoch), ends where the uninterrupted run
 would.

@@ -58,9 +58,12 @@ def unseen_foe(env: UrbanDriveEnv, view: WorldView, label: np.ndarray | None, ex
     if label is None or not view.must_yield or not label[2] > label[1]:
         return False
     free = expert.act(dataclasses.replace(view, must_yield=False, yield_wait=0.0))
-    if not free[1] > free[2]:
-        return False
-    return not env.in_frame(view.vehicles[view.vehicles[:, 3] > MOVING, :2], view).any()
+    return bool(free[1] > free[2]) and not moving_vehicle_in_frame(env, view)
+
+
+def moving_vehicle_in_frame(env: UrbanDriveEnv, view: WorldView) -> bool:
+    """Does the camera's frame from ``view`` hold the centre of a vehicle moving faster than MOVING?"""
+    return bool(env.in_frame(view.vehicles[view.vehicles[:, 3] > MOVING, :2], view).any())
 
 
 @dataclass(frozen=True)
@@ -123,7 +126,8 @@ def record_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: di
                    "x": float(shifted.ego_position[0]), "y": float(shifted.ego_position[1]),
                    "heading": float(shifted.ego_heading), "route_s": float(shifted.route_s), "step": step,
                    "view_lateral": float(lateral), "view_yaw": float(yaw), "view_ahead": float(ahead),
-                   "view_dspeed": speed - float(obs["speed"][0]), "unseen_foe": unseen_foe(env, shifted, label, expert)}
+                   "view_dspeed": speed - float(obs["speed"][0]),
+                   "unseen_foe": unseen_foe(env, shifted, label, expert)}
             pending.append((image, row))
 
     def keep(obs: dict, view: WorldView, d: Decision, info: dict) -> None:
