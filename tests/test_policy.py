@@ -131,12 +131,14 @@ def test_a_small_model_overfits_a_small_dataset(store, tmp_path):
 
 def test_save_load_identical_and_resume_equals_an_uninterrupted_run(store, tmp_path):
     table = frame_table([store])
-    cfg = {"batch_size": 32, "early_stop": 99, "plateau_patience": 99, "val_share": 0.3}
+    cfg = {"batch_size": 32, "early_stop": 99, "plateau_patience": 99, "val_share": 0.3, "ema": 0.9}
     train(table, tmp_path / "full", config=TrainConfig(epochs=2, **cfg), env=ENV, progress=False)
     train(table, tmp_path / "cut", config=TrainConfig(epochs=1, **cfg), env=ENV, progress=False)
     train(table, tmp_path / "cut", config=TrainConfig(epochs=2, **cfg), env=ENV, progress=False, resume=True)
     a = torch.load(tmp_path / "full" / "last.pt", weights_only=False)["model"]
     b = torch.load(tmp_path / "cut" / "last.pt", weights_only=False)["model"]
+    assert all(torch.allclose(a[k].float(), b[k].float(), atol=1e-6) for k in a)
+    a, b = (read_checkpoint(tmp_path / run)["state_dict"] for run in ("full", "cut"))  # the averaged weights too
     assert all(torch.allclose(a[k].float(), b[k].float(), atol=1e-6) for k in a)
     model, payload = load_policy(tmp_path / "full")
     assert payload["env"] == ENV and payload["policy"]["image_size"] == 64
@@ -147,6 +149,32 @@ def test_save_load_identical_and_resume_equals_an_uninterrupted_run(store, tmp_p
         assert torch.equal(model(image, speed, command)["controls"], again(image, speed, command)["controls"])
     with pytest.raises(UrbanDriveError, match="holds a training run"):
         train(table, tmp_path / "full", config=TrainConfig(epochs=3, **cfg), env=ENV, progress=False)
+
+
+def test_averaged_weights_are_the_ramped_moving_average_and_leave_the_training_unchanged(store, tmp_path):
+    table = frame_table([store])
+    cfg = {"batch_size": 16, "keep": "last", "val_share": 0.3}
+
+    def weights(run: str, name: str = "policy.pt") -> dict:
+        return read_checkpoint(tmp_path / run / name)["state_dict"]
+
+    for steps in (1, 2):
+        train(table, tmp_path / f"plain{steps}", config=TrainConfig(steps=steps, **cfg), env=ENV, progress=False)
+    train(table, tmp_path / "ema", config=TrainConfig(steps=2, ema=0.999, **cfg), env=ENV, progress=False)
+    w1, w2, raw, ema = weights("plain1"), weights("plain2"), weights("ema", "raw.pt"), weights("ema")
+    assert all(torch.equal(raw[k], w2[k]) for k in w2)  # the averaging does not touch the training
+    d = 2 / 11  # the second update's decay, min(0.999, (1 + 1) / (10 + 1))
+    floats = [k for k in w2 if w2[k].is_floating_point()]
+    assert all(torch.allclose(ema[k], d * w1[k] + (1 - d) * w2[k], atol=1e-6) for k in floats)
+    assert max(float((w2[k] - w1[k]).abs().max()) for k in floats) > 1e-4  # the two steps differ
+    model, _ = load_policy(tmp_path / "ema")  # the averaged policy drives as any other
+    with torch.no_grad():
+        assert torch.isfinite(model(*_batch())["controls"]).all()
+    with pytest.raises(UrbanDriveError, match="trained without --ema"):
+        train(table, tmp_path / "plain2", config=TrainConfig(steps=3, ema=0.999, **cfg), env=ENV, progress=False,
+              resume=True)
+    with pytest.raises(UrbanDriveError, match="ema 1.0"):
+        TrainConfig(ema=1.0)
 
 
 def test_mc_dropout_variance_is_zero_without_dropout_and_positive_with_it():

@@ -356,7 +356,8 @@ def _training_setup(args) -> tuple:
                          control_weights=_numbers(args.control_weights, 3, "--control-weights"),
                          standstill_keep=args.standstill_keep, augment=args.augment,
                          braking_weight=args.braking_weight, turning_weight=args.turning_weight,
-                         start_weight=args.start_weight, unseen_foe_weight=args.unseen_foe_weight, seed=args.seed,
+                         start_weight=args.start_weight, unseen_foe_weight=args.unseen_foe_weight, ema=args.ema,
+                         seed=args.seed,
                          command_balance=args.command_balance, recovery=not args.no_recovery, device=args.device,
                          checkpoint_every=getattr(args, "checkpoint_every", 0))
     policy = PolicyConfig(backbone=args.backbone, **_backbone_size(args), image_size=int(env["image_size"]),
@@ -599,6 +600,9 @@ def _training_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--schedule", default=tr.schedule,
                    help="learning rate: plateau (cut after epochs without improvement) or cosine (down to 0 "
                         "over the run's steps)")
+    p.add_argument("--ema", type=float, default=tr.ema,
+                   help="> 0: policy.pt holds a moving average of the weights with this decay per step (e.g. "
+                        "0.999), the last weights go to raw.pt; 0: the weights as trained")
     p.add_argument("--keep", default=tr.keep, help="policy.pt: best (validation loss, early stopping) or last epoch")
     p.add_argument("--standstill-keep", type=float, default=tr.standstill_keep,
                    help="share of standing frames drawn into each epoch (0.25: a quarter, fewer 'stay stopped' frames)")

@@ -86,6 +86,10 @@ class TrainConfig:
     # in one or two, so a policy learns to wait and not to go (docs/policy.md, runs N, O, S)
     unseen_foe_weight: float = 1.0  # per-frame weight factor of frames whose expert label waits for a foe of
     # SUMO's that the image does not show (the store's ``unseen_foe``); 0 leaves them out
+    ema: float = 0.0  # > 0: the saved policy holds an exponential moving average of the weights with this
+    # decay per optimiser step (e.g. 0.999: about the last 1,000 steps), the decay ramped up as TensorFlow's
+    # ExponentialMovingAverage ramps it with its step count, so a run's early weights soon weigh nothing;
+    # the run's last weights go to raw.pt beside it. 0: the weights of the last step (or best epoch) as they are
     command_balance: float = 0.0  # 0: frames drawn as they come; 1: each command an equal share of every
     # epoch (as Learning by Cheating samples its commands); between: that mix of the two shares
     recovery: bool = True  # train on the recovery views of the data too (False: only frames driven from)
@@ -116,6 +120,8 @@ class TrainConfig:
         if not self.unseen_foe_weight >= 0.0:
             raise UrbanDriveError(f"unseen_foe_weight {self.unseen_foe_weight}: a weight >= 0 "
                                   "(0: leave the frames out)")
+        if not 0.0 <= self.ema < 1.0:
+            raise UrbanDriveError(f"ema {self.ema}: a decay per step in [0, 1), e.g. 0.999 (0: no averaging)")
         if not 0.0 < self.standstill_keep <= 1.0:
             raise UrbanDriveError(f"standstill_keep {self.standstill_keep}: a share in (0, 1]")
         if self.checkpoint_every < 0:

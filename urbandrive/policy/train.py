@@ -4,7 +4,7 @@ L1 on the commanded branch, per-control weights steer 0.5 / throttle 0.45 / brak
 weight 0.95 and speed loss 0.05, optional per-frame weights (and factors on frames where the expert
 brakes, or steers hard, while moving, sets off, or waits for a foe the image does not show),
 optional command-balanced epochs (``command_balance``), recovery views in or out (``recovery``),
-optional photometric augmentation; Adam (lr 2e-4) with the learning rate x0.1 when validation stalls;
+optional photometric augmentation, an optional moving average of the weights (``ema``); Adam (lr 2e-4) with the learning rate x0.1 when validation stalls;
 validation frames are whole episodes; early stopping.
 Every epoch writes ``last.pt`` (model, optimiser, scheduler, counters), so an interrupted run resumes
 at the epoch it was in and, epochs being seeded by (seed, epoch), ends where the uninterrupted run
@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import torch
+from torch.optim.swa_utils import AveragedModel
 from torch.utils.data import DataLoader, RandomSampler, Subset
 from tqdm import tqdm
 
@@ -42,6 +43,7 @@ from urbandrive.policy.config import TrainConfig
 from urbandrive.policy.model import CILRS, COMMANDS, SPEED_NORM, PolicyConfig, load_torch_file
 
 LAST_FILE = "last.pt"
+RAW_FILE = "raw.pt"  # with TrainConfig.ema: the weights as trained, beside the averaged policy.pt
 CHECKPOINTS = "checkpoints"  # folder of the run's step checkpoints (TrainConfig.checkpoint_every)
 STANDSTILL = 0.1  # [m/s] below this a frame counts as standing
 MOVING, BRAKING = 1.0, 0.05  # [m/s], brake label: a frame of braking while moving (braking_weight)
@@ -138,6 +140,23 @@ def loss_fn(out: dict, batch: dict, cfg: TrainConfig, device) -> tuple[torch.Ten
     return (per_frame * weight).sum() / weight.sum(), control.mean(1)
 
 
+def weight_average(model: CILRS, decay: float) -> AveragedModel:
+    """An exponential moving average of ``model``'s weights and BatchNorm statistics, updated by
+    ``update_parameters(model)`` after each optimiser step. The n-th update uses the decay
+    min(``decay``, (1 + n) / (10 + n)), TensorFlow's ExponentialMovingAverage ramp, so the weights a
+    run starts from (random, or the previous iteration's policy) weigh next to nothing after a few
+    hundred steps."""
+    def update(averaged: list, current: list, n: torch.Tensor) -> None:
+        d = min(decay, (1.0 + float(n)) / (10.0 + float(n)))
+        for a, c in zip(averaged, current, strict=True):
+            if a.is_floating_point():
+                a.lerp_(c, 1.0 - d)
+            else:  # BatchNorm's batch counter
+                a.copy_(c)
+
+    return AveragedModel(model, multi_avg_fn=update, use_buffers=True)
+
+
 def _drop_last(frames: int, batch_size: int) -> bool:
     """Whether an epoch's loader drops its last, short batch: only when a full batch remains."""
     return frames > batch_size
@@ -210,6 +229,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             raise UrbanDriveError(f"--init {init} is {shape(prev.config)}; this run trains {shape(policy)}")
         model.load_state_dict(prev.state_dict())
     model.to(device)
+    averaged = weight_average(model, config.ema) if config.ema > 0 else None
+    kept = averaged.module if averaged is not None else model  # the weights validated and saved as the policy
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)
     per_epoch = len(epoch_frames(train_idx, dataset.speed, config.standstill_keep, 0))  # same size every epoch
     batches = per_epoch // config.batch_size if _drop_last(per_epoch, config.batch_size) else 1
@@ -232,6 +253,11 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         optimiser.load_state_dict(last["optimiser"])
         scheduler.load_state_dict(last["scheduler"])
         state = last["state"]
+        if averaged is not None:
+            if "averaged" not in last:
+                raise UrbanDriveError(f"{out / LAST_FILE} was trained without --ema; resume it without, or start "
+                                      "afresh in another --out")
+            averaged.load_state_dict(last["averaged"])
     meta = {"env": env, "train": {**dataclasses.asdict(config), "frames": len(table), "train_frames": len(train_idx),
                                   "val_frames": len(val_idx), "init": str(init) if init else None}}
     atomic_write(out / "train.json", lambda p: p.write_text(json.dumps({**meta, "policy": dataclasses.asdict(policy)},
@@ -241,6 +267,11 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     writer = SummaryWriter(str(out / "tb"))
     metrics_file = out / "metrics.csv"
     max_epochs = config.epochs if config.steps <= 0 else 10**9
+    def save(path: Path, **extra) -> None:
+        save_policy(path, kept, env=env, train=meta["train"], extra=extra)
+        if averaged is not None and path.name == POLICY_FILE:
+            save_policy(out / RAW_FILE, model, env=env, train=meta["train"], extra=extra)
+
     bar = tqdm(total=total_steps, initial=state["step"], unit="step", desc=f"train {out.name}",
                disable=not progress)
     while not state["done"] and state["epoch"] < max_epochs:
@@ -271,6 +302,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             scaler.scale(loss).backward()
             scaler.step(optimiser)
             scaler.update()
+            if averaged is not None:
+                averaged.update_parameters(model)
             state["step"] += 1
             if config.schedule == "cosine":
                 scheduler.step()
@@ -278,14 +311,14 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             running += loss.detach() * len(batch["command"])  # summed on the device: no sync per step
             bar.update(1)
             if config.checkpoint_every > 0 and state["step"] % config.checkpoint_every == 0:
-                save_policy(out / CHECKPOINTS / f"step_{state['step']:07d}.pt", model, env=env, train=meta["train"],
-                            extra={"epoch": epoch, "step": state["step"]})
+                save(out / CHECKPOINTS / f"step_{state['step']:07d}.pt", epoch=epoch, step=state["step"])
             if 0 < config.steps <= state["step"]:
                 state["done"] = True
                 break
         running = float(running)
         rate = seen / (time.perf_counter() - t0)
-        val_loss, val_l1 = _evaluate(model, val_loader, config, device) if len(val_idx) else (running / max(seen, 1), float("nan"))
+        val_loss, val_l1 = (_evaluate(kept, val_loader, config, device) if len(val_idx)
+                            else (running / max(seen, 1), float("nan")))
         if config.schedule == "plateau":
             scheduler.step(running / max(seen, 1) if config.keep == "last" else val_loss)
         state["epoch"] = epoch + 1
@@ -294,10 +327,10 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
                "samples_per_s": rate}
         if config.keep == "last":
             state["best"] = val_loss
-            save_policy(out / POLICY_FILE, model, env=env, train=meta["train"], extra={"epoch": epoch + 1})
+            save(out / POLICY_FILE, epoch=epoch + 1)
         elif val_loss < state["best"]:
             state["best"], state["bad_epochs"] = val_loss, 0
-            save_policy(out / POLICY_FILE, model, env=env, train=meta["train"], extra={"epoch": epoch + 1})
+            save(out / POLICY_FILE, epoch=epoch + 1)
         else:
             state["bad_epochs"] += 1
             if state["bad_epochs"] >= config.early_stop:
@@ -306,9 +339,11 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             writer.add_scalar(k, row[k], state["step"])
         state["history"].append(row)
         atomic_write(metrics_file, lambda p: _write_csv(p, state["history"]))
-        atomic_write(out / LAST_FILE, lambda p: torch.save(
-            {"model": model.state_dict(), "optimiser": optimiser.state_dict(),
-             "scheduler": scheduler.state_dict(), "state": state}, p))
+        resume_point = {"model": model.state_dict(), "optimiser": optimiser.state_dict(),
+                        "scheduler": scheduler.state_dict(), "state": state}
+        if averaged is not None:
+            resume_point["averaged"] = averaged.state_dict()
+        atomic_write(out / LAST_FILE, lambda p: torch.save(resume_point, p))
         bar.set_postfix(loss=f"{row['train_loss']:.3f}", val=f"{val_loss:.3f}")
     bar.close()
     writer.close()
