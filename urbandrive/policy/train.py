@@ -4,8 +4,8 @@ L1 on the commanded branch, per-control weights steer 0.5 / throttle 0.45 / brak
 weight 0.95 and speed loss 0.05, optional per-frame weights (and factors on frames where the expert
 brakes, or steers hard, while moving, sets off, or waits for a foe the image does not show),
 optional command-balanced epochs (``command_balance``), recovery views in or out (``recovery``),
-optional photometric augmentation, an optional moving average of the weights (``ema``); Adam (lr 2e-4) with the learning rate x0.1 when validation stalls;
-validation frames are whole episodes; early stopping.
+optional photometric augmentation, an optional moving average of the weights (``ema``); Adam (lr 2e-4)
+with the learning rate x0.1 when validation stalls; validation frames are whole episodes; early stopping.
 Every epoch writes ``last.pt`` (model, optimiser, scheduler, counters), so an interrupted run resumes
 at the epoch it was in and, epochs being seeded by (seed, epoch), ends where the uninterrupted run
 would.
@@ -267,6 +267,7 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     writer = SummaryWriter(str(out / "tb"))
     metrics_file = out / "metrics.csv"
     max_epochs = config.epochs if config.steps <= 0 else 10**9
+
     def save(path: Path, **extra) -> None:
         save_policy(path, kept, env=env, train=meta["train"], extra=extra)
         if averaged is not None and path.name == POLICY_FILE:
