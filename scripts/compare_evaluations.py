@@ -1,5 +1,7 @@
-"""Benchmark evaluations side by side: success, failures by kind, collisions per km, red lights run, and
-Fisher's exact p of each success rate against the first folder's.
+"""Benchmark evaluations side by side: success, failures by kind, collisions per km, red lights run,
+Fisher's exact p of each success rate against the first folder's, and the episodes paired with the first
+folder's (the same condition, town, weather, route, repetition and seed): how many of them only this
+evaluation reaches the goal in (wins), only the first (losses), and McNemar's exact p of those.
 
 Each folder is an `urbandrive evaluate --out` folder (its episodes.parquet). docs/policy.md's tables of
 100 dense Train episodes per policy (`--routes 25 --repetitions 4`) come from it.
@@ -17,9 +19,23 @@ from pathlib import Path
 import pandas as pd
 
 from urbandrive.env.driving_env import FAILURES
-from urbandrive.reports.tables import fisher_p, infractions
+from urbandrive.reports.tables import fisher_p, infractions, mcnemar_p
 
 COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_other")
+PAIRING = ("condition", "town", "weather", "route", "repetition", "seed")  # the same episode in two evaluations
+
+
+def paired(first: pd.DataFrame, other: pd.DataFrame) -> tuple[int, int, int]:
+    """(episodes in both, goals only ``other`` reached, goals only ``first`` reached), episodes matched
+    on the PAIRING columns both tables have."""
+    keys = [k for k in PAIRING if k in first and k in other]
+    if not keys:
+        return 0, 0, 0
+    a, b = (t.set_index(keys)["success"].astype(bool) for t in (first, other))
+    if not (a.index.is_unique and b.index.is_unique):
+        raise SystemExit(f"episodes repeat the same {', '.join(keys)}: they cannot be paired")
+    a, b = a.align(b, join="inner")
+    return len(a), int((b & ~a).sum()), int((a & ~b).sum())
 
 
 def compare(folders: list[Path]) -> pd.DataFrame:
@@ -43,6 +59,9 @@ def compare(folders: list[Path]) -> pd.DataFrame:
     first = table.iloc[0]
     table["fisher_p"] = [fisher_p(int(r.goals), int(r.episodes), int(first.goals), int(first.episodes))
                          for r in table.itertuples()]
+    pairs = [paired(tables[0], t) for t in tables]
+    table["paired"], table["wins"], table["losses"] = zip(*pairs)
+    table["mcnemar_p"] = [mcnemar_p(wins, losses) for _, wins, losses in pairs]
     return table.reset_index()
 
 

@@ -74,7 +74,9 @@ def test_compare_evaluations_counts_failures_and_collisions_per_km_against_the_f
                       "route_completion": [1.0 if s else 0.5 for s in success],
                       "collision_vehicle": [int(f == "collision_vehicle") for f in failure],
                       "collision_pedestrian": [int(f == "collision_pedestrian") for f in failure],
-                      "collision_other": [0] * n, "red_light": [1] * n}).to_parquet(folder / "episodes.parquet")
+                      "collision_other": [0] * n, "red_light": [1] * n,
+                      "route": list(range(n)), "weather": ["clear_noon"] * n, "seed": [7] * n,
+                      }).to_parquet(folder / "episodes.parquet")
         return folder
 
     a = evaluation("a", [True] * 10 + [False] * 10, [""] * 10 + ["collision_vehicle"] * 10, [100.0] * 20)
@@ -86,6 +88,10 @@ def test_compare_evaluations_counts_failures_and_collisions_per_km_against_the_f
     assert table.loc[str(b), "collisions_per_km"] == pytest.approx(8 / 4.0)
     assert table.loc[str(b), ["collision_pedestrian", "timeout", "red_light"]].tolist() == [8, 10, 20]
     assert table.loc[str(a), "fisher_p"] == 1.0 and table.loc[str(b), "fisher_p"] < 0.05
+    # paired by route: b reaches 2 of a's 10 goals and none of the others
+    assert table.loc[str(b), ["paired", "wins", "losses"]].tolist() == [20, 0, 8]
+    assert table.loc[str(b), "mcnemar_p"] == pytest.approx(2 * 0.5**8)
+    assert table.loc[str(a), ["wins", "losses", "mcnemar_p"]].tolist() == [0, 0, 1.0]
 
 
 def test_before_collisions_reads_the_last_seconds_of_each_collision_episode_only():

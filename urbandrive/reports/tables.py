@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 import pandas as pd
-from scipy.stats import fisher_exact, norm
+from scipy.stats import binomtest, fisher_exact, norm
 
 from urbandrive.benchmark.evaluate import with_infractions
 from urbandrive.env.driving_env import INFRACTIONS
@@ -37,6 +37,14 @@ def fisher_p(s1: int, n1: int, s2: int, n2: int) -> float:
     if not n1 or not n2:
         return 1.0
     return float(fisher_exact([[s1, n1 - s1], [s2, n2 - s2]]).pvalue)
+
+
+def mcnemar_p(wins: int, losses: int) -> float:
+    """Two-sided p-value of McNemar's exact test on paired episodes (the same route, weather and seed
+    driven by two policies): ``wins`` where only the second reaches the goal, ``losses`` where only the
+    first does (1.0 without such pairs)."""
+    n = wins + losses
+    return float(binomtest(wins, n, 0.5).pvalue) if n else 1.0
 
 
 def holm(pvalues: list[float]) -> list[float]:
