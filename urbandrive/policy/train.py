@@ -147,7 +147,7 @@ def weight_average(model: CILRS, decay: float) -> AveragedModel:
     run starts from (random, or the previous iteration's policy) weigh next to nothing after a few
     hundred steps."""
     def update(averaged: list, current: list, n: torch.Tensor) -> None:
-        d = min(decay, (1.0 + float(n)) / (10.0 + float(n)))
+        d = torch.clamp((1.0 + n) / (10.0 + n), max=decay)  # a tensor on the model's device: no sync per step
         for a, c in zip(averaged, current, strict=True):
             if a.is_floating_point():
                 a.lerp_(c, 1.0 - d)
@@ -268,9 +268,11 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     metrics_file = out / "metrics.csv"
     max_epochs = config.epochs if config.steps <= 0 else 10**9
 
-    def save(path: Path, **extra) -> None:
+    def save(path: Path, raw: bool = False, **extra) -> None:
+        """The policy's weights (averaged, with ``ema``) to ``path``; ``raw``: with ``ema``, the weights
+        as trained to RAW_FILE too."""
         save_policy(path, kept, env=env, train=meta["train"], extra=extra)
-        if averaged is not None and path.name == POLICY_FILE:
+        if raw and averaged is not None:
             save_policy(out / RAW_FILE, model, env=env, train=meta["train"], extra=extra)
 
     bar = tqdm(total=total_steps, initial=state["step"], unit="step", desc=f"train {out.name}",
@@ -328,10 +330,10 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
                "samples_per_s": rate}
         if config.keep == "last":
             state["best"] = val_loss
-            save(out / POLICY_FILE, epoch=epoch + 1)
+            save(out / POLICY_FILE, raw=True, epoch=epoch + 1)
         elif val_loss < state["best"]:
             state["best"], state["bad_epochs"] = val_loss, 0
-            save(out / POLICY_FILE, epoch=epoch + 1)
+            save(out / POLICY_FILE, raw=True, epoch=epoch + 1)
         else:
             state["bad_epochs"] += 1
             if state["bad_epochs"] >= config.early_stop:
