@@ -266,6 +266,21 @@ def test_collect_counts_driven_frames_and_training_can_leave_the_views_out(store
     assert summary["frames"] == len(table)
 
 
+def test_steer_slope_script_probes_a_runs_averaged_and_raw_weights_on_its_held_out_views(store, tmp_path):
+    from test_scripts import script
+
+    from urbandrive.policy.train import split_episodes
+
+    root, _ = store
+    table = frame_table([root])
+    config = TrainConfig(steps=3, batch_size=16, ema=0.999, device="cpu")
+    train(table, tmp_path / "run", config=config, env=camera_config([root]), progress=False)
+    rows = script("steer_slope").slopes([root], [tmp_path / "run" / "policy.pt", tmp_path / "run" / "raw.pt"], config)
+    held_out = split_episodes(table, config.val_share, config.split_seed) & recovery_views(table)
+    assert [r["views"] for r in rows] == [held_out.sum()] * 2 and held_out.sum() > 0
+    assert all(np.isfinite(r["steer_l1"]) for r in rows) and rows[0]["steer_l1"] != rows[1]["steer_l1"]
+
+
 def test_curves_train_to_checkpoints_drive_them_and_probe_the_views(store, tmp_path):
     """``urbandrive curves`` end to end at toy size: two checkpoints, each driven and probed; the
     checkpoints carry the backbone's size and the camera, which the benchmark's env reads back."""

@@ -72,6 +72,13 @@ def steer_slope(policy: Path, table: pd.DataFrame, batch: int = 256) -> dict:
     return {"steer_slope": slope, "steer_r": r, "steer_l1": float(np.abs(p - y).mean()), "views": len(y)}
 
 
+def held_out_views(table: pd.DataFrame, config: TrainConfig) -> pd.DataFrame:
+    """The recovery views of ``table``'s episodes that a training with ``config`` holds out
+    (its ``val_share`` and ``split_seed``): the frames ``steer_slope`` is measured on."""
+    return table[split_episodes(table, config.val_share, config.split_seed) & recovery_views(table)].reset_index(
+        drop=True)
+
+
 def checkpoints(run: Path) -> list[tuple[int, Path]]:
     """(step, path) of the run's step checkpoints, in order."""
     return sorted((int(p.stem.removeprefix("step_")), p) for p in (run / CHECKPOINTS).glob("step_*.pt"))
@@ -89,8 +96,7 @@ def learning_curves(table: pd.DataFrame, out: Path, *, train_config: TrainConfig
     run = out / "run"
     train_config = dataclasses.replace(train_config, keep="last")  # no early stop: the curve is the question
     train(table, run, config=train_config, policy=policy, env=env, resume=True, progress=progress)
-    held_out = split_episodes(table, train_config.val_share, train_config.split_seed) & recovery_views(table)
-    views = table[held_out].reset_index(drop=True)
+    views = held_out_views(table, train_config)
     specs = episodes([config.condition], routes=config.routes, seed=config.seed)
     rows = []
     for step, path in checkpoints(run):
