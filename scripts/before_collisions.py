@@ -1,14 +1,16 @@
 """What the expert asked for, and what the learner did, in the seconds before each collision of
 learner-driven episodes.
 
-The store must hold on-policy episodes recorded with the expert's labels alongside (a study's
-``rollouts/<policy>-onpolicy`` store, every step). For every episode that ends in a collision with a
+The episodes come from a store of on-policy episodes recorded with the expert's labels alongside (a
+study's ``rollouts/<policy>-onpolicy`` store, every step) or from an evaluation folder written with
+``urbandrive evaluate --trace`` (its ``traces/``, which hold the same columns). For every episode that ends in a collision with a
 vehicle or a pedestrian, over its last ``--window`` seconds: the speed, the mean expert brake label and
 the share of frames in which it brakes hard (> 0.5), the learner's mean throttle and brake (its own
 prediction, before the drive-time rules), and how long before the end the expert's hard braking began
 (its last unbroken run of hard-brake labels). Recovery views, if any, are left out.
 
     python scripts/before_collisions.py STORE [--window 2.0]
+    python scripts/before_collisions.py EVALUATION --traces [--window 2.0]
 
 Prints one JSON object (docs/policy.md quotes it).
 """
@@ -22,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from urbandrive.benchmark.trace import TRACE_DIR
 from urbandrive.data.frames import frame_table
 from urbandrive.data.store import FPS, recovery_views
 from urbandrive.policy.train import HARD_BRAKING
@@ -51,13 +54,30 @@ def before_collisions(table: pd.DataFrame, window: float) -> list[dict]:
     return rows
 
 
+def trace_table(evaluation: Path) -> pd.DataFrame:
+    """The traces of an evaluation folder as one table in the store's layout: an episode per trace file,
+    its steps numbered, and each row carrying the failure its episode ended with."""
+    files = sorted((evaluation / TRACE_DIR).glob("*.parquet"))
+    if not files:
+        raise SystemExit(f"{evaluation / TRACE_DIR} holds no trace; run `urbandrive evaluate ... --trace --out {evaluation}`")
+    parts = []
+    for f in files:
+        g = pd.read_parquet(f)
+        parts.append(g.assign(episode=f.stem, step=np.arange(len(g)), failure=g["failure"].iloc[-1]))
+    return pd.concat(parts, ignore_index=True)
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("store")
+    p.add_argument("store", help="a store of on-policy episodes, or with --traces an evaluation folder")
+    p.add_argument("--traces", action="store_true", help="read the evaluation folder's traces/")
     p.add_argument("--window", type=float, default=2.0, help="[s] before the end of each episode")
     args = p.parse_args()
-    table = frame_table([Path(args.store)])
-    table = table[~recovery_views(table)]
+    if args.traces:
+        table = trace_table(Path(args.store))
+    else:
+        table = frame_table([Path(args.store)])
+        table = table[~recovery_views(table)]
     rows = before_collisions(table, args.window)
     keys = ("speed_mean", "expert_brake", "expert_hard_share", "learner_throttle", "learner_brake", "expert_hard_for_s")
     summary = {k: round(float(np.mean([r[k] for r in rows])), 2) for k in keys} if rows else {}

@@ -111,6 +111,22 @@ def test_before_collisions_reads_the_last_seconds_of_each_collision_episode_only
     assert row["learner_throttle"] == 0.6
 
 
+def test_before_collisions_reads_an_evaluations_traces_as_episodes(tmp_path):
+    # two traces as `evaluate --trace` writes them: one row per step, the failure on the last step only
+    (tmp_path / "traces").mkdir()
+    pd.DataFrame({"t": [0.1, 0.2, 0.3], "speed": [4.0, 4.0, 3.0], "expert_brake": [0.0, 1.0, 1.0],
+                  "learner_throttle": [0.5] * 3, "learner_brake": [0.0] * 3,
+                  "failure": ["", "", "collision_pedestrian"]}).to_parquet(tmp_path / "traces" / "train-route00-rep0.parquet")
+    pd.DataFrame({"t": [0.1, 0.2], "speed": [1.0, 1.0], "expert_brake": [1.0, 1.0], "learner_throttle": [0.0] * 2,
+                  "learner_brake": [1.0] * 2, "failure": ["", ""]}).to_parquet(tmp_path / "traces" / "train-route01-rep0.parquet")
+    mod = script("before_collisions")
+    rows = mod.before_collisions(mod.trace_table(tmp_path), window=0.2)
+    assert [(r["episode"], r["failure"], r["expert_hard_for_s"]) for r in rows] == [
+        ("train-route00-rep0", "collision_pedestrian", 0.2)]
+    with pytest.raises(SystemExit, match="holds no trace"):
+        mod.trace_table(tmp_path / "nothing")
+
+
 def test_pedal_decisions_groups_frames_by_motion_and_the_expert_pedal():
     frames = pd.DataFrame({
         "speed": [5.0, 5.0, 5.0, 0.0, 0.0, 0.5],
