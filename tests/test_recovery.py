@@ -245,6 +245,10 @@ def test_training_can_leave_out_or_weight_down_the_unseen_foe_waits(store, tmp_p
         train(table, out, config=TrainConfig(steps=1, batch_size=8, unseen_foe_weight=weight, device="cpu"),
               policy=policy, env=env, progress=False)
         assert json.loads((out / "train.json").read_text())["train"]["frames"] == frames
+    table["unseen_foe"] = False  # what a store collected before the column reads as: the key would do nothing
+    with pytest.warns(UserWarning, match="unseen_foe_weight 0.0 changes nothing here.*collect it again"):
+        train(table, tmp_path / "unmarked", config=TrainConfig(steps=1, batch_size=8, unseen_foe_weight=0.0,
+                                                                 device="cpu"), policy=policy, env=env, progress=False)
     with pytest.raises(UrbanDriveError, match="unseen_foe_weight -1"):
         TrainConfig(unseen_foe_weight=-1)
 

@@ -17,6 +17,7 @@ import csv
 import dataclasses
 import json
 import time
+import warnings
 import zlib
 from pathlib import Path
 
@@ -206,6 +207,10 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     if not config.recovery:
         table = table[~recovery_views(table)].reset_index(drop=True)
     unseen = table["unseen_foe"].eq(True).to_numpy() if "unseen_foe" in table else np.zeros(len(table), bool)
+    if config.unseen_foe_weight != 1.0 and not unseen.any():
+        warnings.warn(f"unseen_foe_weight {config.unseen_foe_weight} changes nothing here: no frame of the data is "
+                      "marked unseen_foe. On empty roads none is; a store collected before the column existed "
+                      "reads as all unmarked - collect it again to leave its waits for unseen foes out", stacklevel=2)
     if config.unseen_foe_weight == 0.0:
         table, unseen = table[~unseen].reset_index(drop=True), unseen[~unseen]
     dataset = FrameDataset(table)
