@@ -7,6 +7,7 @@ import math
 import pandas as pd
 import pytest
 
+from urbandrive.reports.report import _questions
 from urbandrive.reports.tables import (
     cells,
     detectable_difference,
@@ -102,3 +103,12 @@ def test_percent_of_expert_per_condition_and_overall():
     assert ratio.loc["a", "train"] == pytest.approx(0.5) and ratio.loc["a", "nt"] == pytest.approx(0.5)
     assert ratio.loc["a", "overall"] == pytest.approx((3 / 8) / (6 / 8))
     assert percent_of_expert(episodes(rows[8:])).empty  # no expert rows: nothing to compare with
+
+
+def test_the_decline_question_compares_iterations_on_the_routes_all_of_them_drove():
+    # the intermediate iteration drove routes 0-1 only; iteration 2 loses the two routes it did not drive
+    rows = [(0, r, False) for r in range(4)] + [(1, 0, True), (1, 1, True)] + [(2, r, r < 2) for r in range(4)]
+    results = pd.DataFrame([("dagger+", i, "train", r, s) for i, r, s in rows],
+                           columns=["variant", "iteration", "condition", "route", "success"])
+    (line,) = _questions(results, results, ["train"], {})
+    assert line.endswith("on the 2 routes every iteration drove: 0 / 100 / 100 -> no.")  # all routes: 0 / 100 / 50

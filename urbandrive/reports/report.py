@@ -138,14 +138,16 @@ def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]
     variants = set(results["variant"])
     for dagger in ("dagger", "dagger+"):
         if dagger in variants:
-            rates = results[(results["variant"] == dagger) & (results["condition"] == "train")] \
-                .groupby("iteration")["success"].mean()
+            train = results[(results["variant"] == dagger) & (results["condition"] == "train")]
+            # intermediate iterations drive fewer routes than the final one: compare on the routes all drove
+            common = set.intersection(*(set(g) for _, g in train.groupby("iteration")["route"])) if len(train) else set()
+            rates = train[train["route"].isin(common)].groupby("iteration")["success"].mean()
             if len(rates) >= 3:
                 declines = rates.iloc[-1] < rates.iloc[1:-1].max()
                 verdict = "cannot tell (all equal)" if rates.nunique() == 1 else ("yes" if declines else "no")
                 out.append(f"- Does {dagger} decline after iteration 2 (paper: DAgger 46 / 46 / 36 on Train)? "
-                           f"Ours on Train by iteration: {' / '.join(f'{100 * v:.0f}' for v in rates.values)} -> "
-                           f"{verdict}.")
+                           f"Ours on Train by iteration, on the {len(common)} routes every iteration drove: "
+                           f"{' / '.join(f'{100 * v:.0f}' for v in rates.values)} -> {verdict}.")
     if "da-rb+" in variants:
         for other in ("dagger+", "cilrs+"):
             if other in variants:
