@@ -140,7 +140,8 @@ def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]
         if dagger in variants:
             train = results[(results["variant"] == dagger) & (results["condition"] == "train")]
             # intermediate iterations drive fewer routes than the final one: compare on the routes all drove
-            common = set.intersection(*(set(g) for _, g in train.groupby("iteration")["route"])) if len(train) else set()
+            routes = train.groupby("iteration")["route"].agg(set)  # per iteration, the routes it drove
+            common = set.intersection(*routes) if len(routes) else set()
             rates = train[train["route"].isin(common)].groupby("iteration")["success"].mean()
             if len(rates) >= 3:
                 declines = rates.iloc[-1] < rates.iloc[1:-1].max()
