@@ -19,23 +19,9 @@ from pathlib import Path
 import pandas as pd
 
 from urbandrive.env.driving_env import FAILURES
-from urbandrive.reports.tables import fisher_p, infractions, mcnemar_p
+from urbandrive.reports.tables import EPISODE, fisher_p, infractions, mcnemar_p, paired
 
 COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_other")
-PAIRING = ("condition", "town", "weather", "route", "repetition", "seed")  # the same episode in two evaluations
-
-
-def paired(first: pd.DataFrame, other: pd.DataFrame) -> tuple[int, int, int]:
-    """(episodes in both, goals only ``other`` reached, goals only ``first`` reached), episodes matched
-    on the PAIRING columns both tables have."""
-    keys = [k for k in PAIRING if k in first and k in other]
-    if not keys:
-        return 0, 0, 0
-    a, b = (t.set_index(keys)["success"].astype(bool) for t in (first, other))
-    if not (a.index.is_unique and b.index.is_unique):
-        raise SystemExit(f"episodes repeat the same {', '.join(keys)}: they cannot be paired")
-    a, b = a.align(b, join="inner")
-    return len(a), int((b & ~a).sum()), int((a & ~b).sum())
 
 
 def compare(folders: list[Path]) -> pd.DataFrame:
@@ -60,6 +46,8 @@ def compare(folders: list[Path]) -> pd.DataFrame:
     table["fisher_p"] = [fisher_p(int(r.goals), int(r.episodes), int(first.goals), int(first.episodes))
                          for r in table.itertuples()]
     pairs = [paired(tables[0], t) for t in tables]
+    if None in pairs:
+        raise SystemExit(f"episodes repeat the same {', '.join(EPISODE)}: they cannot be paired")
     table["paired"], table["wins"], table["losses"] = zip(*pairs)
     table["mcnemar_p"] = [mcnemar_p(wins, losses) for _, wins, losses in pairs]
     return table.reset_index()

@@ -7,7 +7,7 @@ import math
 import pandas as pd
 import pytest
 
-from urbandrive.reports.report import _questions
+from urbandrive.reports.report import _comparisons, _questions
 from urbandrive.reports.tables import (
     cells,
     detectable_difference,
@@ -18,6 +18,7 @@ from urbandrive.reports.tables import (
     infractions,
     percent_of_expert,
     pivot,
+    success_test,
     wilson,
 )
 
@@ -112,3 +113,27 @@ def test_the_decline_question_compares_iterations_on_the_routes_all_of_them_drov
                            columns=["variant", "iteration", "condition", "route", "success"])
     (line,) = _questions(results, results, ["train"], {})
     assert line.endswith("on the 2 routes every iteration drove: 0 / 100 / 100 -> no.")  # all routes: 0 / 100 / 50
+
+
+def test_learners_that_drove_the_same_episodes_are_compared_pair_by_pair():
+    # 20 Train episodes: DA-RB+ reaches the 8 goals CILRS+ reaches and 9 more (9 won, 0 lost); the expert all 20
+    def policy(variant, seed, goals):
+        return pd.DataFrame({"variant": variant, "iteration": 0, "seed": seed, "condition": "train", "town": "town01",
+                             "weather": "clear_noon", "route": range(20), "repetition": 0,
+                             "success": [r in goals for r in range(20)]})
+
+    cilrs, darb = policy("cilrs+", 0, range(8)), policy("da-rb+", 0, range(17))
+    expert = policy("expert", -1, range(20))
+    p, test = success_test(darb, cilrs)
+    assert test == "McNemar's exact test on 20 paired episodes: 9 won, 0 lost" and p == pytest.approx(2 * 0.5**9)
+    assert success_test(darb, cilrs)[0] < fisher_p(17, 20, 8, 20)  # pairing finds what the unpaired test blurs
+    p, test = success_test(cilrs, expert)  # no episode in common (the expert's carry seed -1): Fisher's test
+    assert test == "Fisher's exact test" and p == pytest.approx(fisher_p(8, 20, 20, 20))
+    p, test = success_test(darb, cilrs.iloc[:10])  # only some episodes in common: unpaired
+    assert test == "Fisher's exact test"
+    tests = _comparisons(pd.concat([cilrs, darb, expert], ignore_index=True), ["train"])
+    assert set(tests) == {("da-rb+", "cilrs+", "train"), ("cilrs+", "expert", "train"), ("da-rb+", "expert", "train")}
+    raw, corrected, test = tests[("da-rb+", "cilrs+", "train")]
+    assert test.startswith("McNemar") and raw == pytest.approx(2 * 0.5**9)
+    assert corrected == pytest.approx(holm([v[0] for v in tests.values()])[list(tests).index(("da-rb+", "cilrs+",
+                                                                                              "train"))])

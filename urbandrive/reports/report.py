@@ -22,11 +22,11 @@ from urbandrive.reports.tables import (
     cells,
     detectable_difference,
     final_iterations,
-    fisher_p,
     holm,
     infractions,
     percent_of_expert,
     pivot,
+    success_test,
 )
 
 #: success % on dense, Prakash et al. 2020 (FACTS.md): Table 3 (Train / NW / NT / NTW) and Table 2.
@@ -96,28 +96,32 @@ def _towns(results: pd.DataFrame, conditions: list[str]) -> str:
     return ", ".join(f"{c.upper()} {'/'.join(sorted(towns[c]))}" for c in conditions if c in towns.index)
 
 
-def _rate(results: pd.DataFrame, variant: str, condition: str, iteration: int | None = None) -> tuple[int, int]:
+def _episodes(results: pd.DataFrame, variant: str, condition: str) -> pd.DataFrame:
+    """The episodes of ``variant`` in ``condition`` (``POOLED``: in all of them)."""
+    return results[(results["variant"] == variant) & ((results["condition"] == condition) | (condition == POOLED))]
+
+
+def _rate(results: pd.DataFrame, variant: str, condition: str) -> tuple[int, int]:
     """Successes and episodes of ``variant`` in ``condition`` (``POOLED``: in all of them)."""
-    r = results[(results["variant"] == variant) & ((results["condition"] == condition) | (condition == POOLED))]
-    if iteration is not None:
-        r = r[r["iteration"] == iteration]
+    r = _episodes(results, variant, condition)
     return int(r["success"].sum()), len(r)
 
 
-def _comparisons(final: pd.DataFrame, conditions: list[str]) -> dict[tuple, tuple[float, float]]:
-    """Every comparison the report makes, (variant, other, condition) -> (Fisher's exact p, Holm-corrected
-    p over all of them): each final policy against CILRS+ and the expert, and DA-RB+ against DAgger+, in
-    each condition and over all conditions pooled."""
+def _comparisons(final: pd.DataFrame, conditions: list[str]) -> dict[tuple, tuple[float, float, str]]:
+    """Every comparison the report makes, (variant, other, condition) -> (p, Holm-corrected p over all of
+    them, the test: ``success_test``'s McNemar on paired episodes or Fisher): each final policy against
+    CILRS+ and the expert, and DA-RB+ against DAgger+, in each condition and over all conditions pooled."""
     variants = list(final["variant"].unique())
     conditions = [*conditions, POOLED] if len(conditions) > 1 else conditions
     pairs = [(v, other, cond) for other in ("cilrs+", "expert") if other in variants
              for v in variants if v not in ("expert", other) for cond in conditions]
     if "da-rb+" in variants and "dagger+" in variants:
         pairs += [("da-rb+", "dagger+", cond) for cond in conditions]
-    counts = {(a, b, c): (*_rate(final, a, c), *_rate(final, b, c)) for a, b, c in pairs}
-    counts = {k: n for k, n in counts.items() if n[1] and n[3]}  # both sides have episodes
-    raw = [fisher_p(*n) for n in counts.values()]
-    return dict(zip(counts, zip(raw, holm(raw), strict=True), strict=True))
+    sides = {(a, b, c): (_episodes(final, a, c), _episodes(final, b, c)) for a, b, c in pairs}
+    sides = {k: ab for k, ab in sides.items() if len(ab[0]) and len(ab[1])}  # both sides have episodes
+    tested = [success_test(*ab) for ab in sides.values()]
+    corrected = holm([p for p, _ in tested])
+    return {k: (p, c, test) for k, (p, test), c in zip(sides, tested, corrected, strict=True)}
 
 
 def _supported(final: pd.DataFrame, a: str, b: str, conditions: list[str], tests: dict) -> list[str]:
@@ -126,9 +130,9 @@ def _supported(final: pd.DataFrame, a: str, b: str, conditions: list[str], tests
         if (a, b, cond) not in tests:
             continue
         (sa, na), (sb, nb) = _rate(final, a, cond), _rate(final, b, cond)
-        p, corrected = tests[(a, b, cond)]
+        p, corrected, test = tests[(a, b, cond)]
         verdict = "a real difference" if corrected < 0.05 else "not distinguishable from noise"
-        lines.append(f"- {cond.upper()}: {a} {sa}/{na} vs {b} {sb}/{nb} -> {verdict} (p = {p:.3f}, "
+        lines.append(f"- {cond.upper()}: {a} {sa}/{na} vs {b} {sb}/{nb} -> {verdict} ({test}; p = {p:.3f}, "
                      f"Holm-corrected {corrected:.3f})")
     return lines
 
@@ -155,14 +159,13 @@ def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]
                 for cond in ("nw", "nt", POOLED):
                     if ("da-rb+", other, cond) in tests:
                         (s1, n1), (s2, n2) = _rate(final, "da-rb+", cond), _rate(final, other, cond)
-                        _, corrected = tests[("da-rb+", other, cond)]
+                        _, corrected, test = tests[("da-rb+", other, cond)]
                         beats = s1 / n1 > s2 / n2
                         verdict = ("cannot tell" if corrected >= 0.05 else
                                    "supported" if beats else "contradicted")
                         where = "all conditions pooled" if cond == POOLED else cond.upper()
                         out.append(f"- Does DA-RB+ beat {other} on {where} (paper: yes)? Ours: {s1}/{n1} vs "
-                                   f"{s2}/{n2} -> {verdict} (Fisher's exact test, Holm-corrected p = "
-                                   f"{corrected:.3f}).")
+                                   f"{s2}/{n2} -> {verdict} ({test}; Holm-corrected p = {corrected:.3f}).")
     ratio = percent_of_expert(final)
     if "da-rb+(e)" in ratio.index:
         out.append(f"- What share of the expert does DA-RB+(E) reach (paper: ~87 %)? Ours: "
@@ -310,11 +313,15 @@ def write_report(run: Path, out: Path | None = None) -> Path:
     if len(conditions) > 1:
         smallest += f" per condition and {smallest_at(pooled)} over the {pooled} episodes of all conditions pooled"
     lines += ["## Which differences the data supports", "",
-              (f"Fisher's exact tests of the final policies against CILRS+ (the paper's baseline) and the expert, "
-               f"and of DA-RB+ against DAgger+, with Holm's correction over all {len(tests)} comparisons of this "
-               f"report (a difference is real when its corrected p < 0.05). With {per_cell} episodes per policy "
-               f"and condition, the smallest difference these tests find with 80 % power at alpha 0.05 is {smallest} "
-               f"(near 50 % success, before the correction)."),
+              (f"The final policies against CILRS+ (the paper's baseline) and the expert, and DA-RB+ against "
+               f"DAgger+, with Holm's correction over all {len(tests)} comparisons of this report (a difference is "
+               f"real when its corrected p < 0.05). Two learners of one training seed drove the same episodes, so "
+               f"they are compared pair by pair: McNemar's exact test on the episodes only one of the two finished "
+               f"(won: only the first; lost: only the second). Against the expert, whose episodes carry no "
+               f"training seed, Fisher's exact test compares the two rates. With {per_cell} episodes per policy "
+               f"and condition, the smallest difference Fisher's test finds with 80 % power at alpha 0.05 is "
+               f"{smallest} (near 50 % success, before the correction); the paired test finds smaller ones where "
+               f"the two policies agree on most episodes."),
               ""]
     for other in ("cilrs+", "expert", "dagger+"):
         for v in [v for v in final["variant"].unique() if v not in ("expert", other)]:

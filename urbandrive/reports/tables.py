@@ -47,6 +47,36 @@ def mcnemar_p(wins: int, losses: int) -> float:
     return float(binomtest(wins, n, 0.5).pvalue) if n else 1.0
 
 
+#: the columns that name one benchmark episode: the same values in two evaluations are the same episode
+#: (a study's results carry the training seed in ``seed``, so there only policies of one seed pair)
+EPISODE = ("condition", "town", "weather", "route", "repetition", "seed")
+
+
+def paired(first: pd.DataFrame, other: pd.DataFrame) -> tuple[int, int, int] | None:
+    """(episodes in both, goals only ``other`` reached, goals only ``first`` reached), episodes matched
+    on the EPISODE columns both tables have; None where one table repeats an episode (no one-to-one pairs)."""
+    keys = [k for k in EPISODE if k in first and k in other]
+    if not keys:
+        return 0, 0, 0
+    a, b = (t.set_index(keys)["success"].astype(bool) for t in (first, other))
+    if not (a.index.is_unique and b.index.is_unique):
+        return None
+    a, b = a.align(b, join="inner")
+    return len(a), int((b & ~a).sum()), int((a & ~b).sum())
+
+
+def success_test(first: pd.DataFrame, other: pd.DataFrame) -> tuple[float, str]:
+    """Two-sided p-value of ``first``'s success rate against ``other``'s, and the test's name: McNemar's
+    exact test where the two drove exactly the same episodes (the design every study benchmark has, and
+    the more powerful test for it), Fisher's exact test otherwise."""
+    pairs = paired(other, first)
+    if pairs is not None and pairs[0] and pairs[0] == len(first) == len(other):
+        n, wins, losses = pairs
+        return mcnemar_p(wins, losses), f"McNemar's exact test on {n} paired episodes: {wins} won, {losses} lost"
+    s1, s2 = int(first["success"].sum()), int(other["success"].sum())
+    return fisher_p(s1, len(first), s2, len(other)), "Fisher's exact test"
+
+
 def holm(pvalues: list[float]) -> list[float]:
     """Holm's step-down correction of ``pvalues`` (family-wise error over all of them), in their order."""
     order = sorted(range(len(pvalues)), key=lambda i: pvalues[i])
