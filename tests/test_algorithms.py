@@ -139,6 +139,16 @@ def test_variant_names_and_presets_are_validated(tmp_path):
         load_preset("smoke", ["policy.speed_input=no"])
     with pytest.raises(UrbanDriveError, match="preset smoke: onpolicy_cap and timeout_cap are seconds >= 0"):
         load_preset("smoke", ["onpolicy_cap=-5"])
+    with pytest.raises(UrbanDriveError, match="preset smoke: brake_gain must be a factor > 0"):
+        load_preset("smoke", ["brake_gain=0"])
+    # every learner the study drives, on-policy and in the benchmark, drives with the preset's brake gain
+    from urbandrive.algorithms.strategies import strategy
+
+    config = load_preset("smoke", ["brake_gain=1.5", "variants=dagger+,smile"])
+    records = [{"iteration": i, "seed": 0, "policy": f"p{i}"} for i in range(2)]
+    for name in ("dagger+", "smile"):
+        factories = [f for _, _, f in strategy(parse_variant(name), config).policies(records)]
+        assert factories and {f.brake_gain for f in factories} == {1.5}
 
 
 def test_presets_are_nested_tables_of_the_library_configs(tmp_path):

@@ -24,7 +24,7 @@ from urbandrive.policy.checkpoint import (
     read_checkpoint,
     save_policy,
 )
-from urbandrive.policy.config import Gate
+from urbandrive.policy.config import BRAKE_GAIN, Gate
 from urbandrive.policy.driver import Ensemble, PolicyFactory, drive_rules
 from urbandrive.policy.model import CILRS, PolicyConfig
 from urbandrive.policy.train import (
@@ -196,8 +196,12 @@ def test_an_ensemble_of_one_is_the_model_and_of_two_is_the_mean():
 
 
 def test_drive_rules():
-    out = drive_rules(np.array([[1.4, 0.6, 0.3], [0.0, 0.1, 0.04], [-0.2, 0.1, 0.5]]))
-    assert np.allclose(out, [[1.0, 0.6, 0.0], [0.0, 0.1, 0.0], [-0.2, 0.1, 0.5]])
+    raw = np.array([[1.4, 0.6, 0.3], [0.0, 0.1, 0.04], [-0.2, 0.1, 0.5], [0.0, 0.2, 0.1]])
+    # CILRS's rules (gain 1): clipped, a brake under 0.05 or under the throttle is no brake
+    assert np.allclose(drive_rules(raw, 1.0), [[1.0, 0.6, 0.0], [0.0, 0.1, 0.0], [-0.2, 0.1, 0.5], [0.0, 0.2, 0.0]])
+    # the default gain of 3 first: 0.04 -> 0.12 now beats the throttle 0.1, 0.5 -> 1 (at most), 0.1 -> 0.3 > 0.2
+    assert np.allclose(drive_rules(raw), [[1.0, 0.6, 0.9], [0.0, 0.1, 0.12], [-0.2, 0.1, 1.0], [0.0, 0.2, 0.3]])
+    assert np.allclose(raw, [[1.4, 0.6, 0.3], [0.0, 0.1, 0.04], [-0.2, 0.1, 0.5], [0.0, 0.2, 0.1]])  # input kept
 
 
 @pytest.mark.slow
@@ -223,6 +227,19 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
             np.testing.assert_allclose(steps["steer"], steps["learner_steer"], atol=1e-6)  # drive rules keep steer
             assert not np.allclose(steps["expert_steer"], steps["learner_steer"])  # two drivers, not one column twice
             assert set(steps["signal"]) <= {"r", "y", "g", ""} and steps["failure"].iloc[-1] == row.failure
+    # the drive-time rules' brake gain: the default's, or CILRS's own rules with --brake-gain 1
+    assert main(["evaluate", "--driver", f"policy:{run}", "--conditions", "train", "--routes", "1", "--envs", "1",
+                 "--density", "empty", "--timeout-cap", "20", "--out", str(tmp_path / "gain1"), "--brake-gain", "1",
+                 "--trace", "--no-progress", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["driver"] == f"policy:{run} (brake x1)"
+    for folder, gain in ((tmp_path / "eval1", BRAKE_GAIN), (tmp_path / "gain1", 1.0)):
+        steps = pd.read_parquet(folder / "traces" / "train-route00-rep0.parquet")
+        learner = steps[["learner_steer", "learner_throttle", "learner_brake"]].to_numpy()
+        np.testing.assert_allclose(steps[["steer", "throttle", "brake"]], drive_rules(learner, gain), atol=1e-6)
+    assert main(["evaluate", "--driver", "expert", "--brake-gain", "2", "--out", str(tmp_path / "e3")]) == 2
+    assert "--brake-gain is a learned policy's drive-time rule" in capsys.readouterr().err
+    with pytest.raises(UrbanDriveError, match="brake_gain 0.0: a factor > 0"):
+        PolicyFactory(((str(run),),), brake_gain=0.0)
     # another image size
     from urbandrive.env import UrbanDriveEnv
     from urbandrive.rollouts.episode import run_episode

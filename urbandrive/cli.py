@@ -111,7 +111,16 @@ def _evaluate(args) -> dict:
                      new_town=args.new_town)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
     given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap") if getattr(args, k) is not None}
-    summary = evaluate(args.driver, specs, density=density, out=out, resume=args.resume, backend=args.backend,
+    driver = args.driver
+    if args.brake_gain is not None:
+        from urbandrive.policy.driver import PolicyFactory, driver_factory
+
+        driver = driver_factory(args.driver)
+        if not isinstance(driver, PolicyFactory):
+            raise UrbanDriveError(f"--brake-gain is a learned policy's drive-time rule; {args.driver} is not "
+                                  "policy:RUN")
+        driver = dataclasses.replace(driver, brake_gain=args.brake_gain)
+    summary = evaluate(driver, specs, density=density, out=out, resume=args.resume, backend=args.backend,
                        address=args.ray_address, progress=not args.no_progress, trace=args.trace, **given)
     summary["out"] = str(out)
     if not args.json:
@@ -138,6 +147,9 @@ def _evaluate_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--timeout-cap", type=float, default=None,
                    help="[s] > 0: end every episode after this long at most (quick checks, not NoCrash's timeout; "
                         "default 0: none)")
+    p.add_argument("--brake-gain", type=float, default=None,
+                   help="a policy's brake times this before CILRS's drive rules (default: the library's, "
+                        "urbandrive/policy/config.py BRAKE_GAIN; 1: CILRS's agent)")
     p.add_argument("--out", default=None, help="output folder (default runs/evaluate/DRIVER-DENSITY)")
     p.add_argument("--trace", action="store_true",
                    help="also write each episode's per-step trace to OUT/traces/ (a policy's with the expert's labels)")

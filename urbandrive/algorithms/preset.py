@@ -14,7 +14,7 @@ from urbandrive.config import assignments, from_dict
 from urbandrive.data.collect import CollectConfig, resolve_weathers
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
-from urbandrive.policy.config import Gate, PolicyConfig, TrainConfig
+from urbandrive.policy.config import BRAKE_GAIN, Gate, PolicyConfig, TrainConfig
 from urbandrive.sim.town import resolve_town
 
 PRESETS = SCENARIOS / "presets"
@@ -59,6 +59,8 @@ class StudyConfig:
     safety_steps: int = 400  # SafeDAgger: Adam steps of the safety head on the policy's frozen features
     smile_rate: float = 0.3  # SMILe's mixing rate a (our choice; the paper does not give it)
     dart_trace: float = 0.0  # > 0: rescale DART's covariance to this trace (its prior); 0: as fitted
+    brake_gain: float = BRAKE_GAIN  # every learner's drive-time brake gain, on-policy and in the benchmark
+    # (1: CILRS's agent's rules; policy/config.py)
     # benchmark
     conditions: tuple = ("train", "nw", "nt", "ntw")
     new_town: str = "town02"  # the town of nt and ntw: town02, town03 (the ring town) or a .net.xml
@@ -87,6 +89,9 @@ class StudyConfig:
         if not self.iter_epochs > 0:
             raise UrbanDriveError(f"preset {self.name}: iter_epochs must be > 0 (epochs of each later iteration's "
                                   f"training set), not {self.iter_epochs}")
+        if not (isinstance(self.brake_gain, (int, float)) and 0 < self.brake_gain < float("inf")):
+            raise UrbanDriveError(f"preset {self.name}: brake_gain must be a factor > 0 on the network's brake "
+                                  f"(1: CILRS's drive rules; default {BRAKE_GAIN:g}), not {self.brake_gain!r}")
         if self.onpolicy_cap < 0 or self.timeout_cap < 0:
             raise UrbanDriveError(f"preset {self.name}: onpolicy_cap and timeout_cap are seconds >= 0 (0: no cap)")
         if not 0 < self.floor_share < self.target_share < 1:

@@ -12,6 +12,11 @@ from urbandrive.errors import UrbanDriveError
 BACKBONES = ("resnet18", "resnet34", "resnet")  # "resnet": sized by PolicyConfig.width / blocks
 STAGES = 4  # residual stages of every backbone
 POOLS = ("avg", "flatten")
+BRAKE_GAIN = 3.0  # the network's brake is multiplied by this before CILRS's drive rules (1: CILRS's agent). Its
+# L1-trained brake is timid where the learner drives into states the expert never enters (0.10 where the
+# expert would brake 0.74); x 3 on the `quick` study's three final policies, paired on 300 dense Train
+# episodes: 113 goals against 101 (50 won, 38 lost), and its CILRS+ 99 of 100 empty-road goals against 92
+# (docs/policy.md, "A brake gain at drive time")
 
 
 def _whole(x) -> bool:

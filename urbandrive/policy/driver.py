@@ -8,7 +8,8 @@ data); the learner's prediction is recorded on every frame, also when the expert
 network's output clipped to the action box, before the drive-time rules (so the error criteria see
 the brake the network predicted, not one the rules zeroed).
 
-Drive-time rules of CILRS's agent: brake < 0.05 -> 0; if throttle > brake, brake = 0.
+Drive-time rules: the network's brake times ``BRAKE_GAIN``, then CILRS's agent's rules: brake < 0.05 -> 0;
+if throttle > brake, brake = 0.
 
 With a ``Gate`` (HG-DAgger, Kelly et al. 2019) the learner drives and the expert takes the wheel when
 the learner departs from it - steers away from its label, goes where it brakes or stands where it
@@ -31,7 +32,7 @@ import torch
 
 from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.checkpoint import checkpoint_file, load_policy, policy_camera
-from urbandrive.policy.config import Gate
+from urbandrive.policy.config import BRAKE_GAIN, Gate
 from urbandrive.policy.model import CILRS
 from urbandrive.rollouts.drivers import Decision, ExpertDriver, ExpertFactory
 from urbandrive.rollouts.pool import ask_caller, in_lockstep_worker
@@ -39,10 +40,12 @@ from urbandrive.rollouts.pool import ask_caller, in_lockstep_worker
 PER = ("episode", "step")
 
 
-def drive_rules(controls: np.ndarray) -> np.ndarray:
-    """Clip to the action box and apply CILRS's brake rules (rows of [steer, throttle, brake])."""
+def drive_rules(controls: np.ndarray, brake_gain: float = BRAKE_GAIN) -> np.ndarray:
+    """Clip to the action box, multiply the brake by ``brake_gain`` (at most 1) and apply CILRS's brake
+    rules (rows of [steer, throttle, brake])."""
     c = np.clip(np.asarray(controls, dtype=np.float64), [-1.0, 0.0, 0.0], [1.0, 1.0, 1.0])
     brake = c[..., 2]
+    np.minimum(brake * brake_gain, 1.0, out=brake)
     brake[brake < 0.05] = 0.0
     brake[c[..., 1] > brake] = 0.0
     return c
@@ -99,8 +102,9 @@ class PolicyDriver:
 
     def __init__(self, members: list[Ensemble], weights: list[float], expert_weight: float = 0.0,
                  per: str = "episode", label: bool = False, name: str = "policy", gate: Gate | None = None,
-                 safety=None):
+                 safety=None, brake_gain: float = BRAKE_GAIN):
         self.members, self.name, self.per, self.label, self.gate = members, name, per, label, gate
+        self.brake_gain = brake_gain
         self.safety = safety  # SafetyNet / RemoteSafety, or None
         probs = np.array([expert_weight, *weights], dtype=np.float64)
         self.probs = probs / probs.sum()
@@ -121,7 +125,7 @@ class PolicyDriver:
         raw = member.predict(obs["image"][None], obs["speed"][:1], np.array([obs["command"]]))[0]
         predicted = np.clip(raw, [-1.0, 0.0, 0.0], [1.0, 1.0, 1.0])  # what the network said (criteria use it)
         expert = self.expert.label(view) if self.expert is not None else None
-        own = drive_rules(raw)
+        own = drive_rules(raw, self.brake_gain)
         if self.gate is not None:
             scale = self.gate.back if self.takeover else 1.0
             self.takeover = self.gate.departs(own, expert, view.lateral_offset, scale)
@@ -145,8 +149,12 @@ class PolicyFactory:
     device: str = "cpu"
     gate: Gate | None = None  # HG-DAgger: the expert takes over where the learner departs from it
     safety: str = ""  # SafeDAgger: a safety.pt whose head hands the wheel to the expert where it says unsafe
+    brake_gain: float = BRAKE_GAIN  # the drive-time rules' brake gain (1: CILRS's agent)
 
     def __post_init__(self):
+        if not (isinstance(self.brake_gain, (int, float)) and 0.0 < self.brake_gain < float("inf")):
+            raise UrbanDriveError(f"brake_gain {self.brake_gain!r}: a factor > 0 on the network's brake "
+                                  f"(1: CILRS's drive rules; default {BRAKE_GAIN:g})")
         if not self.members or not all(self.members):
             raise UrbanDriveError("a policy driver needs at least one checkpoint")
         if self.per not in PER:
@@ -161,7 +169,8 @@ class PolicyFactory:
 
     @property
     def spec(self) -> str:
-        return "policy:" + " | ".join(",".join(m) for m in self.members)
+        gain = "" if self.brake_gain == BRAKE_GAIN else f" (brake x{self.brake_gain:g})"
+        return "policy:" + " | ".join(",".join(m) for m in self.members) + gain
 
     def files(self) -> tuple[Path, ...]:
         """The checkpoint files a worker reads (shipped to workers that do not share this disk)."""
@@ -191,7 +200,7 @@ class PolicyFactory:
         name = ("gated" if self.gate or self.safety else "mixture" if self.expert_weight or len(members) > 1
                 else "policy")
         return PolicyDriver(members, weights, self.expert_weight, self.per, self.label, name=name, gate=self.gate,
-                            safety=safety)
+                            safety=safety, brake_gain=self.brake_gain)
 
 
 def driver_factory(spec: str):

@@ -25,7 +25,7 @@ from urbandrive.data.frames import FrameDataset
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.checkpoint import checkpoint_file, load_policy
-from urbandrive.policy.config import Gate
+from urbandrive.policy.config import BRAKE_GAIN, Gate
 from urbandrive.policy.driver import drive_rules
 from urbandrive.policy.model import CILRS, COMMANDS, load_torch_file
 
@@ -56,17 +56,19 @@ def policy_features(model: CILRS, images: torch.Tensor, speeds: torch.Tensor,
     return joint, branches[torch.arange(len(commands), device=branches.device), commands.long()]
 
 
-def departures(controls: np.ndarray, labels: np.ndarray, gate: Gate) -> np.ndarray:
-    """Per frame, whether ``controls`` (raw policy outputs, (N, 3)) depart from ``labels`` by the gate."""
-    own = drive_rules(controls)
+def departures(controls: np.ndarray, labels: np.ndarray, gate: Gate, brake_gain: float = BRAKE_GAIN) -> np.ndarray:
+    """Per frame, whether ``controls`` (raw policy outputs, (N, 3)) depart from ``labels`` by the gate,
+    once the drive-time rules (with ``brake_gain``) have made them what the car would execute."""
+    own = drive_rules(controls, brake_gain)
     return np.array([gate.departs(a, b, 0.0) for a, b in zip(own, labels, strict=True)], bool)
 
 
 def train_safety(policy: Path, table: pd.DataFrame, out: Path, *, gate: Gate | None = None, steps: int = 400,
-                 batch_size: int = 256, lr: float = 1e-3, seed: int = 0, device: str = "cpu") -> dict:
+                 batch_size: int = 256, lr: float = 1e-3, seed: int = 0, device: str = "cpu",
+                 brake_gain: float = BRAKE_GAIN) -> dict:
     """Fit a safety head for ``policy`` on the expert-labelled frames of ``table``; write ``out``
     (a ``safety.pt``) and return its summary: frames, share that depart, balanced accuracy on them.
-    ``gate``: when the policy departs (default ``Gate()``)."""
+    ``gate``: when the policy departs (default ``Gate()``); ``brake_gain``: the drive-time rules' one."""
     gate = gate or Gate()
     if table[LABELS].isna().any().any() or not len(table):
         raise UrbanDriveError("the safety head needs frames with expert labels (expert_* columns), and some")
@@ -77,7 +79,7 @@ def train_safety(policy: Path, table: pd.DataFrame, out: Path, *, gate: Gate | N
         joints.append(j.cpu())
         controls.append(c.cpu())
     joint, raw = torch.cat(joints), torch.cat(controls).numpy().astype(np.float64)
-    target = torch.from_numpy(departures(raw, table[LABELS].to_numpy(), gate)).float()
+    target = torch.from_numpy(departures(raw, table[LABELS].to_numpy(), gate, brake_gain)).float()
     commands = torch.as_tensor(table["command"].to_numpy(copy=True))
     torch.manual_seed(seed)
     head = SafetyHead(joint.shape[1])

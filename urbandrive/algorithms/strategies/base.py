@@ -54,10 +54,14 @@ class Strategy:
     def __init__(self, variant: Variant, config: StudyConfig):
         self.variant, self.config = variant, config
 
+    def factory(self, *members_and_weights, **options) -> PolicyFactory:
+        """A PolicyFactory that drives with the study's drive-time rules (``brake_gain``)."""
+        return PolicyFactory(*members_and_weights, brake_gain=self.config.brake_gain, **options)
+
     def collect(self, study, it: Iteration) -> tuple[pd.DataFrame, dict]:
         """The candidate frames of iteration ``it.i`` and what is recorded about them."""
         beta = self.config.beta
-        factory = PolicyFactory(((str(it.prev),),), expert_weight=beta, per="step", label=True)
+        factory = self.factory(((str(it.prev),),), expert_weight=beta, per="step", label=True)
         frames = study.rollouts(f"{it.prev_key}-onpolicy" + (f"-beta{beta}" if beta else ""), factory,
                                 self.config.onpolicy_frames, keep_failed=True)
         return frames, collection(frames)
@@ -73,7 +77,7 @@ class Strategy:
 
     def driver(self, trained: list[dict], record: dict) -> PolicyFactory:
         """The driver the benchmark drives for iteration ``record`` (``trained``: every trained one)."""
-        return PolicyFactory(((record["policy"],),))
+        return self.factory(((record["policy"],),))
 
     def policies(self, records: list[dict]) -> list[tuple[int, str, PolicyFactory]]:
         """(iteration, eval key, driver) of every policy of the variant to benchmark, the final last.
@@ -91,4 +95,4 @@ class EnsembleOf(Strategy):
         trained = [r for r in records if r["policy"]]
         last = trained[-1]
         return [(last["iteration"], f"{self.variant.name}-s{last['seed']}",
-                 PolicyFactory((tuple(r["policy"] for r in trained),)))]
+                 self.factory((tuple(r["policy"] for r in trained),)))]

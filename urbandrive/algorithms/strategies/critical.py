@@ -11,14 +11,13 @@ import pandas as pd
 
 from urbandrive.algorithms import buffer, criteria, scoring
 from urbandrive.algorithms.strategies.base import Iteration, Strategy
-from urbandrive.policy.driver import PolicyFactory
 
 
 class Critical(Strategy):
     def collect(self, study, it: Iteration) -> tuple[pd.DataFrame, dict]:
         if self.variant.criterion != "rank":
             return super().collect(study, it)
-        factory = PolicyFactory(((str(it.prev),),), (0.0,), 1.0, label=True)  # the expert drives, the policy predicts
+        factory = self.factory(((str(it.prev),),), (0.0,), 1.0, label=True)  # the expert drives, the policy predicts
         return study.rollouts(f"{it.prev_key}-expert-states", factory, self.config.onpolicy_frames,
                               keep_failed=False), {}
 

@@ -7,7 +7,6 @@ from __future__ import annotations
 import pandas as pd
 
 from urbandrive.algorithms.strategies.base import Iteration, Strategy, collection
-from urbandrive.policy.driver import PolicyFactory
 
 
 def expert_frames(candidates: pd.DataFrame, sel: dict) -> pd.DataFrame:
@@ -19,7 +18,7 @@ def expert_frames(candidates: pd.DataFrame, sel: dict) -> pd.DataFrame:
 
 class HGDAgger(Strategy):
     def collect(self, study, it: Iteration) -> tuple[pd.DataFrame, dict]:
-        factory = PolicyFactory(((str(it.prev),),), label=True, gate=self.config.gate)
+        factory = self.factory(((str(it.prev),),), label=True, gate=self.config.gate)
         frames = study.rollouts(f"{it.prev_key}-hg", factory, self.config.onpolicy_frames, keep_failed=True)
         return frames, collection(frames)
 

@@ -10,14 +10,13 @@ import pandas as pd
 
 from urbandrive.algorithms.strategies.base import Iteration, Strategy, collection
 from urbandrive.algorithms.strategies.hg_dagger import expert_frames
-from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.safety import SAFETY_FILE, train_safety
 from urbandrive.policy.train import TrainConfig, pick_device, split_episodes
 
 
 class SafeDAgger(Strategy):
     def collect(self, study, it: Iteration) -> tuple[pd.DataFrame, dict]:
-        factory = PolicyFactory(((str(it.prev),),), label=True, safety=str(self.head(study, it)))
+        factory = self.factory(((str(it.prev),),), label=True, safety=str(self.head(study, it)))
         frames = study.rollouts(f"{self.variant.name}-s{it.seed}-i{it.i}-safe", factory, self.config.onpolicy_frames,
                                 keep_failed=True)
         return frames, collection(frames)
@@ -34,6 +33,6 @@ class SafeDAgger(Strategy):
             held_out = it.d0[split_episodes(it.d0, TrainConfig.val_share, c.seed)]
             return train_safety(it.prev, held_out, folder / SAFETY_FILE, gate=c.gate, steps=c.safety_steps,
                                 seed=study.seed("safety", self.variant.name, it.seed, it.i),
-                                device=str(pick_device(c.train.device)))
+                                device=str(pick_device(c.train.device)), brake_gain=c.brake_gain)
         study.stage(folder, f"{self.variant.name} s{it.seed} safety head for iteration {it.i}", run)
         return folder / SAFETY_FILE

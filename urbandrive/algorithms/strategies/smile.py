@@ -14,7 +14,7 @@ from urbandrive.policy.driver import PolicyFactory
 class SMILe(Strategy):
     def collect(self, study, it: Iteration) -> tuple[pd.DataFrame, dict]:
         expert_w, weights = smile.mixture_weights(len(it.learners), self.config.smile_rate)
-        factory = PolicyFactory(tuple((str(p),) for p in it.learners), tuple(map(float, weights)), float(expert_w),
+        factory = self.factory(tuple((str(p),) for p in it.learners), tuple(map(float, weights)), float(expert_w),
                                 per="episode", label=True)
         frames = study.rollouts(f"{self.variant.name}-s{it.seed}-i{it.i}-mixture", factory,
                                 self.config.onpolicy_frames, keep_failed=True)
@@ -28,4 +28,4 @@ class SMILe(Strategy):
             return super().driver(trained, record)
         members = [t["policy"] for t in trained if t["iteration"] <= record["iteration"]]
         weights = smile.final_weights(len(members), self.config.smile_rate)
-        return PolicyFactory(tuple((p,) for p in members), tuple(map(float, weights)))
+        return self.factory(tuple((p,) for p in members), tuple(map(float, weights)))
