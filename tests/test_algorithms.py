@@ -139,7 +139,7 @@ def test_variant_names_and_presets_are_validated(tmp_path):
         load_preset("smoke", ["policy.speed_input=no"])
     with pytest.raises(UrbanDriveError, match="preset smoke: onpolicy_cap and timeout_cap are seconds >= 0"):
         load_preset("smoke", ["onpolicy_cap=-5"])
-    with pytest.raises(UrbanDriveError, match="preset smoke: brake_gain must be a factor > 0"):
+    with pytest.raises(UrbanDriveError, match="preset smoke: brake_gain 0.0: a factor > 0"):
         load_preset("smoke", ["brake_gain=0"])
     # every learner the study drives, on-policy and in the benchmark, drives with the preset's brake gain
     from urbandrive.algorithms.strategies import strategy

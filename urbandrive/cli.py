@@ -113,8 +113,10 @@ def _evaluate(args) -> dict:
     given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap") if getattr(args, k) is not None}
     driver = args.driver
     if args.brake_gain is not None:
+        from urbandrive.policy.config import check_brake_gain
         from urbandrive.policy.driver import PolicyFactory, driver_factory
 
+        check_brake_gain(args.brake_gain, "--brake-gain")
         driver = driver_factory(args.driver)
         if not isinstance(driver, PolicyFactory):
             raise UrbanDriveError(f"--brake-gain is a learned policy's drive-time rule; {args.driver} is not "

@@ -14,7 +14,7 @@ from urbandrive.config import assignments, from_dict
 from urbandrive.data.collect import CollectConfig, resolve_weathers
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
-from urbandrive.policy.config import BRAKE_GAIN, Gate, PolicyConfig, TrainConfig
+from urbandrive.policy.config import BRAKE_GAIN, Gate, PolicyConfig, TrainConfig, check_brake_gain
 from urbandrive.sim.town import resolve_town
 
 PRESETS = SCENARIOS / "presets"
@@ -89,9 +89,7 @@ class StudyConfig:
         if not self.iter_epochs > 0:
             raise UrbanDriveError(f"preset {self.name}: iter_epochs must be > 0 (epochs of each later iteration's "
                                   f"training set), not {self.iter_epochs}")
-        if not (isinstance(self.brake_gain, (int, float)) and 0 < self.brake_gain < float("inf")):
-            raise UrbanDriveError(f"preset {self.name}: brake_gain must be a factor > 0 on the network's brake "
-                                  f"(1: CILRS's drive rules; default {BRAKE_GAIN:g}), not {self.brake_gain!r}")
+        check_brake_gain(self.brake_gain, f"preset {self.name}: brake_gain")
         if self.onpolicy_cap < 0 or self.timeout_cap < 0:
             raise UrbanDriveError(f"preset {self.name}: onpolicy_cap and timeout_cap are seconds >= 0 (0: no cap)")
         if not 0 < self.floor_share < self.target_share < 1:

@@ -19,6 +19,13 @@ BRAKE_GAIN = 3.0  # the network's brake is multiplied by this before CILRS's dri
 # (docs/policy.md, "A brake gain at drive time")
 
 
+def check_brake_gain(value, what: str = "brake_gain") -> None:
+    """Refuse a brake gain that is not a finite factor > 0, naming ``what`` it came from."""
+    if not (isinstance(value, (int, float)) and not isinstance(value, bool) and 0.0 < value < float("inf")):
+        raise UrbanDriveError(f"{what} {value!r}: a factor > 0 on the network's brake (1: CILRS's drive rules; "
+                              f"default {BRAKE_GAIN:g})")
+
+
 def _whole(x) -> bool:
     """An int that is not a bool."""
     return isinstance(x, int) and not isinstance(x, bool)

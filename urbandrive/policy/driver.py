@@ -32,7 +32,7 @@ import torch
 
 from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.checkpoint import checkpoint_file, load_policy, policy_camera
-from urbandrive.policy.config import BRAKE_GAIN, Gate
+from urbandrive.policy.config import BRAKE_GAIN, Gate, check_brake_gain
 from urbandrive.policy.model import CILRS
 from urbandrive.rollouts.drivers import Decision, ExpertDriver, ExpertFactory
 from urbandrive.rollouts.pool import ask_caller, in_lockstep_worker
@@ -152,9 +152,7 @@ class PolicyFactory:
     brake_gain: float = BRAKE_GAIN  # the drive-time rules' brake gain (1: CILRS's agent)
 
     def __post_init__(self):
-        if not (isinstance(self.brake_gain, (int, float)) and 0.0 < self.brake_gain < float("inf")):
-            raise UrbanDriveError(f"brake_gain {self.brake_gain!r}: a factor > 0 on the network's brake "
-                                  f"(1: CILRS's drive rules; default {BRAKE_GAIN:g})")
+        check_brake_gain(self.brake_gain)
         if not self.members or not all(self.members):
             raise UrbanDriveError("a policy driver needs at least one checkpoint")
         if self.per not in PER:

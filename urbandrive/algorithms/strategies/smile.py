@@ -15,7 +15,7 @@ class SMILe(Strategy):
     def collect(self, study, it: Iteration) -> tuple[pd.DataFrame, dict]:
         expert_w, weights = smile.mixture_weights(len(it.learners), self.config.smile_rate)
         factory = self.factory(tuple((str(p),) for p in it.learners), tuple(map(float, weights)), float(expert_w),
-                                per="episode", label=True)
+                               per="episode", label=True)
         frames = study.rollouts(f"{self.variant.name}-s{it.seed}-i{it.i}-mixture", factory,
                                 self.config.onpolicy_frames, keep_failed=True)
         return frames, {**collection(frames), "expert_weight": float(expert_w)}
