@@ -55,7 +55,7 @@ def test_a_small_backbone_gives_8w_features_and_flattens_by_the_feature_side():
     assert sum(len(getattr(model.backbone, f"layer{i}")) for i in range(1, 5)) == 4
     with torch.no_grad():
         out = model(*_batch())
-    assert out["controls"].shape == (6, 3) and out["branches"].shape == (6, 4, 3) and out["speed"].shape == (6,)
+    assert out["controls"].shape == (6, 3) and out["speed"].shape == (6,)
     for size, side in ((64, 2), (88, 3)):
         flat = CILRS(PolicyConfig(backbone="resnet", width=8, blocks=(1, 2, 1, 1), image_size=size,
                                   pool="flatten")).eval()

@@ -9,7 +9,7 @@ speed / 12 m/s (or 0, see ``PolicyConfig.speed_input``) -> 1-128-128 MLP; concat
 (the join); four command branches 512-256-256-3 (steer, throttle, brake) with dropout on their
 hidden layers; a speed branch F-256-256-1 from the F image features. Pixels are scaled to [0, 1], no
 mean/std (as CILRS). ``heads`` takes the join, so test-time dropout runs the backbone once and only the
-heads K times.
+heads K times; ``forward`` runs only each frame's commanded branch.
 """
 
 from __future__ import annotations
@@ -165,10 +165,17 @@ class CILRS(nn.Module):
         return torch.stack([b(joint) for b in self.branches], dim=1)
 
     def forward(self, image, speed, command) -> dict:
+        """``controls`` (B, 3) of each frame's commanded branch and the predicted ``speed`` [m/s] (B,).
+        Each branch runs on its own command's frames only (what ``heads`` would give, picked), which
+        cuts the heads' cost, and their dropout draws, by the number of branches."""
         joint, feats = self.encode(image, speed)
-        branches = self.heads(joint)
-        picked = branches[torch.arange(len(command), device=branches.device), command.long()]
-        return {"controls": picked, "branches": branches, "speed": self.speed_out(feats).squeeze(1) * SPEED_NORM}
+        command = command.long()
+        controls = joint.new_zeros(len(command), 3)
+        for k, branch in enumerate(self.branches):
+            rows = torch.nonzero(command == k).squeeze(1)
+            if len(rows):
+                controls = controls.index_copy(0, rows, branch(joint[rows]))
+        return {"controls": controls, "speed": self.speed_out(feats).squeeze(1) * SPEED_NORM}
 
     @torch.no_grad()
     def mc_dropout(self, image, speed, command, passes: int = 100) -> tuple[torch.Tensor, torch.Tensor]:
