@@ -17,7 +17,7 @@ import torch
 
 from urbandrive.cli import main
 from urbandrive.data.collect import CollectConfig, collect
-from urbandrive.data.frames import FrameDataset, frame_table
+from urbandrive.data.frames import FrameDataset, batch_loader, frame_table
 from urbandrive.data.inspect import check, info
 from urbandrive.data.store import EpisodeStore, open_shard
 from urbandrive.errors import UrbanDriveError
@@ -65,6 +65,13 @@ def test_index_and_shards_agree(store):
     images = open_shard(EpisodeStore.open(store).shard_path(ep)).read_all()
     ds = FrameDataset(frame_table([store]))
     assert np.array_equal(ds.image(5), images[5]) and ds[5]["image"].dtype == torch.uint8
+    # a batch read in one call equals DataLoader's collation of the same items, field by field
+    rows = [7, 2, 7, len(ds) - 1, 0]
+    one_call = next(iter(batch_loader(ds, np.array(rows), size=len(rows))))
+    item_by_item = torch.utils.data.default_collate([ds[i] for i in rows])
+    assert set(one_call) == set(item_by_item)
+    for key, value in item_by_item.items():
+        assert one_call[key].dtype == value.dtype and torch.equal(one_call[key], value), key
 
 
 @pytest.mark.slow

@@ -58,9 +58,12 @@ def _batch(n=6, size=64, seed=0):
 def test_outputs_and_branch_selection():
     model = CILRS(PolicyConfig()).eval()
     image, speed, command = _batch()
-    out = model(image, speed, command)
-    assert out["controls"].shape == (6, 3) and out["branches"].shape == (6, 4, 3) and out["speed"].shape == (6,)
-    assert torch.equal(out["controls"], out["branches"][torch.arange(6), command])
+    with torch.no_grad():
+        out = model(image, speed, command)
+        branches = model.heads(model.encode(image, speed)[0])
+    assert out["controls"].shape == (6, 3) and branches.shape == (6, 4, 3) and out["speed"].shape == (6,)
+    # each frame gets its own command's branch, run on that command's frames alone
+    assert torch.allclose(out["controls"], branches[torch.arange(6), command], atol=1e-6)
 
 
 def test_a_withheld_speed_changes_nothing_and_the_choice_is_saved(store, tmp_path):
@@ -383,9 +386,10 @@ def test_keep_last_makes_the_final_epoch_the_policy(store, tmp_path):
 
 @pytest.mark.slow
 def test_the_plateau_rule_never_cuts_the_rate_below_its_floor(store, tmp_path):
-    table = frame_table([store])
-    # patience 0: every epoch whose training loss does not improve cuts the rate x 0.1, floored at lr x 0.3
-    cfg = TrainConfig(epochs=8, batch_size=64, lr=2e-3, keep="last", plateau_patience=0, plateau_floor=0.3)
+    table = frame_table([store]).iloc[:48]
+    # patience 0: every epoch whose training loss does not improve cuts the rate x 0.1, floored at lr x 0.3;
+    # one batch an epoch, so the loss of each epoch is that batch's, dropout and augmentation making it jitter
+    cfg = TrainConfig(epochs=12, batch_size=64, lr=2e-3, keep="last", plateau_patience=0, plateau_floor=0.3)
     train(table, tmp_path / "run", config=cfg, env=ENV, progress=False)
     rates = pd.read_csv(tmp_path / "run" / "metrics.csv")["lr"]
     assert rates.min() == pytest.approx(2e-3 * 0.3)  # it was cut (0.1 x would give 2e-4) and held

@@ -2,7 +2,8 @@
 
 Both figures use the same model, batch size and device in this call: ``model_samples_per_s`` is
 forward + backward + Adam step on batches already in memory (the limit), ``train_samples_per_s`` the
-real loop (frame table -> FrameDataset -> DataLoader -> model -> optimiser) over a store collected here.
+real loop (frame table -> FrameDataset -> batch_loader -> model -> optimiser, as training runs it) over
+a store collected here.
 
 ``backbones`` times the candidate backbones (``CANDIDATES`` or ``candidates``) the same way as
 ``model_samples_per_s``, side by side: each whole CILRS model (its heads too) gets ``steps`` steps
@@ -19,13 +20,12 @@ import time
 from pathlib import Path
 
 import torch
-from torch.utils.data import DataLoader, RandomSampler
 
 from urbandrive.data.collect import CollectConfig, collect
-from urbandrive.data.frames import FrameDataset, frame_table
+from urbandrive.data.frames import FrameDataset, batch_loader, frame_table
 from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.model import CILRS, PolicyConfig
-from urbandrive.policy.train import TrainConfig, loss_fn, pick_device
+from urbandrive.policy.train import TrainConfig, loss_fn, optimiser_for, pick_device
 from urbandrive.rollouts.drivers import ExpertFactory
 
 CANDIDATES = ("resnet18", "resnet:16:1,1,1,1", "resnet:32:1,1,1,1", "resnet:32:2,2,2,2")
@@ -79,7 +79,7 @@ def side_by_side(configs: dict, batch: dict, cfg: TrainConfig, device, steps: in
     for name, config in configs.items():
         torch.manual_seed(0)
         model = CILRS(config).to(device).train()
-        runs[name] = {"model": model, "optimiser": torch.optim.Adam(model.parameters(), lr=cfg.lr), "rates": [],
+        runs[name] = {"model": model, "optimiser": optimiser_for(model, cfg.lr, device), "rates": [],
                       "time": 0.0, "figures": {"params": sum(p.numel() for p in model.parameters()),
                                                "backbone_params": sum(p.numel() for p in model.backbone.parameters()),
                                                "forward_macs_per_frame": forward_macs(model)}}
@@ -121,10 +121,9 @@ def bench_train(steps: int = 30, frames: int = 3000, backbone: str = "resnet", i
                 workers=2, progress=False, driver_spec="expert")
         ds = FrameDataset(frame_table([store]))
         model = CILRS(policy).to(dev).train()
-        optimiser = torch.optim.Adam(model.parameters(), lr=cfg.lr)
-        loader = DataLoader(ds, batch_size=batch_size, num_workers=loader_workers, drop_last=True,
-                            sampler=RandomSampler(ds, num_samples=(steps + 2) * batch_size,
-                                                  generator=torch.Generator().manual_seed(0)))
+        optimiser = optimiser_for(model, cfg.lr, dev)
+        order = torch.randint(len(ds), ((steps + 2) * batch_size,), generator=torch.Generator().manual_seed(0))
+        loader = batch_loader(ds, order.numpy(), batch_size, loader_workers, drop_last=True)
         fixed = {k: v.to(dev) for k, v in next(iter(loader)).items()}
         for _ in range(2):  # warm-up
             _step(model, optimiser, fixed, cfg, dev)

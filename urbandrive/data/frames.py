@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import torch
-from torch.utils.data import Dataset
+from torch.utils.data import BatchSampler, DataLoader, Dataset
 
 from urbandrive.data.store import SHARD_SUFFIX, EpisodeStore, Shard, open_shard
 from urbandrive.errors import UrbanDriveError
@@ -82,9 +82,18 @@ class FrameDataset(Dataset):
             fd = self._fds[shard.path] = os.open(shard.path, os.O_RDONLY)
         return shard.read(fd, int(self.frame[i]))
 
-    def __getitem__(self, i: int) -> dict:
-        return {"image": torch.from_numpy(self.image(i).copy()), "speed": self.speed[i],
-                "command": self.command[i], "target": self.target[i], "weight": self.weight[i]}
+    def __getitem__(self, i: int | list | np.ndarray) -> dict:
+        """One frame's item, or with a list of indices the batch of them (each field stacked, as
+        DataLoader's collation would stack the items), read in one call: a DataLoader with
+        ``batch_size=None`` and a ``BatchSampler`` then skips the per-item Python and collation."""
+        if np.ndim(i) == 0:
+            return {"image": torch.from_numpy(self.image(i).copy()), "speed": self.speed[i],
+                    "command": self.command[i], "target": self.target[i], "weight": self.weight[i]}
+        rows = np.asarray(i, dtype=np.int64)
+        images = np.stack([self.image(k) for k in rows]) if len(rows) else np.empty((0, 0, 0, 3), np.uint8)
+        return {"image": torch.from_numpy(images), "speed": torch.from_numpy(self.speed[rows]),
+                "command": torch.from_numpy(self.command[rows]), "target": self.target[rows],
+                "weight": torch.from_numpy(self.weight[rows])}
 
     def __getstate__(self):  # file descriptors do not cross into DataLoader workers
         state = dict(self.__dict__)
@@ -99,3 +108,12 @@ class FrameDataset(Dataset):
     def __del__(self):
         if getattr(self, "_fds", None):
             self._close_files()
+
+
+def batch_loader(dataset: FrameDataset, order, size: int, workers: int = 0, drop_last: bool = False,
+                 pin_memory: bool = False) -> DataLoader:
+    """Batches of ``size`` frames of ``dataset`` in ``order`` (dataset indices), each read in one call
+    (FrameDataset's batched indexing: 5-6 ms a batch of 120 at 64 px here, against 7-7.5 ms item by
+    item with DataLoader's collation)."""
+    return DataLoader(dataset, batch_size=None, sampler=BatchSampler(order, size, drop_last), num_workers=workers,
+                      pin_memory=pin_memory, prefetch_factor=4 if workers else None)

@@ -4,8 +4,9 @@ L1 on the commanded branch, per-control weights steer 0.5 / throttle 0.45 / brak
 weight 0.95 and speed loss 0.05, optional per-frame weights (and factors on frames where the expert
 brakes, or steers hard, while moving, sets off, or waits for a foe the image does not show),
 optional command-balanced epochs (``command_balance``), recovery views in or out (``recovery``),
-optional photometric augmentation, an optional moving average of the weights (``ema``); Adam (lr 2e-4)
-with the learning rate x0.1 when validation stalls; validation frames are whole episodes; early stopping.
+optional photometric augmentation, an optional moving average of the weights (``ema``); Adam (lr 2e-4,
+its fused kernel) with the learning rate x0.1 when validation stalls; validation frames are whole
+episodes; early stopping.
 Every epoch writes ``last.pt`` (model, optimiser, scheduler, counters), so an interrupted run resumes
 at the epoch it was in and, epochs being seeded by (seed, epoch), ends where the uninterrupted run
 would.
@@ -25,10 +26,9 @@ import numpy as np
 import pandas as pd
 import torch
 from torch.optim.swa_utils import AveragedModel
-from torch.utils.data import DataLoader, RandomSampler, Subset
 from tqdm import tqdm
 
-from urbandrive.data.frames import FrameDataset
+from urbandrive.data.frames import FrameDataset, batch_loader
 from urbandrive.data.inspect import verify
 from urbandrive.data.store import recovery_views
 from urbandrive.errors import UrbanDriveError
@@ -147,15 +147,21 @@ def weight_average(model: CILRS, decay: float) -> AveragedModel:
     min(``decay``, (1 + n) / (10 + n)), TensorFlow's ExponentialMovingAverage ramp, so the weights a
     run starts from (random, or the previous iteration's policy) weigh next to nothing after a few
     hundred steps."""
-    def update(averaged: list, current: list, n: torch.Tensor) -> None:
+    def update(averaged: list, current: list, n: torch.Tensor) -> None:  # one device and dtype a call
+        if not averaged[0].is_floating_point():  # BatchNorm's batch counters
+            torch._foreach_copy_(averaged, current)
+            return
         d = torch.clamp((1.0 + n) / (10.0 + n), max=decay)  # a tensor on the model's device: no sync per step
-        for a, c in zip(averaged, current, strict=True):
-            if a.is_floating_point():
-                a.lerp_(c, 1.0 - d)
-            else:  # BatchNorm's batch counter
-                a.copy_(c)
+        torch._foreach_mul_(averaged, d)  # a = d a + (1 - d) c, each a kernel over all tensors, not one each
+        torch._foreach_add_(averaged, torch._foreach_mul(current, 1.0 - d))
 
     return AveragedModel(model, multi_avg_fn=update, use_buffers=True)
+
+
+def optimiser_for(model: CILRS, lr: float, device: torch.device) -> torch.optim.Adam:
+    """Adam with its fused kernel on the CPU and CUDA (one pass over every parameter instead of a
+    loop of small ops: about 7 % of a CPU step of the default model, `urbandrive bench train`)."""
+    return torch.optim.Adam(model.parameters(), lr=lr, fused=device.type in ("cpu", "cuda"))
 
 
 def _drop_last(frames: int, batch_size: int) -> bool:
@@ -220,7 +226,7 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     # validation on the frames driven from only, so its loss compares with and without recovery views
     train_idx, val_idx = np.flatnonzero(~val_mask), np.flatnonzero(val_mask & ~recovery_views(table))
     workers = config.loader_workers if config.loader_workers >= 0 else (4 if device.type == "cuda" else 0)
-    val_loader = DataLoader(Subset(dataset, val_idx), batch_size=256, num_workers=workers)
+    val_loader = batch_loader(dataset, val_idx, 256, workers, drop_last=False)
 
     torch.manual_seed(config.seed)
     model = CILRS(policy)
@@ -236,7 +242,7 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     model.to(device)
     averaged = weight_average(model, config.ema) if config.ema > 0 else None
     kept = averaged.module if averaged is not None else model  # the weights validated and saved as the policy
-    optimiser = torch.optim.Adam(model.parameters(), lr=config.lr)
+    optimiser = optimiser_for(model, config.lr, device)
     per_epoch = len(epoch_frames(train_idx, dataset.speed, config.standstill_keep, 0))  # same size every epoch
     batches = per_epoch // config.batch_size if _drop_last(per_epoch, config.batch_size) else 1
     total_steps = config.steps if config.steps > 0 else config.epochs * batches
@@ -287,15 +293,11 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         torch.manual_seed(config.seed * 100003 + epoch)  # dropout and shuffling of this epoch
         picked = epoch_frames(train_idx, dataset.speed, config.standstill_keep, config.seed * 100003 + epoch)
         if config.command_balance > 0:  # drawn in order already
-            frames = Subset(dataset, balanced_order(picked, dataset.command, config.command_balance,
-                                                    config.seed * 100003 + epoch + 2))
-            sampler = None
-        else:
-            frames = Subset(dataset, picked)
-            sampler = RandomSampler(frames, generator=torch.Generator().manual_seed(config.seed + epoch))
-        loader = DataLoader(frames, batch_size=config.batch_size, sampler=sampler,
-                            num_workers=workers, pin_memory=amp, prefetch_factor=4 if workers else None,
-                            drop_last=_drop_last(len(frames), config.batch_size))
+            order = balanced_order(picked, dataset.command, config.command_balance, config.seed * 100003 + epoch + 2)
+        else:  # RandomSampler's order
+            order = picked[torch.randperm(len(picked), generator=torch.Generator().manual_seed(config.seed + epoch))]
+        loader = batch_loader(dataset, order, config.batch_size, workers, drop_last=_drop_last(len(order), config.batch_size),
+                          pin_memory=amp)
         model.train()
         augment = torch.Generator().manual_seed(config.seed * 100003 + epoch + 1) if config.augment else None
         t0, seen, running = time.perf_counter(), 0, 0.0
