@@ -10,6 +10,7 @@ from test_expert_views import LANE, straight_view
 
 import numpy as np
 import pandas as pd
+import torch
 
 from experts import RuleBasedExpert
 from urbandrive.benchmark.protocol import episodes, town_routes
@@ -193,3 +194,17 @@ def test_right_turns_finds_the_car_wider_out_of_its_lane_in_tighter_turns(monkey
     assert len(ring) == len(lattice) == 2
     assert all(3.5 <= r["radius"] < 4.5 for r in ring) and all(4.5 <= r["radius"] < 5.5 for r in lattice)
     assert max(r["intrusion"] for r in lattice) < min(r["intrusion"] for r in ring) < 0.7
+
+
+def test_train_step_variants_times_the_step_before_and_now_on_the_same_controls():
+    variants = script("train_step_variants")
+    data = variants.batch(8, 64)
+    before, now = variants.variant(set(), 1e-3), variants.variant(set(variants.CHANGES), 1e-3)
+    for run in (before, now):
+        run["model"].eval()
+    with torch.no_grad():  # the old forward and the new give each frame the same commanded controls
+        args = (data["image"], data["speed"], data["command"])
+        assert torch.allclose(before["forward"](*args)["controls"], now["forward"](*args)["controls"], atol=1e-6)
+    figures = variants.measure(rounds=1, steps=1, size=8)
+    assert set(figures["samples_per_s"]) == {"before", *variants.CHANGES, "now"}
+    assert all(v > 0 for v in figures["samples_per_s"].values()) and figures["vs_before"]["before"] == 1.0
