@@ -241,6 +241,8 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
         np.testing.assert_allclose(steps[["steer", "throttle", "brake"]], drive_rules(learner, gain), atol=1e-6)
     assert main(["evaluate", "--driver", "expert", "--brake-gain", "2", "--out", str(tmp_path / "e3")]) == 2
     assert "--brake-gain is a learned policy's drive-time rule" in capsys.readouterr().err
+    assert main(["drive", "--driver", "expert", "--brake-gain", "2", "--out", str(tmp_path / "e.gif")]) == 2
+    assert "--brake-gain is a learned policy's drive-time rule" in capsys.readouterr().err
     with pytest.raises(UrbanDriveError, match="brake_gain 0.0: a factor > 0"):
         PolicyFactory(((str(run),),), brake_gain=0.0)
     # another image size

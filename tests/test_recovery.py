@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 
 from experts import RuleBasedExpert
+from urbandrive.algorithms.curves import CurvesConfig
 from urbandrive.benchmark.evaluate import benchmark_options
 from urbandrive.benchmark.protocol import episodes, town_routes
 from urbandrive.cli import main
@@ -309,6 +310,14 @@ def test_curves_train_to_checkpoints_drive_them_and_probe_the_views(store, tmp_p
     written = episodes.stat().st_mtime_ns
     assert main(args) == 0
     assert episodes.stat().st_mtime_ns == written and pd.read_csv(out / "curves.csv").equals(curves)
+    # another drive-time brake gain drives the checkpoints again, into folders of their own
+    assert main(args + ["--brake-gain", "1"]) == 0
+    assert episodes.stat().st_mtime_ns == written
+    summary = json.loads((out / "evals" / "step_0000004-empty-brake1" / "summary.json").read_text())
+    assert summary["driver"] == f"policy:{ckpt} (brake x1)"
+    assert main(args + ["--brake-gain", "0"]) == 2
+    with pytest.raises(UrbanDriveError, match="brake_gain -1: a factor > 0"):
+        CurvesConfig(brake_gain=-1)
 
 
 def test_balanced_epochs_give_each_command_its_share():

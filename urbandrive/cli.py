@@ -98,6 +98,24 @@ def _routes_make_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("towns", nargs="*", help="town names (default: all shipped towns)")
 
 
+def _gained(driver: str, gain: float):
+    """The factory of the policy driver ``driver`` (policy:RUN...) with the drive-time brake gain ``gain``."""
+    from urbandrive.policy.config import check_brake_gain
+    from urbandrive.policy.driver import PolicyFactory, driver_factory
+
+    check_brake_gain(gain, "--brake-gain")
+    factory = driver_factory(driver)
+    if not isinstance(factory, PolicyFactory):
+        raise UrbanDriveError(f"--brake-gain is a learned policy's drive-time rule; {driver} is not policy:RUN")
+    return dataclasses.replace(factory, brake_gain=gain)
+
+
+def _brake_gain_flag(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--brake-gain", type=float, default=None,
+                   help="a policy's brake times this before CILRS's drive rules (default: the library's, "
+                        "urbandrive/policy/config.py BRAKE_GAIN; 1: CILRS's agent)")
+
+
 def _evaluate(args) -> dict:
     from urbandrive.benchmark.evaluate import evaluate
     from urbandrive.benchmark.protocol import CONDITIONS, episodes
@@ -111,17 +129,7 @@ def _evaluate(args) -> dict:
                      new_town=args.new_town)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
     given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap") if getattr(args, k) is not None}
-    driver = args.driver
-    if args.brake_gain is not None:
-        from urbandrive.policy.config import check_brake_gain
-        from urbandrive.policy.driver import PolicyFactory, driver_factory
-
-        check_brake_gain(args.brake_gain, "--brake-gain")
-        driver = driver_factory(args.driver)
-        if not isinstance(driver, PolicyFactory):
-            raise UrbanDriveError(f"--brake-gain is a learned policy's drive-time rule; {args.driver} is not "
-                                  "policy:RUN")
-        driver = dataclasses.replace(driver, brake_gain=args.brake_gain)
+    driver = args.driver if args.brake_gain is None else _gained(args.driver, args.brake_gain)
     summary = evaluate(driver, specs, density=density, out=out, resume=args.resume, backend=args.backend,
                        address=args.ray_address, progress=not args.no_progress, trace=args.trace, **given)
     summary["out"] = str(out)
@@ -149,9 +157,7 @@ def _evaluate_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--timeout-cap", type=float, default=None,
                    help="[s] > 0: end every episode after this long at most (quick checks, not NoCrash's timeout; "
                         "default 0: none)")
-    p.add_argument("--brake-gain", type=float, default=None,
-                   help="a policy's brake times this before CILRS's drive rules (default: the library's, "
-                        "urbandrive/policy/config.py BRAKE_GAIN; 1: CILRS's agent)")
+    _brake_gain_flag(p)
     p.add_argument("--out", default=None, help="output folder (default runs/evaluate/DRIVER-DENSITY)")
     p.add_argument("--trace", action="store_true",
                    help="also write each episode's per-step trace to OUT/traces/ (a policy's with the expert's labels)")
@@ -178,7 +184,7 @@ def _drive(args) -> dict:
     routes = town_routes(load_town(config.town))
     if args.route is not None and not 0 <= args.route < len(routes):
         raise UrbanDriveError(f"--route {args.route}: town {config.town} has routes 0..{len(routes) - 1}")
-    factory = driver_factory(args.driver)
+    factory = driver_factory(args.driver) if args.brake_gain is None else _gained(args.driver, args.brake_gain)
     camera = factory.camera() if isinstance(factory, PolicyFactory) else {}
     env = UrbanDriveEnv(dataclasses.replace(config, **camera),
                         render_mode="rgb_array")
@@ -198,6 +204,7 @@ def _drive_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--route", type=int, default=None, help="benchmark route index (default: random)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--every", type=int, default=1, help="keep every N-th frame")
+    _brake_gain_flag(p)
     p.add_argument("--out", default="episode.gif")
     p.add_argument("--json", action="store_true")
 
@@ -404,7 +411,7 @@ def _curves(args) -> dict:
     table, config, policy, env = _training_setup(args)
     curves = CurvesConfig(densities=_listed(args.densities),
                           condition=args.condition, routes=args.routes, timeout_cap=args.timeout_cap, envs=args.envs,
-                          seed=args.eval_seed)
+                          seed=args.eval_seed, **({} if args.brake_gain is None else {"brake_gain": args.brake_gain}))
     out = Path(args.out)
     result = learning_curves(table, out, train_config=config, policy=policy, env=env, config=curves,
                              progress=not args.no_progress,
@@ -426,6 +433,7 @@ def _curves_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--timeout-cap", type=float, default=0.0, help="[s] > 0: shorter episodes (0: NoCrash's timeout)")
     p.add_argument("--envs", type=int, default=8, help="envs driven at once by one batched policy")
     p.add_argument("--eval-seed", type=int, default=0, help="seed of the benchmark episodes")
+    _brake_gain_flag(p)
     p.add_argument("--no-progress", action="store_true")
     p.add_argument("--json", action="store_true")
 

@@ -31,6 +31,7 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.checkpoint import load_policy
 from urbandrive.policy.driver import PolicyFactory
+from urbandrive.policy.config import BRAKE_GAIN, check_brake_gain
 from urbandrive.policy.model import PolicyConfig
 from urbandrive.policy.train import CHECKPOINTS, TrainConfig, split_episodes, train
 from urbandrive.sim.traffic import DENSITIES
@@ -46,8 +47,10 @@ class CurvesConfig:
     timeout_cap: float = 0.0  # [s] > 0: shorter episodes (a stalled policy costs less; not NoCrash's rule)
     envs: int = 8  # envs driven at once by one batched policy
     seed: int = 0  # of the benchmark episodes
+    brake_gain: float = BRAKE_GAIN  # the checkpoints' drive-time brake gain (1: CILRS's drive rules)
 
     def __post_init__(self):
+        check_brake_gain(self.brake_gain)
         bad = [d for d in self.densities if d not in DENSITIES]
         if bad or not self.densities:
             raise UrbanDriveError(f"densities {list(self.densities)}: choose from {', '.join(DENSITIES)}")
@@ -102,11 +105,12 @@ def learning_curves(table: pd.DataFrame, out: Path, *, train_config: TrainConfig
     for step, path in checkpoints(run):
         slope = steer_slope(path, views)
         for density in config.densities:
-            folder = out / "evals" / f"{path.stem}-{density}"
+            gain = "" if config.brake_gain == BRAKE_GAIN else f"-brake{config.brake_gain:g}"
+            folder = out / "evals" / f"{path.stem}-{density}{gain}"
             if (folder / "summary.json").is_file() and not (folder / PARTIAL).exists():  # finished before
                 summary = json.loads((folder / "summary.json").read_text())
             else:
-                summary = evaluate(PolicyFactory(((str(path),),)), specs, density=density, out=folder, resume=True,
+                summary = evaluate(PolicyFactory(((str(path),),), brake_gain=config.brake_gain), specs, density=density, out=folder, resume=True,
                                    envs=config.envs, timeout_cap=config.timeout_cap, progress=progress)
             rows.append({"step": step, "samples": step * train_config.batch_size, "density": density,
                          "success": summary["success_rate"], "route_completion": summary["route_completion"],
