@@ -411,7 +411,8 @@ def _curves(args) -> dict:
     table, config, policy, env = _training_setup(args)
     curves = CurvesConfig(densities=_listed(args.densities),
                           condition=args.condition, routes=args.routes, timeout_cap=args.timeout_cap, envs=args.envs,
-                          seed=args.eval_seed, **({} if args.brake_gain is None else {"brake_gain": args.brake_gain}))
+                          seed=args.eval_seed,
+                          **({} if args.brake_gain is None else {"brake_gain": args.brake_gain}))
     out = Path(args.out)
     result = learning_curves(table, out, train_config=config, policy=policy, env=env, config=curves,
                              progress=not args.no_progress,

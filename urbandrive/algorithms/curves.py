@@ -110,7 +110,8 @@ def learning_curves(table: pd.DataFrame, out: Path, *, train_config: TrainConfig
             if (folder / "summary.json").is_file() and not (folder / PARTIAL).exists():  # finished before
                 summary = json.loads((folder / "summary.json").read_text())
             else:
-                summary = evaluate(PolicyFactory(((str(path),),), brake_gain=config.brake_gain), specs, density=density, out=folder, resume=True,
+                driver = PolicyFactory(((str(path),),), brake_gain=config.brake_gain)
+                summary = evaluate(driver, specs, density=density, out=folder, resume=True,
                                    envs=config.envs, timeout_cap=config.timeout_cap, progress=progress)
             rows.append({"step": step, "samples": step * train_config.batch_size, "density": density,
                          "success": summary["success_rate"], "route_completion": summary["route_completion"],

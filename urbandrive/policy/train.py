@@ -296,8 +296,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             order = balanced_order(picked, dataset.command, config.command_balance, config.seed * 100003 + epoch + 2)
         else:  # RandomSampler's order
             order = picked[torch.randperm(len(picked), generator=torch.Generator().manual_seed(config.seed + epoch))]
-        loader = batch_loader(dataset, order, config.batch_size, workers, drop_last=_drop_last(len(order), config.batch_size),
-                          pin_memory=amp)
+        loader = batch_loader(dataset, order, config.batch_size, workers, pin_memory=amp,
+                              drop_last=_drop_last(len(order), config.batch_size))
         model.train()
         augment = torch.Generator().manual_seed(config.seed * 100003 + epoch + 1) if config.augment else None
         t0, seen, running = time.perf_counter(), 0, 0.0
