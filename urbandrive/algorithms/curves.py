@@ -21,11 +21,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import torch
-from torch.utils.data import DataLoader
 
 from urbandrive.benchmark.evaluate import PARTIAL, evaluate
 from urbandrive.benchmark.protocol import ROUTES_PER_TOWN, episodes
-from urbandrive.data.frames import FrameDataset
+from urbandrive.data.frames import FrameDataset, batch_loader
 from urbandrive.data.store import recovery_views
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
@@ -67,7 +66,7 @@ def steer_slope(policy: Path, table: pd.DataFrame, batch: int = 256) -> dict:
     model, _ = load_policy(policy)
     data = FrameDataset(table)
     pred = [model(b["image"], b["speed"], b["command"])["controls"][:, 0].numpy()
-            for b in DataLoader(data, batch_size=batch)]
+            for b in batch_loader(data, range(len(data)), batch)]
     p, y = np.concatenate(pred), data.target[:, 0].numpy()
     var = float(np.var(y))
     slope = float(np.cov(p, y, bias=True)[0, 1] / var) if var > 0 else float("nan")

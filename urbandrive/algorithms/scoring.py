@@ -7,16 +7,16 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import torch
-from torch.utils.data import DataLoader
 
-from urbandrive.data.frames import FrameDataset
+from urbandrive.data.frames import FrameDataset, batch_loader
 from urbandrive.policy.checkpoint import load_policy
 
 BATCH = 256
 
 
 def _batches(table: pd.DataFrame):
-    yield from DataLoader(FrameDataset(table), batch_size=BATCH, shuffle=False)
+    data = FrameDataset(table)
+    yield from batch_loader(data, range(len(data)), BATCH)
 
 
 def predict(policy: Path, table: pd.DataFrame, device: str = "cpu") -> np.ndarray:

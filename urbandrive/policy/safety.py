@@ -19,9 +19,8 @@ import numpy as np
 import pandas as pd
 import torch
 from torch import nn
-from torch.utils.data import DataLoader
 
-from urbandrive.data.frames import FrameDataset
+from urbandrive.data.frames import FrameDataset, batch_loader
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.checkpoint import checkpoint_file, load_policy
@@ -74,7 +73,8 @@ def train_safety(policy: Path, table: pd.DataFrame, out: Path, *, gate: Gate | N
         raise UrbanDriveError("the safety head needs frames with expert labels (expert_* columns), and some")
     model, _ = load_policy(policy, device)
     joints, controls = [], []
-    for b in DataLoader(FrameDataset(table), batch_size=256, shuffle=False):
+    data = FrameDataset(table)
+    for b in batch_loader(data, range(len(data)), 256):
         j, c = policy_features(model, b["image"].to(device), b["speed"].to(device), b["command"].to(device))
         joints.append(j.cpu())
         controls.append(c.cpu())

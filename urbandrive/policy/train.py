@@ -160,7 +160,7 @@ def weight_average(model: CILRS, decay: float) -> AveragedModel:
 
 def optimiser_for(model: CILRS, lr: float, device: torch.device) -> torch.optim.Adam:
     """Adam with its fused kernel on the CPU and CUDA (one pass over every parameter instead of a
-    loop of small ops: about 7 % of a CPU step of the default model, `urbandrive bench train`)."""
+    loop of small ops: 6-8 % of a CPU step of the default model, scripts/train_step_variants.py)."""
     return torch.optim.Adam(model.parameters(), lr=lr, fused=device.type in ("cpu", "cuda"))
 
 
