@@ -92,7 +92,7 @@ def test_every_nth_step_stores_the_same_episodes_thinned(store, tmp_path):
 
 
 @pytest.mark.slow
-def test_kill_9_then_resume_gives_the_uninterrupted_dataset_with_two_workers(store, tmp_path):
+def test_kill_9_then_resume_gives_the_uninterrupted_dataset_with_two_workers(store, tmp_path, capsys):
     out = tmp_path / "killed"
     cmd = [sys.executable, "-m", "urbandrive.cli", "collect", *CLI, "--workers", "2", "--out", str(out)]
     proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -106,6 +106,10 @@ def test_kill_9_then_resume_gives_the_uninterrupted_dataset_with_two_workers(sto
     partial = EpisodeStore.open(out).episodes()
     assert 0 < len(partial) < EpisodeStore.open(store).index()["episode"].nunique()
     assert main(["collect", *CLI, "--workers", "2", "--out", str(out), "--resume"]) == 0
+    summary = info(out)  # --no-progress still ends with a line of what the store holds
+    assert capsys.readouterr().out.strip().splitlines()[-1].startswith(
+        f"{out}: {summary['frames']} frames (0 of them recovery views, {summary['hours']:.2f} h driven) in "
+        f"{summary['episodes']} episodes")
     assert check(out)["ok"]
     assert not [p for p in out.rglob("*") if ".tmp" in p.name]
     pd.testing.assert_frame_equal(_frames(out), _frames(store))  # no duplicate, no partial episode

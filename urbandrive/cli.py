@@ -234,9 +234,13 @@ def _collect(args) -> dict:
 
     config = _collect_config(args)
     factory = ExpertFactory.parse(args.driver)
-    return collect(config, factory, Path(args.out), workers=args.workers, resume=args.resume,
-                   backend=args.backend, address=args.ray_address, progress=not args.no_progress,
-                   driver_spec=args.driver)
+    result = collect(config, factory, Path(args.out), workers=args.workers, resume=args.resume,
+                     backend=args.backend, address=args.ray_address, progress=not args.no_progress,
+                     driver_spec=args.driver)
+    if not args.json:
+        print(f"{result['out']}: {result['frames']} frames ({result['recovery_views']} of them recovery views, "
+              f"{result['hours']:.2f} h driven) in {result['episodes']} episodes, {result['dropped']} dropped")
+    return result
 
 
 def _collect_flags(p: argparse.ArgumentParser) -> None:

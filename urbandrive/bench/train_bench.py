@@ -1,9 +1,9 @@
 """`urbandrive bench train`: the training loop from the episode store against the model alone.
 
-Both figures use the same model, batch size and device in this call: ``model_samples_per_s`` is
-forward + backward + Adam step on batches already in memory (the limit), ``train_samples_per_s`` the
-real loop (frame table -> FrameDataset -> batch_loader -> model -> optimiser, as training runs it) over
-a store collected here.
+Both figures use the same model, optimiser, batch size and device in this call, timed in turns of
+``ROUND`` steps: ``model_samples_per_s`` is forward + backward + Adam step on one batch already in
+memory (the limit), ``train_samples_per_s`` the real loop (frame table -> FrameDataset -> batch_loader
+-> model -> optimiser, as training runs it, each step a new batch) over a store collected here.
 
 ``backbones`` times the candidate backbones (``CANDIDATES`` or ``candidates``) the same way as
 ``model_samples_per_s``, side by side: each whole CILRS model (its heads too) gets ``steps`` steps
@@ -122,26 +122,31 @@ def bench_train(steps: int = 30, frames: int = 3000, backbone: str = "resnet", i
         ds = FrameDataset(frame_table([store]))
         model = CILRS(policy).to(dev).train()
         optimiser = optimiser_for(model, cfg.lr, dev)
-        order = torch.randint(len(ds), ((steps + 2) * batch_size,), generator=torch.Generator().manual_seed(0))
-        loader = batch_loader(ds, order.numpy(), batch_size, loader_workers, drop_last=True)
-        fixed = {k: v.to(dev) for k, v in next(iter(loader)).items()}
-        for _ in range(2):  # warm-up
-            _step(model, optimiser, fixed, cfg, dev)
-        t0 = time.perf_counter()
-        for _ in range(steps):
-            _step(model, optimiser, fixed, cfg, dev)
-        model_rate = steps * batch_size / (time.perf_counter() - t0)
-        it = iter(loader)
-        for _ in range(2):
-            _step(model, optimiser, {k: v.to(dev) for k, v in next(it).items()}, cfg, dev)
-        t0 = time.perf_counter()
-        for batch in it:
-            _step(model, optimiser, {k: v.to(dev) for k, v in batch.items()}, cfg, dev)
-        train_rate = steps * batch_size / (time.perf_counter() - t0)
+        rounds = max(1, -(-steps // ROUND))
+        order = torch.randint(len(ds), ((rounds * ROUND + 2) * batch_size,),
+                              generator=torch.Generator().manual_seed(0))
+        batches = iter(batch_loader(ds, order.numpy(), batch_size, loader_workers, drop_last=True))
+
+        def fresh() -> dict:  # the next batch of the store, read as training reads it
+            return {k: v.to(dev) for k, v in next(batches).items()}
+
+        fixed = fresh()
+        _step(model, optimiser, fixed, cfg, dev)  # warm-up of both
+        _step(model, optimiser, fresh(), cfg, dev)
+        times = {"model": 0.0, "train": 0.0}
+        for _ in range(rounds):  # in turns, so the machine's noise falls on both alike
+            for name, batch_of in (("model", lambda: fixed), ("train", fresh)):
+                _sync(dev)
+                t0 = time.perf_counter()
+                for _ in range(ROUND):
+                    _step(model, optimiser, batch_of(), cfg, dev)
+                _sync(dev)
+                times[name] += time.perf_counter() - t0
+        model_rate, train_rate = (rounds * ROUND * batch_size / times[k] for k in ("model", "train"))
         del model, optimiser
         backbones = side_by_side(others, fixed, cfg, dev, steps)
     sized = {"width": policy.width, "blocks": list(policy.blocks)} if backbone == "resnet" else {}
     return {"device": str(dev), "backbone": backbone, **sized, "image_size": image_size, "batch_size": batch_size,
-            "loader_workers": loader_workers, "steps": steps, "model_samples_per_s": round(model_rate, 1),
+            "loader_workers": loader_workers, "steps": rounds * ROUND, "model_samples_per_s": round(model_rate, 1),
             "train_samples_per_s": round(train_rate, 1), "train_vs_model": round(train_rate / model_rate, 3),
             "backbones": backbones}
