@@ -82,6 +82,23 @@ def test_an_evaluation_begun_before_a_camera_key_existed_resumes_as_drawn_with_i
         _check_settings(tmp_path, {**settings, "camera": {**now, "walker_size": 2.0}})
 
 
+def test_a_policy_evaluation_resumes_only_with_the_brake_gain_it_was_driven_with(tmp_path):
+    """The driver's spec names a gain only when it is not the default, so evaluation.json records the
+    gain itself: another one, or none recorded (an evaluation made before it was), is refused."""
+    from urbandrive.benchmark.evaluate import SETTINGS, _check_settings
+    from urbandrive.errors import UrbanDriveError
+
+    settings = {"driver": "policy:run", "density": "empty", "timeout_cap": 0.0, "camera": {"image_size": 64},
+                "episodes": []}
+    (tmp_path / SETTINGS).write_text(json.dumps({**settings, "brake_gain": 3.0}))
+    _check_settings(tmp_path, {**settings, "brake_gain": 3.0})
+    with pytest.raises(UrbanDriveError, match="brake_gain differ"):
+        _check_settings(tmp_path, {**settings, "brake_gain": 1.0})
+    (tmp_path / SETTINGS).write_text(json.dumps(settings))
+    with pytest.raises(UrbanDriveError, match="before urbandrive recorded the drive-time brake gain"):
+        _check_settings(tmp_path, {**settings, "brake_gain": 3.0})
+
+
 @pytest.mark.parametrize("argv, words", [
     (["evaluate", "--conditions", ","], ["no condition"]),
     (["evaluate", "--timeout-cap", "-5"], ["--timeout-cap -5"]),

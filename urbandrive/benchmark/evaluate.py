@@ -122,6 +122,9 @@ def _check_settings(out: Path, settings: dict) -> None:
     want = json.loads(json.dumps(settings))
     if isinstance(have.get("camera"), dict):  # one begun before a camera key existed was drawn with its default
         have["camera"] = {**{k: v for k, v in CAMERA_DEFAULTS.items() if k in want["camera"]}, **have["camera"]}
+    if "brake_gain" in want and "brake_gain" not in have:
+        raise UrbanDriveError(f"{out} holds a policy's evaluation made before urbandrive recorded the drive-time "
+                              "brake gain, so with which gain it was driven is unknown; choose another --out")
     diff = sorted(k for k in set(have) | set(want) if have.get(k) != want.get(k))
     if diff:
         raise UrbanDriveError(f"{out} holds an evaluation with other settings ({', '.join(diff)} differ); "
@@ -170,6 +173,8 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
         raise UrbanDriveError(f"--timeout-cap {timeout_cap}: seconds >= 0 (0: NoCrash's own timeout)")
     settings = {"driver": name, "density": density, "timeout_cap": timeout_cap, "camera": camera,
                 "episodes": [dataclasses.asdict(s) for s in specs]}
+    if isinstance(factory, PolicyFactory):  # the spec names a gain only when it is not the default
+        settings["brake_gain"] = factory.brake_gain
     if _same_finished(out, settings, resume):
         return json.loads((out / SUMMARY).read_text())
     writable_folder(out, "--out")
