@@ -122,6 +122,24 @@ def test_the_loss_uses_only_the_commanded_branch():
     assert grads[2] > 0 and all(g == 0 for i, g in enumerate(grads) if i != 2)
 
 
+def test_the_brake_loss_l2_squares_only_the_brake_error():
+    """With brake_loss "l2" the loss is CILRS's weighted sum with the brake's error squared; the per-frame
+    control error it returns stays the L1 of all three."""
+    out = {"controls": torch.tensor([[0.1, 0.5, 0.1], [0.0, 0.0, 0.2]]), "speed": torch.zeros(2)}
+    batch = {"target": torch.tensor([[0.0, 0.3, 0.9], [0.0, 0.0, 0.0]]), "speed": torch.zeros(2),
+             "weight": torch.ones(2)}
+    cfg = TrainConfig(brake_loss="l2")
+    loss, control = loss_fn(out, batch, cfg, "cpu")
+    steer, throttle, brake = cfg.control_weights
+    frames = [steer * 0.1 + throttle * 0.2 + brake * 0.8 ** 2, brake * 0.2 ** 2]
+    assert float(loss) == pytest.approx(cfg.branch_weight * sum(frames) / 2)
+    assert torch.allclose(control, torch.tensor([(0.1 + 0.2 + 0.8) / 3, 0.2 / 3]))
+    l1, _ = loss_fn(out, batch, TrainConfig(), "cpu")
+    assert float(l1) == pytest.approx(cfg.branch_weight * (steer * 0.1 + throttle * 0.2 + brake * 1.0) / 2)
+    with pytest.raises(UrbanDriveError, match="brake_loss 'l3'"):
+        TrainConfig(brake_loss="l3")
+
+
 @pytest.mark.slow
 def test_a_small_model_overfits_a_small_dataset(store, tmp_path):
     table = frame_table([store]).iloc[:48]

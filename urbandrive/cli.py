@@ -379,6 +379,7 @@ def _training_setup(args) -> tuple:
     config = TrainConfig(epochs=args.epochs, steps=args.steps, batch_size=args.batch_size, lr=args.lr, keep=args.keep,
                          schedule=args.schedule,
                          control_weights=_numbers(args.control_weights, 3, "--control-weights"),
+                         brake_loss=args.brake_loss,
                          standstill_keep=args.standstill_keep, augment=args.augment,
                          braking_weight=args.braking_weight, turning_weight=args.turning_weight,
                          start_weight=args.start_weight, unseen_foe_weight=args.unseen_foe_weight, ema=args.ema,
@@ -624,6 +625,8 @@ def _training_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--lr", type=float, default=tr.lr)
     p.add_argument("--control-weights", default=",".join(map(str, tr.control_weights)),
                    help="loss weights of steer, throttle, brake (CILRS's 0.5,0.45,0.05)")
+    p.add_argument("--brake-loss", default=tr.brake_loss,
+                   help="the brake's error: l1 (CILRS's, fits the labels' median) or l2 (squared, their mean)")
     p.add_argument("--schedule", default=tr.schedule,
                    help="learning rate: plateau (cut after epochs without improvement) or cosine (down to 0 "
                         "over the run's steps)")

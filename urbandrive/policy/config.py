@@ -64,6 +64,7 @@ class PolicyConfig:
 
 
 SCHEDULES = ("plateau", "cosine")
+BRAKE_LOSSES = ("l1", "l2")
 
 
 @dataclass(frozen=True)
@@ -73,6 +74,8 @@ class TrainConfig:
     batch_size: int = 120
     lr: float = 2e-4
     control_weights: tuple = (0.5, 0.45, 0.05)  # steer, throttle, brake
+    brake_loss: str = "l1"  # the brake's error: "l1" (CILRS's: fits the median of the labels a frame could
+    # have, no brake where the expert brakes hard less than half the time) or "l2" (squared: fits their mean)
     branch_weight: float = 0.95
     speed_weight: float = 0.05
     val_share: float = 0.1  # share of episodes held out
@@ -140,6 +143,8 @@ class TrainConfig:
             raise UrbanDriveError(f"checkpoint_every {self.checkpoint_every}: steps >= 0 (0: none)")
         if not 0.0 <= self.command_balance <= 1.0:
             raise UrbanDriveError(f"command_balance {self.command_balance}: a share in [0, 1]")
+        if self.brake_loss not in BRAKE_LOSSES:
+            raise UrbanDriveError(f"brake_loss {self.brake_loss!r}: choose one of {', '.join(BRAKE_LOSSES)}")
         if self.schedule not in SCHEDULES:
             raise UrbanDriveError(f"schedule {self.schedule!r}: choose one of {', '.join(SCHEDULES)}")
         if self.keep not in ("best", "last"):

@@ -132,11 +132,14 @@ def frame_weights(speed: np.ndarray, labels: np.ndarray, weight: np.ndarray, con
 
 
 def loss_fn(out: dict, batch: dict, cfg: TrainConfig, device) -> tuple[torch.Tensor, torch.Tensor]:
-    """(weighted loss, per-frame control L1) of a batch."""
+    """(weighted loss, per-frame control L1) of a batch; the brake's error squared with
+    ``brake_loss`` "l2"."""
     w = torch.tensor(cfg.control_weights, device=device)
-    control = (out["controls"] - batch["target"]).abs()  # (B, 3), the commanded branch only
+    error = out["controls"] - batch["target"]  # (B, 3), the commanded branch only
+    control = error.abs()
+    fitted = control if cfg.brake_loss == "l1" else torch.cat([control[:, :2], error[:, 2:].square()], dim=1)
     speed = (out["speed"] - batch["speed"]).abs() / SPEED_NORM  # in CILRS's normalised units
-    per_frame = (control * w).sum(1) * cfg.branch_weight + cfg.speed_weight * speed
+    per_frame = (fitted * w).sum(1) * cfg.branch_weight + cfg.speed_weight * speed
     weight = batch["weight"]
     return (per_frame * weight).sum() / weight.sum(), control.mean(1)
 
