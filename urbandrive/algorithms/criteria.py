@@ -21,7 +21,7 @@ from urbandrive.env.route import FOLLOW
 from urbandrive.errors import UrbanDriveError
 
 CRITERIA = ("ae_b", "ae_all", "unc", "rank", "it")
-CONTROL_WEIGHTS = np.array([0.5, 0.45, 0.05])  # CILRS per-control loss weights (FACTS.md)
+CONTROL_WEIGHTS = np.array([0.5, 0.45, 0.05])  # CILRS per-control loss weights (Codevilla et al. 2019)
 _LEARNER = ["learner_steer", "learner_throttle", "learner_brake"]
 _EXPERT = ["expert_steer", "expert_throttle", "expert_brake"]
 

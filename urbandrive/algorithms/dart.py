@@ -1,4 +1,4 @@
-"""DART's noise (Laskey et al. 2017; FACTS.md): fit the covariance to the learner's error on expert data.
+"""DART's noise (Laskey et al. 2017): fit the covariance to the learner's error on expert data.
 
 Sigma = mean over held-out expert trajectories of (Delta^T Delta) / T, Delta = expert - learner actions
 (T x 3 per trajectory), as BerkeleyAutomation/DART's noise.py. DART's prior can rescale Sigma to an

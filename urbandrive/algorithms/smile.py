@@ -1,4 +1,4 @@
-"""SMILe's stochastic mixture (Ross & Bagnell 2010, Algorithm 4.1; FACTS.md).
+"""SMILe's stochastic mixture (Ross & Bagnell 2010, Algorithm 4.1).
 
 pi_0 is the expert; after training pi_hat_n on data of pi_{n-1}, pi_n = (1 - a) pi_{n-1} + a pi_hat_n.
 So after n learners the expert has weight (1 - a)^n and learner k (1-based) a (1 - a)^(n - k). The

@@ -1,4 +1,4 @@
-"""The CILRS-style conditional policy (Codevilla et al. 2019; sizes in FACTS.md).
+"""The CILRS-style conditional policy (Codevilla et al. 2019; sizes as in its code, coiltraine).
 
 image -> ResNet (fc removed): torchvision's resnet18 / resnet34, or ``backbone="resnet"``: the same
 stem (7x7 conv stride 2, 3x3 max pool) and BasicBlocks with ``PolicyConfig.width`` channels in its

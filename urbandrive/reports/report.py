@@ -29,7 +29,7 @@ from urbandrive.reports.tables import (
     success_test,
 )
 
-#: success % on dense, Prakash et al. 2020 (FACTS.md): Table 3 (Train / NW / NT / NTW) and Table 2.
+#: success % on dense, Prakash et al. 2020: Table 3 (Train / NW / NT / NTW) and Table 2.
 PAPER_TABLE3 = {"expert": (71, 72, 41, 43), "cilrs+": (45, 39, 23, 26), "dart": (50, 37, 26, 21),
                 "da-rb+": (62, 60, 34, 25), "da-rb+(e)": (66, 56, 36, 35)}
 PAPER_TABLE2 = {("dagger", "train"): (46, 46, 36), ("da-rb+", "train"): (47, 63, 63), ("da-rb+", "nw"): (31, 48, 60)}

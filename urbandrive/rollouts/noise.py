@@ -1,11 +1,11 @@
 """Noise injected into the expert's executed controls; the recorded labels stay clean.
 
-Triangular perturbations (the '+' data of CILRS+, DA-RB+; coiltraine's noiser, numbers in FACTS.md):
+Triangular perturbations (the '+' data of CILRS+, DA-RB+; numbers of coiltraine's noiser):
 per episode, lateral and longitudinal noise are each enabled with probability 0.2; an enabled channel
 starts events at a per-second rate (lateral 0.41, longitudinal 0.25) that last 0.5 + U[0.5, 2] s
 (lateral) or 2 + U[0.5, 2] s (longitudinal), with a random sign and a triangular envelope: a linear
 ramp from 0 to the peak at mid-event and back to 0. The peak is the cap (0.55); our choice, the
-source's exact intensity schedule is not recorded in FACTS. Steer noise is scaled by
+intensity schedule of coiltraine's noiser is not reproduced exactly. Steer noise is scaled by
 25 / (2.3 v[km/h] + 5) and then capped again; positive longitudinal noise adds to throttle, negative
 to brake.
 

@@ -1,6 +1,6 @@
 """Starting and stopping the one libsumo simulation this process may run.
 
-libsumo runs ONE simulation per process and is not thread-safe (FACTS.md, SUMO docs): parallel
+libsumo runs ONE simulation per process and is not thread-safe (SUMO's libsumo documentation): parallel
 rollouts use one process per simulation. Within a process the env that reset last owns the simulation;
 an env whose simulation was taken over must reset again (``owns`` tells).
 """
