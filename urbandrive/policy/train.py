@@ -1,12 +1,12 @@
 """Training the conditional policy on a frame table (CILRS's loss and optimiser, Codevilla et al. 2019).
 
-L1 on the commanded branch (the brake's error squared with ``brake_loss`` "l2"), per-control weights steer 0.5 / throttle 0.45 / brake 0.05, branch loss
-weight 0.95 and speed loss 0.05, optional per-frame weights (and factors on frames where the expert
-brakes, or steers hard, while moving, sets off, or waits for a foe the image does not show),
-optional command-balanced epochs (``command_balance``), recovery views in or out (``recovery``),
-optional photometric augmentation, an optional moving average of the weights (``ema``); Adam (lr 2e-4,
-its fused kernel) with the learning rate x0.1 when validation stalls; validation frames are whole
-episodes; early stopping.
+L1 on the commanded branch (the brake's error squared with ``brake_loss`` "l2"), per-control weights
+steer 0.5 / throttle 0.45 / brake 0.05, branch loss weight 0.95 and speed loss 0.05, optional
+per-frame weights (and factors on frames where the expert brakes, or steers hard, while moving, sets
+off, or waits for a foe the image does not show), optional command-balanced epochs
+(``command_balance``), recovery views in or out (``recovery``), optional photometric augmentation, an
+optional moving average of the weights (``ema``); Adam (lr 2e-4, its fused kernel) with the learning
+rate x0.1 when validation stalls; validation frames are whole episodes; early stopping.
 Every epoch writes ``last.pt`` (model, optimiser, scheduler, counters), so an interrupted run resumes
 at the epoch it was in and, epochs being seeded by (seed, epoch), ends where the uninterrupted run
 would.
