@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import math
+
 import libsumo
 import numpy as np
+import pytest
 
 from urbandrive.benchmark.protocol import town_routes
 from urbandrive.sim.town import load_town
@@ -28,6 +31,9 @@ def test_driving_into_a_stopped_car_is_a_vehicle_collision(make_env):
     libsumo.vehicle.setSpeed("blocker", 0.0)
     info, ended = drive(env, lambda e: [0.0, 0.6, 0.0])
     assert ended and info["failure"] == "collision_vehicle" and info["collision_vehicle"] == 1
+    contact = info["contact"]  # the car it hit: ahead in its lane, facing the same way, standing
+    assert 4.0 < contact["forward"] < 5.5 and abs(contact["left"]) < 0.5 and abs(contact["heading"]) < 5.0
+    assert contact["speed"] < 0.1 and not contact["in_junction"]
 
 
 def _right_of_lane(tmap, s: float) -> tuple[np.ndarray, np.ndarray, float, float]:
@@ -149,6 +155,10 @@ def test_hitting_a_crossing_pedestrian_is_a_pedestrian_collision(make_env):
     jay.crossing[0] = True
     info, ended = drive(env, lambda e: [0.0, 0.7, 0.0])
     assert ended and info["failure"] == "collision_pedestrian"
+    contact = info["contact"]  # the walker: in front of the car, walking west at its 0.4 m/s
+    west = math.degrees(math.remainder(math.pi - ROUTE.heading_at(ROUTE.start_s + 20.0), 2 * math.pi))
+    assert 0.0 < contact["forward"] < 4.0 and contact["speed"] == pytest.approx(0.4, abs=0.05)
+    assert abs(math.remainder(math.radians(contact["heading"] - west), 2 * math.pi)) < 0.2
 
 
 def test_the_town_map_is_offroad_outside_its_bounds_and_exact_inside():

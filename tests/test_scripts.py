@@ -208,3 +208,26 @@ def test_train_step_variants_times_the_step_before_and_now_on_the_same_controls(
     figures = variants.measure(rounds=1, steps=1, size=8)
     assert set(figures["samples_per_s"]) == {"before", *variants.CHANGES, "now"}
     assert all(v > 0 for v in figures["samples_per_s"].values()) and figures["vs_before"]["before"] == 1.0
+
+
+def test_collision_geometry_sorts_each_collision_by_where_the_other_was_and_which_way_it_moved(tmp_path):
+    from urbandrive.errors import UrbanDriveError
+
+    # a rear-end, a car that drove into the ego, a crossing car in a junction, a crossing walker, a goal
+    pd.DataFrame({
+        "failure": ["collision_vehicle"] * 3 + ["collision_pedestrian", ""],
+        "contact_forward": [4.4, -4.5, 2.0, 2.5, np.nan], "contact_left": [0.0, 0.1, 2.0, 0.5, np.nan],
+        "contact_heading": [3.0, -2.0, 95.0, -80.0, np.nan], "contact_speed": [0.0, 6.0, 5.0, 1.2, np.nan],
+        "contact_in_junction": [False, False, True, False, False], "end_speed": [5.0, 0.0, 4.0, 3.0, 0.5],
+    }).to_parquet(tmp_path / "episodes.parquet")
+    mod = script("collision_geometry")
+    hits = mod.collisions([tmp_path])
+    assert hits["kind"].tolist() == ["rear-end", "from behind", "crossing", "crossing"]
+    out = mod.summary(hits, episodes=5)
+    assert out["collisions"] == 4 and set(out["collision_vehicle"]) == {
+        "rear-end, on a road", "from behind, on a road", "crossing, in a junction"}
+    assert out["collision_pedestrian"]["crossing, on a road"]["other_speed"] == 1.2
+    (tmp_path / "old").mkdir()  # an evaluation made before the contact was recorded
+    pd.DataFrame({"failure": ["collision_vehicle"]}).to_parquet(tmp_path / "old" / "episodes.parquet")
+    with pytest.raises(UrbanDriveError, match="no contact_\\* columns"):
+        mod.collisions([tmp_path / "old"])

@@ -55,7 +55,8 @@ def _row(spec: EpisodeSpec, info: dict) -> dict:
             "success": bool(info["success"]), "failure": info["failure"],
             "route_completion": info["route_completion"], "route_length": info["route_length"],
             "distance": info["distance"], "duration": info["t"], "timeout": info["timeout"],
-            "end_x": info["x"], "end_y": info["y"]}
+            "end_x": info["x"], "end_y": info["y"], "end_speed": info["speed"],
+            **{f"contact_{k}": v for k, v in info["contact"].items()}}
 
 
 def with_infractions(table: pd.DataFrame) -> pd.DataFrame:

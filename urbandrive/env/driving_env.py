@@ -54,6 +54,8 @@ YIELD_NEAR = 4.0  # [m] front bumper to stop line: standing closer counts as wai
 MAX_TRAIL = 3.0  # [s] of EnvConfig.trail
 MAX_WALKER_SIZE = 3.0  # [m] of EnvConfig.walker_size
 MAX_BAR_DEPTH = 6.0  # [m] of EnvConfig.bar_depth
+# what a collision with a vehicle or a walker touched (UrbanDriveEnv._contact); NaN until one happens
+NO_CONTACT = {"forward": math.nan, "left": math.nan, "heading": math.nan, "speed": math.nan, "in_junction": False}
 FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout")
 INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light",  # counters in info
                "sidewalk")
@@ -196,6 +198,7 @@ class UrbanDriveEnv(gym.Env):
         self.clipped = 0  # steps whose action lay outside the action box and was clipped to it
         self.failure = ""
         self.success = False
+        self.contact = NO_CONTACT
         self._tls_cache: dict[str, str] = {}
         self._history.clear()
         self._route_links = {j.lane: (j.tls, j.link) for j in self.route.junctions if j.tls}
@@ -247,11 +250,16 @@ class UrbanDriveEnv(gym.Env):
         self._on_sidewalk = on_sidewalk
         veh, (x, y) = self._vehicles, self.car.position
         close = (veh[:, 0] - x) ** 2 + (veh[:, 1] - y) ** 2 < CONTACT ** 2  # the rest cannot touch the ego
-        if close.any() and infractions.boxes_overlap(corners, self._vehicle_corners[close]).any():
+        touching = np.flatnonzero(close)[infractions.boxes_overlap(corners, self._vehicle_corners[close])]
+        if len(touching):
             hit = "collision_vehicle"
-        elif self.car.speed > STANDING and infractions.pedestrians_hit(
-                self.car.position, self.car.heading, LENGTH, WIDTH, self._peds[:, :2]).any():
+            v = veh[touching[0]]
+            self.contact = self._contact(v[:2], v[2], v[3])
+        elif self.car.speed > STANDING and (walkers := infractions.pedestrians_hit(
+                self.car.position, self.car.heading, LENGTH, WIDTH, self._peds[:, :2])).any():
             hit = "collision_pedestrian"
+            p = self._peds[np.flatnonzero(walkers)[0]]
+            self.contact = self._contact(p[:2], math.atan2(p[3], p[2]), math.hypot(p[2], p[3]))
         elif contact == infractions.OFF_ROAD:  # the static world (buildings, off the map)
             hit = "collision_other"
         if hit:
@@ -263,6 +271,17 @@ class UrbanDriveEnv(gym.Env):
         if truncated:
             self.failure = "timeout"
         return self._observe(), float(self.s - prev_s), terminated, truncated, self._info()
+
+    def _contact(self, position: np.ndarray, heading: float, speed: float) -> dict:
+        """Where the vehicle or walker the ego touched was, in the ego's frame: ``forward`` / ``left``
+        [m] of its centre from the ego's, its heading relative to the ego's [deg, (-180, 180], left
+        positive], its speed [m/s], and whether the ego's centre was inside a junction of its route."""
+        h = self.car.heading
+        d = position - self.car.position
+        c, s = math.cos(h), math.sin(h)
+        return {"forward": float(d[0] * c + d[1] * s), "left": float(-d[0] * s + d[1] * c),
+                "heading": math.degrees(math.remainder(heading - h, 2 * math.pi)), "speed": float(speed),
+                "in_junction": any(j.s_enter <= self.s <= j.s_exit for j in self.route.junctions)}
 
     def _check_action(self, action) -> tuple[float, float, float]:
         if type(action) is np.ndarray and action.shape == (3,) and action.dtype.kind == "f":  # a driver's usual
@@ -435,6 +454,7 @@ class UrbanDriveEnv(gym.Env):
             "route_completion": min(max((self.max_s - self.route.start_s) / self.route.length, 0.0), 1.0),
             "route_length": self.route.length, "distance": self.distance, "timeout": self.timeout,
             "speed": self.car.speed, "lateral_offset": self.lateral, "clipped_actions": self.clipped,
+            "contact": dict(self.contact),
             "x": float(self.car.position[0]), "y": float(self.car.position[1]),
             "town": self.town.name, "weather": self.weather.name,
         }
