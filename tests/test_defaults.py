@@ -42,6 +42,8 @@ def test_collect_leaves_every_setting_to_collect_config():
     args = parser().parse_args(["collect", "--hours", "0.1", "--every", "4", "--weathers", "new", "--out", "x"])
     config = _collect_config(args)
     assert (config.frames, config.every, config.weathers) == (900, 4, tuple(weather_names("new")))  # 360 s x 10 Hz / 4
+    args = parser().parse_args(["collect", "--frames", "10", "--view-ahead", "36", "--view-behind", "3", "--out", "x"])
+    assert (_collect_config(args).view_ahead, _collect_config(args).view_behind) == (36.0, 3.0)
 
 
 def test_evaluate_and_drive_leave_their_settings_to_the_library():

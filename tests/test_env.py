@@ -77,6 +77,36 @@ def test_observation_shows_the_ego_and_the_image_size_is_configurable(make_env):
     assert rows.min() > 48 * 0.6  # the ego sits in the lower part of the frame, looking up
 
 
+def test_a_longer_view_shows_a_car_the_default_view_does_not_and_senses_all_it_shows(make_env):
+    """``view_ahead``: a car standing 33 m ahead on the ego's lane is beyond the default 28 m frame and
+    inside a 36 m one, drawn there and in the world view; the world view reaches the frame's corners."""
+    import libsumo
+
+    from urbandrive.benchmark.protocol import town_routes
+    from urbandrive.env.weather import PALETTE_KEYS
+    from urbandrive.sim.town import load_town
+
+    route = town_routes(load_town("town01"))[0]  # its first edge is a straight 78 m lane
+    seen = {}
+    for ahead in (28.0, 36.0):
+        env = make_env(density="empty", weather="clear_noon", supersample=1, view_ahead=ahead)
+        env.reset(seed=0, options={"route": route})
+        libsumo.vehicle.add("parked", "ego_route", departPos=str(route.start_s + 33.0 + 2.25), departSpeed="0")
+        libsumo.vehicle.setSpeed("parked", 0.0)
+        obs, *_ = env.step([0.0, 0.0, 1.0])
+        view = env.world_view()
+        assert len(view.vehicles) == 1  # sensed either way (40 m) ...
+        seen[ahead] = bool(env.in_frame(view.vehicles[:, :2], view)[0])
+        vehicle = env.weather.colours[PALETTE_KEYS.index("vehicle")]
+        drawn = int((obs["image"] == vehicle).all(axis=2).sum())
+        assert (drawn > 0) == seen[ahead]  # ... drawn only where the frame reaches
+        corner = np.hypot(ahead, (ahead + env.config.view_behind) / 2)
+        assert env.reach == max(env.config.sense_radius, corner)
+    assert seen == {28.0: False, 36.0: True}
+    with pytest.raises(UrbanDriveError, match="view_behind < view_ahead"):
+        make_env(view_ahead=4.0, view_behind=4.0)
+
+
 def test_a_trail_draws_where_others_were_and_changes_nothing_else(make_env, expert):
     """``trail``: the same episode (seed, actions) with and without it; the first frame (no past yet)
     is the same, later ones differ where someone moved, never where someone is now, and the

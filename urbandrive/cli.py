@@ -217,7 +217,8 @@ def _collect_config(args):
     if (args.frames is None) == (args.hours is None):
         raise UrbanDriveError("give exactly one of --frames N or --hours H")
     # the flags left out take CollectConfig's defaults (written there only)
-    given = {k: getattr(args, k) for k in ("town", "density", "every", "seed", "image_size", "trail", "walker_size", "bar_depth",
+    given = {k: getattr(args, k) for k in ("town", "density", "every", "seed", "image_size", "view_ahead", "view_behind",
+                                           "trail", "walker_size", "bar_depth",
                                            "min_route", "max_route", "recovery_views", "recovery_lateral",
                                            "recovery_yaw", "recovery_ahead", "recovery_speed")
              if getattr(args, k) is not None}
@@ -256,6 +257,9 @@ def _collect_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", type=int, default=2, help="rollout processes (one SUMO each)")
     p.add_argument("--seed", type=int, default=None, help="(default 0)")
     p.add_argument("--image-size", type=int, default=None, help="[px] square camera image (default 64)")
+    p.add_argument("--view-ahead", type=float, default=None,
+                   help="[m] the camera sees this far ahead of the car's centre (default 28)")
+    p.add_argument("--view-behind", type=float, default=None, help="[m] ... and this far behind it (default 4)")
     p.add_argument("--trail", type=float, default=None,
                    help="[s] draw other road users also where they were this long ago, faded (default 0: no trail)")
     p.add_argument("--walker-size", type=float, default=None,

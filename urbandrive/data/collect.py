@@ -50,6 +50,8 @@ class CollectConfig:
     seed: int = 0
     keep_failed: bool = False  # False for expert data (as the paper's code), True for on-policy data
     image_size: int = EnvConfig.image_size  # [px]
+    view_ahead: float = EnvConfig.view_ahead  # [m] the camera sees this far ahead of the ego's centre ...
+    view_behind: float = EnvConfig.view_behind  # [m] ... and this far behind it
     trail: float = EnvConfig.trail  # [s] other road users also drawn, faded, where they were this long ago
     walker_size: float = EnvConfig.walker_size  # [m] side of the square a walker is drawn as
     bar_depth: float = EnvConfig.bar_depth  # [m] a signal's stop bar along its lane
@@ -170,7 +172,7 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     for d in config.densities:
         density_for(town, d)  # raises naming the density and the valid ones
     env_config = EnvConfig(town=config.town, density=config.densities[0], image_size=config.image_size,
-                           trail=config.trail, walker_size=config.walker_size, bar_depth=config.bar_depth,
+                           view_ahead=config.view_ahead, view_behind=config.view_behind, trail=config.trail, walker_size=config.walker_size, bar_depth=config.bar_depth,
                            min_route=config.min_route,
                            max_route=config.max_route, timeout_cap=config.timeout_cap)
     meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},

@@ -82,7 +82,8 @@ class EnvConfig:
     # from the line forward over the crossing, so the colour covers more pixels in front of a waiting car)
     jaywalk_share: float = 0.1  # share of pedestrians that cross mid-block
     warmup_s: float = 20.0  # [s] traffic runs before the ego starts
-    sense_radius: float = 40.0  # [m] vehicles / pedestrians within this reach the world view
+    sense_radius: float = 40.0  # [m] vehicles / pedestrians within this reach the world view (or within
+    # the camera frame's farthest corner, if that is farther: what the image shows must be in the world view)
     min_route: float = 250.0  # [m] random routes are at least this long ...
     max_route: float = 600.0  # [m] ... and at most this
     timeout_cap: float = 0.0  # [s] > 0: end episodes after this long at most (smoke tests; 0 = NoCrash rule)
@@ -115,8 +116,13 @@ class UrbanDriveEnv(gym.Env):
             raise UrbanDriveError(f"walker_size {cfg.walker_size}: metres in 0.2..{MAX_WALKER_SIZE} (default 0.7)")
         if not 0.4 <= cfg.bar_depth <= MAX_BAR_DEPTH:
             raise UrbanDriveError(f"bar_depth {cfg.bar_depth}: metres in 0.4..{MAX_BAR_DEPTH} (default 0.8)")
+        if not 0.0 <= cfg.view_behind < cfg.view_ahead:
+            raise UrbanDriveError(f"view_ahead {cfg.view_ahead} / view_behind {cfg.view_behind}: metres with "
+                                  "0 <= view_behind < view_ahead (default 28 / 4)")
         self.camera = Camera(self.town, cfg.image_size, cfg.view_ahead, cfg.view_behind, cfg.supersample,
                              walker_size=cfg.walker_size, bar_depth=cfg.bar_depth)
+        half_width = (cfg.view_ahead + cfg.view_behind) / 2  # [m] the frame is square
+        self.reach = max(cfg.sense_radius, math.hypot(max(cfg.view_ahead, cfg.view_behind), half_width))  # [m]
         self._render_camera = (Camera(self.town, cfg.render_size, cfg.view_ahead, cfg.view_behind,
                                       walker_size=cfg.walker_size, bar_depth=cfg.bar_depth)
                                if render_mode else None)
@@ -180,7 +186,7 @@ class UrbanDriveEnv(gym.Env):
         libsumo.vehicle.setLaneChangeMode(EGO, 0)
         self.car = EgoCar(p0, h0 + dh, v0, friction=self.weather.friction)
         self._place_ego()
-        r = self.config.sense_radius
+        r = self.reach
         libsumo.vehicle.subscribeContext(EGO, tc.CMD_GET_VEHICLE_VARIABLE, r,
                                          [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED])
         libsumo.vehicle.subscribeContext(EGO, tc.CMD_GET_PERSON_VARIABLE, r,
@@ -333,7 +339,7 @@ class UrbanDriveEnv(gym.Env):
         peds[:, :2], peds[:, 2], peds[:, 3] = raw[n:, :2], raw[n:, 3] * c[n:], raw[n:, 3] * s[n:]
         jay = self.traffic.jaywalkers
         if jay.count:
-            peds = np.concatenate([peds, jay.near(self.car.position, self.config.sense_radius)])
+            peds = np.concatenate([peds, jay.near(self.car.position, self.reach)])
         self._peds = peds
         if self.config.trail > 0:
             self._history.append((self._vehicle_corners, peds[:, :2]))
