@@ -231,3 +231,11 @@ def test_collision_geometry_sorts_each_collision_by_where_the_other_was_and_whic
     pd.DataFrame({"failure": ["collision_vehicle"]}).to_parquet(tmp_path / "old" / "episodes.parquet")
     with pytest.raises(UrbanDriveError, match="no contact_\\* columns"):
         mod.collisions([tmp_path / "old"])
+
+
+def test_unseen_waits_finds_the_oncoming_cars_inside_the_frame_only(make_env):
+    oncoming = [(x, LANE, np.pi, 0.0, 4.5, 1.8) for x in (70.0, 82.0, 95.0, 40.0)]  # 20, 32, 45 m ahead; 10 m behind
+    view = straight_view(vehicles=[(60.0, -LANE, 0.0, 5.0, 4.5, 1.8), *oncoming])  # and one in the car's own lane
+    mod = script("unseen_waits")
+    assert mod.oncoming_in_frame(make_env(density="empty"), view).tolist() == pytest.approx([20.0])
+    assert mod.oncoming_in_frame(make_env(density="empty", view_ahead=36.0), view).tolist() == pytest.approx([20.0, 32.0])
