@@ -23,7 +23,7 @@ from tqdm import tqdm
 
 from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
 from urbandrive.benchmark.trace import Trace, trace_path
-from urbandrive.env.driving_env import FAILURES, INFRACTIONS, EnvConfig
+from urbandrive.env.driving_env import FAILURES, INFRACTIONS, NO_CONTACT, EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
 from urbandrive.policy.checkpoint import CAMERA_DEFAULTS
@@ -56,7 +56,7 @@ def _row(spec: EpisodeSpec, info: dict) -> dict:
             "route_completion": info["route_completion"], "route_length": info["route_length"],
             "distance": info["distance"], "duration": info["t"], "timeout": info["timeout"],
             "end_x": info["x"], "end_y": info["y"], "end_speed": info["speed"],
-            **{f"contact_{k}": v for k, v in info["contact"].items()}}
+            **{f"contact_{k}": info["contact"].get(k, none) for k, none in NO_CONTACT.items()}}
 
 
 def with_infractions(table: pd.DataFrame) -> pd.DataFrame:

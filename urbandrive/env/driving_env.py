@@ -54,7 +54,9 @@ YIELD_NEAR = 4.0  # [m] front bumper to stop line: standing closer counts as wai
 MAX_TRAIL = 3.0  # [s] of EnvConfig.trail
 MAX_WALKER_SIZE = 3.0  # [m] of EnvConfig.walker_size
 MAX_BAR_DEPTH = 6.0  # [m] of EnvConfig.bar_depth
-# what a collision with a vehicle or a walker touched (UrbanDriveEnv._contact); NaN until one happens
+# what a collision with a vehicle or a walker touched (UrbanDriveEnv._contact): info["contact"] has these
+# keys after one and is empty before (NaN in it would make the infos of two equal steps differ); a table
+# of episodes fills them so where nothing was touched
 NO_CONTACT = {"forward": math.nan, "left": math.nan, "heading": math.nan, "speed": math.nan, "in_junction": False}
 FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout")
 INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light",  # counters in info
@@ -204,7 +206,7 @@ class UrbanDriveEnv(gym.Env):
         self.clipped = 0  # steps whose action lay outside the action box and was clipped to it
         self.failure = ""
         self.success = False
-        self.contact = NO_CONTACT
+        self.contact: dict = {}
         self._tls_cache: dict[str, str] = {}
         self._history.clear()
         self._route_links = {j.lane: (j.tls, j.link) for j in self.route.junctions if j.tls}
