@@ -108,7 +108,8 @@ def test_width_and_blocks_survive_a_checkpoint_and_old_checkpoints_load_as_befor
 @pytest.mark.parametrize("bad, field", [({"width": 3}, "width"), ({"width": 16.0}, "width"),
                                         ({"width": True}, "width"), ({"blocks": (1, 1, 1)}, "blocks"),
                                         ({"blocks": (1, 0, 1, 1)}, "blocks"), ({"blocks": (1, 1, 1, 1.5)}, "blocks"),
-                                        ({"blocks": 2}, "blocks")])
+                                        ({"blocks": 2}, "blocks"), ({"width": 99999}, "width"),
+                                        ({"blocks": (1, 99999, 1, 1)}, "blocks")])
 def test_bad_width_or_blocks_are_refused_by_name(bad, field):
     with pytest.raises(UrbanDriveError, match=rf"^{field} must be"):
         PolicyConfig(backbone="resnet", **bad)

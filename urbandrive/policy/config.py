@@ -31,6 +31,10 @@ def _whole(x) -> bool:
     return isinstance(x, int) and not isinstance(x, bool)
 
 
+MAX_WIDTH = 256  # channels of the first stage (its last stage then has 2,048, as ResNet50's output)
+MAX_BLOCKS = 36  # BasicBlocks in one stage (ResNet152's largest stage)
+
+
 @dataclass(frozen=True)
 class PolicyConfig:
     backbone: str = "resnet"  # resnet (sized by width / blocks), or torchvision's resnet18 / resnet34
@@ -52,15 +56,15 @@ class PolicyConfig:
             raise UrbanDriveError(f"unknown backbone {self.backbone!r}; choose from {', '.join(BACKBONES)}")
         if self.pool not in POOLS:
             raise UrbanDriveError(f"unknown pool {self.pool!r}; choose from {', '.join(POOLS)}")
-        if not _whole(self.width) or self.width < 4:
-            raise UrbanDriveError(f"width must be a whole number >= 4 (channels of the backbone's first stage, "
-                                  f"e.g. 16 or 32; 64 is resnet18's), not {self.width!r}")
+        if not _whole(self.width) or not 4 <= self.width <= MAX_WIDTH:
+            raise UrbanDriveError(f"width must be a whole number in 4..{MAX_WIDTH} (channels of the backbone's "
+                                  f"first stage, e.g. 16 or 32; 64 is resnet18's), not {self.width!r}")
         if isinstance(self.blocks, list):  # TOML / JSON arrays
             object.__setattr__(self, "blocks", tuple(self.blocks))
         if (not isinstance(self.blocks, tuple) or len(self.blocks) != STAGES
-                or not all(_whole(b) and b >= 1 for b in self.blocks)):
-            raise UrbanDriveError(f"blocks must be {STAGES} whole numbers >= 1 (BasicBlocks per stage of the "
-                                  f"backbone, e.g. (1, 1, 1, 1); (2, 2, 2, 2) is resnet18's), not {self.blocks!r}")
+                or not all(_whole(b) and 1 <= b <= MAX_BLOCKS for b in self.blocks)):
+            raise UrbanDriveError(f"blocks must be {STAGES} whole numbers in 1..{MAX_BLOCKS} (BasicBlocks per "
+                                  f"stage, e.g. (1, 1, 1, 1); resnet18's are (2, 2, 2, 2)), not {self.blocks!r}")
 
 
 SCHEDULES = ("plateau", "cosine")
