@@ -172,8 +172,8 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     for d in config.densities:
         density_for(town, d)  # raises naming the density and the valid ones
     env_config = EnvConfig(town=config.town, density=config.densities[0], image_size=config.image_size,
-                           view_ahead=config.view_ahead, view_behind=config.view_behind, trail=config.trail, walker_size=config.walker_size, bar_depth=config.bar_depth,
-                           min_route=config.min_route,
+                           view_ahead=config.view_ahead, view_behind=config.view_behind, trail=config.trail,
+                           walker_size=config.walker_size, bar_depth=config.bar_depth, min_route=config.min_route,
                            max_route=config.max_route, timeout_cap=config.timeout_cap)
     meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},
             "driver": driver_spec or repr(driver), "env": dataclasses.asdict(env_config)}
