@@ -37,9 +37,8 @@ def oncoming_in_frame(env: UrbanDriveEnv, view: WorldView) -> np.ndarray:
     """Forward distances [m] of the vehicles inside the frame that face the car."""
     v = view.vehicles
     off = np.abs(np.remainder(v[:, 2] - view.ego_heading + math.pi, 2 * math.pi) - math.pi)
-    v = v[(off > ONCOMING) & env.in_frame(v[:, :2], view)]
-    d = v[:, :2] - view.ego_position
-    return d[:, 0] * math.cos(view.ego_heading) + d[:, 1] * math.sin(view.ego_heading)
+    ahead, _ = view.ego_frame(v[(off > ONCOMING) & env.in_frame(v[:, :2], view), :2])
+    return ahead
 
 
 def unseen_waits(routes: int, density: str, cap: float, view_ahead: float) -> dict:

@@ -284,11 +284,10 @@ class UrbanDriveEnv(gym.Env):
         """Where the vehicle or walker the ego touched was, in the ego's frame: ``forward`` / ``left``
         [m] of its centre from the ego's, its heading relative to the ego's [deg, (-180, 180], left
         positive], its speed [m/s], and whether the ego's centre was inside a junction of its route."""
-        h = self.car.heading
-        d = position - self.car.position
-        c, s = math.cos(h), math.sin(h)
-        return {"forward": float(d[0] * c + d[1] * s), "left": float(-d[0] * s + d[1] * c),
-                "heading": math.degrees(math.remainder(heading - h, 2 * math.pi)), "speed": float(speed),
+        (forward,), (left,) = self.world_view().ego_frame(position[None])
+        return {"forward": float(forward), "left": float(left),
+                "heading": math.degrees(math.remainder(heading - self.car.heading, 2 * math.pi)),
+                "speed": float(speed),
                 "in_junction": any(j.s_enter <= self.s <= j.s_exit for j in self.route.junctions)}
 
     def _check_action(self, action) -> tuple[float, float, float]:
