@@ -3,10 +3,13 @@ Fisher's exact p of each success rate against the first folder's, and the episod
 folder's (the same condition, town, weather, route, repetition and seed): how many of them only this
 evaluation reaches the goal in (wins), only the first (losses), and McNemar's exact p of those.
 
-Each folder is an `urbandrive evaluate --out` folder (its episodes.parquet). docs/policy.md's tables of
-100 dense Train episodes per policy (`--routes 25 --repetitions 4`) come from it.
+Each folder is an `urbandrive evaluate --out` folder (its episodes.parquet). Folders joined by commas
+(`A1,A2,A3`: say, one recipe at three training seeds) count as one arm, and two such arms of as many
+members are paired member by member (A1 with B1, A2 with B2, ...), so a recipe's seeds are weighed
+against another's on the same episodes. docs/policy.md's tables of 100 dense Train episodes per policy
+(`--routes 25 --repetitions 4`) come from it.
 
-    python scripts/compare_evaluations.py EVAL [EVAL ...]
+    python scripts/compare_evaluations.py EVAL[,EVAL ...] [EVAL[,EVAL ...] ...]
 
 Prints a markdown table.
 """
@@ -24,14 +27,28 @@ from urbandrive.reports.tables import EPISODE, fisher_p, infractions, mcnemar_p,
 COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_other")
 
 
-def compare(folders: list[Path]) -> pd.DataFrame:
-    """One row per evaluation folder, in the order given."""
-    tables = []
-    for folder in folders:
-        path = Path(folder) / "episodes.parquet"
-        if not path.exists():
-            raise SystemExit(f"{path} is missing: give folders written by `urbandrive evaluate --out`")
-        tables.append(pd.read_parquet(path).assign(evaluation=str(folder)))
+def _episodes(folder: Path) -> pd.DataFrame:
+    path = Path(folder) / "episodes.parquet"
+    if not path.exists():
+        raise SystemExit(f"{path} is missing: give folders written by `urbandrive evaluate --out`")
+    return pd.read_parquet(path)
+
+
+def _paired(first: list[pd.DataFrame], other: list[pd.DataFrame]) -> tuple[int, int, int]:
+    """``paired`` summed over the members of two arms, member i with member i; (0, 0, 0) for arms of
+    different sizes."""
+    if len(first) != len(other):
+        return 0, 0, 0
+    pairs = [paired(a, b) for a, b in zip(first, other)]
+    if None in pairs:
+        raise SystemExit(f"episodes repeat the same {', '.join(EPISODE)}: they cannot be paired")
+    return tuple(int(sum(column)) for column in zip(*pairs))
+
+
+def compare(arms: list[Path | str]) -> pd.DataFrame:
+    """One row per arm, in the order given; an arm is an evaluation folder or folders joined by commas."""
+    members = [[_episodes(Path(folder)) for folder in str(arm).split(",")] for arm in arms]
+    tables = [pd.concat(m, ignore_index=True).assign(evaluation=str(arm)) for arm, m in zip(arms, members)]
     episodes = pd.concat(tables, ignore_index=True)
     g = episodes.groupby("evaluation", sort=False)
     counted = infractions(episodes, ["evaluation"]).set_index("evaluation")  # km and per-km counters
@@ -45,9 +62,7 @@ def compare(folders: list[Path]) -> pd.DataFrame:
     first = table.iloc[0]
     table["fisher_p"] = [fisher_p(int(r.goals), int(r.episodes), int(first.goals), int(first.episodes))
                          for r in table.itertuples()]
-    pairs = [paired(tables[0], t) for t in tables]
-    if None in pairs:
-        raise SystemExit(f"episodes repeat the same {', '.join(EPISODE)}: they cannot be paired")
+    pairs = [_paired(members[0], m) for m in members]
     table["paired"], table["wins"], table["losses"] = zip(*pairs)
     table["mcnemar_p"] = [mcnemar_p(wins, losses) for _, wins, losses in pairs]
     return table.reset_index()
@@ -55,8 +70,8 @@ def compare(folders: list[Path]) -> pd.DataFrame:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("folders", nargs="+", type=Path)
-    table = compare(parser.parse_args().folders)
+    parser.add_argument("arms", nargs="+", help="an evaluation folder, or folders joined by commas")
+    table = compare(parser.parse_args().arms)
     cells = [[f"{v:.3g}" if isinstance(v, float) else str(v) for v in row] for row in table.itertuples(index=False)]
     print("| " + " | ".join(table.columns) + " |")
     print("|" + "---|" * len(table.columns))

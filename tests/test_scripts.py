@@ -94,6 +94,12 @@ def test_compare_evaluations_counts_failures_and_collisions_per_km_against_the_f
     assert table.loc[str(b), "mcnemar_p"] == pytest.approx(2 * 0.5**8)
     assert table.loc[str(a), ["wins", "losses", "mcnemar_p"]].tolist() == [0, 0, 1.0]
 
+    # arms of two members each, paired member by member: (a, b) against (b, a) swaps 8 losses for 8 wins
+    pooled = script("compare_evaluations").compare([f"{a},{b}", f"{b},{a}", str(a)]).set_index("evaluation")
+    assert pooled.loc[f"{a},{b}", ["episodes", "goals"]].tolist() == [40, 12]
+    assert pooled.loc[f"{b},{a}", ["paired", "wins", "losses"]].tolist() == [40, 8, 8]
+    assert pooled.loc[str(a), "paired"] == 0  # one member against two: not paired, Fisher's test only
+
 
 def test_before_collisions_reads_the_last_seconds_of_each_collision_episode_only():
     # episode 0: a vehicle collision after 10 frames, the expert braking hard in its last 3; episode 1: a goal
