@@ -66,6 +66,7 @@ def test_smoke_study_killed_resumed_and_reported(smoke):
     text = (report / "report.md").read_text()
     assert "Table 2" in text and "Table 3" in text and "DA-RB+(E) reach" in text and "one step in 2 stored" in text
     assert "towns: TRAIN town01, NTW town02." in text
+    assert "64 px images of the road 28 m ahead of the car to 4 m behind it" in text  # the camera of EnvConfig
     infractions = pd.read_csv(report / "infractions_final.csv")  # every counter, sidewalk incursions included
     assert {"sidewalk", "sidewalk_per_km", "red_light", "collision_other"} <= set(infractions.columns)
     assert set(infractions["variant"]) == set(t3["variant"]) and "Infractions of the final policies" in text

@@ -57,6 +57,12 @@ def _d0_hours(data: dict) -> str:
                if data.get("bar_depth", EnvConfig.bar_depth) != EnvConfig.bar_depth else ""))
 
 
+def _camera(data: dict) -> str:
+    """What the top-down camera of a study config's ``data`` table covers."""
+    ahead, behind = (data.get(k, getattr(EnvConfig, k)) for k in ("view_ahead", "view_behind"))
+    return f"of the road {ahead:g} m ahead of the car to {behind:g} m behind it"
+
+
 def _backbone(policy: dict) -> str:
     if policy["backbone"] != "resnet":
         return str(policy["backbone"])
@@ -234,7 +240,8 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         "",
         (f"Variants: {', '.join(config['variants'])}; {config['iterations']} iterations; {config['seeds']} training "
         f"seed(s); D0 = {config['data']['frames']} frames ({_d0_hours(config['data'])}), "
-        f"{config['onpolicy_frames']} on-policy frames per iteration; {config['data']['image_size']} px images, "
+        f"{config['onpolicy_frames']} on-policy frames per iteration; {config['data']['image_size']} px images "
+        f"{_camera(config['data'])}, "
         f"{_backbone(config['policy'])}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
         f"with {config.get('final_routes', config['routes'])} routes per condition for final policies and the "
         f"expert, {config['routes']} for intermediate iterations, x {config['repetitions']} repetition(s); "
