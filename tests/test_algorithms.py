@@ -166,6 +166,8 @@ def test_presets_are_nested_tables_of_the_library_configs(tmp_path):
     assert (quick.data.frames, quick.data.every, quick.data.recovery_views, quick.data.recovery_ahead) == (
         36000, 4, 2, 6.0)
     assert quick.data.trail == 1.0 and load_preset("standard").data.trail == 1.0
+    for preset in (quick, load_preset("standard")):  # the camera 36 m ahead, walkers 1.5 m wide (run VA36W)
+        assert (preset.data.view_ahead, preset.data.view_behind, preset.data.walker_size) == (36.0, 4.0, 1.5)
     assert quick.data.recovery.ahead == 6.0  # what the collector is given
     assert (quick.train.epochs, quick.train.lr, quick.train.command_balance, quick.train.start_weight) == (
         15, 5e-4, 0.5, 5.0)
