@@ -115,6 +115,22 @@ def test_kill_9_then_resume_gives_the_uninterrupted_dataset_with_two_workers(sto
     pd.testing.assert_frame_equal(_frames(out), _frames(store))  # no duplicate, no partial episode
 
 
+def test_a_collection_killed_inside_its_stores_creation_resumes(tmp_path, capsys):
+    short = [*CLI[:CLI.index("--frames")], "--frames", "60", *CLI[CLI.index("--frames") + 2:]]
+    out = tmp_path / "early"
+    (out / "shards").mkdir(parents=True)
+    (out / "index").mkdir()
+    (out / "store.tmp.json").write_text('{"kind": "urbandr')  # what a kill inside the store's creation leaves
+    assert main(["collect", *short, "--out", str(out), "--resume"]) == 0
+    assert len(EpisodeStore.open(out).index()) >= 60 and check(out)["ok"] and not (out / "store.tmp.json").exists()
+    other = tmp_path / "other"
+    (other / "shards").mkdir(parents=True)
+    (other / "shards" / "mine.bin").write_bytes(b"not ours")  # not an empty subfolder: someone's data
+    assert main(["collect", *short, "--out", str(other), "--resume"]) == 2
+    assert "holds other data" in capsys.readouterr().err
+    assert (other / "shards" / "mine.bin").read_bytes() == b"not ours"
+
+
 def test_a_corrupt_shard_is_found_and_repair_drops_only_it(store, tmp_path, capsys):
     copy = tmp_path / "copy"
     shutil.copytree(store, copy)

@@ -46,10 +46,10 @@ def smoke(tmp_path_factory) -> dict:
 def test_smoke_study_killed_resumed_and_reported(smoke):
     out, report = smoke["out"], smoke["report"]
     assert smoke["marker"]
-    (rc, err), (rc_changed, err_changed), (rc_resumed, _) = smoke["calls"]
+    (rc, err), (rc_changed, err_changed), (rc_resumed, err_resumed) = smoke["calls"]
     assert rc == 2 and "pass --resume" in err  # an existing study needs --resume
     assert rc_changed == 2 and "iterations differ" in err_changed
-    assert rc_resumed == 0
+    assert rc_resumed == 0, err_resumed  # the message says why a resume was refused
     assert all(p.stat().st_mtime_ns == t for p, t in smoke["finished"].items())  # nothing finished was redone
     log = (out / "study.log").read_text()
     assert log.count("start D0") == 1 and log.count("start iteration 0 policy") == 1

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
@@ -25,9 +26,8 @@ def writable_folder(folder: Path, flag: str) -> Path:
     folder = Path(folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        probe = folder / f".write-test-{os.getpid()}"
-        probe.write_bytes(b"")
-        probe.unlink()
+        with tempfile.TemporaryFile(dir=folder):  # nameless where Linux allows (O_TMPFILE): a kill leaves no probe
+            pass
     except FileExistsError:
         raise UrbanDriveError(f"{flag} {folder}: a file is in the way (a folder is needed there)") from None
     except NotADirectoryError:

@@ -39,6 +39,7 @@ KIND = "urbandrive-episodes"
 VERSION = 2
 MAGIC = b"UDSHARD2"
 SHARD_SUFFIX = ".shard"
+_SUBFOLDERS = ("shards", "index")  # what create makes inside a store's folder
 FPS = 10  # frames per second of driving (the env's 10 Hz control)
 
 #: every column of the frame index, in order. Controls are [steer, throttle, brake].
@@ -145,6 +146,15 @@ def open_shard(path: Path) -> Shard:
     return Shard(Path(path), start, offsets, shape)
 
 
+def _bare(root: Path) -> bool:
+    """Is ``root`` absent, empty, or what a ``create`` killed before its store.json leaves (the empty
+    subfolders, a store.json not yet moved into place)?"""
+    def debris(p: Path) -> bool:
+        return p.name == "store.tmp.json" or p.name in _SUBFOLDERS and p.is_dir() and not any(p.iterdir())
+
+    return not root.is_dir() or all(debris(p) for p in root.iterdir())
+
+
 class EpisodeStore:
     """A store folder (see the module docstring). ``meta`` is what ``store.json`` holds."""
 
@@ -212,10 +222,11 @@ class EpisodeStore:
                                       "resume with the same settings or choose another --out")
             store.remove_debris()
             return store
-        if root.is_dir() and any(root.iterdir()):
+        if not _bare(root):
             raise UrbanDriveError(f"{root} holds other data (no store.json); choose an empty or new folder")
-        (root / "shards").mkdir(parents=True, exist_ok=True)
-        (root / "index").mkdir(exist_ok=True)
+        for sub in _SUBFOLDERS:
+            (root / sub).mkdir(parents=True, exist_ok=True)
+        # store.json last: it marks a finished create
         atomic_write(root / "store.json", lambda p: p.write_text(json.dumps(meta, indent=2)))
         return cls(root, meta)
 
