@@ -10,11 +10,17 @@ from pathlib import Path
 from urbandrive.errors import UrbanDriveError
 
 
-def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
-    """Call ``write(tmp)`` then move ``tmp`` onto ``path``. The temp keeps ``path``'s suffix, so
-    writers that pick a format from the name (imageio, pandas) see the right one."""
+def temp_path(path: Path) -> Path:
+    """Where ``atomic_write`` writes ``path`` before moving it into place. It keeps ``path``'s suffix,
+    so writers that pick a format from the name (imageio, pandas) see the right one."""
     path = Path(path)
-    tmp = path.with_name(f"{path.stem}.tmp{path.suffix}")
+    return path.with_name(f"{path.stem}.tmp{path.suffix}")
+
+
+def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
+    """Call ``write(tmp)`` then move ``tmp`` (``temp_path``) onto ``path``."""
+    path = Path(path)
+    tmp = temp_path(path)
     write(tmp)
     os.replace(tmp, path)
     return path

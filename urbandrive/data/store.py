@@ -33,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write
+from urbandrive.files import atomic_write, temp_path
 
 KIND = "urbandrive-episodes"
 VERSION = 2
@@ -150,7 +150,7 @@ def _bare(root: Path) -> bool:
     """Is ``root`` absent, empty, or what a ``create`` killed before its store.json leaves (the empty
     subfolders, a store.json not yet moved into place)?"""
     def debris(p: Path) -> bool:
-        return p.name == "store.tmp.json" or p.name in _SUBFOLDERS and p.is_dir() and not any(p.iterdir())
+        return p == temp_path(root / "store.json") or p.name in _SUBFOLDERS and p.is_dir() and not any(p.iterdir())
 
     return not root.is_dir() or all(debris(p) for p in root.iterdir())
 
