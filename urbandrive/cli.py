@@ -128,7 +128,7 @@ def _evaluate(args) -> dict:
     specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=args.seed, town=args.town,
                      new_town=args.new_town)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
-    given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap") if getattr(args, k) is not None}
+    given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap", "blocked") if getattr(args, k) is not None}
     driver = args.driver if args.brake_gain is None else _gained(args.driver, args.brake_gain)
     summary = evaluate(driver, specs, density=density, out=out, resume=args.resume, backend=args.backend,
                        address=args.ray_address, progress=not args.no_progress, trace=args.trace, **given)
@@ -157,6 +157,9 @@ def _evaluate_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--timeout-cap", type=float, default=None,
                    help="[s] > 0: end every episode after this long at most (quick checks, not NoCrash's timeout; "
                         "default 0: none)")
+    p.add_argument("--blocked", type=float, default=None,
+                   help="[s] > 0: an episode that stands this long where the expert would drive ends as failure "
+                        "'blocked' (the CARLA Leaderboard's agent-blocked test; default 0: NoCrash's timeout only)")
     _brake_gain_flag(p)
     p.add_argument("--out", default=None, help="output folder (default runs/evaluate/DRIVER-DENSITY)")
     p.add_argument("--trace", action="store_true",
@@ -596,6 +599,25 @@ def _bench_drive_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--backbone", default="resnet", help="resnet (width 16, blocks 1,1,1,1), resnet18 or resnet34")
 
 
+def _bench_eval(args) -> dict:
+    from urbandrive.bench.eval_bench import bench_eval
+
+    return bench_eval(args.routes, args.policy, args.condition, args.density, args.workers, args.envs,
+                      args.timeout_cap)
+
+
+def _bench_eval_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--routes", type=int, default=16, help="routes of the condition, each in its weather (1..25)")
+    p.add_argument("--policy", default=None,
+                   help="policy:RUN to drive (default: an untrained CILRS riding along the expert, so both arms "
+                        "drive the same trajectories)")
+    p.add_argument("--condition", default="train", help="the benchmark condition whose episodes are driven")
+    p.add_argument("--density", default="dense")
+    p.add_argument("--workers", type=int, default=2, help="the expert's processes (as a study's workers)")
+    p.add_argument("--envs", type=int, default=8, help="the policy's lockstep envs (as a study's eval_envs)")
+    p.add_argument("--timeout-cap", type=float, default=0.0, help="[s] > 0: cap every episode (quick runs)")
+
+
 def _bench_env(args) -> dict:
     from urbandrive.bench.env_bench import bench_env
 
@@ -709,6 +731,9 @@ COMMANDS = (
      _bench_train_flags, _bench_train, {"json": True, "local_workers": True}),
     (('bench', 'drive'), "policy steps/s driving 1 and 8 envs with one batched policy",
      _bench_drive_flags, _bench_drive, {"json": True, "local_workers": True}),
+    (('bench', 'eval'), "the benchmark's episodes by the expert and by a policy side by side: steps/s, "
+                        "episodes/min and where a step's CPU time goes",
+     _bench_eval_flags, _bench_eval, {"json": True, "local_workers": True}),
 )
 GROUPS = {"towns": "SUMO towns: shipped and generated", "routes": "benchmark routes", "data": "inspect episode stores",
           "bench": "speed benchmarks (JSON figures)"}  # help of each command group

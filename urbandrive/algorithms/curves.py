@@ -65,7 +65,7 @@ def steer_slope(policy: Path, table: pd.DataFrame, batch: int = 256) -> dict:
         return {"steer_slope": float("nan"), "steer_r": float("nan"), "steer_l1": float("nan"), "views": 0}
     model, _ = load_policy(policy)
     data = FrameDataset(table)
-    pred = [model(b["image"], b["speed"], b["command"])["controls"][:, 0].numpy()
+    pred = [model.controls(b["image"], b["speed"], b["command"])[:, 0].numpy()
             for b in batch_loader(data, range(len(data)), batch)]
     p, y = np.concatenate(pred), data.target[:, 0].numpy()
     var = float(np.var(y))

@@ -25,7 +25,7 @@ def predict(policy: Path, table: pd.DataFrame, device: str = "cpu") -> np.ndarra
     out = []
     with torch.no_grad():
         for b in _batches(table):
-            out.append(model(b["image"].to(device), b["speed"].to(device), b["command"].to(device))["controls"].cpu())
+            out.append(model.controls(b["image"].to(device), b["speed"].to(device), b["command"].to(device)).cpu())
     return torch.cat(out).numpy().astype(np.float64)
 
 

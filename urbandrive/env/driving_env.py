@@ -58,7 +58,8 @@ MAX_BAR_DEPTH = 6.0  # [m] of EnvConfig.bar_depth
 # keys after one and is empty before (NaN in it would make the infos of two equal steps differ); a table
 # of episodes fills them so where nothing was touched
 NO_CONTACT = {"forward": math.nan, "left": math.nan, "heading": math.nan, "speed": math.nan, "in_junction": False}
-FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout")
+# "blocked": ended by the benchmark's agent-blocked rule (urbandrive.benchmark.blocked), never by the env
+FAILURES = ("collision_vehicle", "collision_pedestrian", "collision_other", "timeout", "blocked")
 INFRACTIONS = ("collision_vehicle", "collision_pedestrian", "collision_other", "red_light",  # counters in info
                "sidewalk")
 
@@ -234,9 +235,7 @@ class UrbanDriveEnv(gym.Env):
         sumo.require(self)
         steer, throttle, brake = self._check_action(action)
         self.car.apply(steer, throttle, brake, self.dt)
-        self._place_ego()
-        libsumo.simulationStep()
-        self.traffic.after_step(self.car.position)
+        self._simulate()
         self._tls_cache = {}
         self.t += self.dt
         self.distance += self.car.speed * self.dt
@@ -279,6 +278,13 @@ class UrbanDriveEnv(gym.Env):
         if truncated:
             self.failure = "timeout"
         return self._observe(), float(self.s - prev_s), terminated, truncated, self._info()
+
+    def _simulate(self) -> None:
+        """SUMO's part of a step: the ego placed where the car now is, one simulation step, the
+        town's own walkers and respawns after it."""
+        self._place_ego()
+        libsumo.simulationStep()
+        self.traffic.after_step(self.car.position)
 
     def _contact(self, position: np.ndarray, heading: float, speed: float) -> dict:
         """Where the vehicle or walker the ego touched was, in the ego's frame: ``forward`` / ``left``

@@ -25,10 +25,14 @@ class InferenceServer:
     controls) and ``("unsafe", (safety.pt,), ...)`` ones (a SafeDAgger head's verdict), batched per
     ensemble or head."""
 
-    def __init__(self, device: str | torch.device = "auto"):
+    def __init__(self, device: str | torch.device = "auto", threads: int | None = None):
         self.device = pick_device(device) if isinstance(device, str) else device
         self.models: OrderedDict[tuple, object] = OrderedDict()  # (kind, runs) -> Ensemble / SafetyNet
         self.images = 0  # images answered (`bench drive` counts steps with it)
+        # CPU threads of a forward pass (None: torch's own). Local workers keep every core busy while
+        # this process answers: a second thread there gains nothing and its OpenMP spin-waits take
+        # CPU from the simulations (urbandrive bench eval measures it); the results do not change
+        self.threads = threads if self.device.type == "cpu" else None
 
     def model(self, kind: str, runs: tuple):
         key = (kind, runs)
@@ -48,6 +52,16 @@ class InferenceServer:
         return self.model("predict", runs)
 
     def __call__(self, questions: list) -> list:
+        if self.threads is None:
+            return self._answer(questions)
+        before = torch.get_num_threads()
+        torch.set_num_threads(self.threads)
+        try:
+            return self._answer(questions)
+        finally:
+            torch.set_num_threads(before)
+
+    def _answer(self, questions: list) -> list:
         answers: list = [None] * len(questions)
         groups: dict[tuple, list[int]] = {}
         for k, (kind, runs, *_rest) in enumerate(questions):

@@ -69,7 +69,7 @@ class Ensemble:
         img = torch.from_numpy(np.ascontiguousarray(images)).to(self.device)
         spd = torch.as_tensor(speeds, dtype=torch.float32, device=self.device)
         cmd = torch.as_tensor(commands, dtype=torch.long, device=self.device)
-        outs = [m(img, spd, cmd)["controls"] for m in self.models]
+        outs = [m.controls(img, spd, cmd) for m in self.models]
         return torch.stack(outs).mean(0).float().cpu().numpy()
 
 
@@ -179,12 +179,13 @@ class PolicyFactory:
         """The camera settings every member was trained with (``policy_camera``)."""
         return policy_camera(self.files())
 
-    def inference_server(self, device: str = "auto"):
+    def inference_server(self, device: str = "auto", threads: int | None = None):
         """What answers this driver's workers in a lockstep pool (``rollouts.pool.pool_for``): every
-        step's questions of all workers as one batched forward pass here, on ``device``."""
+        step's questions of all workers as one batched forward pass here, on ``device`` (with
+        ``threads`` CPU threads; None: torch's own)."""
         from urbandrive.policy.batched import InferenceServer  # it builds on this module
 
-        return InferenceServer(device)
+        return InferenceServer(device, threads)
 
     def __call__(self) -> PolicyDriver:
         remote = in_lockstep_worker()

@@ -165,17 +165,25 @@ class CILRS(nn.Module):
         return torch.stack([b(joint) for b in self.branches], dim=1)
 
     def forward(self, image, speed, command) -> dict:
-        """``controls`` (B, 3) of each frame's commanded branch and the predicted ``speed`` [m/s] (B,).
-        Each branch runs on its own command's frames only (what ``heads`` would give, picked), which
-        cuts the heads' cost, and their dropout draws, by the number of branches."""
+        """``controls`` (B, 3) of each frame's commanded branch and the predicted ``speed`` [m/s] (B,)."""
         joint, feats = self.encode(image, speed)
+        return {"controls": self.commanded(joint, command), "speed": self.speed_out(feats).squeeze(1) * SPEED_NORM}
+
+    def controls(self, image, speed, command) -> torch.Tensor:
+        """``forward``'s controls alone (what driving needs: the speed branch is not run)."""
+        return self.commanded(self.encode(image, speed)[0], command)
+
+    def commanded(self, joint: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
+        """(B, 3) controls of each frame's commanded branch. Each branch runs on its own command's
+        frames only (what ``heads`` would give, picked), which cuts the heads' cost, and their dropout
+        draws, by the number of branches."""
         command = command.long()
         controls = joint.new_zeros(len(command), 3)
         for k, branch in enumerate(self.branches):
             rows = torch.nonzero(command == k).squeeze(1)
             if len(rows):
                 controls = controls.index_copy(0, rows, branch(joint[rows]))
-        return {"controls": controls, "speed": self.speed_out(feats).squeeze(1) * SPEED_NORM}
+        return controls
 
     @torch.no_grad()
     def mc_dropout(self, image, speed, command, passes: int = 100) -> tuple[torch.Tensor, torch.Tensor]:

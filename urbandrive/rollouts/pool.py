@@ -230,7 +230,7 @@ class LocalPool:
 def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", address: str | None = None,
              log: Log | None = None, device: str = "auto", inline: bool = False) -> WorkerPool | None:
     """The workers that drive ``factory``'s episodes, ``workers`` simulations at once on ``backend``.
-    A factory that serves its networks batched (``factory.inference_server(device)``, learned drivers)
+    A factory that serves its networks batched (``factory.inference_server(device, threads)``, learned drivers)
     gets a ``LockstepPool`` whose workers' questions become one forward pass here; any other a
     ``make_pool`` pool. ``inline``: None for one local worker, the caller then drives in its own
     process (a benchmark of one episode at a time)."""
@@ -240,7 +240,9 @@ def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", ad
     if server is not None:
         from urbandrive.rollouts.lockstep import LockstepPool  # it builds on this module
 
-        return LockstepPool(workers, server(device), backend=backend, address=address, log=log)
+        # local workers take every core of this machine while it answers: one thread answers them
+        return LockstepPool(workers, server(device, 1 if backend == "local" else None), backend=backend,
+                            address=address, log=log)
     return make_pool(backend, workers, address=address, log=log)
 
 
