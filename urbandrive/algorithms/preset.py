@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -69,6 +70,8 @@ class StudyConfig:
     final_routes: int = 25  # per condition, for each variant's final policy and the expert
     repetitions: int = 1
     timeout_cap: float = 0.0  # [s] > 0 shortens every episode (smoke runs only)
+    blocked: float = 0.0  # [s] > 0: a benchmark episode that stands this long where the expert would drive
+    # ends as failure "blocked" (urbandrive.benchmark.blocked); 0: NoCrash's timeout only
     workers: int = 2  # rollout / expert-benchmark processes
     eval_envs: int = 8  # envs a learned policy drives at once (one batched forward pass) in the benchmark
 
@@ -92,6 +95,8 @@ class StudyConfig:
         check_brake_gain(self.brake_gain, f"preset {self.name}: brake_gain")
         if self.onpolicy_cap < 0 or self.timeout_cap < 0:
             raise UrbanDriveError(f"preset {self.name}: onpolicy_cap and timeout_cap are seconds >= 0 (0: no cap)")
+        if not (math.isfinite(self.blocked) and self.blocked >= 0):
+            raise UrbanDriveError(f"preset {self.name}: blocked {self.blocked}: seconds >= 0 (0: off)")
         if not 0 < self.floor_share < self.target_share < 1:
             raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
         if self.policy.image_size != self.data.image_size:

@@ -21,6 +21,7 @@ from pathlib import Path
 import pandas as pd
 from tqdm import tqdm
 
+from urbandrive.benchmark.blocked import BlockedWatch
 from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
 from urbandrive.benchmark.trace import Trace, trace_path
 from urbandrive.env.driving_env import FAILURES, INFRACTIONS, NO_CONTACT, EnvConfig
@@ -86,6 +87,8 @@ class BenchmarkJob:
     env: EnvConfig
     driver: DriverFactory
     trace: bool = False  # also return the episode's per-step trace (as rows under TRACE_KEY)
+    blocked: float = 0.0  # [s] > 0: end the episode as failure "blocked" after standing this long where
+    # the expert would drive (urbandrive.benchmark.blocked); 0: NoCrash's timeout only
 
     def __str__(self) -> str:
         return f"{self.spec.condition} route {self.spec.route} repetition {self.spec.repetition}"
@@ -105,9 +108,10 @@ def drive_benchmark_episode(job: BenchmarkJob) -> dict:
     """Drive one benchmark episode (in this process's env for the job's config); its table row."""
     env = worker_env(job.env)
     trace = Trace() if job.trace else None
+    watch = BlockedWatch(job.blocked)
     info = run_episode(env, worker_driver(job.driver), seed=job.spec.seed, options=benchmark_options(job.spec),
-                       on_step=trace.hook if trace else None)
-    row = _row(job.spec, info)
+                       on_step=trace.hook if trace else None, stop=watch.hook)
+    row = {**_row(job.spec, info), "stalls": watch.finish()}
     if trace:
         row[TRACE_KEY] = trace.rows
     return row
@@ -148,13 +152,16 @@ def _same_finished(out: Path, settings: dict, resume: bool) -> bool:
 def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: str, out: Path,
              resume: bool = False, image_size: int | None = None, workers: int = 1, envs: int = 8,
              timeout_cap: float = 0.0, backend: str = "local", address: str | None = None,
-             pool: WorkerPool | None = None, progress: bool = True, trace: bool = False) -> dict:
+             pool: WorkerPool | None = None, progress: bool = True, trace: bool = False,
+             blocked: float = 0.0) -> dict:
     """Drive every episode of ``specs``; returns the summary (also written to ``out``). Episodes are
     jobs of ``pool`` if given, else of ``pool_for``'s: a learned driver drives ``envs`` simulations at
     once with one batched policy here, other drivers run in ``workers`` processes, on ``backend``
     (one local simulation: in this process). ``trace``: write each episode's per-step trace,
     a learned driver's with the expert's label of every step. A learned driver sees the camera it was
-    trained with (``image_size``, if given, must match it); other drivers ``image_size`` px (default 64)."""
+    trained with (``image_size``, if given, must match it); other drivers ``image_size`` px (default 64).
+    ``blocked`` [s] > 0 ends an episode that stands that long where the expert would drive
+    (``urbandrive.benchmark.blocked``); every row records such stretches (``stalls``) either way."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
     if isinstance(factory, PolicyFactory):
         camera = factory.camera()
@@ -172,8 +179,11 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
         raise UrbanDriveError(f"--envs must be at least 1 (envs driven at once by a policy), got {envs}")
     if not timeout_cap >= 0.0:
         raise UrbanDriveError(f"--timeout-cap {timeout_cap}: seconds >= 0 (0: NoCrash's own timeout)")
+    BlockedWatch(blocked)  # refuses a bad limit here, not in a worker
     settings = {"driver": name, "density": density, "timeout_cap": timeout_cap, "camera": camera,
                 "episodes": [dataclasses.asdict(s) for s in specs]}
+    if blocked:  # written only when on, so evaluations begun before the rule existed still resume
+        settings["blocked"] = blocked
     if isinstance(factory, PolicyFactory):  # the spec names a gain only when it is not the default
         settings["brake_gain"] = factory.brake_gain
     if _same_finished(out, settings, resume):
@@ -196,7 +206,7 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
         atomic_write(out / SETTINGS, lambda p: p.write_text(json.dumps(settings, indent=1)))
     rows = [done[_key(s)] for s in specs if _key(s) in done]
     jobs = [BenchmarkJob(s, EnvConfig(town=s.town, density=density, timeout_cap=timeout_cap, **camera),
-                         factory, trace)
+                         factory, trace, blocked)
             for s in specs if _key(s) not in done]
     own_pool = pool is None
     if own_pool:
@@ -231,7 +241,8 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     order = {_key(s): i for i, s in enumerate(specs)}
     table = with_infractions(pd.DataFrame(sorted(rows, key=lambda r: order[(r["condition"], r["route"],
                                                                              r["repetition"])])))
-    summary = {"driver": name, "density": density, "timeout_cap": timeout_cap, **summarize(table)}
+    summary = {"driver": name, "density": density, "timeout_cap": timeout_cap, "blocked": blocked,
+               **summarize(table)}
     atomic_write(out / "episodes.parquet", lambda p: table.to_parquet(p, index=False))
     atomic_write(out / SUMMARY, lambda p: p.write_text(json.dumps(summary, indent=2)))
     partial_log.unlink()

@@ -12,6 +12,7 @@ from urbandrive.rollouts.drivers import Decision, Driver
 
 StepHook = Callable[[dict, WorldView, Decision, dict], None]
 ViewHook = Callable[[dict, WorldView], None]
+StopHook = Callable[[dict, WorldView, Decision, dict], str]  # a failure that ends the episode, or ''
 
 
 def driver_rng(seed: int) -> np.random.Generator:
@@ -20,11 +21,13 @@ def driver_rng(seed: int) -> np.random.Generator:
 
 
 def run_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: dict | None = None,
-                on_step: StepHook | None = None, on_view: ViewHook | None = None) -> dict:
+                on_step: StepHook | None = None, on_view: ViewHook | None = None,
+                stop: StopHook | None = None) -> dict:
     """Drive until the episode ends; returns the final ``info``. ``on_view(obs, view)`` sees every
     step before the driver acts (the env still in that step's state); ``on_step(obs, view, decision,
     info)`` sees it after (the observation and world view the decision was made from, and the info
-    that followed)."""
+    that followed). ``stop``, called like ``on_step`` after it, may end the episode early: the failure
+    it returns goes into the final info (e.g. the benchmark's agent-blocked rule)."""
     obs, info = env.reset(seed=seed, options=options)
     driver.reset(driver_rng(seed))
     while True:
@@ -35,6 +38,8 @@ def run_episode(env: UrbanDriveEnv, driver: Driver, *, seed: int, options: dict 
         next_obs, _, terminated, truncated, info = env.step(decision.action)
         if on_step is not None:
             on_step(obs, view, decision, info)
-        obs = next_obs
         if terminated or truncated:
             return info
+        if stop is not None and (failure := stop(obs, view, decision, info)):
+            return {**info, "success": False, "failure": failure}
+        obs = next_obs
