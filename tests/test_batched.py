@@ -69,6 +69,34 @@ def _ask_then_die_once(marker: str) -> int:
     return answer
 
 
+def _ask_steps(job: tuple[int, int]) -> list:
+    """A job that asks the caller ``steps`` times, as a driven episode asks once a step."""
+    name, steps = job
+    return [ask_caller((name, k)) for k in range(steps)]
+
+
+@pytest.mark.parametrize("groups", [1, 2])
+def test_lockstep_groups_take_turns_and_answer_as_all_at_once(groups):
+    batches: list[list[int]] = []
+
+    def answer(questions: list) -> list:
+        batches.append([name for name, _ in questions])
+        return [name * 100 + k for name, k in questions]
+
+    pool = LockstepPool(4, answer, groups=groups)
+    try:
+        results = dict(pool.map_unordered(_ask_steps, [(0, 3), (1, 3), (2, 2), (3, 3), (4, 1)]))
+    finally:
+        pool.close()
+    assert results == {(n, s): [n * 100 + k for k in range(s)] for n, s in [(0, 3), (1, 3), (2, 2), (3, 3), (4, 1)]}
+    if groups == 1:
+        assert batches[0] == [0, 1, 2, 3]  # one batch of every busy worker a round
+    else:  # jobs 0-3 start on workers 0-3: the even workers' questions, then the odd ones', in turn
+        assert batches[:2] == [[0, 2], [1, 3]] and all(len(b) <= 2 for b in batches)
+    with pytest.raises(UrbanDriveError, match="lockstep groups 5"):
+        LockstepPool(4, answer, groups=5)
+
+
 def _fail(_job) -> None:
     raise RuntimeError("stuck")
 

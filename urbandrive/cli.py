@@ -602,8 +602,12 @@ def _bench_drive_flags(p: argparse.ArgumentParser) -> None:
 def _bench_eval(args) -> dict:
     from urbandrive.bench.eval_bench import bench_eval
 
+    try:
+        groups = _listed(args.groups, int)
+    except ValueError:
+        raise UrbanDriveError(f"--groups {args.groups}: a comma list of whole numbers (e.g. 1,2)") from None
     return bench_eval(args.routes, args.policy, args.condition, args.density, args.workers, args.envs,
-                      args.timeout_cap)
+                      args.timeout_cap, groups)
 
 
 def _bench_eval_flags(p: argparse.ArgumentParser) -> None:
@@ -616,6 +620,9 @@ def _bench_eval_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", type=int, default=2, help="the expert's processes (as a study's workers)")
     p.add_argument("--envs", type=int, default=8, help="the policy's lockstep envs (as a study's eval_envs)")
     p.add_argument("--timeout-cap", type=float, default=0.0, help="[s] > 0: cap every episode (quick runs)")
+    p.add_argument("--groups", default="1",
+                   help="the policy's envs take turns in this many groups (a comma list drives one learner arm "
+                        "each, side by side; the first is 'learner')")
 
 
 def _bench_env(args) -> dict:

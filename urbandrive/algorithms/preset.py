@@ -74,6 +74,7 @@ class StudyConfig:
     # ends as failure "blocked" (urbandrive.benchmark.blocked); 0: NoCrash's timeout only
     workers: int = 2  # rollout / expert-benchmark processes
     eval_envs: int = 8  # envs a learned policy drives at once (one batched forward pass) in the benchmark
+    eval_groups: int = 1  # ... taking turns in this many groups (urbandrive.rollouts.lockstep; 1: all at once)
 
     def __post_init__(self):
         for v in self.variants:
@@ -102,6 +103,9 @@ class StudyConfig:
         if self.policy.image_size != self.data.image_size:
             raise UrbanDriveError(f"preset {self.name}: policy.image_size {self.policy.image_size} is set by "
                                   f"data.image_size ({self.data.image_size}); set that one")
+        if not 1 <= self.eval_groups <= self.eval_envs:
+            raise UrbanDriveError(f"preset {self.name}: eval_groups {self.eval_groups}: a whole number in "
+                                  f"1..eval_envs ({self.eval_envs})")
         for key in ("iterations", "seeds", "onpolicy_frames", "workers", "repetitions"):
             if getattr(self, key) < 1:
                 raise UrbanDriveError(f"preset {self.name}: {key} must be at least 1")

@@ -220,7 +220,7 @@ class Study:
                             image_size=c.data.image_size, workers=c.workers, envs=c.eval_envs, timeout_cap=c.timeout_cap,
                             backend=self.backend, address=self.address,
                             pool=None if learned else self.pool(factory),
-                            progress=self.progress, blocked=c.blocked)
+                            progress=self.progress, blocked=c.blocked, groups=c.eval_groups)
         self.stage(folder, f"benchmark {key}", run)
         return folder
 

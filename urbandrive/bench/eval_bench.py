@@ -92,10 +92,10 @@ def _timed_episode(job: BenchmarkJob) -> dict:
     return row
 
 
-def _arm(factory, jobs: list[BenchmarkJob], at_once: int) -> dict:
+def _arm(factory, jobs: list[BenchmarkJob], at_once: int, groups: int = 1) -> dict:
     """Drive ``jobs`` with ``factory`` as the benchmark does (``pool_for``); its rates and CPU parts."""
     answer_cpu = [0.0]
-    pool = pool_for(factory, at_once)
+    pool = pool_for(factory, at_once, groups=groups)
     if hasattr(pool, "answer"):  # a lockstep pool: time the batched answers here
         answer = pool.answer
 
@@ -141,7 +141,7 @@ def _shadow_policy(folder: Path) -> PolicyFactory:
 
 
 def bench_eval(routes: int = 16, policy: str | None = None, condition: str = "train", density: str = "dense",
-               workers: int = 2, envs: int = 8, timeout_cap: float = 0.0) -> dict:
+               workers: int = 2, envs: int = 8, timeout_cap: float = 0.0, groups: tuple[int, ...] = (1,)) -> dict:
     """The JSON figures of ``urbandrive bench eval`` (see the module docstring)."""
     if policy is not None and not policy.startswith("policy:"):
         raise UrbanDriveError(f"--policy {policy}: give policy:RUN (a trained run folder or checkpoint)")
@@ -153,10 +153,13 @@ def bench_eval(routes: int = 16, policy: str | None = None, condition: str = "tr
         jobs = [BenchmarkJob(s, EnvConfig(town=s.town, density=density, timeout_cap=timeout_cap, **camera), learner)
                 for s in specs]
         expert = _arm(ExpertFactory(), jobs, workers)
-        policy_arm = _arm(learner, jobs, envs)
-    return {"condition": condition, "density": density, "routes": routes, "workers": workers, "envs": envs,
-            "policy": policy or "untrained CILRS, the expert at the wheel (the same trajectories)",
-            "device": str(torch.device("cuda" if torch.cuda.is_available() else "cpu")),
-            "expert": expert, "learner": policy_arm,
-            "learner_vs_expert_steps_per_s": round(policy_arm["steps_per_s"] / expert["steps_per_s"], 3),
-            "learner_vs_expert_episodes_per_min": round(policy_arm["episodes_per_min"] / expert["episodes_per_min"], 3)}
+        learners = {g: _arm(learner, jobs, envs, g) for g in groups}
+    out = {"condition": condition, "density": density, "routes": routes, "workers": workers, "envs": envs,
+           "policy": policy or "untrained CILRS, the expert at the wheel (the same trajectories)",
+           "device": str(torch.device("cuda" if torch.cuda.is_available() else "cpu")), "expert": expert}
+    for g, arm in learners.items():
+        tag = "learner" if g == groups[0] else f"learner_groups_{g}"
+        out[tag] = {"groups": g, **arm}
+        out[f"{tag}_vs_expert_steps_per_s"] = round(arm["steps_per_s"] / expert["steps_per_s"], 3)
+        out[f"{tag}_vs_expert_episodes_per_min"] = round(arm["episodes_per_min"] / expert["episodes_per_min"], 3)
+    return out

@@ -153,7 +153,7 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
              resume: bool = False, image_size: int | None = None, workers: int = 1, envs: int = 8,
              timeout_cap: float = 0.0, backend: str = "local", address: str | None = None,
              pool: WorkerPool | None = None, progress: bool = True, trace: bool = False,
-             blocked: float = 0.0) -> dict:
+             blocked: float = 0.0, groups: int = 1) -> dict:
     """Drive every episode of ``specs``; returns the summary (also written to ``out``). Episodes are
     jobs of ``pool`` if given, else of ``pool_for``'s: a learned driver drives ``envs`` simulations at
     once with one batched policy here, other drivers run in ``workers`` processes, on ``backend``
@@ -161,7 +161,8 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     a learned driver's with the expert's label of every step. A learned driver sees the camera it was
     trained with (``image_size``, if given, must match it); other drivers ``image_size`` px (default 64).
     ``blocked`` [s] > 0 ends an episode that stands that long where the expert would drive
-    (``urbandrive.benchmark.blocked``); every row records such stretches (``stalls``) either way."""
+    (``urbandrive.benchmark.blocked``); every row records such stretches (``stalls``) either way.
+    ``groups``: a learned driver's envs take turns in that many groups (``rollouts.lockstep``)."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
     if isinstance(factory, PolicyFactory):
         camera = factory.camera()
@@ -212,7 +213,7 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     if own_pool:
         at_once = envs if isinstance(factory, PolicyFactory) else workers
         pool = pool_for(factory, min(at_once, max(len(jobs), 1)), backend=backend, address=address, log=tqdm.write,
-                        inline=True)
+                        inline=True, groups=groups)
     if pool is not None:
         results = pool.map_unordered(drive_benchmark_episode, jobs)
     else:

@@ -3,9 +3,12 @@
 Used for learned drivers: each worker steps its own simulation, and at every step its driver asks
 (``ask_caller``) for the policy's controls; this process gathers one message from every busy worker
 (a question, or the job's result), answers all questions with one call of ``answer(questions)`` - one
-batched forward pass, on the GPU when there is one - and sends the answers back. Which questions share
-a batch depends only on the jobs and the number of workers, never on timing, so a run is
-reproducible: the same seed and the same number of workers give the same results on either backend.
+batched forward pass, on the GPU when there is one - and sends the answers back. With ``groups`` > 1
+the workers take turns in that many groups (worker i in group i mod groups): while this process
+answers one group, the others step their simulations, so the network's work overlaps theirs instead
+of every core waiting for it. Which questions share a batch depends only on the jobs, the number of
+workers and of groups, never on timing, so a run is reproducible: the same seed, workers and groups
+give the same results on either backend.
 
 Workers are local processes (a pipe each) or Ray actors (``backend="ray"``; each runs the job in a
 thread and trades messages through two queues). Failures are handled as in ``LocalPool``: a job that
@@ -151,9 +154,12 @@ class LockstepPool:
     """``workers`` workers on ``backend`` answered together by ``answer`` (see the module docstring)."""
 
     def __init__(self, workers: int, answer: Answer, *, backend: str = "local", address: str | None = None,
-                 retries: int = 2, log: Log | None = None):
+                 retries: int = 2, log: Log | None = None, groups: int = 1):
         if workers < 1:
             raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
+        if not 1 <= groups <= workers:
+            raise UrbanDriveError(f"lockstep groups {groups}: a whole number in 1..{workers} (the workers, which "
+                                  "take turns in that many groups; 1: all at once)")
         if backend not in BACKENDS:
             raise UrbanDriveError(f"unknown backend {backend!r}; choose from {', '.join(BACKENDS)}")
         if backend == "local":
@@ -165,7 +171,7 @@ class LockstepPool:
             ray = connect(address, workers)
             remote = ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)(_RayServer)
             self._new = lambda: _RayWorker(remote, ray)
-        self.workers, self.answer, self.retries = workers, answer, retries
+        self.workers, self.answer, self.retries, self.groups = workers, answer, retries, groups
         self.shares_disk = backend == "local"
         self.log = log or (lambda msg: None)
         self._workers: list = []
@@ -198,9 +204,12 @@ class LockstepPool:
                 self._workers[i] = None
 
     def _rounds(self, fn, busy: dict, start) -> Iterator[tuple[Any, Any]]:
+        turn = 0
         while busy:
+            group, turn = turn, (turn + 1) % self.groups
             asking, ended = [], []
-            for i in sorted(busy):  # one message from every busy worker, in a fixed order
+            for i in sorted(k for k in busy if k % self.groups == group):  # one message from every busy
+                # worker of this turn's group, in a fixed order
                 msg = self._worker(i).message()
                 if msg[0] == "ask":
                     asking.append((i, msg[1]))

@@ -228,12 +228,13 @@ class LocalPool:
 
 
 def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", address: str | None = None,
-             log: Log | None = None, device: str = "auto", inline: bool = False) -> WorkerPool | None:
+             log: Log | None = None, device: str = "auto", inline: bool = False, groups: int = 1) -> WorkerPool | None:
     """The workers that drive ``factory``'s episodes, ``workers`` simulations at once on ``backend``.
     A factory that serves its networks batched (``factory.inference_server(device, threads)``, learned drivers)
     gets a ``LockstepPool`` whose workers' questions become one forward pass here; any other a
     ``make_pool`` pool. ``inline``: None for one local worker, the caller then drives in its own
-    process (a benchmark of one episode at a time)."""
+    process (a benchmark of one episode at a time). ``groups``: the lockstep workers take turns in
+    that many groups (``urbandrive.rollouts.lockstep``)."""
     if inline and backend == "local" and not address and workers == 1:
         return None
     server = getattr(factory, "inference_server", None)
@@ -242,7 +243,7 @@ def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", ad
 
         # local workers take every core of this machine while it answers: one thread answers them
         return LockstepPool(workers, server(device, 1 if backend == "local" else None), backend=backend,
-                            address=address, log=log)
+                            address=address, log=log, groups=min(groups, workers))
     return make_pool(backend, workers, address=address, log=log)
 
 
