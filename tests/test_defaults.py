@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 import inspect
 
+from urbandrive.algorithms.preset import StudyConfig
 from urbandrive.benchmark.evaluate import evaluate
 from urbandrive.benchmark.protocol import ROUTES_PER_TOWN, episodes
 from urbandrive.cli import _collect_config, parser
@@ -48,10 +49,11 @@ def test_collect_leaves_every_setting_to_collect_config():
 
 def test_evaluate_and_drive_leave_their_settings_to_the_library():
     flags = defaults("evaluate")
-    for name in ("workers", "envs", "timeout_cap", "routes", "conditions", "density"):
+    for name in ("workers", "envs", "groups", "timeout_cap", "blocked", "routes", "conditions", "density"):
         assert flags[name] is None, name  # the handler passes only what was given
     signature = inspect.signature(evaluate).parameters
     assert (signature["workers"].default, signature["envs"].default, signature["timeout_cap"].default) == (1, 8, 0.0)
+    assert (signature["groups"].default, signature["blocked"].default) == (1, 0.0)
     assert inspect.signature(episodes).parameters["routes"].default == ROUTES_PER_TOWN
     drive = defaults("drive")
     assert (drive["town"], drive["weather"], drive["density"]) == (None, None, None)
@@ -62,4 +64,8 @@ def test_bench_literals_equal_the_library_defaults():
     for bench in ("env", "train", "drive"):
         assert defaults("bench", bench)["image_size"] == env.image_size == PolicyConfig().image_size
     assert defaults("bench", "train")["batch_size"] == TrainConfig().batch_size
+    study = {f.name: f.default for f in dataclasses.fields(StudyConfig)}  # bench eval drives as a study does
+    bench = defaults("bench", "eval")
+    assert (bench["workers"], bench["envs"], bench["groups"]) == (study["workers"], study["eval_envs"],
+                                                                  str(study["eval_groups"]))
     assert {f.name for f in dataclasses.fields(CollectConfig)} >= {"town", "density", "every", "image_size"}

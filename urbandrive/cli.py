@@ -128,7 +128,8 @@ def _evaluate(args) -> dict:
     specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=args.seed, town=args.town,
                      new_town=args.new_town)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
-    given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap", "blocked") if getattr(args, k) is not None}
+    given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap", "blocked", "groups")
+             if getattr(args, k) is not None}
     driver = args.driver if args.brake_gain is None else _gained(args.driver, args.brake_gain)
     summary = evaluate(driver, specs, density=density, out=out, resume=args.resume, backend=args.backend,
                        address=args.ray_address, progress=not args.no_progress, trace=args.trace, **given)
@@ -147,6 +148,9 @@ def _evaluate_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", type=int, default=None, help="episodes driven in parallel processes (default 1)")
     p.add_argument("--envs", type=int, default=None,
                    help="a policy drives this many envs with one batched forward pass (default 8)")
+    p.add_argument("--groups", type=int, default=None,
+                   help="... taking turns in this many groups, so the network's work overlaps the simulations' "
+                        "(default 1: all at once)")
     p.add_argument("--conditions", default=None, help="comma list of train, nw, nt, ntw (default all four)")
     p.add_argument("--density", default=None, help="empty, regular or dense (default dense)")
     p.add_argument("--town", default=None, help="replace the town of every condition (name or .net.xml)")
