@@ -114,9 +114,10 @@ def test_variant_names_and_presets_are_validated(tmp_path):
     from urbandrive.algorithms.preset import preset_names
 
     assert {"smoke", "quick", "standard", "paper"} <= set(preset_names())
-    standard = load_preset("standard")  # overnight on 2 cores, with seeds and criteria to compare
-    assert standard.seeds == 3 and len(standard.criteria()) >= 2
-    assert estimate(standard)["wall_hours_on_cores"] <= 8.0 and estimate(load_preset("quick"))["wall_hours_on_cores"] <= 1.5
+    standard = load_preset("standard")  # seeds and criteria to compare, every route in every weather (NoCrash)
+    assert standard.seeds == 3 and len(standard.criteria()) >= 2 and standard.weathers_per_route == 0
+    assert estimate(load_preset("standard", ["weathers_per_route=1"]))["wall_hours_on_cores"] <= 8.0  # overnight
+    assert estimate(standard)["wall_hours_on_cores"] <= 36.0 and estimate(load_preset("quick"))["wall_hours_on_cores"] <= 1.5
     with pytest.raises(UrbanDriveError, match="with a key from name, description, variants"):
         load_preset("smoke", ["iterationz=2"])
     (tmp_path / "mine.toml").write_text('variants = ["cilrs+"]\nitterations = 2\n')
@@ -230,6 +231,10 @@ def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
     # three variants on routes; the expert on final_routes
     learner = (5 * quick.final_routes + 3 * 2 * quick.routes) * LEARNER_EPISODE_S
     assert w["benchmark_steps"] == (quick.final_routes * EPISODE_S + learner) * 10 * len(quick.conditions)
+    every = work(load_preset("quick", [*five, "weathers_per_route=all"]))  # NoCrash's count: 4 + 10 + 4 + 10
+    assert every["benchmark_steps"] == w["benchmark_steps"] / len(quick.conditions) * 28
+    two_nw = load_preset("quick", [*five, "weathers_per_route=all", "weathers=nw:wet_sunset,soft_rain_sunset"])
+    assert work(two_nw)["benchmark_steps"] == w["benchmark_steps"] / len(quick.conditions) * 20
     alone = work(load_preset("quick", [*five, "variants=da-rb+"]))  # its iteration 0 is intermediate now
     assert alone["policies_benchmarked"] == 1 + 3
     two = work(load_preset("quick", [*five, "seeds=2"]))

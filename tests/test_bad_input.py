@@ -112,6 +112,13 @@ def test_a_policy_evaluation_resumes_only_with_the_brake_gain_it_was_driven_with
     (["bench", "env", "--steps", "0"], ["--steps 0"]),
     (["collect", "--frames", "10", "--min-route", "300", "--max-route", "100"], ["--min-route"]),
     (["evaluate", "--town", "TMP"], ["folder with 0 .net.xml"]),
+    (["evaluate", "--conditions", "nw,hard"], ["unknown condition", "'hard'", "hw, htw"]),
+    (["evaluate", "--weathers", "nw:wet_sunset,sunny"], ["weathers of nw", "'sunny'", "valid weathers"]),
+    (["evaluate", "--weathers", "nw:night"], ["weathers of nw", "night not of the 'new' split"]),
+    (["evaluate", "--weathers", "wet_sunset"], ["CONDITION:WEATHER"]),
+    (["evaluate", "--weathers", "rain:wet_sunset"], ["unknown condition", "rain"]),
+    (["evaluate", "--weathers-per-route", "some"], ["weathers_per_route", "all"]),
+    (["evaluate", "--route-set", "test"], ["unknown route set", "validation"]),
 ])
 def test_bad_values_are_refused_before_any_work(argv, words, tmp_path, capsys):
     argv = [str(tmp_path) if a == "TMP" else a for a in argv]

@@ -10,6 +10,8 @@ import imageio.v2 as imageio
 import pandas as pd
 import pytest
 
+from urbandrive.env.weather import weather_names
+
 
 def urbandrive(*args: str, check: bool = True) -> subprocess.CompletedProcess:
     done = subprocess.run([sys.executable, "-m", "urbandrive.cli", *args], check=False, capture_output=True, text=True,
@@ -35,8 +37,7 @@ def test_evaluate_writes_rows_and_a_summary_and_resumes(tmp_path):
                                            "red_light", "sidewalk"}
     rows = pd.read_parquet(out / "episodes.parquet")
     assert list(rows["condition"]) == ["train", "ntw"] and list(rows["town"]) == ["town01", "town02"]
-    assert rows["weather"].iloc[1] in ("wet_cloudy_sunset", "soft_rain_sunset", "hard_rain_noon", "fog_morning",
-                                       "night", "snow")
+    assert rows["weather"].iloc[1] in weather_names("new")
     # an interrupted run: one finished episode in the log, the other not yet driven; the logged row is
     # from before sidewalk incursions were counted (no such column): it counts 0
     old_row = {k: v for k, v in rows.iloc[0].to_dict().items() if k != "sidewalk"}

@@ -225,16 +225,36 @@ def test_render_gives_a_larger_frame(make_env):
     assert env.render().shape == (200, 200, 3)
 
 
-def test_weathers_split_and_new_ones_look_different(make_env):
-    assert len(weather_names("train")) >= 4 and len(weather_names("new")) >= 6
+def test_the_weather_split_is_carla_0_8_4s_and_the_hard_weathers_apart():
+    """NoCrash and Prakash et al. 2020 train on CARLA 0.8.4's weathers 1, 3, 6, 8 and test on its 10
+    others; night, snow and fog (not in CARLA 0.8.4) are this project's third split."""
+    assert weather_names("train") == ["clear_noon", "wet_noon", "hard_rain_noon", "clear_sunset"]
+    assert sorted(weather_names("new")) == sorted([
+        "cloudy_noon", "wet_cloudy_noon", "mid_rainy_noon", "soft_rain_noon", "cloudy_sunset", "wet_sunset",
+        "wet_cloudy_sunset", "mid_rain_sunset", "hard_rain_sunset", "soft_rain_sunset"])
+    assert sorted(weather_names("hard")) == ["fog_morning", "night", "snow"]
+    splits = [set(weather_names(s)) for s in ("train", "new", "hard")]
+    assert sum(map(len, splits)) == len(set().union(*splits)) == len(weather_names()) == 17  # no name in two
+    friction = {w: load_weather(w).friction for w in weather_names()}
+    for family, grip in (("wet", 0.75), ("soft_rain", 0.7), ("mid_rain", 0.65), ("hard_rain", 0.55)):
+        assert all(f == grip for w, f in friction.items() if w.startswith(family)), family
+    assert all(friction[w] == 1.0 for w in ("clear_noon", "clear_sunset", "cloudy_noon", "cloudy_sunset"))
+    with pytest.raises(UrbanDriveError, match="unknown weather split 'rain'"):
+        weather_names("rain")
+
+
+def test_each_weather_has_its_own_look_and_the_hard_ones_are_far_from_training(make_env):
     env = make_env(density="regular")
     frames = {}
     for name in weather_names():
         obs, _ = env.reset(seed=2, options={"weather": name})
         frames[name] = obs["image"].astype(np.float64)
-    for new in weather_names("new"):
-        gap = min(np.abs(frames[new] - frames[t]).mean() for t in weather_names("train"))
-        assert gap > 8.0, new  # grey levels of mean difference to the closest training weather
+    # grey levels of mean difference to the closest training weather: CARLA's new weathers recombine the
+    # training ones' elements (cloud, wet road, rain, sunset), so they are near (6-17 here); the hard ones far
+    for split, least in (("new", 5.0), ("hard", 30.0)):
+        for name in weather_names(split):
+            gap = min(np.abs(frames[name] - frames[t]).mean() for t in weather_names("train"))
+            assert gap > least, name
 
 
 def test_friction_scales_braking_distance():

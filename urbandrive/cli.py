@@ -81,16 +81,16 @@ def _towns_survey_flags(p: argparse.ArgumentParser) -> None:
 
 
 def _routes_make(args) -> dict:
-    from urbandrive.benchmark.protocol import make_routes, write_routes
-    from urbandrive.paths import ROUTES
+    from urbandrive.benchmark.protocol import ROUTE_SETS, route_set_routes, routes_file, write_routes
     from urbandrive.sim.town import load_town, shipped_towns
 
     out = {}
     for name in args.towns or shipped_towns():
         town = load_town(name)
-        routes = make_routes(town)
-        write_routes(town, routes, ROUTES / f"{name}.toml")
-        out[name] = len(routes)
+        for route_set in ROUTE_SETS:
+            routes = route_set_routes(town, route_set)
+            write_routes(town, routes, routes_file(name, route_set), route_set)
+            out[f"{name} {route_set}"] = len(routes)
     return {"routes": out}
 
 
@@ -118,15 +118,17 @@ def _brake_gain_flag(p: argparse.ArgumentParser) -> None:
 
 def _evaluate(args) -> dict:
     from urbandrive.benchmark.evaluate import evaluate
-    from urbandrive.benchmark.protocol import CONDITIONS, episodes
+    from urbandrive.benchmark.protocol import NOCRASH_CONDITIONS, episodes, parse_condition_weathers
     from urbandrive.env.driving_env import EnvConfig
 
     # the flags left out take the library's defaults (written there only)
     density = args.density or EnvConfig.density
-    conditions = list(CONDITIONS) if args.conditions is None else list(_listed(args.conditions))
+    conditions = list(NOCRASH_CONDITIONS) if args.conditions is None else list(_listed(args.conditions))
     routes = {"routes": args.routes} if args.routes is not None else {}
+    weathers = parse_condition_weathers(args.weathers) if args.weathers else None
     specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=args.seed, town=args.town,
-                     new_town=args.new_town)
+                     new_town=args.new_town, weathers=weathers, per_route=args.weathers_per_route,
+                     route_set=args.route_set)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
     given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap") if getattr(args, k) is not None}
     driver = args.driver if args.brake_gain is None else _gained(args.driver, args.brake_gain)
@@ -143,15 +145,25 @@ def _evaluate(args) -> dict:
 
 def _evaluate_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--driver", default="expert", help="expert, expert+triangular, policy:RUN or policy:RUN1,RUN2")
-    # defaults left out (None) are the library's own: evaluate(), EnvConfig, the protocol's CONDITIONS
+    # defaults left out (None) are the library's own: evaluate(), EnvConfig, the protocol's NOCRASH_CONDITIONS
     p.add_argument("--workers", type=int, default=None, help="episodes driven in parallel processes (default 1)")
     p.add_argument("--envs", type=int, default=None,
                    help="a policy drives this many envs with one batched forward pass (default 8)")
-    p.add_argument("--conditions", default=None, help="comma list of train, nw, nt, ntw (default all four)")
+    p.add_argument("--conditions", default=None,
+                   help="comma list of train, nw, nt, ntw, hw, htw (default the first four, NoCrash's; hw / htw: "
+                        "town01 / the new town in the hard weathers, night, snow, fog)")
     p.add_argument("--density", default=None, help="empty, regular or dense (default dense)")
     p.add_argument("--town", default=None, help="replace the town of every condition (name or .net.xml)")
-    p.add_argument("--new-town", default=None, help="the town of nt and ntw (default town02; town03 or a .net.xml)")
+    p.add_argument("--new-town", default=None,
+                   help="the town of nt, ntw and htw (default town02; town03 or a .net.xml)")
     p.add_argument("--routes", type=int, default=None, help="routes per condition (1..25; default 25)")
+    p.add_argument("--route-set", default="benchmark",
+                   help="benchmark (the test routes) or validation (disjoint routes for choosing settings)")
+    p.add_argument("--weathers", default=None,
+                   help="a condition's own weather list, e.g. nw:wet_sunset,soft_rain_sunset (NoCrash's two new "
+                        "weathers); ';' between conditions (default: each condition's whole split)")
+    p.add_argument("--weathers-per-route", default="1",
+                   help="weathers of its condition each route is driven in: a count, or all (NoCrash; default 1)")
     p.add_argument("--repetitions", type=int, default=1, help="passes over the routes (weathers rotate)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--timeout-cap", type=float, default=None,
@@ -249,7 +261,7 @@ def _collect_flags(p: argparse.ArgumentParser) -> None:
     # defaults left out (None) are CollectConfig's own (urbandrive/data/collect.py)
     p.add_argument("--town", default=None, help="town name or .net.xml (default town01)")
     p.add_argument("--weathers", default=None,
-                   help="train, new, all or a comma list of weather names (default: train, the 4 training weathers)")
+                   help="train, new, hard, all or a comma list of weather names (default: train, the 4 training weathers)")
     p.add_argument("--density", default=None, help="empty, regular or dense (default dense)")
     p.add_argument("--frames", type=int, default=None, help="kept frames to collect (10 per second of driving / --every)")
     p.add_argument("--hours", type=float, default=None, help="... or hours of driving")

@@ -3,8 +3,8 @@
 The work is counted from the preset the way ``Study`` runs it: D0 once per kind (plain / perturbed);
 per training seed, iteration 0 (BC on D0) once per D0, iteration 1's on-policy rollouts of that policy
 shared by the DAgger-family variants, every later iteration driven and trained per variant; every
-final policy (and the expert) benchmarked on ``conditions x final_routes x repetitions`` episodes, every
-intermediate one on ``routes``. It is an upper bound: critical-state variants that stop early do less,
+final policy (and the expert) benchmarked on ``final_routes x repetitions`` route drives, each in
+``weathers_per_route`` of every condition's weathers, every intermediate one on ``routes``. It is an upper bound: critical-state variants that stop early do less,
 and learners' episodes end sooner than the expert's.
 
 Rates (``Rates``) default to this project's measurements on a 2-core CPU (README, "Measured"); pass
@@ -73,7 +73,7 @@ def work(config: StudyConfig) -> dict:
         "train_samples": c.seeds * (len(d0s) * c.train.epochs * d0_rows + len(iterative) * c.iter_epochs * later_rows),
         "benchmark_steps": (c.final_routes * steps(EPISODE_S)  # the expert
                             + (finals * c.final_routes + intermediate * c.routes) * steps(LEARNER_EPISODE_S))
-        * len(c.conditions) * c.repetitions,
+        * c.episodes_per_route() * c.repetitions,
         "policies_benchmarked": finals + intermediate,
     }
 

@@ -9,7 +9,14 @@ from pathlib import Path
 
 from urbandrive.algorithms.criteria import CRITERIA
 from urbandrive.algorithms.variants import parse_variant
-from urbandrive.benchmark.protocol import CONDITIONS, ROUTES_PER_TOWN
+from urbandrive.benchmark.protocol import (
+    CONDITIONS,
+    ROUTES_PER_TOWN,
+    condition_weathers,
+    parse_condition_weathers,
+    weathers_driven,
+    weathers_per_route,
+)
 from urbandrive.config import assignments, from_dict
 from urbandrive.data.collect import CollectConfig, resolve_weathers
 from urbandrive.errors import UrbanDriveError
@@ -67,7 +74,11 @@ class StudyConfig:
     eval_density: str = "dense"
     routes: int = 10  # per condition, for intermediate iterations' policies
     final_routes: int = 25  # per condition, for each variant's final policy and the expert
-    repetitions: int = 1
+    repetitions: int = 1  # evaluation runs: passes over every route (the report's spread is over them)
+    weathers: dict = field(default_factory=dict)  # condition -> its own weather list, of its split (default:
+    # the whole split; NoCrash's two new weathers: weathers = { nw = ["wet_sunset", "soft_rain_sunset"] })
+    weathers_per_route: int = 1  # of its condition's weathers each route is driven in per run; 0 (or "all"
+    # in a preset): every one, as NoCrash counts episodes (Train: 25 routes x 4 weathers)
     timeout_cap: float = 0.0  # [s] > 0 shortens every episode (smoke runs only)
     workers: int = 2  # rollout / expert-benchmark processes
     eval_envs: int = 8  # envs a learned policy drives at once (one batched forward pass) in the benchmark
@@ -90,6 +101,13 @@ class StudyConfig:
             raise UrbanDriveError(f"preset {self.name}: iter_epochs must be > 0 (epochs of each later iteration's "
                                   f"training set), not {self.iter_epochs}")
         check_brake_gain(self.brake_gain, f"preset {self.name}: brake_gain")
+        try:
+            weathers_per_route(self.weathers_per_route)
+            if not isinstance(self.weathers, dict):
+                raise UrbanDriveError(f"weathers = {self.weathers!r}: give a table of condition = [weather names]")
+            condition_weathers(self.conditions, self.weathers)
+        except UrbanDriveError as exc:
+            raise UrbanDriveError(f"preset {self.name}: {exc}") from None
         if self.onpolicy_cap < 0 or self.timeout_cap < 0:
             raise UrbanDriveError(f"preset {self.name}: onpolicy_cap and timeout_cap are seconds >= 0 (0: no cap)")
         if not 0 < self.floor_share < self.target_share < 1:
@@ -102,6 +120,14 @@ class StudyConfig:
                 raise UrbanDriveError(f"preset {self.name}: {key} must be at least 1")
         if self.data.frames < 1 or self.data.every < 1:
             raise UrbanDriveError(f"preset {self.name}: data.frames and data.every must be at least 1")
+
+    def weather_lists(self) -> dict[str, tuple[str, ...]]:
+        """Each condition's weathers (its split's, or the preset's ``weathers`` list)."""
+        return condition_weathers(self.conditions, self.weathers)
+
+    def episodes_per_route(self) -> int:
+        """Benchmark episodes one route index gives per evaluation run, over every condition."""
+        return sum(weathers_driven(len(w), self.weathers_per_route) for w in self.weather_lists().values())
 
     def criteria(self) -> list[str]:
         return sorted({parse_variant(v).criterion for v in self.variants} - {""}, key=CRITERIA.index)
@@ -132,7 +158,16 @@ def study_config(data: dict, overrides: list[str] = (), where: str = "study conf
     """A StudyConfig from a preset's dict (nested tables as dicts) with ``--set`` overrides."""
     data = {k: dict(v) if k in SECTIONS and isinstance(v, dict) else v for k, v in data.items()}
     top = [o for o in overrides if "." not in o.partition("=")[0]]
-    data.update(assignments(top, "--set", StudyConfig))
+    own = {"weathers": parse_condition_weathers, "weathers_per_route": weathers_per_route}  # not key=value scalars
+    data.update(assignments([o for o in top if o.partition("=")[0].strip() not in own], "--set", StudyConfig))
+    for item in top:
+        key, _, value = item.partition("=")
+        if key.strip() in own:
+            data[key.strip()] = own[key.strip()](value.strip())
+    if data.get("weathers_per_route") == "all":
+        data["weathers_per_route"] = 0
+    if isinstance(data.get("weathers"), dict):
+        data["weathers"] = {k: tuple(v) if isinstance(v, list) else v for k, v in data["weathers"].items()}
     for item in overrides:
         key, _, value = item.partition("=")
         section, dot, sub = key.strip().partition(".")
@@ -155,7 +190,7 @@ def study_config(data: dict, overrides: list[str] = (), where: str = "study conf
         if taken:
             raise UrbanDriveError(f"{where}: [{section}] {', '.join(taken)}: set by the study (from "
                                   f"{'; '.join(SET_BY_STUDY[section][k] for k in taken)}), not by a preset")
-        if "weathers" in table:  # "train", "new", "all" or names (each checked)
+        if "weathers" in table:  # a split, "all" or names (each checked)
             names = table["weathers"]
             table["weathers"] = resolve_weathers(names if isinstance(names, str) else ",".join(map(str, names)))
         if isinstance(table.get("blocks"), (list, tuple)):  # "--set policy.blocks=1,1,1,1" gives strings

@@ -3,7 +3,7 @@
 Folder of a study run ``RUN`` (every stage is a folder with a ``done.json`` written last, so a stage is
 either finished or redone; stores, training runs and evaluations also resume from inside)::
 
-    study.json                      the resolved preset
+    study.json                      the resolved preset, with each condition's weathers (condition_weathers)
     data/expert, data/expert+       D0: expert data, plain and with triangular perturbations
     policies/cilrs[+]-s<seed>       iteration 0: BC on D0 (shared by every variant of that D0)
     rollouts/<policy>-<how>         on-policy (or expert / noisy) driving of a policy, shared by variants
@@ -46,6 +46,7 @@ from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.pool import pool_for
 
 DONE = "done.json"
+WEATHER_LISTS = "condition_weathers"  # study.json's key of each condition's weathers, as resolved
 
 
 def _with_defaults(saved: dict, path: Path) -> dict:
@@ -53,9 +54,13 @@ def _with_defaults(saved: dict, path: Path) -> dict:
     if "data" not in saved:
         raise UrbanDriveError(f"{path} was written by a version whose presets had no [data] table; finish that "
                               "study with that version, or start anew with another --out")
-    defaults = json.loads(json.dumps({f.name: f.default if f.default is not dataclasses.MISSING
-                                      else dataclasses.asdict(f.default_factory())
-                                      for f in dataclasses.fields(StudyConfig) if f.name != "name"}))
+    def default(f: dataclasses.Field):
+        if f.default is not dataclasses.MISSING:
+            return f.default
+        made = f.default_factory()
+        return dataclasses.asdict(made) if dataclasses.is_dataclass(made) else made
+
+    defaults = json.loads(json.dumps({f.name: default(f) for f in dataclasses.fields(StudyConfig) if f.name != "name"}))
     have = {**defaults, **saved}
     for key in SECTIONS:
         have[key] = {**defaults[key], **saved.get(key, {})}
@@ -88,11 +93,17 @@ class Study:
         self._pool = self._policy_pool = None
         self.log_file = self.root / "study.log"
         saved = self.root / "study.json"
-        wanted = dataclasses.asdict(config)
+        # with each condition's weathers as resolved now, so a study begun on another weather split (before
+        # CARLA 0.8.4's became the default) is not resumed on this one
+        wanted = {**dataclasses.asdict(config), WEATHER_LISTS: config.weather_lists()}
         if saved.is_file():
             have = _with_defaults(json.loads(saved.read_text()), saved)
             if not resume:
                 raise UrbanDriveError(f"{self.root} holds a study; pass --resume to continue it or choose another --out")
+            if WEATHER_LISTS not in have:
+                raise UrbanDriveError(f"{self.root} was begun on the weather split before CARLA 0.8.4's (its study.json "
+                                      "names no condition weathers); finish it with that version, or start anew with "
+                                      "another --out (`urbandrive report` still reads it)")
             wanted_json = json.loads(json.dumps(wanted))
             diff = sorted(k for k in set(have) | set(wanted_json) if have.get(k) != wanted_json.get(k))
             if diff:
@@ -212,7 +223,8 @@ class Study:
 
         def run() -> dict:
             specs = episodes(list(c.conditions), routes=c.final_routes if final else c.routes,
-                             repetitions=c.repetitions, seed=c.seed, new_town=c.new_town)
+                             repetitions=c.repetitions, seed=c.seed, new_town=c.new_town, weathers=c.weathers,
+                             per_route=c.weathers_per_route)
             learned = isinstance(factory, PolicyFactory)
             if learned:
                 self.close()  # the benchmark starts its own `eval_envs` workers

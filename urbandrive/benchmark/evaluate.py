@@ -47,7 +47,12 @@ TRACE_KEY = "_trace"  # a row's trace on its way from the worker; never written 
 
 def _key(spec: EpisodeSpec) -> tuple:
     """What identifies an episode in the log of an interrupted evaluation."""
-    return spec.condition, spec.route, spec.repetition
+    return _row_key(dataclasses.asdict(spec))
+
+
+def _row_key(row: dict) -> tuple:
+    """``_key`` of a logged row (one logged before route sets existed drove the benchmark routes)."""
+    return row["condition"], row["route"], row["repetition"], row["weather"], row.get("route_set", "benchmark")
 
 
 def _row(spec: EpisodeSpec, info: dict) -> dict:
@@ -92,13 +97,13 @@ class BenchmarkJob:
 
 
 @lru_cache(maxsize=8)
-def _routes(town: str) -> list:
-    return town_routes(load_town(town))
+def _routes(town: str, route_set: str) -> list:
+    return town_routes(load_town(town), route_set)
 
 
 def benchmark_options(spec: EpisodeSpec) -> dict:
     """Reset options of a benchmark episode (built where the env runs)."""
-    return {"route": _routes(spec.town)[spec.route], "weather": spec.weather}
+    return {"route": _routes(spec.town, spec.route_set)[spec.route], "weather": spec.weather}
 
 
 def drive_benchmark_episode(job: BenchmarkJob) -> dict:
@@ -123,6 +128,8 @@ def _check_settings(out: Path, settings: dict) -> None:
     want = json.loads(json.dumps(settings))
     if isinstance(have.get("camera"), dict):  # one begun before a camera key existed was drawn with its default
         have["camera"] = {**{k: v for k, v in CAMERA_DEFAULTS.items() if k in want["camera"]}, **have["camera"]}
+    for episode in have.get("episodes", []):  # one begun before route sets existed drove the benchmark routes
+        episode.setdefault("route_set", "benchmark")
     if "brake_gain" in want and "brake_gain" not in have:
         raise UrbanDriveError(f"{out} holds a policy's evaluation made before urbandrive recorded the drive-time "
                               "brake gain, so with which gain it was driven is unknown; choose another --out")
@@ -191,7 +198,7 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
                 row = json.loads(line)
             except json.JSONDecodeError:
                 continue  # a line cut short by a crash: that episode is driven again
-            done[(row["condition"], row["route"], row["repetition"])] = row  # the fields of _key
+            done[_row_key(row)] = row
     else:
         atomic_write(out / SETTINGS, lambda p: p.write_text(json.dumps(settings, indent=1)))
     rows = [done[_key(s)] for s in specs if _key(s) in done]
@@ -229,8 +236,7 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
         elif own_pool:
             pool.close()
     order = {_key(s): i for i, s in enumerate(specs)}
-    table = with_infractions(pd.DataFrame(sorted(rows, key=lambda r: order[(r["condition"], r["route"],
-                                                                             r["repetition"])])))
+    table = with_infractions(pd.DataFrame(sorted(rows, key=lambda r: order[_row_key(r)])))
     summary = {"driver": name, "density": density, "timeout_cap": timeout_cap, **summarize(table)}
     atomic_write(out / "episodes.parquet", lambda p: table.to_parquet(p, index=False))
     atomic_write(out / SUMMARY, lambda p: p.write_text(json.dumps(summary, indent=2)))

@@ -28,7 +28,7 @@ from tqdm import tqdm
 
 from urbandrive.data.store import EpisodeStore, encode_shard, recovery_views
 from urbandrive.env.driving_env import EnvConfig
-from urbandrive.env.weather import load_weather, weather_names
+from urbandrive.env.weather import SPLITS, load_weather, weather_names
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import writable_folder
 from urbandrive.rollouts.drivers import DriverFactory
@@ -79,14 +79,16 @@ class CollectConfig:
 
 
 def resolve_weathers(spec: str) -> tuple:
-    """``train``, ``new``, ``all`` or a comma list of weather names (each checked)."""
-    if spec in ("train", "new", "all"):
+    """A split (``train``, ``new``, ``hard``), ``all`` or a comma list of weather names (each checked)."""
+    if spec == "all":
+        return tuple(weather_names())
+    if spec in SPLITS:
         return tuple(weather_names(spec))
     names = tuple(w.strip() for w in spec.split(",") if w.strip())
     for name in names:
         load_weather(name)  # raises naming the weather and the valid ones
     if not names:
-        raise UrbanDriveError("--weathers is empty; give train, new, all or a comma list of weather names")
+        raise UrbanDriveError("--weathers is empty; give train, new, hard, all or a comma list of weather names")
     return names
 
 

@@ -15,7 +15,9 @@ from urbandrive.paths import SCENARIOS
 
 PALETTE_KEYS = ("offroad", "road", "sidewalk", "crossing", "marking", "vehicle", "pedestrian", "ego",
                 "red", "yellow", "green", "fog")
-SPLITS = ("train", "new")
+#: CARLA 0.8.4's training weathers (1, 3, 6, 8), its 10 others (NoCrash / Prakash et al. 2020's new
+#: weathers) and this project's own hard ones (night, snow, fog: not in CARLA 0.8.4)
+SPLITS = ("train", "new", "hard")
 
 
 @dataclass(frozen=True)
@@ -23,7 +25,7 @@ class Weather:
     """One weather; see the header of ``scenarios/weathers.toml`` for every field."""
 
     name: str
-    split: str  # "train" or "new"
+    split: str  # one of SPLITS
     friction: float = 1.0  # scales the ego's brake deceleration
     tint: tuple[float, float, float] = (1.0, 1.0, 1.0)  # RGB multiplier
     palette: dict | None = None  # overrides of the base palette, name -> RGB
@@ -113,8 +115,23 @@ def base_palette() -> dict:
 
 
 def weather_names(split: str | None = None) -> list[str]:
-    """Names of the shipped weathers, optionally only those of ``split`` ("train" / "new")."""
+    """Names of the shipped weathers in file order, optionally only those of ``split`` (one of SPLITS)."""
+    if split is not None and split not in SPLITS:
+        raise UrbanDriveError(f"unknown weather split {split!r}; the splits are {', '.join(SPLITS)}")
     return [k for k, v in _table().items() if k != "base" and (split is None or v["split"] == split)]
+
+
+def check_weathers(names, what: str) -> tuple[str, ...]:
+    """``names`` (a list of weather names) as a tuple, each a shipped weather; ``what`` names the setting
+    in the error (one line naming the unknown weather and the valid ones)."""
+    if isinstance(names, str) or not names:
+        raise UrbanDriveError(f"{what}: give a non-empty list of weather names, not {names!r}")
+    known = weather_names()
+    bad = [n for n in names if n not in known]
+    if bad:
+        raise UrbanDriveError(f"{what}: unknown weather(s) {', '.join(map(repr, bad))}; valid weathers are "
+                              f"{', '.join(known)}")
+    return tuple(names)
 
 
 @functools.lru_cache(maxsize=32)

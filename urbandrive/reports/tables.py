@@ -17,7 +17,7 @@ from scipy.stats import binomtest, fisher_exact, norm
 
 from urbandrive.benchmark.evaluate import with_infractions
 from urbandrive.env.driving_env import INFRACTIONS
-from urbandrive.env.weather import weather_names
+from urbandrive.env.weather import SPLITS, weather_names
 
 Z95 = 1.959964
 
@@ -152,8 +152,8 @@ def percent_of_expert(final: pd.DataFrame) -> pd.DataFrame:
 
 
 def by_weather(final: pd.DataFrame) -> pd.DataFrame:
-    """One row per variant and weather of the final policies' episodes: the weather's split ("train",
-    "new", or "" for a weather not shipped), episodes, successes, success, mean route completion, km
+    """One row per variant and weather of the final policies' episodes: the weather's split (one of
+    SPLITS, or "" for a weather not shipped), episodes, successes, success, mean route completion, km
     driven, and the static-world collisions and sidewalk incursions summed (where a new-weather gap is:
     a policy that no longer finds the road)."""
     final = with_infractions(final)
@@ -162,6 +162,8 @@ def by_weather(final: pd.DataFrame) -> pd.DataFrame:
                         "success": g["success"].mean(), "route_completion": g["route_completion"].mean(),
                         "km": g["distance"].sum() / 1000, "collision_other": g["collision_other"].sum().astype(int),
                         "sidewalk": g["sidewalk"].sum().astype(int)}).reset_index()
-    train, new = set(weather_names("train")), set(weather_names("new"))
-    out.insert(2, "split", ["train" if w in train else "new" if w in new else "" for w in out["weather"]])
-    return out.sort_values(["split", "weather"], ascending=[False, True], kind="stable").reset_index(drop=True)
+    split_of = {w: split for split in SPLITS for w in weather_names(split)}
+    out.insert(2, "split", [split_of.get(w, "") for w in out["weather"]])
+    order = {split: i for i, split in enumerate((*SPLITS, ""))}  # training weathers first
+    return out.sort_values(["split", "weather"], key=lambda c: c.map(order) if c.name == "split" else c,
+                           kind="stable").reset_index(drop=True)
