@@ -304,8 +304,9 @@ def test_curves_train_to_checkpoints_drive_them_and_probe_the_views(store, tmp_p
     assert (model.config.width, model.config.blocks) == (8, (1, 1, 1, 1))
     assert PolicyFactory(((str(ckpt),),)).camera() == {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0,
                                                        "supersample": 4, "trail": 0.0, "walker_size": 0.7, "bar_depth": 0.8}
-    episodes = out / "evals" / "step_0000004-empty" / "episodes.parquet"
-    assert pd.read_parquet(episodes)["duration"].max() <= 4.0 + 1e-6
+    episodes = out / "evals" / "step_0000004-empty-validation" / "episodes.parquet"
+    driven = pd.read_parquet(episodes)  # checkpoints are measured on the validation routes, not the test ones
+    assert driven["duration"].max() <= 4.0 + 1e-6 and set(driven["route_set"]) == {"validation"}
     # run again: the finished training and evaluations are reused, not driven again
     written = episodes.stat().st_mtime_ns
     assert main(args) == 0
@@ -313,11 +314,13 @@ def test_curves_train_to_checkpoints_drive_them_and_probe_the_views(store, tmp_p
     # another drive-time brake gain drives the checkpoints again, into folders of their own
     assert main(args + ["--brake-gain", "1"]) == 0
     assert episodes.stat().st_mtime_ns == written
-    summary = json.loads((out / "evals" / "step_0000004-empty-brake1" / "summary.json").read_text())
+    summary = json.loads((out / "evals" / "step_0000004-empty-brake1-validation" / "summary.json").read_text())
     assert summary["driver"] == f"policy:{ckpt} (brake x1)"
     assert main(args + ["--brake-gain", "0"]) == 2
     with pytest.raises(UrbanDriveError, match="brake_gain -1: a factor > 0"):
         CurvesConfig(brake_gain=-1)
+    with pytest.raises(UrbanDriveError, match="unknown route set 'test'"):
+        CurvesConfig(route_set="test")
 
 
 def test_balanced_epochs_give_each_command_its_share():

@@ -431,7 +431,8 @@ def _curves(args) -> dict:
 
     table, config, policy, env = _training_setup(args)
     curves = CurvesConfig(densities=_listed(args.densities),
-                          condition=args.condition, routes=args.routes, timeout_cap=args.timeout_cap, envs=args.envs,
+                          condition=args.condition, route_set=args.route_set, routes=args.routes,
+                          timeout_cap=args.timeout_cap, envs=args.envs,
                           seed=args.eval_seed,
                           **({} if args.brake_gain is None else {"brake_gain": args.brake_gain}))
     out = Path(args.out)
@@ -450,7 +451,9 @@ def _curves_flags(p: argparse.ArgumentParser) -> None:
     _training_args(p)
     p.add_argument("--checkpoint-every", type=int, required=True, help="optimiser steps between measured checkpoints")
     p.add_argument("--densities", default="empty,regular,dense", help="comma list of traffic densities to drive")
-    p.add_argument("--condition", default="train", help="benchmark condition whose routes are driven")
+    p.add_argument("--condition", default="train", help="benchmark condition whose town and weathers are driven")
+    p.add_argument("--route-set", default="validation",
+                   help="validation (default: choices are not made on the test routes) or benchmark")
     p.add_argument("--routes", type=int, default=25, help="routes per density and checkpoint")
     p.add_argument("--timeout-cap", type=float, default=0.0, help="[s] > 0: shorter episodes (0: NoCrash's timeout)")
     p.add_argument("--envs", type=int, default=8, help="envs driven at once by one batched policy")

@@ -1,8 +1,9 @@
 """Learning curves of BC: train on a frame table for a budget and measure the policy at checkpoints.
 
-At every checkpoint (``TrainConfig.checkpoint_every`` steps) the policy drives the benchmark's
-routes of one condition (town01 in the training weathers by default) at each density of
-``densities``, and predicts the steer of the held-out recovery views (the frames displaced from the
+At every checkpoint (``TrainConfig.checkpoint_every`` steps) the policy drives the routes of one
+condition (town01 in the training weathers by default) at each density of ``densities`` - the
+validation routes by default, so a checkpoint or recipe chosen from the curves was not chosen on the
+benchmark's test routes - and predicts the steer of the held-out recovery views (the frames displaced from the
 expert's line, urbandrive.rollouts.record): their open-loop *steer slope* is the least-squares slope
 of the predicted steer on the expert's label (1: the policy corrects as hard as the expert; below 1
 it steers short, which drives off the road in turns). Rows go to ``OUT/curves.csv`` (one per
@@ -23,7 +24,7 @@ import pandas as pd
 import torch
 
 from urbandrive.benchmark.evaluate import PARTIAL, evaluate
-from urbandrive.benchmark.protocol import ROUTES_PER_TOWN, episodes
+from urbandrive.benchmark.protocol import ROUTES_PER_TOWN, check_route_set, episodes
 from urbandrive.data.frames import FrameDataset, batch_loader
 from urbandrive.data.store import recovery_views
 from urbandrive.errors import UrbanDriveError
@@ -41,7 +42,8 @@ CURVES_FILE = "curves.csv"
 @dataclass(frozen=True)
 class CurvesConfig:
     densities: tuple = ("empty", "regular", "dense")
-    condition: str = "train"  # benchmark condition whose routes are driven
+    condition: str = "train"  # benchmark condition whose town and weathers are driven
+    route_set: str = "validation"  # its routes: validation (for choices) or benchmark (the test routes)
     routes: int = ROUTES_PER_TOWN  # per density
     timeout_cap: float = 0.0  # [s] > 0: shorter episodes (a stalled policy costs less; not NoCrash's rule)
     envs: int = 8  # envs driven at once by one batched policy
@@ -50,6 +52,7 @@ class CurvesConfig:
 
     def __post_init__(self):
         check_brake_gain(self.brake_gain)
+        check_route_set(self.route_set)
         bad = [d for d in self.densities if d not in DENSITIES]
         if bad or not self.densities:
             raise UrbanDriveError(f"densities {list(self.densities)}: choose from {', '.join(DENSITIES)}")
@@ -99,13 +102,14 @@ def learning_curves(table: pd.DataFrame, out: Path, *, train_config: TrainConfig
     train_config = dataclasses.replace(train_config, keep="last")  # no early stop: the curve is the question
     train(table, run, config=train_config, policy=policy, env=env, resume=True, progress=progress)
     views = held_out_views(table, train_config)
-    specs = episodes([config.condition], routes=config.routes, seed=config.seed)
+    specs = episodes([config.condition], routes=config.routes, seed=config.seed, route_set=config.route_set)
     rows = []
     for step, path in checkpoints(run):
         slope = steer_slope(path, views)
         for density in config.densities:
             gain = "" if config.brake_gain == BRAKE_GAIN else f"-brake{config.brake_gain:g}"
-            folder = out / "evals" / f"{path.stem}-{density}{gain}"
+            routes = "" if config.route_set == "benchmark" else f"-{config.route_set}"
+            folder = out / "evals" / f"{path.stem}-{density}{gain}{routes}"
             if (folder / "summary.json").is_file() and not (folder / PARTIAL).exists():  # finished before
                 summary = json.loads((folder / "summary.json").read_text())
             else:
