@@ -14,6 +14,7 @@ from urbandrive.algorithms.preset import load_preset
 from urbandrive.algorithms.variants import parse_variant
 from urbandrive.cli import main
 from urbandrive.errors import UrbanDriveError
+from urbandrive.policy.driver import drive_rules
 
 
 def _frames(n=200, seed=0) -> pd.DataFrame:
@@ -31,19 +32,43 @@ def test_each_criterion_picks_the_frames_it_should():
     df = _frames()
     df.loc[10, "learner_brake"] += 0.9  # a brake mistake
     df.loc[20, ["learner_steer", "learner_throttle"]] += 0.6  # steering and throttle mistakes, brake right
-    assert np.argmax(criteria.score(df, "ae_b")) == 10
-    assert np.argmax(criteria.score(df, "ae_all")) == 20  # 1.2 / 3 > 0.9 / 3
-    assert np.argmax(criteria.score(df, "rank")) == 20  # steer and throttle weigh more in the CILRS loss
-    it = criteria.score(df, "it")
+    # with no gain and the raw scores (no drive-time rule changes these frames' errors but for clipping)
+    assert np.argmax(criteria.score(df, "rank", brake_gain=1.0)) == 20  # steer, throttle weigh more in the loss
+    raw = criteria._errors(df, None)
+    assert np.argmax(raw[:, 2]) == 10 and np.argmax(raw.mean(axis=1)) == 20  # 1.2 / 3 > 0.9 / 3
+    it = criteria.score(df, "it", brake_gain=1.0)
     assert np.array_equal(it > 0, df["command"].to_numpy() != 0)
     unc = np.zeros(len(df))
     unc[33] = 0.2
-    assert np.argmax(criteria.score(df, "unc", unc)) == 33
+    assert np.argmax(criteria.score(df, "unc", unc, brake_gain=1.0)) == 33
     with pytest.raises(UrbanDriveError, match="unknown criterion"):
-        criteria.score(df, "vibes")
+        criteria.score(df, "vibes", brake_gain=1.0)
     df.loc[3, "learner_brake"] = np.nan
     with pytest.raises(UrbanDriveError, match="learner's prediction"):
-        criteria.score(df, "ae_b")
+        criteria.score(df, "ae_b", brake_gain=1.0)
+
+
+def test_the_brake_error_scores_the_brake_the_car_executes():
+    """Issue 52: the car executes drive_rules(prediction, brake_gain) - the brake times the gain (at most
+    1), then CILRS's rules (brake < 0.05 -> 0; throttle > brake -> 0) - so AE_b and AE_all compare that
+    with the expert's brake, not the network's raw output. Crafted frames, gain 3:"""
+    learner = [  # steer, throttle, brake as the network predicted (recorded); what the car did
+        (0.0, 0.0, 0.30),  # brakes 0.90
+        (0.0, 0.95, 0.30),  # 0.90 < throttle 0.95: brake 0
+        (0.0, 0.0, 0.40),  # 1.0 (capped)
+        (0.0, 0.0, 0.50),  # 1.0 (capped): raw right, executed 0.5 too hard
+        (0.0, 0.0, 0.01),  # 0.03 < 0.05: brake 0
+    ]
+    expert_brake = [0.90, 0.0, 1.0, 0.50, 0.0]
+    df = pd.DataFrame({"command": 0, "expert_steer": 0.0, "expert_throttle": [0.0, 0.95, 0.0, 0.0, 0.0],
+                       "expert_brake": expert_brake, **{f"learner_{c}": [row[i] for row in learner]
+                                                        for i, c in enumerate(("steer", "throttle", "brake"))}})
+    executed = criteria.score(df, "ae_b", brake_gain=3.0)
+    np.testing.assert_allclose(executed, [0.0, 0.0, 0.0, 0.5, 0.0], atol=1e-12)
+    np.testing.assert_allclose(criteria._errors(df, None)[:, 2], [0.6, 0.3, 0.6, 0.0, 0.01])  # raw: other frames
+    np.testing.assert_allclose(criteria.score(df, "ae_all", brake_gain=3.0), executed / 3, atol=1e-12)
+    assert np.argmax(executed) == 3  # the one frame the car braked wrongly
+    np.testing.assert_allclose(criteria.score(df, "ae_b", brake_gain=1.0), [0.6, 0.0, 0.6, 0.0, 0.0], atol=1e-12)
 
 
 @pytest.mark.parametrize("share", [0.13, 0.05, 0.3])
@@ -298,7 +323,8 @@ def test_the_strategies_hooks_keep_the_frames_their_rule_names():
     dacs = strategy(parse_variant("da-cs+"), smoke)
     sel = {"stopped": False}
     kept = dacs.keep(_Seeds, it, frames, sel)
-    h = (frames["learner_brake"] - frames["expert_brake"]).abs()
+    executed = drive_rules(frames[["learner_steer", "learner_throttle", "learner_brake"]].to_numpy(), smoke.brake_gain)
+    h = np.abs(executed[:, 2] - frames["expert_brake"].to_numpy())  # the brake the car executed
     assert kept["frame"].tolist() == frames.loc[h > sel["alpha"] * h.max(), "frame"].tolist()
     later = Iteration(2, 0, Path("p"), "p", d0, d0, [Path("p")], alpha=0.999)
     sel = {"stopped": False}
@@ -308,3 +334,24 @@ def test_the_strategies_hooks_keep_the_frames_their_rule_names():
     table = strategy(parse_variant("da-rb+"), smoke).update(_Seeds, it, new, "iter1")
     assert len(table) == len(d0) and (table["source"] == "iter1").sum() == 40
     assert len(dacs.update(_Seeds, it, new, "iter1")) == len(d0) + 40
+
+
+def test_a_study_begun_on_the_old_weather_split_is_not_resumed_on_the_new_one(tmp_path):
+    import dataclasses
+
+    from urbandrive.algorithms.study import Study
+
+    smoke = load_preset("smoke")
+    Study(smoke, tmp_path / "new", progress=False)
+    Study(smoke, tmp_path / "new", resume=True, progress=False)  # one of this version resumes
+    saved = json.loads((tmp_path / "new" / "study.json").read_text())
+    assert saved["condition_weathers"] == {"train": ["clear_noon", "wet_noon", "hard_rain_noon", "clear_sunset"],
+                                           "ntw": list(smoke.weather_lists()["ntw"])}
+    old = tmp_path / "old"
+    old.mkdir()
+    config = dataclasses.asdict(smoke)
+    for key in ("weathers", "weathers_per_route"):
+        config.pop(key)
+    (old / "study.json").write_text(json.dumps(config))
+    with pytest.raises(UrbanDriveError, match="begun on the weather split before CARLA 0.8.4's"):
+        Study(smoke, old, resume=True, progress=False)

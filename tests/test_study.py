@@ -67,6 +67,12 @@ def test_smoke_study_killed_resumed_and_reported(smoke):
     assert "Table 2" in text and "Table 3" in text and "DA-RB+(E) reach" in text and "one step in 2 stored" in text
     assert "towns: TRAIN town01, NTW town02." in text
     assert "64 px images of the road 28 m ahead of the car to 4 m behind it" in text  # the camera of EnvConfig
+    assert "the network's brake x 3 (at most 1" in text  # the drive-time rules in the header (issue 52)
+    assert "Weathers: TRAIN clear_noon, wet_noon, hard_rain_noon, clear_sunset; NTW cloudy_noon" in text
+    assert json.loads((out / "study.json").read_text())["condition_weathers"]["ntw"][-1] == "soft_rain_sunset"
+    board = pd.read_csv(report / "leaderboard_final.csv")  # the CARLA Leaderboard's figures
+    assert set(board["variant"]) == set(t3["variant"]) and (board["driving_score"] <= board["route_completion"]).all()
+    assert "Needs 3 iterations" in text  # the smoke study has 2: no decline verdict
     infractions = pd.read_csv(report / "infractions_final.csv")  # every counter, sidewalk incursions included
     assert {"sidewalk", "sidewalk_per_km", "red_light", "collision_other"} <= set(infractions.columns)
     assert set(infractions["variant"]) == set(t3["variant"]) and "Infractions of the final policies" in text

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pandas as pd
 import pytest
 
-from urbandrive.reports.report import _comparisons, _questions
+from urbandrive.env.weather import weather_names
+from urbandrive.reports.report import _comparisons, _questions, decline, paper_built
 from urbandrive.reports.tables import (
     cells,
     detectable_difference,
@@ -15,12 +17,17 @@ from urbandrive.reports.tables import (
     fisher_p,
     fmt,
     holm,
+    infraction_penalty,
     infractions,
+    leaderboard,
     percent_of_expert,
     pivot,
     success_test,
     wilson,
 )
+
+
+QUICK = Path(__file__).resolve().parents[1] / "reports" / "quick"  # the committed quick study's results
 
 
 def episodes(rows: list[tuple]) -> pd.DataFrame:
@@ -106,13 +113,80 @@ def test_percent_of_expert_per_condition_and_overall():
     assert percent_of_expert(episodes(rows[8:])).empty  # no expert rows: nothing to compare with
 
 
-def test_the_decline_question_compares_iterations_on_the_routes_all_of_them_drove():
-    # the intermediate iteration drove routes 0-1 only; iteration 2 loses the two routes it did not drive
-    rows = [(0, r, False) for r in range(4)] + [(1, 0, True), (1, 1, True)] + [(2, r, r < 2) for r in range(4)]
-    results = pd.DataFrame([("dagger+", i, "train", r, s) for i, r, s in rows],
-                           columns=["variant", "iteration", "condition", "route", "success"])
-    (line,) = _questions(results, results, ["train"], {})
-    assert line.endswith("on the 2 routes every iteration drove: 0 / 100 / 100 -> no.")  # all routes: 0 / 100 / 50
+def _train_by_iteration(goals: dict[int, list[bool]], variant: str = "dagger+") -> pd.DataFrame:
+    """Train episodes of ``variant``: route r of iteration i succeeds where goals[i][r]."""
+    return pd.DataFrame([{"variant": variant, "iteration": i, "seed": 0, "condition": "train", "town": "town01",
+                          "weather": "clear_noon", "route": r, "repetition": 0, "success": g}
+                         for i, row in goals.items() for r, g in enumerate(row)])
+
+
+def test_the_decline_question_needs_iteration_3():
+    # two iterations, 70 % then 30 %: the paper's question is iteration 3 against 2, so no verdict
+    results = _train_by_iteration({0: [False] * 10, 1: [True] * 7 + [False] * 3, 2: [True] * 3 + [False] * 7})
+    line = decline(results, "dagger+")
+    assert line.endswith("Needs 3 iterations (this run's Train results have iterations 0, 1, 2).")
+    assert " no" not in line.split("?")[1] and "yes" not in line
+
+
+def test_the_decline_question_on_a_tie_cannot_tell():
+    # iterations 2 and 3 both reach 7 of 10, on other routes (2 won, 2 lost): never "no"
+    results = _train_by_iteration({1: [True] * 5 + [False] * 5, 2: [True] * 7 + [False] * 3,
+                                   3: [False, False] + [True] * 7 + [False]})
+    line = decline(results, "dagger+")
+    assert line.endswith("iteration 3 against 2: 2 won, 2 lost (McNemar's exact test, p = 1.000) -> cannot tell.")
+    assert "50 / 70 / 70 %" in line
+
+
+def test_the_decline_question_with_3_iterations_is_tested_pair_by_pair():
+    # iteration 3 loses 9 routes iteration 2 reached and wins none: McNemar p = 2 * 0.5 ** 9 -> yes
+    drop = _train_by_iteration({2: [True] * 10 + [False] * 10, 3: [False] * 9 + [True] + [False] * 10})
+    line = decline(drop, "dagger+")
+    assert f"0 won, 9 lost (McNemar's exact test, p = {2 * 0.5 ** 9:.3f}) -> yes." in line
+    assert decline(drop.assign(success=~drop["success"]), "dagger+").endswith("-> no, it improves.")
+    small = _train_by_iteration({2: [True] * 3 + [False] * 7, 3: [False] * 10})  # 3 lost: p = 0.25
+    assert decline(small, "dagger+").endswith("p = 0.250) -> cannot tell.")
+    # an intermediate iteration drove fewer routes: only the episodes both drove are compared
+    fewer = _train_by_iteration({2: [True] * 4, 3: [True] * 4 + [False] * 6})
+    assert "on the 4 Train episodes iterations 2 and 3 both drove" in decline(fewer, "dagger+")
+    (line,) = _questions(fewer, fewer, ["train"], {})
+    assert line == decline(fewer, "dagger+")
+
+
+def test_leaderboard_figures_by_hand():
+    t = pd.DataFrame({"variant": "a", "condition": "train", "route_completion": [1.0, 0.5, 0.8, 0.2],
+                      "collision_vehicle": [0, 1, 0, 0], "collision_pedestrian": [0, 0, 0, 1],
+                      "collision_other": [0, 0, 0, 1], "red_light": [0, 0, 2, 1], "sidewalk": [0, 0, 5, 0]})
+    penalty = [1.0, 0.6, 0.7 ** 2, 0.5 * 0.65 * 0.7]  # sidewalk incursions carry none
+    assert list(infraction_penalty(t)) == pytest.approx(penalty)
+    row = leaderboard(t, ["variant", "condition"]).iloc[0]
+    assert row["episodes"] == 4 and row["route_completion"] == pytest.approx(100 * 2.5 / 4)
+    assert row["infraction_penalty"] == pytest.approx(100 * sum(penalty) / 4)
+    scores = [1.0 * 1.0, 0.5 * 0.6, 0.8 * 0.49, 0.2 * 0.2275]  # per episode, then averaged (not RC x mean penalty)
+    assert row["driving_score"] == pytest.approx(100 * sum(scores) / 4)
+
+
+def test_only_conditions_built_as_the_papers_go_beside_it():
+    def drove(condition, town, weathers):
+        return [{"variant": "expert", "condition": condition, "town": town, "weather": w} for w in weathers]
+    rows = (drove("train", "town01", weather_names("train")) + drove("nw", "town01", weather_names("new"))
+            + drove("nt", "town03", weather_names("train")) + drove("ntw", "town02", ["wet_sunset", "soft_rain_sunset"])
+            + drove("hw", "town01", weather_names("hard")))
+    built = paper_built(pd.DataFrame(rows), ["train", "nw", "nt", "ntw", "hw"])
+    assert built["train"] == built["nw"] == ""
+    assert built["nt"] == "drove town03, not town02"
+    assert built["ntw"] == "drove 2 of the 10 weathers of its split"  # NoCrash's two-weather suite: not the paper's 10
+    assert built["hw"].startswith("not a condition of the paper")
+    old = paper_built(pd.DataFrame(drove("nw", "town01", ["night", "snow", "wet_cloudy_sunset"])), ["nw"])
+    assert old["nw"] == "drove weathers outside CARLA 0.8.4's new split (night, snow)"  # an older study's split
+
+
+def test_the_share_of_the_expert_is_printed_as_computed():
+    rows = [("expert", 0, 0, "train", 0, s, 1.0) for s in [1] * 24]
+    rows += [("a", 2, 0, "train", 0, s, 1.0) for s in [1] * 13 + [0] * 11]
+    rows += [("expert", 0, 0, "hw", 0, 1, 1.0), ("a", 2, 0, "hw", 0, 0, 1.0)]
+    ratio = percent_of_expert(episodes(rows), ("train",))
+    assert ratio.loc["a", "overall"] == pytest.approx(13 / 24)  # the hard weathers left out of the pooled share
+    assert (ratio * 100).round(1).loc["a", "train"] == 54.2
 
 
 def test_learners_that_drove_the_same_episodes_are_compared_pair_by_pair():
@@ -137,3 +211,31 @@ def test_learners_that_drove_the_same_episodes_are_compared_pair_by_pair():
     assert test.startswith("McNemar") and raw == pytest.approx(2 * 0.5**9)
     assert corrected == pytest.approx(holm([v[0] for v in tests.values()])[list(tests).index(("da-rb+", "cilrs+",
                                                                                               "train"))])
+
+
+def test_a_report_of_a_study_on_the_old_weather_split_says_why_nothing_is_beside_the_paper(tmp_path):
+    """``reports/quick`` was made on the weather split before CARLA 0.8.4's (night, snow, fog in NW):
+    its results still make a report, which names the drive-time rules and puts no condition beside the paper."""
+    import dataclasses
+    import json
+    import shutil
+
+    from urbandrive.algorithms.preset import load_preset
+    from urbandrive.reports.report import write_report
+
+    run = tmp_path / "run"
+    run.mkdir()
+    for name in ("results.parquet", "iterations.parquet"):
+        shutil.copy(QUICK / name, run / name)
+    config = dataclasses.asdict(load_preset("quick"))
+    for key in ("weathers", "weathers_per_route"):  # keys that study had not
+        config.pop(key)
+    (run / "study.json").write_text(json.dumps(config))
+    text = write_report(run, tmp_path / "report").read_text()
+    assert "No condition of this run is built as the paper's" in text
+    assert "NW: drove weathers outside CARLA 0.8.4's new split (fog_morning, hard_rain_noon, night, snow)" in text
+    assert "the network's brake x 3 (at most 1" in text and "CILRS's agent's rules" in text
+    assert "| cilrs+ | 54.2 |" in text  # 13 / 25 of the expert's 24 / 25, printed as computed
+    assert "Needs 3 iterations" in text and "## CARLA Leaderboard figures of the final policies" in text
+    board = pd.read_csv(tmp_path / "report" / "leaderboard_final.csv")
+    assert set(board.columns) >= {"route_completion", "infraction_penalty", "driving_score"}

@@ -6,9 +6,14 @@ target share of the frames is kept, then held fixed.
 
 - ``ae_b``: |learner brake - expert brake| on on-policy frames (the paper's best);
 - ``ae_all``: mean |learner - expert| over steer, throttle, brake;
+  both score the control the car executes: the learner's recorded prediction (the network's output
+  clipped to the action box) through the drive-time rules (``urbandrive.policy.driver.drive_rules``:
+  the brake times ``brake_gain``, then CILRS's brake rules), as the paper's learner braked with
+  CILRS's rules applied - not the raw network brake, which a gain of 3 makes a third of what the car does;
 - ``unc``: test-time dropout variance of the prediction (max over the controls), scored with the
   policy by ``urbandrive.algorithms.scoring``;
-- ``rank``: expert-driven frames ranked by the policy's CILRS loss against the expert label;
+- ``rank``: expert-driven frames ranked by the policy's CILRS loss against the expert label (the
+  training loss, so the network's own output);
 - ``it``: intersections and turns, i.e. frames whose command is not follow-lane (score 1, else 0).
 """
 
@@ -19,6 +24,7 @@ import pandas as pd
 
 from urbandrive.env.route import FOLLOW
 from urbandrive.errors import UrbanDriveError
+from urbandrive.policy.driver import drive_rules
 
 CRITERIA = ("ae_b", "ae_all", "unc", "rank", "it")
 CONTROL_WEIGHTS = np.array([0.5, 0.45, 0.05])  # CILRS per-control loss weights (Codevilla et al. 2019)
@@ -32,23 +38,29 @@ def check_criterion(name: str) -> str:
     return name
 
 
-def _errors(frames: pd.DataFrame) -> np.ndarray:
+def _errors(frames: pd.DataFrame, brake_gain: float | None) -> np.ndarray:
+    """|learner - expert| per control (N, 3): the learner's prediction as recorded, or with ``brake_gain``
+    through the drive-time rules (what the car executes)."""
     learner, expert = frames[_LEARNER].to_numpy(np.float64), frames[_EXPERT].to_numpy(np.float64)
     if np.isnan(learner).any() or np.isnan(expert).any():
         raise UrbanDriveError("error-based criteria need frames with both the learner's prediction and the "
                               "expert's label (collect them with a labelling policy driver)")
+    if brake_gain is not None:
+        learner = drive_rules(learner, brake_gain)
     return np.abs(learner - expert)
 
 
-def score(frames: pd.DataFrame, criterion: str, uncertainty: np.ndarray | None = None) -> np.ndarray:
-    """H(s) of every frame. ``unc`` needs ``uncertainty`` (per-frame dropout variance)."""
+def score(frames: pd.DataFrame, criterion: str, uncertainty: np.ndarray | None = None, *,
+          brake_gain: float) -> np.ndarray:
+    """H(s) of every frame. ``unc`` needs ``uncertainty`` (per-frame dropout variance); ``brake_gain``:
+    the drive-time rules' gain the learner drove with (``ae_b`` and ``ae_all`` score executed controls)."""
     check_criterion(criterion)
     if criterion == "ae_b":
-        return _errors(frames)[:, 2]
+        return _errors(frames, brake_gain)[:, 2]
     if criterion == "ae_all":
-        return _errors(frames).mean(axis=1)
+        return _errors(frames, brake_gain).mean(axis=1)
     if criterion == "rank":
-        return _errors(frames) @ CONTROL_WEIGHTS
+        return _errors(frames, None) @ CONTROL_WEIGHTS
     if criterion == "it":
         return (frames["command"].to_numpy() != FOLLOW).astype(np.float64)
     if uncertainty is None or len(uncertainty) != len(frames):

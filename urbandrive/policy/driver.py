@@ -5,8 +5,9 @@ a stochastic mixture, each an ensemble of checkpoints whose controls are average
 ``weights`` their shares and ``expert_weight`` the expert's share (DAgger's beta, SMILe's mixture).
 One member is drawn per episode or per step. With ``label`` the expert labels every frame (on-policy
 data); the learner's prediction is recorded on every frame, also when the expert executed: the
-network's output clipped to the action box, before the drive-time rules (so the error criteria see
-the brake the network predicted, not one the rules zeroed).
+network's output clipped to the action box, before the drive-time rules. ``drive_rules`` of it with
+the driver's gain is what the car executes (or would have, where the expert drove): DA-CS's and
+DA-RB's error criteria score that (``urbandrive.algorithms.criteria``).
 
 Drive-time rules: the network's brake times ``BRAKE_GAIN``, then CILRS's agent's rules: brake < 0.05 -> 0;
 if throttle > brake, brake = 0.

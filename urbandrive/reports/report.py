@@ -13,17 +13,23 @@ from pathlib import Path
 import pandas as pd
 
 from urbandrive.algorithms.variants import parse_variant
+from urbandrive.benchmark.protocol import CONDITIONS, NOCRASH_CONDITIONS
 from urbandrive.env.driving_env import INFRACTIONS, EnvConfig
+from urbandrive.env.weather import weather_names
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
 from urbandrive.reports import plots
 from urbandrive.reports.tables import (
+    EPISODE,
+    PENALTIES,
     by_weather,
     cells,
     detectable_difference,
     final_iterations,
     holm,
     infractions,
+    leaderboard,
+    mcnemar_p,
     percent_of_expert,
     pivot,
     success_test,
@@ -33,7 +39,57 @@ from urbandrive.reports.tables import (
 PAPER_TABLE3 = {"expert": (71, 72, 41, 43), "cilrs+": (45, 39, 23, 26), "dart": (50, 37, 26, 21),
                 "da-rb+": (62, 60, 34, 25), "da-rb+(e)": (66, 56, 36, 35)}
 PAPER_TABLE2 = {("dagger", "train"): (46, 46, 36), ("da-rb+", "train"): (47, 63, 63), ("da-rb+", "nw"): (31, 48, 60)}
-PAPER_CONDITIONS = ("train", "nw", "nt", "ntw")
+PAPER_CONDITIONS = NOCRASH_CONDITIONS
+PENALTY_NAMES = {"collision_pedestrian": "pedestrian", "collision_vehicle": "vehicle", "collision_other": "static",
+                 "red_light": "red light"}  # the Leaderboard's names of PENALTIES' infractions
+
+
+def _drive_rules(config: dict) -> str:
+    """The drive-time rules every learner of a study config drove with, in words."""
+    gain = config.get("brake_gain")
+    rules = "then CILRS's agent's rules (brake < 0.05 -> 0; throttle > brake -> brake 0)"
+    if gain is None:
+        return ("Drive-time rules: not recorded (a study made before urbandrive recorded its brake gain); "
+                f"every learner's controls clipped to the action box, {rules}.")
+    return (f"Drive-time rules, the same for every learner, on-policy and in the benchmark: the network's brake "
+            f"x {gain:g} (at most 1; `brake_gain`, 1 is CILRS's agent), {rules}. DA-CS's and DA-RB's brake-error "
+            "criteria score this executed brake against the expert's.")
+
+
+def _weathers(config: dict, conditions: list[str]) -> str:
+    """Each condition's weathers and how many of them each route drove, from a study config."""
+    lists = config.get("condition_weathers")
+    per_route = config.get("weathers_per_route", 1)
+    count = "every weather of its condition (NoCrash's count)" if per_route == 0 else (
+        f"{per_route} of its condition's weathers (they rotate over the routes)")
+    if lists is None:
+        return (f"Weathers: those of the weather split of the urbandrive that ran this study (not recorded); each "
+                f"route in {count} per repetition.")
+    return ("Weathers: " + "; ".join(f"{c.upper()} {', '.join(lists[c])}" for c in conditions if c in lists)
+            + f". Each route in {count} per repetition.")
+
+
+def paper_built(final: pd.DataFrame, conditions: list[str]) -> dict[str, str]:
+    """Condition -> why it is not built as the paper's ('' where it is): one of the paper's four, in its
+    town (town01 / town02, the stand-ins of CARLA's Town01 / Town02) and driven in every weather of its
+    split, CARLA 0.8.4's (not a weather list of its own, not an older split)."""
+    out = {}
+    for cond in conditions:
+        rows = final[final["condition"] == cond]
+        town, split = CONDITIONS.get(cond, ("", ""))
+        want, driven = set(weather_names(split)) if split else set(), set(rows["weather"])
+        towns = sorted(set(rows["town"]))
+        if cond not in PAPER_CONDITIONS:
+            out[cond] = "not a condition of the paper (this project's hard weathers)"
+        elif towns != [town]:
+            out[cond] = f"drove {'/'.join(towns)}, not {town}"
+        elif not driven <= want:
+            out[cond] = f"drove weathers outside CARLA 0.8.4's {split} split ({', '.join(sorted(driven - want))})"
+        elif driven != want:
+            out[cond] = f"drove {len(driven)} of the {len(want)} weathers of its split"
+        else:
+            out[cond] = ""
+    return out
 
 
 def _d0_hours(data: dict) -> str:
@@ -86,7 +142,7 @@ def _infraction_cells(t: pd.DataFrame) -> pd.DataFrame:
     return out.set_index(["variant", "condition"])
 
 
-POOLED = "all"  # the condition name of every condition's episodes together
+POOLED = "all"  # the condition name of the NoCrash conditions' episodes together (the hard weathers apart)
 
 
 def _weather_cells(t: pd.DataFrame) -> pd.DataFrame:
@@ -103,12 +159,15 @@ def _towns(results: pd.DataFrame, conditions: list[str]) -> str:
 
 
 def _episodes(results: pd.DataFrame, variant: str, condition: str) -> pd.DataFrame:
-    """The episodes of ``variant`` in ``condition`` (``POOLED``: in all of them)."""
-    return results[(results["variant"] == variant) & ((results["condition"] == condition) | (condition == POOLED))]
+    """The episodes of ``variant`` in ``condition`` (``POOLED``: in all NoCrash conditions; HW / HTW are
+    never pooled with them)."""
+    where = (results["condition"].isin(NOCRASH_CONDITIONS) if condition == POOLED
+             else results["condition"] == condition)
+    return results[(results["variant"] == variant) & where]
 
 
 def _rate(results: pd.DataFrame, variant: str, condition: str) -> tuple[int, int]:
-    """Successes and episodes of ``variant`` in ``condition`` (``POOLED``: in all of them)."""
+    """Successes and episodes of ``variant`` in ``condition`` (``POOLED``: in all NoCrash conditions)."""
     r = _episodes(results, variant, condition)
     return int(r["success"].sum()), len(r)
 
@@ -118,7 +177,7 @@ def _comparisons(final: pd.DataFrame, conditions: list[str]) -> dict[tuple, tupl
     them, the test: ``success_test``'s McNemar on paired episodes or Fisher): each final policy against
     CILRS+ and the expert, and DA-RB+ against DAgger+, in each condition and over all conditions pooled."""
     variants = list(final["variant"].unique())
-    conditions = [*conditions, POOLED] if len(conditions) > 1 else conditions
+    conditions = [*conditions, POOLED] if len([c for c in conditions if c in NOCRASH_CONDITIONS]) > 1 else conditions
     pairs = [(v, other, cond) for other in ("cilrs+", "expert") if other in variants
              for v in variants if v not in ("expert", other) for cond in conditions]
     if "da-rb+" in variants and "dagger+" in variants:
@@ -143,22 +202,33 @@ def _supported(final: pd.DataFrame, a: str, b: str, conditions: list[str], tests
     return lines
 
 
+def decline(results: pd.DataFrame, dagger: str) -> str:
+    """The paper's decline question for ``dagger`` (Table 2: DAgger 46 / 46 / 36 on Train over iterations
+    1-3, iteration 3 below 2): iteration 3 against 2 on the Train episodes both drove, paired episode by
+    episode (McNemar's exact test); "yes" / "no" only where the test finds a difference (p < 0.05, one
+    comparison of its own, outside the Holm family), "cannot tell" otherwise, a tie included."""
+    train = results[(results["variant"] == dagger) & (results["condition"] == "train")]
+    its = sorted(int(i) for i in train["iteration"].unique())
+    ask = (f"- Does {dagger} decline from iteration 2 to 3 (paper: DAgger 46 / 46 / 36 on Train over iterations "
+           "1-3)? ")
+    if not {2, 3} <= set(its):
+        return ask + f"Needs 3 iterations (this run's Train results have iterations {', '.join(map(str, its))})."
+    keys = [k for k in EPISODE if k in train]
+    two, three = (train[train["iteration"] == i].set_index(keys)["success"].astype(bool) for i in (2, 3))
+    two, three = two.align(three, join="inner")  # the episodes both drove (an intermediate one drives fewer)
+    wins, losses = int((three & ~two).sum()), int((two & ~three).sum())
+    p = mcnemar_p(wins, losses)
+    verdict = ("cannot tell" if p >= 0.05 or wins == losses else "yes" if losses > wins else "no, it improves")
+    by_it = train[train.set_index(keys).index.isin(two.index)].groupby("iteration")["success"].mean()
+    return (ask + f"Ours on the {len(two)} Train episodes iterations 2 and 3 both drove, by iteration: "
+            f"{' / '.join(f'{100 * v:.0f}' for v in by_it.values)} % (iterations {', '.join(map(str, by_it.index))}); "
+            f"iteration 3 against 2: {wins} won, {losses} lost (McNemar's exact test, p = {p:.3f}) -> {verdict}.")
+
+
 def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str], tests: dict) -> list[str]:
     out = []
     variants = set(results["variant"])
-    for dagger in ("dagger", "dagger+"):
-        if dagger in variants:
-            train = results[(results["variant"] == dagger) & (results["condition"] == "train")]
-            # intermediate iterations drive fewer routes than the final one: compare on the routes all drove
-            routes = train.groupby("iteration")["route"].agg(set)  # per iteration, the routes it drove
-            common = set.intersection(*routes) if len(routes) else set()
-            rates = train[train["route"].isin(common)].groupby("iteration")["success"].mean()
-            if len(rates) >= 3:
-                declines = rates.iloc[-1] < rates.iloc[1:-1].max()
-                verdict = "cannot tell (all equal)" if rates.nunique() == 1 else ("yes" if declines else "no")
-                out.append(f"- Does {dagger} decline after iteration 2 (paper: DAgger 46 / 46 / 36 on Train)? "
-                           f"Ours on Train by iteration, on the {len(common)} routes every iteration drove: "
-                           f"{' / '.join(f'{100 * v:.0f}' for v in rates.values)} -> {verdict}.")
+    out += [decline(results, dagger) for dagger in ("dagger", "dagger+") if dagger in variants]
     if "da-rb+" in variants:
         for other in ("dagger+", "cilrs+"):
             if other in variants:
@@ -172,10 +242,11 @@ def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]
                         where = "all conditions pooled" if cond == POOLED else cond.upper()
                         out.append(f"- Does DA-RB+ beat {other} on {where} (paper: yes)? Ours: {s1}/{n1} vs "
                                    f"{s2}/{n2} -> {verdict} ({test}; Holm-corrected p = {corrected:.3f}).")
-    ratio = percent_of_expert(final)
+    ratio = percent_of_expert(final, NOCRASH_CONDITIONS)
     if "da-rb+(e)" in ratio.index:
+        pooled = [c for c in conditions if c in NOCRASH_CONDITIONS]
         out.append(f"- What share of the expert does DA-RB+(E) reach (paper: ~87 %)? Ours: "
-                   f"{100 * ratio.loc['da-rb+(e)', 'overall']:.0f} % over {', '.join(c.upper() for c in conditions)}.")
+                   f"{100 * ratio.loc['da-rb+(e)', 'overall']:.1f} % over {', '.join(c.upper() for c in pooled)}.")
     return out
 
 
@@ -193,7 +264,7 @@ def write_report(run: Path, out: Path | None = None) -> Path:
 
     t2 = cells(results[results["variant"] != "expert"], ["variant", "iteration"])
     t3 = cells(final, ["variant"])
-    ratio = percent_of_expert(final)
+    ratio = percent_of_expert(final, NOCRASH_CONDITIONS)
     completion = (results.groupby(["variant", "iteration", "condition"], sort=False)["route_completion"].mean()
                   .unstack().reindex(columns=conditions) * 100).round(1)
     files = {"table2_success_by_iteration.csv": t2, "table3_final.csv": t3,
@@ -203,6 +274,8 @@ def write_report(run: Path, out: Path | None = None) -> Path:
     files["infractions_final.csv"] = t_inf
     t_weather = by_weather(final)
     files["weather_final.csv"] = t_weather
+    t_board = leaderboard(final, ["variant", "condition"])
+    files["leaderboard_final.csv"] = t_board
     seeds = results.loc[results["variant"] != "expert", "seed"].nunique()
     t4 = None
     if seeds > 1:
@@ -230,9 +303,21 @@ def write_report(run: Path, out: Path | None = None) -> Path:
     n_per_cell = int(t3["n"].median()) if len(t3) else 0
     paper = pd.DataFrame({k: v for k, v in PAPER_TABLE3.items()}, index=list(PAPER_CONDITIONS)).T
     ours = t3.pivot_table(index="variant", columns="condition", values="mean", sort=False) * 100
+    built = paper_built(final, conditions)
+    like = [c for c in conditions if not built[c]]
     side = pd.DataFrame({f"{c} ours / paper": [
         f"{ours.loc[v, c]:.0f} / {paper.loc[v, c] if v in paper.index else '-'}" if c in ours.columns and v in ours.index
-        else "" for v in ours.index] for c in conditions}, index=ours.index)
+        else "" for v in ours.index] for c in like}, index=ours.index)
+    unlike = "; ".join(f"{c.upper()}: {why}" for c, why in built.items() if why)
+    side_text = (["Side by side with the paper (CARLA 0.8.4, Table 3; '-' where the paper has no such row), only for "
+                  "the conditions built as the paper's:", "", _md(side)] if like else
+                 ["No condition of this run is built as the paper's, so none is set beside the paper's numbers."])
+    if unlike:
+        side_text += ["", f"Not beside the paper (built otherwise): {unlike}."]
+    board = t_board.assign(cell=[f"{rc:.1f} · {ip:.1f} · {ds:.1f}" for rc, ip, ds in
+                                 zip(t_board["route_completion"], t_board["infraction_penalty"], t_board["driving_score"])])
+    board = board.pivot_table(index="variant", columns="condition", values="cell", aggfunc="first", sort=False)
+    board = board.reindex(columns=[c for c in conditions if c in board.columns])
     lines = [
         f"# Study report: {config['name']}",
         "",
@@ -244,8 +329,12 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         f"{_camera(config['data'])}, "
         f"{_backbone(config['policy'])}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
         f"with {config.get('final_routes', config['routes'])} routes per condition for final policies and the "
-        f"expert, {config['routes']} for intermediate iterations, x {config['repetitions']} repetition(s); "
-        f"towns: {_towns(results, conditions)}."),
+        f"expert, {config['routes']} for intermediate iterations, x {config['repetitions']} repetition(s) "
+        f"(evaluation runs); towns: {_towns(results, conditions)}."),
+        "",
+        _weathers(config, conditions),
+        "",
+        _drive_rules(config),
         "",
         ("Cells are success % as mean ± std over evaluation repetitions (and seeds) with the 95 % Wilson interval "
         f"in brackets. With about {n_per_cell} episodes per cell an interval is roughly "
@@ -264,13 +353,23 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         "",
         _md(pivot(t3, ["variant"], conditions)),
         "",
-        "Share of the expert's success (mean success of the method / the expert's):",
+        "Share of the expert's success (mean success of the method / the expert's, %; overall: the NoCrash "
+        "conditions pooled, the hard weathers apart):",
         "",
-        _md((ratio * 100).round(0)) if len(ratio) else "(no expert results)",
+        _md((ratio * 100).round(1)) if len(ratio) else "(no expert results)",
         "",
-        "Side by side with the paper (CARLA 0.8.4, Table 3; '-' where the paper has no such row):",
+        *side_text,
         "",
-        _md(side),
+        "## CARLA Leaderboard figures of the final policies",
+        "",
+        ("Per condition: route completion · infraction penalty · driving score, each the mean over episodes in %. "
+         "An episode's penalty is the product of the Leaderboard's factor per infraction ("
+         + ", ".join(f"{PENALTY_NAMES[k]} {f:.2f}" for k, f in PENALTIES.items())
+         + "; static: the town's static world), its driving score its route completion x its penalty. NoCrash's "
+         "episodes end at the first collision, so route completion stops there too (the Leaderboard drives on); "
+         "sidewalk incursions carry no penalty (`leaderboard_final.csv`)."),
+        "",
+        _md(board),
         "",
         "## Infractions of the final policies",
         "",
@@ -283,7 +382,7 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         "",
         "## The final policies weather by weather",
         "",
-        ("Per weather (training weathers first, then the new ones) and final policy: goals / episodes · "
+        ("Per weather (training weathers first, then the new ones, then the hard ones) and final policy: goals / episodes · "
          "static-world collisions · sidewalk incursions, over every condition driven in that weather "
          "(`weather_final.csv` has route completion and km too)."),
         "",

@@ -4,7 +4,8 @@ Every cell is computed from the per-episode results of a study (``results.parque
 of each evaluation repetition, their mean and standard deviation (the paper's "mean and standard
 deviation over 3 evaluation runs"), and a 95 % Wilson interval over all the episodes behind the cell
 (routes are few, so the interval is what tells a real difference from noise). ``infractions`` counts
-every infraction counter, in total and per km driven.
+every infraction counter, in total and per km driven; ``leaderboard`` gives the CARLA Leaderboard's
+route completion, infraction penalty and driving score.
 """
 
 from __future__ import annotations
@@ -140,14 +141,43 @@ def infractions(results: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
     return out.reset_index()
 
 
-def percent_of_expert(final: pd.DataFrame) -> pd.DataFrame:
-    """Mean success of each variant divided by the expert's, per condition and overall."""
+#: CARLA Leaderboard's penalty factor per infraction (leaderboard.carla.org, "Evaluation and metrics");
+#: its stop-sign factor (0.80) has no counterpart here (the towns have signals, no stop signs)
+PENALTIES = {"collision_pedestrian": 0.50, "collision_vehicle": 0.60, "collision_other": 0.65, "red_light": 0.70}
+
+
+def infraction_penalty(results: pd.DataFrame) -> pd.Series:
+    """Per episode: the product of PENALTIES[k] ** (count of infraction k), 1.0 without infractions."""
+    results = with_infractions(results)
+    penalty = pd.Series(1.0, index=results.index)
+    for k, factor in PENALTIES.items():
+        penalty *= factor ** results[k].astype(np.float64)
+    return penalty
+
+
+def leaderboard(results: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
+    """One row per ``keys``: episodes, and the CARLA Leaderboard's figures as the mean over episodes [%]:
+    route completion, infraction penalty and driving score (an episode's route completion x its
+    penalty). NoCrash's episodes end at the first collision, so a collision also ends the route
+    completion there (the Leaderboard drives on after one)."""
+    t = results.assign(penalty=infraction_penalty(results))
+    t = t.assign(score=t["route_completion"] * t["penalty"])
+    g = t.groupby(keys, sort=False)
+    return pd.DataFrame({"episodes": g.size(), "route_completion": 100 * g["route_completion"].mean(),
+                         "infraction_penalty": 100 * g["penalty"].mean(),
+                         "driving_score": 100 * g["score"].mean()}).reset_index()
+
+
+def percent_of_expert(final: pd.DataFrame, pooled: tuple[str, ...] | None = None) -> pd.DataFrame:
+    """Mean success of each variant divided by the expert's, per condition and overall (over the
+    conditions of ``pooled``, default all)."""
     rates = final.groupby(["variant", "condition"], sort=False)["success"].mean().unstack()
     if "expert" not in rates.index:
         return pd.DataFrame()
     ratio = rates / rates.loc["expert"].replace(0, np.nan)
-    overall = final.groupby("variant", sort=False)["success"].mean()
-    ratio["overall"] = overall / overall["expert"] if overall["expert"] else np.nan
+    inside = final if pooled is None else final[final["condition"].isin(pooled)]
+    overall = inside.groupby("variant", sort=False)["success"].mean().reindex(ratio.index)
+    ratio["overall"] = overall / overall["expert"] if overall["expert"] > 0 else np.nan
     return ratio
 
 

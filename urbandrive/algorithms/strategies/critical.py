@@ -24,7 +24,7 @@ class Critical(Strategy):
     def keep(self, study, it: Iteration, candidates: pd.DataFrame, sel: dict) -> pd.DataFrame:
         c, v = self.config, self.variant
         unc = scoring.dropout_variance(it.prev, candidates, c.unc_passes) if v.criterion == "unc" else None
-        h = criteria.score(candidates, v.criterion, unc)
+        h = criteria.score(candidates, v.criterion, unc, brake_gain=c.brake_gain)
         alpha = criteria.calibrate(h, c.target_share) if it.alpha is None else it.alpha
         mask = criteria.critical(h, alpha)
         sel.update(alpha=float(alpha), kept_share=float(mask.mean()) if len(mask) else 0.0, kept=int(mask.sum()))
