@@ -48,8 +48,8 @@ def test_evaluate_writes_rows_and_a_summary_and_resumes(tmp_path):
     assert pd.read_parquet(out / "episodes.parquet")["sidewalk"].dtype.kind == "i"
     assert not (out / "episodes.partial.jsonl").exists()  # a finished evaluation leaves no log behind
     # --trace: the one episode driven again has its per-step trace; the plain expert's label is its action
-    assert [p.name for p in (out / "traces").iterdir()] == ["ntw-route00-rep0.parquet"]
-    steps = pd.read_parquet(out / "traces" / "ntw-route00-rep0.parquet")
+    assert [p.name for p in (out / "traces").iterdir()] == ["ntw-route00-rep0-cloudy_noon.parquet"]
+    steps = pd.read_parquet(out / "traces" / "ntw-route00-rep0-cloudy_noon.parquet")
     assert len(steps) == round(rows["duration"].iloc[1] / 0.1) and steps["learner_steer"].isna().all()
     assert (steps[["steer", "throttle", "brake"]].to_numpy() == steps[["expert_steer", "expert_throttle",
                                                                       "expert_brake"]].to_numpy()).all()

@@ -242,7 +242,7 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
         assert (rows["duration"] <= 20.0 + 1e-6).all()  # the cap ends every episode
         assert "_trace" not in rows
         for row in rows.itertuples():  # one trace per episode, one row per 0.1 s step, labelled by the expert
-            steps = pd.read_parquet(out / "traces" / f"train-route{row.route:02d}-rep0.parquet")
+            steps = pd.read_parquet(out / "traces" / f"train-route{row.route:02d}-rep0-{row.weather}.parquet")
             assert len(steps) == round(row.duration / 0.1) and np.allclose(steps["t"].iloc[-1], row.duration)
             assert steps[["learner_steer", "expert_steer", "expert_throttle", "expert_brake"]].notna().all().all()
             np.testing.assert_allclose(steps["steer"], steps["learner_steer"], atol=1e-6)  # drive rules keep steer
@@ -254,7 +254,7 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
                  "--trace", "--no-progress", "--json"]) == 0
     assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["driver"] == f"policy:{run} (brake x1)"
     for folder, gain in ((tmp_path / "eval1", BRAKE_GAIN), (tmp_path / "gain1", 1.0)):
-        steps = pd.read_parquet(folder / "traces" / "train-route00-rep0.parquet")
+        steps = pd.read_parquet(folder / "traces" / "train-route00-rep0-clear_noon.parquet")
         learner = steps[["learner_steer", "learner_throttle", "learner_brake"]].to_numpy()
         np.testing.assert_allclose(steps[["steer", "throttle", "brake"]], drive_rules(learner, gain), atol=1e-6)
     assert main(["evaluate", "--driver", "expert", "--brake-gain", "2", "--out", str(tmp_path / "e3")]) == 2

@@ -20,8 +20,12 @@ TRACE_DIR = "traces"
 
 
 def trace_path(out: Path, spec: EpisodeSpec) -> Path:
-    """Where the trace of ``spec``'s episode lives inside the evaluation folder ``out``."""
-    return out / TRACE_DIR / f"{spec.condition}-route{spec.route:02d}-rep{spec.repetition}.parquet"
+    """Where the trace of ``spec``'s episode lives inside the evaluation folder ``out``: named by its
+    condition, route, repetition and weather (a route drives in several with ``weathers_per_route``),
+    validation routes' with ``validation-`` before."""
+    routes = "" if spec.route_set == "benchmark" else f"{spec.route_set}-"
+    return (out / TRACE_DIR /
+            f"{routes}{spec.condition}-route{spec.route:02d}-rep{spec.repetition}-{spec.weather}.parquet")
 
 
 class Trace:
