@@ -84,7 +84,7 @@ def describe(folder: Path, routes: set[int] | None = None):
                 env.close()
             env = UrbanDriveEnv(EnvConfig(town=row.town, density=settings["density"],
                                           timeout_cap=settings.get("timeout_cap", 0.0)))
-        route = town_routes(load_town(row.town))[row.route]
+        route = town_routes(load_town(row.town), getattr(row, "route_set", "benchmark"))[row.route]  # older: benchmark
         stood, where, recent = collections.Counter(), collections.Counter(), collections.deque(maxlen=round(BEFORE / env.dt))
         gave_up: list[float] = []  # [s] each time the expert stopped waiting for SUMO's foe (impatience)
         was = [False]
