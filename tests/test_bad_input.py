@@ -82,6 +82,23 @@ def test_an_evaluation_begun_before_a_camera_key_existed_resumes_as_drawn_with_i
         _check_settings(tmp_path, {**settings, "camera": {**now, "walker_size": 2.0}})
 
 
+def test_an_evaluation_begun_before_route_sets_existed_resumes_on_the_benchmark_routes(tmp_path):
+    import dataclasses
+
+    from urbandrive.benchmark.evaluate import SETTINGS, _check_settings
+    from urbandrive.benchmark.protocol import episodes
+    from urbandrive.errors import UrbanDriveError
+
+    specs = [dataclasses.asdict(s) for s in episodes(["train"], routes=2)]
+    old = [{k: v for k, v in s.items() if k != "route_set"} for s in specs]
+    settings = {"driver": "expert", "density": "empty", "timeout_cap": 0.0, "camera": {"image_size": 64}}
+    (tmp_path / SETTINGS).write_text(json.dumps({**settings, "episodes": old}))
+    _check_settings(tmp_path, {**settings, "episodes": specs})
+    val = [dataclasses.asdict(s) for s in episodes(["train"], routes=2, route_set="validation")]
+    with pytest.raises(UrbanDriveError, match="episodes differ"):
+        _check_settings(tmp_path, {**settings, "episodes": val})
+
+
 def test_a_policy_evaluation_resumes_only_with_the_brake_gain_it_was_driven_with(tmp_path):
     """The driver's spec names a gain only when it is not the default, so evaluation.json records the
     gain itself: another one, or none recorded (an evaluation made before it was), is refused."""

@@ -75,7 +75,7 @@ class StudyConfig:
     routes: int = 10  # per condition, for intermediate iterations' policies
     final_routes: int = 25  # per condition, for each variant's final policy and the expert
     repetitions: int = 1  # evaluation runs: passes over every route (the report's spread is over them)
-    weathers: dict = field(default_factory=dict)  # condition -> its own weather list, of its split (default:
+    weathers: dict[str, tuple[str, ...]] = field(default_factory=dict)  # condition -> its own weather list, of its split (default:
     # the whole split; NoCrash's two new weathers: weathers = { nw = ["wet_sunset", "soft_rain_sunset"] })
     weathers_per_route: int = 1  # of its condition's weathers each route is driven in per run; 0 (or "all"
     # in a preset): every one, as NoCrash counts episodes (Train: 25 routes x 4 weathers)
