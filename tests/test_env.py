@@ -257,6 +257,26 @@ def test_each_weather_has_its_own_look_and_the_hard_ones_are_far_from_training(m
             assert gap > least, name
 
 
+def test_rain_streaks_are_the_lines_drawn_one_by_one():
+    """One cv2.polylines call draws every streak (the render is on the hot path, and a rain weather is
+    a training weather now): the same pixels as a cv2.line per streak."""
+    import cv2
+
+    from urbandrive.env.weather import Weather
+
+    rain = Weather(name="streaks", split="train", rain=40)
+    for size in (64, 88):
+        image = np.zeros((size, size, 3), np.uint8)
+        got = rain.apply(image, None, np.random.default_rng(size))
+        rng, n = np.random.default_rng(size), round(40 * size * size / 4096)
+        x0, y0, length = rng.uniform(0, size, n), rng.uniform(-size * 0.1, size, n), rng.uniform(0.05, 0.12, n) * size
+        lines = np.zeros((size, size), np.uint8)
+        for a, b, ln in zip(x0, y0, length, strict=True):
+            cv2.line(lines, (int(a), int(b)), (int(a - ln * 0.25), int(b + ln)), 255, 1)
+        assert (lines > 0).sum() > 5 * n
+        np.testing.assert_array_equal(got, np.where(lines[..., None] > 0, 110, 0).astype(np.uint8).repeat(3, axis=2))
+
+
 def test_friction_scales_braking_distance():
     def stop_distance(friction: float) -> float:
         car = EgoCar(np.zeros(2), 0.0, speed=10.0, friction=friction)

@@ -96,9 +96,10 @@ class Weather:
             x0 = rng.uniform(0, w, n)
             y0 = rng.uniform(-h * 0.1, h, n)
             length = rng.uniform(0.05, 0.12, n) * h
+            # [px] each streak's two ends, truncated to whole pixels; one polylines call draws them all
+            ends = np.stack([x0, y0, x0 - length * 0.25, y0 + length], axis=1).astype(np.int32).reshape(n, 2, 2)
             overlay = np.zeros((h, w), np.uint8)
-            for a, b, ln in zip(x0, y0, length, strict=True):
-                cv2.line(overlay, (int(a), int(b)), (int(a - ln * 0.25), int(b + ln)), 255, 1)
+            cv2.polylines(overlay, list(ends), False, 255, 1)
             img = np.where(overlay[..., None] > 0, img * 0.5 + 110.0, img)
         if self.noise:  # one draw per pixel for all three channels: the grain of a sensor's brightness
             img += rng.standard_normal((*img.shape[:2], 1), dtype=np.float32) * np.float32(self.noise)
