@@ -29,6 +29,7 @@ ROUTE_SEED = 0
 #: route set -> its seed; a validation route repeating a benchmark route's edges is drawn again
 ROUTE_SETS = {"benchmark": ROUTE_SEED, "validation": 1}
 MIN_ROUTE, MAX_ROUTE = 250.0, 700.0  # [m]
+DRAWS_PER_ROUTE = 50  # random draws per wanted route before a town is called too small for disjoint routes
 
 #: condition -> (town, weather split); the new town of nt / ntw / htw can be another (``new_town``).
 #: hw / htw (the hard split: night, snow, fog) are this project's own, reported in their own rows.
@@ -94,7 +95,7 @@ def parse_condition_weathers(text: str) -> dict[str, tuple[str, ...]]:
     return out
 
 
-def weathers_per_route(value: int | str, what: str = "weathers_per_route") -> int:
+def weathers_per_route(value: int | str) -> int:
     """How many of its condition's weathers each route is driven in: a count >= 1, or 0 / "all" for
     every one (NoCrash: each route in every weather of the condition)."""
     if value == "all":
@@ -102,7 +103,7 @@ def weathers_per_route(value: int | str, what: str = "weathers_per_route") -> in
     if isinstance(value, str) and value.isdigit():
         value = int(value)
     if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-        raise UrbanDriveError(f"{what} = {value!r}: give a count of weathers >= 1, or 0 / all for every weather "
+        raise UrbanDriveError(f"weathers_per_route = {value!r}: give a count of weathers >= 1, or 0 / all for every weather "
                               "of the condition")
     return value
 
@@ -119,12 +120,17 @@ def make_routes(town: Town, n: int = ROUTES_PER_TOWN, seed: int = ROUTE_SEED,
     it every draw is kept: the benchmark lists as they were first made)."""
     rng = np.random.default_rng(seed)
     seen, out = {tuple(r.edges) for r in exclude}, []
-    while len(out) < n:
+    for _ in range(DRAWS_PER_ROUTE * n):
+        if len(out) == n:
+            break
         route = random_route(town, rng, MIN_ROUTE, MAX_ROUTE)
         if tuple(route.edges) in seen and exclude:
             continue
         seen.add(tuple(route.edges))
         out.append(route)
+    if len(out) < n:
+        raise UrbanDriveError(f"town {town.name}: only {len(out)} of {n} routes found whose edges no other route "
+                              f"has in {DRAWS_PER_ROUTE * n} draws; the town is too small for a disjoint route set")
     return out
 
 
