@@ -4,8 +4,9 @@ The work is counted from the preset the way ``Study`` runs it: D0 once per kind 
 per training seed, iteration 0 (BC on D0) once per D0, iteration 1's on-policy rollouts of that policy
 shared by the DAgger-family variants, every later iteration driven and trained per variant; every
 final policy (and the expert) benchmarked on ``final_routes x repetitions`` route drives, each in
-``weathers_per_route`` of every condition's weathers, every intermediate one on ``routes``. It is an upper bound: critical-state variants that stop early do less,
-and learners' episodes end sooner than the expert's.
+``weathers_per_route`` of every condition's weathers, every intermediate one on ``routes``. It is an
+upper bound: critical-state variants that stop early do less, and learners' episodes end sooner than
+the expert's.
 
 Rates (``Rates``) default to this project's measurements on a 2-core CPU (README, "Measured"); pass
 your own for other machines. Simulation (SUMO, the env, the expert) runs on CPU cores whatever the

@@ -75,8 +75,9 @@ class StudyConfig:
     routes: int = 10  # per condition, for intermediate iterations' policies
     final_routes: int = 25  # per condition, for each variant's final policy and the expert
     repetitions: int = 1  # evaluation runs: passes over every route (the report's spread is over them)
-    weathers: dict[str, tuple[str, ...]] = field(default_factory=dict)  # condition -> its own weather list, of its split (default:
-    # the whole split; NoCrash's two new weathers: weathers = { nw = ["wet_sunset", "soft_rain_sunset"] })
+    # condition -> its own weather list, of its split (default: the whole split; NoCrash's two new
+    # weathers: weathers = { nw = ["wet_sunset", "soft_rain_sunset"] })
+    weathers: dict[str, tuple[str, ...]] = field(default_factory=dict)
     weathers_per_route: int = 1  # of its condition's weathers each route is driven in per run; 0 (or "all"
     # in a preset): every one, as NoCrash counts episodes (Train: 25 routes x 4 weathers)
     timeout_cap: float = 0.0  # [s] > 0 shortens every episode (smoke runs only)
