@@ -82,6 +82,23 @@ def test_an_evaluation_begun_before_a_camera_key_existed_resumes_as_drawn_with_i
         _check_settings(tmp_path, {**settings, "camera": {**now, "walker_size": 2.0}})
 
 
+def test_an_evaluation_begun_before_route_sets_existed_resumes_on_the_benchmark_routes(tmp_path):
+    import dataclasses
+
+    from urbandrive.benchmark.evaluate import SETTINGS, _check_settings
+    from urbandrive.benchmark.protocol import episodes
+    from urbandrive.errors import UrbanDriveError
+
+    specs = [dataclasses.asdict(s) for s in episodes(["train"], routes=2)]
+    old = [{k: v for k, v in s.items() if k != "route_set"} for s in specs]
+    settings = {"driver": "expert", "density": "empty", "timeout_cap": 0.0, "camera": {"image_size": 64}}
+    (tmp_path / SETTINGS).write_text(json.dumps({**settings, "episodes": old}))
+    _check_settings(tmp_path, {**settings, "episodes": specs})
+    val = [dataclasses.asdict(s) for s in episodes(["train"], routes=2, route_set="validation")]
+    with pytest.raises(UrbanDriveError, match="episodes differ"):
+        _check_settings(tmp_path, {**settings, "episodes": val})
+
+
 def test_a_policy_evaluation_resumes_only_with_the_brake_gain_it_was_driven_with(tmp_path):
     """The driver's spec names a gain only when it is not the default, so evaluation.json records the
     gain itself: another one, or none recorded (an evaluation made before it was), is refused."""
@@ -112,6 +129,13 @@ def test_a_policy_evaluation_resumes_only_with_the_brake_gain_it_was_driven_with
     (["bench", "env", "--steps", "0"], ["--steps 0"]),
     (["collect", "--frames", "10", "--min-route", "300", "--max-route", "100"], ["--min-route"]),
     (["evaluate", "--town", "TMP"], ["folder with 0 .net.xml"]),
+    (["evaluate", "--conditions", "nw,hard"], ["unknown condition", "'hard'", "hw, htw"]),
+    (["evaluate", "--weathers", "nw:wet_sunset,sunny"], ["weathers of nw", "'sunny'", "valid weathers"]),
+    (["evaluate", "--weathers", "nw:night"], ["weathers of nw", "night not of the 'new' split"]),
+    (["evaluate", "--weathers", "wet_sunset"], ["CONDITION:WEATHER"]),
+    (["evaluate", "--weathers", "rain:wet_sunset"], ["unknown condition", "rain"]),
+    (["evaluate", "--weathers-per-route", "some"], ["weathers_per_route", "all"]),
+    (["evaluate", "--route-set", "test"], ["unknown route set", "validation"]),
 ])
 def test_bad_values_are_refused_before_any_work(argv, words, tmp_path, capsys):
     argv = [str(tmp_path) if a == "TMP" else a for a in argv]
