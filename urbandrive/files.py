@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import errno
+import json
 import os
+import shutil
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
@@ -17,13 +20,44 @@ def temp_path(path: Path) -> Path:
     return path.with_name(f"{path.stem}.tmp{path.suffix}")
 
 
+NO_SPACE = (errno.ENOSPC, errno.EDQUOT)  # a full disk, an exhausted quota
+
+
+def no_space(path: Path | str | None) -> UrbanDriveError:
+    """The error of a full disk met writing ``path`` (None: unknown): where, and that what was
+    written before is intact."""
+    where = f"the disk of {Path(path).parent} (writing {Path(path).name})" if path else "the output disk"
+    return UrbanDriveError(f"no space left on {where}; every file finished before is intact: free some space and "
+                           "rerun the same command with --resume to continue")
+
+
 def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
-    """Call ``write(tmp)`` then move ``tmp`` (``temp_path``) onto ``path``."""
+    """Call ``write(tmp)`` then move ``tmp`` (``temp_path``) onto ``path``. A full disk leaves ``path``
+    as it was, removes ``tmp`` and is an UrbanDriveError (``no_space``)."""
     path = Path(path)
     tmp = temp_path(path)
-    write(tmp)
+    try:
+        write(tmp)
+    except OSError as exc:
+        if exc.errno not in NO_SPACE:
+            raise
+        tmp.unlink(missing_ok=True)
+        raise no_space(path) from None
+    except RuntimeError as exc:  # torch.save reports a full disk as a RuntimeError of its zip writer
+        if not tmp.exists() or "write" not in str(exc) or not _full(tmp.parent):
+            raise
+        tmp.unlink(missing_ok=True)
+        raise no_space(path) from None
     os.replace(tmp, path)
     return path
+
+
+def _full(folder: Path) -> bool:
+    """Is the disk of ``folder`` (nearly) full: under 1 MiB left?"""
+    try:
+        return shutil.disk_usage(folder).free < 1 << 20
+    except OSError:
+        return False
 
 
 def writable_folder(folder: Path, flag: str) -> Path:
@@ -55,3 +89,18 @@ def ship(path: Path, data: bytes) -> None:
 def shipped(path: Path) -> bytes | None:
     """The bytes shipped for ``path`` in this process, or None (then read the disk)."""
     return _shipped.get(str(Path(path).absolute()))
+
+
+def read_json(path: Path, what: str, fix: str) -> dict:
+    """The JSON object in ``path``; a damaged file (not UTF-8, not JSON, not an object) is an
+    UrbanDriveError naming ``what`` it is and the ``fix``, not a traceback."""
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise UrbanDriveError(f"{what} {path} is damaged ({type(exc).__name__}: {str(exc).splitlines()[0]}); "
+                              f"{fix}") from None
+    if not isinstance(data, dict):
+        raise UrbanDriveError(f"{what} {path} is damaged (a JSON object is needed, not {type(data).__name__}); "
+                              f"{fix}")
+    return data
