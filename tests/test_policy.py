@@ -155,6 +155,11 @@ def test_save_load_identical_and_resume_equals_an_uninterrupted_run(store, tmp_p
     cfg = {"batch_size": 32, "early_stop": 99, "plateau_patience": 99, "val_share": 0.3, "ema": 0.9}
     train(table, tmp_path / "full", config=TrainConfig(epochs=2, **cfg), env=ENV, progress=False)
     train(table, tmp_path / "cut", config=TrainConfig(epochs=1, **cfg), env=ENV, progress=False)
+    # a 2-epoch run killed after its first epoch: the same last.pt, its train.json saying 2 epochs (a resume
+    # with other settings than the run began with is refused, issue 59)
+    settings = json.loads((tmp_path / "cut" / "train.json").read_text())
+    settings["train"]["epochs"] = 2
+    (tmp_path / "cut" / "train.json").write_text(json.dumps(settings))
     train(table, tmp_path / "cut", config=TrainConfig(epochs=2, **cfg), env=ENV, progress=False, resume=True)
     a = torch.load(tmp_path / "full" / "last.pt", weights_only=False)["model"]
     b = torch.load(tmp_path / "cut" / "last.pt", weights_only=False)["model"]
@@ -191,7 +196,7 @@ def test_averaged_weights_are_the_ramped_moving_average_and_leave_the_training_u
     model, _ = load_policy(tmp_path / "ema")  # the averaged policy drives as any other
     with torch.no_grad():
         assert torch.isfinite(model(*_batch())["controls"]).all()
-    with pytest.raises(UrbanDriveError, match="trained without --ema"):
+    with pytest.raises(UrbanDriveError, match=r"train.ema differs: 0.0 then, 0.999 now"):  # issue 59
         train(table, tmp_path / "plain2", config=TrainConfig(steps=3, ema=0.999, **cfg), env=ENV, progress=False,
               resume=True)
     with pytest.raises(UrbanDriveError, match="ema 1.0"):

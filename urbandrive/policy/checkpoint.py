@@ -12,6 +12,7 @@ from pathlib import Path
 
 import torch
 
+from urbandrive.config import from_dict
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, shipped
 from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig, load_torch_file
@@ -57,9 +58,26 @@ def load_policy(path: Path, device: str | torch.device = "cpu") -> tuple[CILRS, 
     payload = read_checkpoint(path)
     # the weights are in the state dict; checkpoints from before PolicyConfig.pool all averaged, and those
     # from before width / blocks are resnet18 / 34, which ignore them (PolicyConfig's defaults)
-    config = PolicyConfig(**{"pool": "avg", **payload["policy"], "pretrained": ""})
+    where = payload["path"]
+    fix = "it was not saved by this urbandrive's `train`; train the policy again"
+    if not isinstance(payload["policy"], dict) or not isinstance(payload["state_dict"], dict):
+        raise UrbanDriveError(f"{where}: its 'policy' config or its weights are not tables; {fix}")
+    unknown = sorted(set(payload["policy"]) - {f.name for f in dataclasses.fields(PolicyConfig)})
+    if unknown:
+        raise UrbanDriveError(f"{where}: its policy config has unknown key(s) {', '.join(map(str, unknown))}; "
+                              f"{fix}")
+    config = from_dict(PolicyConfig, {"pool": "avg", **payload["policy"], "pretrained": ""}, f"{where}'s policy config")
     model = CILRS(config)
-    model.load_state_dict(payload["state_dict"])
+    try:
+        model.load_state_dict(payload["state_dict"])
+    except (RuntimeError, TypeError, AttributeError) as exc:  # missing, unexpected or misshapen tensors
+        first = str(exc).strip().splitlines()
+        raise UrbanDriveError(f"{where}: its weights do not fit its policy config ({' '.join(first[:2])[:300]}); "
+                              f"{fix}") from None
+    broken = [k for k, v in model.state_dict().items() if v.is_floating_point() and not torch.isfinite(v).all()]
+    if broken:
+        raise UrbanDriveError(f"{where}: {len(broken)} weight tensors hold NaN or inf ({', '.join(broken[:2])}, ...): "
+                              "a diverged run saved it; train the policy again (e.g. with a lower --lr)")
     return model.to(device).eval(), payload
 
 

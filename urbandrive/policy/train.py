@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import hashlib
 import json
 import time
 import warnings
@@ -30,13 +31,14 @@ from tqdm import tqdm
 
 from urbandrive.data.frames import FrameDataset, batch_loader
 from urbandrive.data.inspect import verify
-from urbandrive.data.store import recovery_views
+from urbandrive.data.store import recovery_views, sha256
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write, writable_folder
+from urbandrive.files import atomic_write, read_json, writable_folder
 from urbandrive.policy.augment import Augment
 from urbandrive.policy.checkpoint import (
     POLICY_FILE,
     agreed_camera,
+    checkpoint_file,
     load_policy,
     save_policy,
 )
@@ -191,6 +193,56 @@ def _evaluate(model, loader, cfg, device) -> tuple[float, float]:
     return total / max(n, 1), l1 / max(n, 1)
 
 
+def data_digest(table: pd.DataFrame) -> str:
+    """A digest of which frames ``table`` holds and their weights: (store name, episode, frame, shard
+    checksum, weight) per row, not where the stores lie, so a run on moved stores resumes."""
+    columns = [c for c in ("dataset", "episode", "frame", "shard_sha256", "weight") if c in table]
+    rows = pd.util.hash_pandas_object(table[columns], index=False).to_numpy()
+    return hashlib.sha256(rows.tobytes()).hexdigest()
+
+
+def file_digest(path: Path | None) -> str | None:
+    """The sha256 of the checkpoint file ``path`` (a run folder's policy.pt) names, or None."""
+    return None if path is None else sha256(checkpoint_file(path))
+
+
+RESUMABLE = ("device", "loader_workers")  # TrainConfig fields a resume may change: where it runs, not what
+
+
+def check_resume(out: Path, meta: dict) -> None:
+    """A run in ``out`` continues only with what it began with (its ``train.json``): every setting of
+    ``meta`` (the train, policy and env configs, the data, the --init checkpoint) but RESUMABLE; a
+    change is an UrbanDriveError naming it. A key the recorded run lacks (an older urbandrive's) is
+    not checked."""
+    fix = "resume with the settings it began with, or train in another --out"
+    have = read_json(out / "train.json", "the run's settings", f"move {out} away and train again")
+    for block in ("train", "policy", "env"):
+        was, now = have.get(block), json.loads(json.dumps(meta[block]))
+        if not isinstance(was, dict):
+            raise UrbanDriveError(f"{out / 'train.json'} lacks its {block!r} settings; {fix}")
+        for key in sorted(set(was) & set(now)):
+            if was[key] != now[key] and key not in RESUMABLE and key != "init":
+                what = {"data": "the training data (stores, episodes or frame weights)",
+                        "init_sha256": "the --init checkpoint"}.get(key, f"{block}.{key}")
+                shown = "" if key in ("data", "init_sha256") else f": {was[key]!r} then, {now[key]!r} now"
+                raise UrbanDriveError(f"{out} was begun with other settings ({what} differs{shown}); {fix}")
+
+
+def nonfinite(model: torch.nn.Module) -> list[str]:
+    """The names of ``model``'s floating-point tensors (weights, BatchNorm statistics) that hold NaN or inf."""
+    return [k for k, v in model.state_dict().items() if v.is_floating_point() and not torch.isfinite(v).all()]
+
+
+def _diverged(what: str, step: int, out: Path, table: pd.DataFrame, config: TrainConfig) -> UrbanDriveError:
+    stores = ", ".join(sorted(map(str, table["root"].unique()))) if "root" in table else "the training table"
+    weights = {k: getattr(config, k) for k in ("braking_weight", "turning_weight", "start_weight",
+                                               "unseen_foe_weight") if getattr(config, k) != 1.0}
+    return UrbanDriveError(
+        f"training diverged: {what} at step {step} of {out} (data {stores}); no policy was saved from it. Lower --lr "
+        f"(now {config.lr:g}){' or the frame weights ' + str(weights) if weights else ''}, check the data with "
+        f"`urbandrive data check {stores.split(', ')[0]}`, and train again in a new --out")
+
+
 def _write_csv(path: Path, rows: list[dict]) -> None:
     with path.open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=METRICS)
@@ -258,11 +310,16 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     amp = device.type == "cuda"
     scaler = torch.amp.GradScaler("cuda", enabled=amp)
     state = {"epoch": 0, "step": 0, "best": float("inf"), "bad_epochs": 0, "done": False, "history": []}
+    meta = {"env": env, "train": {**dataclasses.asdict(config), "frames": len(table), "train_frames": len(train_idx),
+                                  "val_frames": len(val_idx), "init": str(init) if init else None,
+                                  "init_sha256": file_digest(init), "data": data_digest(table)},
+            "policy": dataclasses.asdict(policy)}
     if resume and (out / LAST_FILE).exists():
         last = load_torch_file(out / LAST_FILE, f"{out / LAST_FILE} (the run's resume point)")
         if not isinstance(last, dict) or not {"model", "optimiser", "scheduler", "state"} <= set(last):
             raise UrbanDriveError(f"{out / LAST_FILE} is not a training run's resume point; move it away to "
                                   "start this run afresh")
+        check_resume(out, meta)  # before the weights: another --width would not even load
         model.load_state_dict(last["model"])
         optimiser.load_state_dict(last["optimiser"])
         scheduler.load_state_dict(last["scheduler"])
@@ -272,10 +329,7 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
                 raise UrbanDriveError(f"{out / LAST_FILE} was trained without --ema; resume it without, or start "
                                       "afresh in another --out")
             averaged.load_state_dict(last["averaged"])
-    meta = {"env": env, "train": {**dataclasses.asdict(config), "frames": len(table), "train_frames": len(train_idx),
-                                  "val_frames": len(val_idx), "init": str(init) if init else None}}
-    atomic_write(out / "train.json", lambda p: p.write_text(json.dumps({**meta, "policy": dataclasses.asdict(policy)},
-                                                                       indent=2)))
+    atomic_write(out / "train.json", lambda p: p.write_text(json.dumps(meta, indent=2)))
     from torch.utils.tensorboard import SummaryWriter
 
     writer = SummaryWriter(str(out / "tb"))
@@ -304,6 +358,14 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         model.train()
         augment = torch.Generator().manual_seed(config.seed * 100003 + epoch + 1) if config.augment else None
         t0, seen, running = time.perf_counter(), 0, 0.0
+        first_bad = torch.full((), -1, dtype=torch.long, device=device)  # the first step of a non-finite loss
+        step_now = torch.full((), state["step"], dtype=torch.long, device=device)
+
+        def check_loss() -> None:  # one sync, where the epoch's results are read anyway
+            bad = int(first_bad)
+            if bad >= 0:
+                raise _diverged("the loss is not finite", bad, out, table, config)
+
         for batch in loader:
             batch = _to(batch, device)
             if augment is not None:  # this epoch's draws
@@ -311,6 +373,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             with torch.autocast(device.type, dtype=torch.float16, enabled=amp):
                 result = model(batch["image"], batch["speed"], batch["command"])
                 loss, _ = loss_fn(result, batch, config, device)
+            step_now += 1  # on the device, like the check: no sync per step
+            first_bad = torch.where((first_bad < 0) & ~torch.isfinite(loss.detach()), step_now, first_bad)
             optimiser.zero_grad(set_to_none=True)
             scaler.scale(loss).backward()
             scaler.step(optimiser)
@@ -324,14 +388,20 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
             running += loss.detach() * len(batch["command"])  # summed on the device: no sync per step
             bar.update(1)
             if config.checkpoint_every > 0 and state["step"] % config.checkpoint_every == 0:
+                check_loss()
                 save(out / CHECKPOINTS / f"step_{state['step']:07d}.pt", epoch=epoch, step=state["step"])
             if 0 < config.steps <= state["step"]:
                 state["done"] = True
                 break
         running = float(running)
+        check_loss()
         rate = seen / (time.perf_counter() - t0)
         val_loss, val_l1 = (_evaluate(kept, val_loader, config, device) if len(val_idx)
                             else (running / max(seen, 1), float("nan")))
+        broken = nonfinite(kept)
+        if broken or not np.isfinite(val_loss):
+            raise _diverged(f"{len(broken)} weight tensors hold NaN or inf ({', '.join(broken[:2])}, ...)" if broken
+                            else f"the validation loss is {val_loss}", state["step"], out, table, config)
         if config.schedule == "plateau":
             scheduler.step(running / max(seen, 1) if config.keep == "last" else val_loss)
         state["epoch"] = epoch + 1
@@ -360,6 +430,8 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         bar.set_postfix(loss=f"{row['train_loss']:.3f}", val=f"{val_loss:.3f}")
     bar.close()
     writer.close()
+    if not (out / POLICY_FILE).is_file():
+        raise UrbanDriveError(f"{out} finished training without saving {POLICY_FILE}; train again in a new --out")
     return {"out": str(out), **{k: v for k, v in state.items() if k != "history"}, "frames": len(table),
             "last": state["history"][-1] if state["history"] else None}
 
