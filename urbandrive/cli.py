@@ -294,6 +294,10 @@ def _data_info(args) -> dict:
     if not args.json:
         print(f"{result['store']}: {result['frames']} frames ({result['hours']:.2f} h) in {result['episodes']} "
               f"episodes ({result['dropped_episodes']} dropped), driver {result['driver']}")
+        skipped = result["skipped"]["empty_index_files"]
+        if skipped or result["bad_label_frames"]:
+            print(f"  skipped: {skipped} index file(s) without rows; {result['bad_label_frames']} frames with labels "
+                  f"out of range - run `urbandrive data check {result['store']}`")
         for key in ("by_town", "by_weather", "by_command", "outcomes"):
             print(f"  {key.removeprefix('by_')}: {result[key]}")
     return result
@@ -311,9 +315,11 @@ def _data_check(args) -> dict:
     if not args.json:
         print(f"{result['store']}: {'ok' if result['ok'] else 'BAD'} ({result['episodes']} episodes)")
         for ep, why in result["problems"].items():
-            print(f"  bad shard of episode {ep}: {why}" + ("  -> removed" if args.repair else ""))
+            print(f"  bad episode {ep}: {why}" + ("  -> removed" if args.repair else ""))
         if result["problems"] and not args.repair:
             print("  run again with --repair to drop only these episodes")
+        if args.repair:
+            print(f"  removed {result['removed']} episode(s); {result['episodes']} good ones remain")
     args.exit_code = 0 if result["ok"] or args.repair else 1
     return result
 

@@ -289,6 +289,10 @@ class EpisodeStore:
                 except Exception as exc:  # pyarrow raises several types for a damaged file
                     raise UrbanDriveError(f"index file {self.index_path(ep)} is corrupt ({exc}); run "
                                           f"`urbandrive data check {self.root} --repair`") from exc
+                if len(part) and "episode" in part and not (part["episode"].astype(str) == ep).all():
+                    other = part.loc[part["episode"].astype(str) != ep, "episode"].iloc[0]
+                    raise UrbanDriveError(f"index file {self.index_path(ep)} names episode {other}, not {ep}; run "
+                                          f"`urbandrive data check {self.root} --repair` to drop it")
                 missing = {c: v for c, v in LATER_COLUMNS.items() if c not in part}
                 parts.append(part.assign(**missing) if missing else part)
             self._index = (pd.concat(parts, ignore_index=True) if parts
