@@ -744,20 +744,58 @@ def _starts_local_workers(args) -> bool:
     return not (getattr(args, "list", False) or getattr(args, "estimate", False))
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (``kill PID``, a scheduler's stop): unwound like Ctrl-C, so every ``finally`` runs."""
+
+
+def _terminate(signum, frame) -> None:
+    """On SIGTERM: end this process's local workers at once (Ctrl-C reaches them through the terminal,
+    SIGTERM only this process; a pool's close would otherwise wait for their episodes), then unwind."""
+    import multiprocessing
+
+    for child in multiprocessing.active_children():
+        child.terminate()
+    raise Terminated
+
+
+def _on_sigterm(handler):
+    """Install ``handler`` for SIGTERM where this thread may (the main thread); the one it replaces."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    return signal.signal(signal.SIGTERM, handler)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     if _starts_local_workers(args):
         from urbandrive.rollouts.forkserver import launch_fork_server
 
         launch_fork_server()  # it imports the workers' libraries on another core while this one imports its own
+    before = _on_sigterm(_terminate)
     try:
         result = args.run(args)
     except UrbanDriveError as exc:
         print(f"urbandrive: error: {exc}", file=sys.stderr)
         return 2
+    except Terminated:
+        print("urbandrive: terminated (SIGTERM); finished work is on disk (rerun with --resume)", file=sys.stderr)
+        return 143
     except KeyboardInterrupt:
         print("urbandrive: interrupted; finished work is on disk (rerun with --resume)", file=sys.stderr)
         return 130
+    except OSError as exc:
+        from urbandrive.files import NO_SPACE, no_space
+
+        if exc.errno not in NO_SPACE:
+            raise
+        print(f"urbandrive: error: {no_space(exc.filename)}", file=sys.stderr)
+        return 1
+    finally:
+        if before is not None:
+            _on_sigterm(before)
     if getattr(args, "json", False) or args.command in ("towns", "routes"):
         print(json.dumps(result))
     return getattr(args, "exit_code", 0)

@@ -29,8 +29,14 @@ between jobs, so a worker pays for SUMO start-up and model loading once.
 
 from __future__ import annotations
 
+import ctypes
+import multiprocessing
 import os
+import select
+import signal
 import sys
+import threading
+import time
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -116,9 +122,56 @@ def job_files(job: Any) -> tuple:
     return tuple(files()) if files else ()
 
 
+PR_SET_PDEATHSIG = 1  # prctl(2): the signal this process gets when its parent ends (Linux)
+
+
+def die_with_caller() -> None:
+    """End this local worker when the process that started it ends, however it ends (``kill -9``
+    too; issue 59). Its parent is the fork server, which lives as long as any worker holds its pipe,
+    so two things: the kernel kills the worker when the fork server ends (``PR_SET_PDEATHSIG``), and a
+    thread waits on the caller (``multiprocessing.parent_process()``, the process that asked for the
+    worker) and exits when it is gone; the fork server then ends by itself, its last client gone. A
+    process that multiprocessing did not start (a Ray actor: Ray ends its own) is left alone."""
+    parent = multiprocessing.parent_process()
+    if parent is None:
+        return
+    if sys.platform.startswith("linux"):
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+        except (OSError, AttributeError):  # no libc prctl: the thread below still ends the worker
+            pass
+    try:
+        handle = os.pidfd_open(parent.pid)  # readable once the caller has ended (Linux >= 5.3)
+    except ProcessLookupError:  # the caller ended before this worker started
+        os._exit(1)
+    except (AttributeError, OSError):
+        handle = None
+
+    def watch() -> None:
+        if handle is not None:
+            select.select([handle], [], [])
+        else:  # poll where there are no pidfds
+            while os.getppid() != 1 and _alive(parent.pid):
+                time.sleep(1.0)
+        os._exit(1)  # no cleanup to wait for: every file a worker writes is written atomically
+
+    threading.Thread(target=watch, name="die-with-caller", daemon=True).start()
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
 def init_worker() -> None:
     """Set up a worker process (multiprocessing has already moved a forked one into the caller's
-    working directory and ``sys.path``)."""
+    working directory and ``sys.path``); it ends with its caller (``die_with_caller``)."""
+    die_with_caller()
     # each worker is one of `workers` processes sharing the machine's cores: one thread each. A forked
     # worker's torch read OMP_NUM_THREADS when the server imported it, so it is told directly; a worker
     # without torch yet (a Ray actor) imports it, if ever, after this.
