@@ -125,7 +125,7 @@ def _evaluate(args) -> dict:
     density = args.density or EnvConfig.density
     conditions = list(CONDITIONS) if args.conditions is None else list(_listed(args.conditions))
     routes = {"routes": args.routes} if args.routes is not None else {}
-    specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=args.seed, town=args.town,
+    specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=_seed(args.seed), town=args.town,
                      new_town=args.new_town)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
     given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap") if getattr(args, k) is not None}
@@ -177,6 +177,7 @@ def _drive(args) -> dict:
 
     if args.every < 1:
         raise UrbanDriveError(f"--every {args.every}: keep every N-th frame, N >= 1")
+    _seed(args.seed)
     out = Path(args.out)
     writable_folder(out.parent, "--out")  # before the episode is driven, not after
     # the flags left out take EnvConfig's defaults (written there only); a policy sees its own camera
@@ -209,6 +210,16 @@ def _drive_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true")
 
 
+MAX_HOURS = 10_000.0  # [h] of driving one collection may ask for (--hours)
+
+
+def _seed(seed: int, flag: str = "--seed") -> int:
+    """``seed`` if it is a seed numpy and SUMO take (0..2**31-1), else an UrbanDriveError naming ``flag``."""
+    if not 0 <= seed < 2**31:
+        raise UrbanDriveError(f"{flag} {seed}: a whole number in 0..{2**31 - 1}")
+    return seed
+
+
 def _collect_config(args):
     """The CollectConfig of the collect flags."""
     from urbandrive.data.collect import CollectConfig, resolve_weathers
@@ -225,7 +236,9 @@ def _collect_config(args):
     if args.weathers is not None:
         given["weathers"] = resolve_weathers(args.weathers)
     every = given.get("every", CollectConfig.every)
-    frames = args.frames if args.frames is not None else round(args.hours * 3600 * FPS / max(every, 1))
+    if args.hours is not None and not 0 < args.hours <= MAX_HOURS:
+        raise UrbanDriveError(f"--hours {args.hours}: hours of driving, > 0 and at most {MAX_HOURS:g}")
+    frames = args.frames if args.frames is not None else max(1, round(args.hours * 3600 * FPS / max(every, 1)))
     return CollectConfig(frames=frames, keep_failed=args.keep_failed, **given)
 
 

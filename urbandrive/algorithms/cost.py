@@ -40,6 +40,11 @@ class Rates:
     # CPU: the quick study's iteration 0 alone on the machine (5,148 steps of 120 samples in 6.7 min)
     resnet18_samples_per_s: float = 171.0  # ... ResNet18 (`bench train`; ResNet34 counts half of it)
 
+    def __post_init__(self):
+        for key, value in asdict(self).items():
+            if not (isinstance(value, (int, float)) and 0 < value < float("inf")):
+                raise UrbanDriveError(f"--rate {key}={value}: a throughput > 0 and finite (per second)")
+
     def training(self, backbone: str) -> float:
         """Training samples/s of a study's ``backbone``."""
         return {"resnet18": self.resnet18_samples_per_s, "resnet34": self.resnet18_samples_per_s / 2}.get(

@@ -16,8 +16,13 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
 from urbandrive.policy.config import BRAKE_GAIN, Gate, PolicyConfig, TrainConfig, check_brake_gain
 from urbandrive.sim.town import resolve_town
+from urbandrive.sim.traffic import DENSITIES
 
 PRESETS = SCENARIOS / "presets"
+MAX_SECONDS = 86_400.0  # [s] of the episode caps
+#: the whole-number keys of a study and the most each may be (more asks for more than any machine holds)
+MOST = {"iterations": 100, "seeds": 100, "onpolicy_frames": 100_000_000, "workers": 4096, "repetitions": 100,
+        "eval_envs": 1024, "unc_passes": 10_000, "safety_steps": 10_000_000}
 
 
 #: the nested tables of a preset and the config each is; ``[data]`` is D0's collection
@@ -90,16 +95,30 @@ class StudyConfig:
             raise UrbanDriveError(f"preset {self.name}: iter_epochs must be > 0 (epochs of each later iteration's "
                                   f"training set), not {self.iter_epochs}")
         check_brake_gain(self.brake_gain, f"preset {self.name}: brake_gain")
-        if self.onpolicy_cap < 0 or self.timeout_cap < 0:
-            raise UrbanDriveError(f"preset {self.name}: onpolicy_cap and timeout_cap are seconds >= 0 (0: no cap)")
+        for key in ("onpolicy_cap", "timeout_cap"):
+            if not 0 <= getattr(self, key) <= MAX_SECONDS:
+                raise UrbanDriveError(f"preset {self.name}: onpolicy_cap and timeout_cap are seconds >= 0 and at most "
+                                      f"{MAX_SECONDS:g} (0: no cap), not {key} {getattr(self, key)}")
         if not 0 < self.floor_share < self.target_share < 1:
             raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
+        ranges = {"iter_epochs": (0.0, 1000.0, "epochs"), "beta": (0.0, 1.0, "a share"),
+                  "smile_rate": (0.0, 1.0, "a share"), "dart_trace": (0.0, 1e6, "a trace (0: as fitted)")}
+        for key, (low, high, what) in ranges.items():
+            value = getattr(self, key)
+            if not (low <= value <= high) or (key in ("iter_epochs", "smile_rate") and value == low):
+                raise UrbanDriveError(f"preset {self.name}: {key} {value}: {what} in "
+                                      f"{'(' if key in ('iter_epochs', 'smile_rate') else '['}{low:g}, {high:g}]")
+        if self.eval_density not in DENSITIES:
+            raise UrbanDriveError(f"preset {self.name}: eval_density {self.eval_density!r}: choose one of "
+                                  f"{', '.join(DENSITIES)}")
+        if self.seed < 0:
+            raise UrbanDriveError(f"preset {self.name}: seed {self.seed}: a whole number >= 0")
         if self.policy.image_size != self.data.image_size:
             raise UrbanDriveError(f"preset {self.name}: policy.image_size {self.policy.image_size} is set by "
                                   f"data.image_size ({self.data.image_size}); set that one")
-        for key in ("iterations", "seeds", "onpolicy_frames", "workers", "repetitions"):
-            if getattr(self, key) < 1:
-                raise UrbanDriveError(f"preset {self.name}: {key} must be at least 1")
+        for key, most in MOST.items():
+            if not 1 <= getattr(self, key) <= most:
+                raise UrbanDriveError(f"preset {self.name}: {key} {getattr(self, key)}: at least 1, at most {most:,}")
         if self.data.frames < 1 or self.data.every < 1:
             raise UrbanDriveError(f"preset {self.name}: data.frames and data.every must be at least 1")
 
@@ -121,9 +140,11 @@ def load_preset(name_or_path: str, overrides: list[str] = ()) -> StudyConfig:
         raise UrbanDriveError(f"unknown preset {name_or_path!r}; presets are {', '.join(preset_names())} "
                               "(or give a .toml path)")
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise UrbanDriveError(f"{path}: {exc}") from exc
+    except UnicodeDecodeError as exc:
+        raise UrbanDriveError(f"preset {path} is not UTF-8 text (byte {exc.start}); save it as UTF-8 TOML") from None
     data.setdefault("name", path.stem)
     return study_config(data, overrides, str(path))
 

@@ -35,9 +35,14 @@ from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.pool import WorkerPool, pool_for, worker_driver, worker_env
 from urbandrive.rollouts.record import RecoveryConfig, record_episode
 from urbandrive.sim.town import load_town
-from urbandrive.sim.traffic import density_for
+from urbandrive.sim.traffic import DENSITIES, density_for
 
 GIVE_UP = 20  # episodes: when this many finished and none was kept, the collection stops with an error
+
+
+MAX_FRAMES = 100_000_000  # kept frames of one collection (about 65 GB of 64 px shards)
+MAX_EVERY = 10_000  # steps between stored frames
+MAX_RECOVERY_VIEWS = 16  # recovery views tried per stored step
 
 
 @dataclass(frozen=True)
@@ -63,6 +68,41 @@ class CollectConfig:
     recovery_yaw: float = RecoveryConfig.yaw  # [rad] their yaw range
     recovery_ahead: float = RecoveryConfig.ahead  # [m] their forward shift range (0: none)
     recovery_speed: float = RecoveryConfig.speed  # [m/s] their speeds drawn from [0, this] (0: the ego's)
+
+    def __post_init__(self):
+        """The fields in their ranges where the config is made (the env's fields through ``env()``)."""
+        for name, most in (("frames", MAX_FRAMES), ("every", MAX_EVERY)):
+            value = getattr(self, name)
+            if not (isinstance(value, int) and not isinstance(value, bool) and 1 <= value <= most):
+                raise UrbanDriveError(f"--{name} {value!r}: a whole number in 1..{most:,}"
+                                      + (" (store every N-th step)" if name == "every" else ""))
+        if not (isinstance(self.seed, int) and not isinstance(self.seed, bool) and 0 <= self.seed < 2**32):
+            raise UrbanDriveError(f"--seed {self.seed!r}: a whole number in 0..2**32-1")
+        if not (isinstance(self.min_route, (int, float)) and isinstance(self.max_route, (int, float))
+                and 0.0 < self.min_route <= self.max_route < float("inf")):
+            raise UrbanDriveError(f"--min-route {self.min_route} / --max-route {self.max_route}: route lengths "
+                                  "[m] with 0 < min <= max")
+        if not self.densities:
+            raise UrbanDriveError("--density is empty; give empty, regular, dense or a comma list of them")
+        for d in self.densities:
+            if d not in DENSITIES:
+                raise UrbanDriveError(f"unknown density {d!r}; choose one of {', '.join(DENSITIES)} (or a comma list)")
+        if not self.weathers:
+            raise UrbanDriveError("--weathers is empty; give train, new, all or a comma list of weather names")
+        _ = self.recovery  # its own checks
+        if self.recovery_views > MAX_RECOVERY_VIEWS:
+            raise UrbanDriveError(f"--recovery-views {self.recovery_views}: at most {MAX_RECOVERY_VIEWS} a step")
+        if self.recovery_speed and self.trail:
+            raise UrbanDriveError(f"--recovery-speed {self.recovery_speed} with --trail {self.trail}: the trails "
+                                  "show the car's real motion, not the views' drawn speeds; use one of the two")
+        self.env()  # the camera, route and timeout fields: EnvConfig's ranges
+
+    def env(self) -> EnvConfig:
+        """The env config of the first episode (its density the first of ``densities``)."""
+        return EnvConfig(town=self.town, density=self.densities[0], image_size=self.image_size,
+                         view_ahead=self.view_ahead, view_behind=self.view_behind, trail=self.trail,
+                         walker_size=self.walker_size, bar_depth=self.bar_depth, min_route=self.min_route,
+                         max_route=self.max_route, timeout_cap=self.timeout_cap)
 
     @property
     def densities(self) -> tuple[str, ...]:
@@ -151,30 +191,14 @@ def collect(config: CollectConfig, driver: DriverFactory, out: Path, *, workers:
     """Fill the store at ``out`` up to ``config.frames`` kept frames; returns a summary. The episodes
     are driven by ``pool``, or by ``pool_for``'s pool of ``workers`` on ``backend`` (a learned driver's
     policy batched here)."""
-    if config.frames < 1:
-        raise UrbanDriveError(f"--frames must be at least 1, got {config.frames}")
-    if config.every < 1:
-        raise UrbanDriveError(f"--every must be at least 1 (store every N-th step), got {config.every}")
     if workers < 1:
         raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
-    if not 0.0 < config.min_route <= config.max_route:
-        raise UrbanDriveError(f"--min-route {config.min_route} / --max-route {config.max_route}: route lengths "
-                              "[m] with 0 < min <= max")
-    _ = config.recovery  # fail early on bad recovery settings
-    if config.recovery_speed and config.trail:
-        raise UrbanDriveError(f"--recovery-speed {config.recovery_speed} with --trail {config.trail}: the trails "
-                              "show the car's real motion, not the views' drawn speeds; use one of the two")
     town = load_town(config.town)  # fail early on a bad town
     for w in config.weathers:
         load_weather(w)
-    if not config.densities:
-        raise UrbanDriveError("--density is empty; give empty, regular, dense or a comma list of them")
     for d in config.densities:
         density_for(town, d)  # raises naming the density and the valid ones
-    env_config = EnvConfig(town=config.town, density=config.densities[0], image_size=config.image_size,
-                           view_ahead=config.view_ahead, view_behind=config.view_behind, trail=config.trail,
-                           walker_size=config.walker_size, bar_depth=config.bar_depth, min_route=config.min_route,
-                           max_route=config.max_route, timeout_cap=config.timeout_cap)
+    env_config = config.env()
     meta = {"collect": {**dataclasses.asdict(config), "weathers": list(config.weathers)},
             "driver": driver_spec or repr(driver), "env": dataclasses.asdict(env_config)}
     fresh = not (Path(out) / "store.json").exists()

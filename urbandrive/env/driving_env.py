@@ -36,7 +36,7 @@ from urbandrive.env.world import DRIVABLE, Signal, WorldView
 from urbandrive.errors import UrbanDriveError
 from urbandrive.sim import sumo
 from urbandrive.sim.town import load_town
-from urbandrive.sim.traffic import PED_PREFIX, Traffic, density_for
+from urbandrive.sim.traffic import DENSITIES, PED_PREFIX, Traffic, density_for
 
 EGO = "ego"
 EGO_TYPE = "ego_car"
@@ -51,6 +51,11 @@ CONTACT = (np.hypot(LENGTH, WIDTH) + np.hypot(NPC_LENGTH, NPC_WIDTH)) / 2 + 0.1
 # are the simulator's, not the driver's, so a pedestrian collision needs the ego to be moving.
 STANDING = 0.2  # [m/s]
 YIELD_NEAR = 4.0  # [m] front bumper to stop line: standing closer counts as waiting at that line
+MAX_IMAGE = 512  # [px] EnvConfig.image_size: drawn at supersample x this (2,048 px: 12 MB a canvas)
+MAX_RENDER = 2048  # [px] EnvConfig.render_size
+MAX_VIEW = 200.0  # [m] of the camera's reach and the world view's radius
+MAX_ROUTE = 100_000.0  # [m] a random route's length
+MAX_SECONDS = 86_400.0  # [s] one day: of timeout caps and warm-up
 MAX_TRAIL = 3.0  # [s] of EnvConfig.trail
 MAX_WALKER_SIZE = 3.0  # [m] of EnvConfig.walker_size
 MAX_BAR_DEPTH = 6.0  # [m] of EnvConfig.bar_depth
@@ -90,6 +95,39 @@ class EnvConfig:
     max_route: float = 600.0  # [m] ... and at most this
     timeout_cap: float = 0.0  # [s] > 0: end episodes after this long at most (smoke tests; 0 = NoCrash rule)
 
+    def __post_init__(self):
+        """Every field in its range where the config is made (not later in a worker): sizes bounded so
+        that no value exhausts the memory (a 10,000 px image asks for gigabytes a frame)."""
+        def number(name: str, low: float, high: float, what: str) -> None:
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and not isinstance(value, bool) and low <= value <= high):
+                raise UrbanDriveError(f"{name} {value!r}: {what}")
+
+        def whole(name: str, low: int, high: int, what: str) -> None:
+            value = getattr(self, name)
+            if not (isinstance(value, int) and not isinstance(value, bool) and low <= value <= high):
+                raise UrbanDriveError(f"{name} {value!r}: {what}")
+
+        whole("image_size", 16, MAX_IMAGE, f"a whole number of pixels in 16..{MAX_IMAGE} (default 64)")
+        whole("render_size", 16, MAX_RENDER, f"a whole number of pixels in 16..{MAX_RENDER} (default 384)")
+        whole("supersample", 1, 8, "an integer in 1..8 (4 = anti-aliased, 1 = none)")
+        number("trail", 0.0, MAX_TRAIL, f"seconds in 0..{MAX_TRAIL} (0 = no trail)")
+        number("walker_size", 0.2, MAX_WALKER_SIZE, f"metres in 0.2..{MAX_WALKER_SIZE} (default 0.7)")
+        number("bar_depth", 0.4, MAX_BAR_DEPTH, f"metres in 0.4..{MAX_BAR_DEPTH} (default 0.8)")
+        number("view_ahead", 1.0, MAX_VIEW, f"metres in 1..{MAX_VIEW:g} (default 28)")
+        if not (isinstance(self.view_behind, (int, float)) and 0.0 <= self.view_behind < self.view_ahead):
+            raise UrbanDriveError(f"view_ahead {self.view_ahead} / view_behind {self.view_behind}: metres with "
+                                  "0 <= view_behind < view_ahead (default 28 / 4)")
+        number("jaywalk_share", 0.0, 1.0, "a share in [0, 1] (default 0.1)")
+        number("warmup_s", 0.0, MAX_SECONDS, f"seconds in 0..{MAX_SECONDS:g} (default 20)")
+        number("sense_radius", 1.0, MAX_VIEW, f"metres in 1..{MAX_VIEW:g} (default 40)")
+        number("min_route", 1.0, MAX_ROUTE, f"metres in 1..{MAX_ROUTE:g} (default 250)")
+        number("max_route", self.min_route, MAX_ROUTE,
+               f"metres in min_route ({self.min_route})..{MAX_ROUTE:g} (default 600)")
+        number("timeout_cap", 0.0, MAX_SECONDS, f"seconds in 0..{MAX_SECONDS:g} (0: NoCrash's timeout)")
+        if self.density not in DENSITIES:
+            raise UrbanDriveError(f"unknown density {self.density!r}; choose one of {', '.join(DENSITIES)}")
+
 
 class UrbanDriveEnv(gym.Env):
     """See the module docstring. One per process (libsumo)."""
@@ -102,25 +140,12 @@ class UrbanDriveEnv(gym.Env):
             cfg = from_dict(EnvConfig, {**cfg.__dict__, **overrides}, "env config")
         if render_mode not in (None, "rgb_array"):
             raise UrbanDriveError(f"render_mode {render_mode!r} is not supported; use 'rgb_array' or None")
-        if cfg.image_size < 16:
-            raise UrbanDriveError(f"image_size {cfg.image_size} is too small; use 16 px or more")
         self.config = cfg
         self.render_mode = render_mode
         self.town = load_town(cfg.town)
         self.density_name = cfg.density  # this episode's traffic (reset's ``density`` option)
         self.density = density_for(self.town, cfg.density)
         self.weather = load_weather(cfg.weather)
-        if not 1 <= cfg.supersample <= 8:
-            raise UrbanDriveError(f"supersample {cfg.supersample}: an integer in 1..8 (4 = anti-aliased, 1 = none)")
-        if not 0.0 <= cfg.trail <= MAX_TRAIL:
-            raise UrbanDriveError(f"trail {cfg.trail}: seconds in 0..{MAX_TRAIL} (0 = no trail)")
-        if not 0.2 <= cfg.walker_size <= MAX_WALKER_SIZE:
-            raise UrbanDriveError(f"walker_size {cfg.walker_size}: metres in 0.2..{MAX_WALKER_SIZE} (default 0.7)")
-        if not 0.4 <= cfg.bar_depth <= MAX_BAR_DEPTH:
-            raise UrbanDriveError(f"bar_depth {cfg.bar_depth}: metres in 0.4..{MAX_BAR_DEPTH} (default 0.8)")
-        if not 0.0 <= cfg.view_behind < cfg.view_ahead:
-            raise UrbanDriveError(f"view_ahead {cfg.view_ahead} / view_behind {cfg.view_behind}: metres with "
-                                  "0 <= view_behind < view_ahead (default 28 / 4)")
         self.camera = Camera(self.town, cfg.image_size, cfg.view_ahead, cfg.view_behind, cfg.supersample,
                              walker_size=cfg.walker_size, bar_depth=cfg.bar_depth)
         half_width = (cfg.view_ahead + cfg.view_behind) / 2  # [m] the frame is square

@@ -31,6 +31,13 @@ def _whole(x) -> bool:
     return isinstance(x, int) and not isinstance(x, bool)
 
 
+def _number(x) -> bool:
+    """A real number that is not a bool (NaN is one: the range checks refuse it)."""
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+MAX_BATCH = 65_536  # frames a training batch (a batch of 64 px images this size is 800 MB)
+MAX_WEIGHT = 1e6  # a frame weight factor above this drowns every other frame (and overflows float16 losses)
 MAX_WIDTH = 256  # channels of the first stage (its last stage then has 2,048, as ResNet50's output)
 MAX_BLOCKS = 36  # BasicBlocks in one stage (ResNet152's largest stage)
 
@@ -120,32 +127,47 @@ class TrainConfig:
     device: str = "auto"  # auto / cpu / cuda
 
     def __post_init__(self):
-        whole = {"epochs": 1, "steps": 0, "batch_size": 1}  # the least each may be
+        whole = {"epochs": 1, "steps": 0, "batch_size": 1, "plateau_patience": 0, "early_stop": 1, "seed": 0,
+                 "split_seed": 0, "loader_workers": -1, "checkpoint_every": 0}  # the least each may be
         for name, least in whole.items():
             value = getattr(self, name)
             if not _whole(value) or value < least:
                 raise UrbanDriveError(f"{name} {value!r}: a whole number >= {least}")
-        if not (isinstance(self.lr, (int, float)) and 0.0 < self.lr < float("inf")):
+        if self.batch_size > MAX_BATCH:
+            raise UrbanDriveError(f"batch_size {self.batch_size}: at most {MAX_BATCH:,} frames a batch")
+        shares = {"val_share": (0.0, 1.0, "[0, 1): the share of episodes held out for validation"),
+                  "plateau_factor": (0.0, 1.0, "(0, 1): the learning rate's cut when validation stalls"),
+                  "plateau_floor": (0.0, 1.0, "[0, 1]: the least learning rate, as a share of lr")}
+        for name, (low, high, what) in shares.items():
+            value = getattr(self, name)
+            inside = (low <= value < high if name == "val_share" else low < value < high if name == "plateau_factor"
+                      else low <= value <= high) if _number(value) else False
+            if not inside:
+                raise UrbanDriveError(f"{name} {value!r}: a number in {what}")
+        if not (_number(self.lr) and 0.0 < self.lr < float("inf")):
             raise UrbanDriveError(f"lr {self.lr!r}: a learning rate > 0, e.g. 2e-4")
+        for name in ("branch_weight", "speed_weight"):
+            if not (_number(getattr(self, name)) and 0.0 <= getattr(self, name) <= MAX_WEIGHT):
+                raise UrbanDriveError(f"{name} {getattr(self, name)!r}: a loss weight in [0, {MAX_WEIGHT:g}]")
+        if self.branch_weight + self.speed_weight <= 0:
+            raise UrbanDriveError("branch_weight and speed_weight are both 0: nothing would be learned")
         if isinstance(self.control_weights, list):  # TOML / JSON arrays
             object.__setattr__(self, "control_weights", tuple(self.control_weights))
         w = self.control_weights
-        if (not isinstance(w, tuple) or len(w) != 3 or not all(isinstance(x, (int, float)) and x >= 0 for x in w)
+        if (not isinstance(w, tuple) or len(w) != 3 or not all(_number(x) and 0 <= x < float("inf") for x in w)
                 or sum(w) <= 0):
             raise UrbanDriveError(f"control_weights {w!r}: 3 weights >= 0 (steer, throttle, brake), not all 0")
         for name in ("braking_weight", "turning_weight", "start_weight"):
-            if not getattr(self, name) > 0.0:
-                raise UrbanDriveError(f"{name} {getattr(self, name)}: a weight > 0")
-        if not self.unseen_foe_weight >= 0.0:
-            raise UrbanDriveError(f"unseen_foe_weight {self.unseen_foe_weight}: a weight >= 0 "
+            if not (_number(getattr(self, name)) and 0.0 < getattr(self, name) <= MAX_WEIGHT):
+                raise UrbanDriveError(f"{name} {getattr(self, name)}: a weight > 0 and <= {MAX_WEIGHT:g}")
+        if not (_number(self.unseen_foe_weight) and 0.0 <= self.unseen_foe_weight <= MAX_WEIGHT):
+            raise UrbanDriveError(f"unseen_foe_weight {self.unseen_foe_weight}: a weight in [0, {MAX_WEIGHT:g}] "
                                   "(0: leave the frames out)")
-        if not 0.0 <= self.ema < 1.0:
+        if not (_number(self.ema) and 0.0 <= self.ema < 1.0):
             raise UrbanDriveError(f"ema {self.ema}: a decay per step in [0, 1), e.g. 0.999 (0: no averaging)")
-        if not 0.0 < self.standstill_keep <= 1.0:
+        if not (_number(self.standstill_keep) and 0.0 < self.standstill_keep <= 1.0):
             raise UrbanDriveError(f"standstill_keep {self.standstill_keep}: a share in (0, 1]")
-        if self.checkpoint_every < 0:
-            raise UrbanDriveError(f"checkpoint_every {self.checkpoint_every}: steps >= 0 (0: none)")
-        if not 0.0 <= self.command_balance <= 1.0:
+        if not (_number(self.command_balance) and 0.0 <= self.command_balance <= 1.0):
             raise UrbanDriveError(f"command_balance {self.command_balance}: a share in [0, 1]")
         if self.brake_loss not in BRAKE_LOSSES:
             raise UrbanDriveError(f"brake_loss {self.brake_loss!r}: choose one of {', '.join(BRAKE_LOSSES)}")
@@ -169,7 +191,8 @@ class Gate:
     back: float = 0.5
 
     def __post_init__(self):
-        if min(self.steer, self.pedal, self.lateral) <= 0 or not 0 < self.back <= 1:
+        if not all(_number(x) and 0 < x < float("inf") for x in (self.steer, self.pedal, self.lateral)) or not (
+                _number(self.back) and 0 < self.back <= 1):
             raise UrbanDriveError(f"takeover gate {self}: thresholds must be > 0 and back in (0, 1]")
 
     def departs(self, learner: Sequence[float], expert: Sequence[float], lateral: float, scale: float = 1.0) -> bool:

@@ -46,6 +46,7 @@ def connect(address: str | None, workers: int):
     if not ray.is_initialized():
         try:
             if address:
+                _answers(address)  # ray.init retries an address where nothing listens for ever
                 ray.init(address=address, logging_level="ERROR", log_to_driver=False)
             else:  # a local cluster: the machine's cores, oversubscribed like local processes
                 ray.init(num_cpus=max(os.cpu_count() or 1, LOCAL_CPUS), include_dashboard=False,
@@ -58,6 +59,35 @@ def connect(address: str | None, workers: int):
         raise UrbanDriveError(f"the Ray cluster has {cpus:g} CPUs but {workers} workers were asked for (one CPU "
                               "each); lower --workers (or the preset's workers / eval_envs) or add nodes")
     return ray
+
+
+CONNECT_TIMEOUT = 5.0  # [s] a Ray address must accept a connection within this
+
+
+def _answers(address: str, timeout: float = CONNECT_TIMEOUT) -> None:
+    """An UrbanDriveError unless something accepts a TCP connection at the Ray ``address`` (HOST:PORT,
+    ray://HOST:PORT, or auto: the cluster this machine started last) within ``timeout``."""
+    import socket
+
+    fix = "start one with `ray start --head` or leave --ray-address out for a local one"
+    where = address
+    if address == "auto":
+        try:
+            from ray._private.services import canonicalize_bootstrap_address
+
+            where = canonicalize_bootstrap_address(address)
+        except Exception:  # noqa: BLE001  a private helper of Ray's: without it, ray.init decides
+            return
+        if not where:
+            raise UrbanDriveError(f"--ray-address auto: no Ray cluster was started on this machine; {fix}")
+    host, _, port = where.removeprefix("ray://").rpartition(":")
+    if not host or not port.isdigit():
+        raise UrbanDriveError(f"--ray-address {address}: give auto or HOST:PORT (e.g. 10.0.0.1:6379)")
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=timeout).close()
+    except OSError as exc:
+        raise UrbanDriveError(f"no Ray cluster answers at --ray-address {address} within {timeout:g} s "
+                              f"({exc.strerror or type(exc).__name__}); {fix}") from None
 
 
 class _Actor:

@@ -78,9 +78,10 @@ class RecoveryConfig:
     speed: float = 0.0  # [m/s] > 0: each view labelled at a speed drawn from [0, speed] instead of the ego's
 
     def __post_init__(self):
-        if self.views < 0 or self.lateral < 0 or self.yaw < 0 or self.ahead < 0 or self.speed < 0:
+        values = (self.views, self.lateral, self.yaw, self.ahead, self.speed)
+        if not all(isinstance(v, (int, float)) and 0 <= v < float("inf") for v in values):  # NaN fails too
             raise UrbanDriveError(f"recovery views {self.views}, lateral {self.lateral} m, yaw {self.yaw} rad, "
-                                  f"ahead {self.ahead} m, speed {self.speed} m/s: each must be >= 0")
+                                  f"ahead {self.ahead} m, speed {self.speed} m/s: each must be finite and >= 0")
 
 
 @dataclass
