@@ -549,9 +549,31 @@ def _iterate_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--variant", required=True, help="e.g. da-rb+, dagger, da-rb+/unc")
 
 
+def _readable_study(run: Path) -> None:
+    """The files ``report`` reads from a study folder are readable, else one line naming the damaged one."""
+    import pandas as pd
+
+    from urbandrive.files import read_json
+
+    fix = f"rerun `urbandrive study --resume --out {run}` (with its preset), which writes them again"
+    if (run / "study.json").is_file():
+        config = read_json(run / "study.json", "the study's settings", fix)
+        if "name" not in config or not isinstance(config.get("conditions"), list):
+            raise UrbanDriveError(f"{run / 'study.json'} lacks its name or conditions; {fix}")
+    for name in ("results.parquet", "iterations.parquet"):
+        if (run / name).is_file():
+            try:
+                table = pd.read_parquet(run / name)
+            except Exception as exc:  # noqa: BLE001  pyarrow raises several types for a damaged file
+                raise UrbanDriveError(f"{run / name} is damaged ({type(exc).__name__}); {fix}") from None
+            if name == "results.parquet" and not {"variant", "condition", "success"} <= set(table):
+                raise UrbanDriveError(f"{run / name} is not a study's results table; {fix}")
+
+
 def _report(args) -> dict:
     from urbandrive.reports.report import write_report
 
+    _readable_study(Path(args.study_dir))
     path = write_report(Path(args.study_dir), Path(args.out) if args.out else None)
     print(f"report: {path}")
     return {"report": str(path)}

@@ -39,7 +39,7 @@ from urbandrive.benchmark.protocol import episodes
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import frame_table
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write, writable_folder
+from urbandrive.files import atomic_write, read_json, writable_folder
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.train import camera_config, train
 from urbandrive.rollouts.drivers import ExpertFactory
@@ -69,7 +69,8 @@ def iteration_steps(config: StudyConfig, rows: int) -> int:
 
 def _done(folder: Path) -> dict | None:
     f = folder / DONE
-    return json.loads(f.read_text()) if f.is_file() else None
+    return read_json(f, "a finished stage's record", f"delete it; --resume then redoes the stage {folder}") \
+        if f.is_file() else None
 
 
 def _finish(folder: Path, result: dict) -> dict:
@@ -90,7 +91,8 @@ class Study:
         saved = self.root / "study.json"
         wanted = dataclasses.asdict(config)
         if saved.is_file():
-            have = _with_defaults(json.loads(saved.read_text()), saved)
+            have = _with_defaults(read_json(saved, "the study's settings", f"move {self.root} away and run the "
+                                            "study in a new --out"), saved)
             if not resume:
                 raise UrbanDriveError(f"{self.root} holds a study; pass --resume to continue it or choose another --out")
             wanted_json = json.loads(json.dumps(wanted))

@@ -25,7 +25,7 @@ from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
 from urbandrive.benchmark.trace import Trace, trace_path
 from urbandrive.env.driving_env import FAILURES, INFRACTIONS, NO_CONTACT, EnvConfig
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write, writable_folder
+from urbandrive.files import atomic_write, read_json, writable_folder
 from urbandrive.policy.checkpoint import CAMERA_DEFAULTS
 from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.rollouts.drivers import DriverFactory
@@ -119,7 +119,7 @@ def _check_settings(out: Path, settings: dict) -> None:
     if not path.is_file():
         raise UrbanDriveError(f"{out} holds an evaluation without its {SETTINGS} (made by an older urbandrive); "
                               "choose another --out")
-    have = json.loads(path.read_text())
+    have = read_json(path, "the evaluation's settings", f"move {out} away and evaluate again in a new --out")
     want = json.loads(json.dumps(settings))
     if isinstance(have.get("camera"), dict):  # one begun before a camera key existed was drawn with its default
         have["camera"] = {**{k: v for k, v in CAMERA_DEFAULTS.items() if k in want["camera"]}, **have["camera"]}
@@ -177,7 +177,8 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     if isinstance(factory, PolicyFactory):  # the spec names a gain only when it is not the default
         settings["brake_gain"] = factory.brake_gain
     if _same_finished(out, settings, resume):
-        return json.loads((out / SUMMARY).read_text())
+        return read_json(out / SUMMARY, "the evaluation's summary", f"delete it and rerun with --resume (its "
+                         f"episodes are in {out / 'episodes.parquet'})")
     writable_folder(out, "--out")
     partial_log = out / PARTIAL
     done: dict[tuple, dict] = {}
