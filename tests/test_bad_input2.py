@@ -262,6 +262,8 @@ def test_a_killed_collection_leaves_no_worker_behind(how, tmp_path):
     (["--set", "eval_density=foggy"], ["eval_density 'foggy'"]),
     (["--set", "workers=100000000"], ["workers 100000000"]),
     (["--set", "seed=-1"], ["seed -1"]),
+    (["--set", "policy.dropout=5"], ["dropout 5"]),
+    (["--set", "policy.dropout=nan"], ["dropout nan"]),
     (["--rate", "train_samples_per_s=-100"], ["train_samples_per_s=-100"]),
     (["--rate", "train_samples_per_s=nan"], ["train_samples_per_s=nan"]),
     (["--rate", "train_samples_per_s=0"], ["train_samples_per_s=0"]),
@@ -284,6 +286,10 @@ def test_study_values_that_mean_nothing_are_refused(argv, words, capsys):
     (["collect", "--frames", "10", "--density", "nonsense"], ["density 'nonsense'"]),
     (["collect", "--frames", "10", "--max-route", "inf"], ["--max-route inf"]),
     (["collect", "--frames", "10", "--min-route", "nan"], ["--min-route nan"]),
+    (["collect", "--frames", "10", "--workers", "100000"], ["--workers 100000", "per core"]),
+    (["collect", "--frames", "10", "--driver", "expert+gaussian:1e300,1,1"], ["covariance", "at most 4"]),
+    (["evaluate", "--workers", "100000"], ["--workers 100000"]),
+    (["evaluate", "--envs", "100000"], ["--envs 100000"]),
     (["evaluate", "--seed", "-1"], ["--seed -1"]),
     (["drive", "--seed", "-1"], ["--seed -1"]),
 ])
@@ -346,6 +352,8 @@ def test_report_on_a_folder_with_a_garbage_results_file_is_named(tmp_path, capsy
     (run / "study.json").write_text(json.dumps({"name": "x", "conditions": ["train"]}))
     (run / "results.parquet").write_bytes(b"PAR1 garbage")
     refused(capsys, ["report", run, "--out", tmp_path / "rep"], "results.parquet", "damaged", "--resume")
+    pd.DataFrame({"x": [1]}).to_parquet(run / "results.parquet")
+    refused(capsys, ["report", run, "--out", tmp_path / "rep"], "not a study's results table")
     (run / "study.json").write_text("{")
     refused(capsys, ["report", run, "--out", tmp_path / "rep"], "study.json", "damaged")
 

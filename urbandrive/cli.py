@@ -551,9 +551,7 @@ def _iterate_flags(p: argparse.ArgumentParser) -> None:
 
 def _readable_study(run: Path) -> None:
     """The files ``report`` reads from a study folder are readable, else one line naming the damaged one."""
-    import pandas as pd
-
-    from urbandrive.files import read_json
+    from urbandrive.files import read_json, read_parquet
 
     fix = f"rerun `urbandrive study --resume --out {run}` (with its preset), which writes them again"
     if (run / "study.json").is_file():
@@ -562,10 +560,7 @@ def _readable_study(run: Path) -> None:
             raise UrbanDriveError(f"{run / 'study.json'} lacks its name or conditions; {fix}")
     for name in ("results.parquet", "iterations.parquet"):
         if (run / name).is_file():
-            try:
-                table = pd.read_parquet(run / name)
-            except Exception as exc:  # noqa: BLE001  pyarrow raises several types for a damaged file
-                raise UrbanDriveError(f"{run / name} is damaged ({type(exc).__name__}); {fix}") from None
+            table = read_parquet(run / name, "the study's table", fix)
             if name == "results.parquet" and not {"variant", "condition", "success"} <= set(table):
                 raise UrbanDriveError(f"{run / name} is not a study's results table; {fix}")
 

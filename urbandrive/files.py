@@ -104,3 +104,14 @@ def read_json(path: Path, what: str, fix: str) -> dict:
         raise UrbanDriveError(f"{what} {path} is damaged (a JSON object is needed, not {type(data).__name__}); "
                               f"{fix}")
     return data
+
+
+def read_parquet(path: Path, what: str, fix: str):
+    """The table (a DataFrame) in the parquet file ``path``; a damaged one is an UrbanDriveError
+    naming ``what`` it is and the ``fix``."""
+    import pandas as pd
+
+    try:
+        return pd.read_parquet(path)
+    except Exception as exc:  # noqa: BLE001  pyarrow raises several types for a damaged file
+        raise UrbanDriveError(f"{what} {path} is damaged ({type(exc).__name__}); {fix}") from None

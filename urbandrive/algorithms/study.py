@@ -39,7 +39,7 @@ from urbandrive.benchmark.protocol import episodes
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import frame_table
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write, read_json, writable_folder
+from urbandrive.files import atomic_write, read_json, read_parquet, writable_folder
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.train import camera_config, train
 from urbandrive.rollouts.drivers import ExpertFactory
@@ -262,7 +262,8 @@ class Study:
             elif saved["stopped"]:
                 records.append({"variant": v.name, "seed": seed, "iteration": i, "policy": None, **saved})
                 break
-            table = pd.read_parquet(folder / "table.parquet")
+            table = read_parquet(folder / "table.parquet", "an iteration's training set",
+                                 f"delete {folder / 'selection'} and rerun with --resume, which chooses it again")
             alpha = saved["alpha"] if alpha is None else alpha
             prev = self._train(folder / "policy", table, self.seed("train", v.name, seed, i), prev,
                                f"{v.name} s{seed} iteration {i}")
@@ -306,5 +307,7 @@ class Study:
 
     @staticmethod
     def _rows(folder: Path, variant: str, seed: int, iteration: int) -> pd.DataFrame:
-        return with_infractions(pd.read_parquet(folder / "episodes.parquet")).assign(
+        table = read_parquet(folder / "episodes.parquet", "an evaluation's episodes",
+                             f"delete {folder} and rerun with --resume, which drives it again")
+        return with_infractions(table).assign(
             variant=variant, seed=seed, iteration=iteration, policy=folder.name)

@@ -32,6 +32,8 @@ from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.rollouts.pool import (
     WorkerPool,
+    check_local_workers,
+    max_local_workers,
     pool_for,
     reset_worker,
     worker_driver,
@@ -168,6 +170,10 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
     if workers < 1:
         raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
+    if backend == "local":  # before they are capped at the number of episodes
+        check_local_workers(workers)
+        if envs > max_local_workers():
+            raise UrbanDriveError(f"--envs {envs}: at most {max_local_workers()} here (each is a worker process)")
     if envs < 1:
         raise UrbanDriveError(f"--envs must be at least 1 (envs driven at once by a policy), got {envs}")
     if not timeout_cap >= 0.0:

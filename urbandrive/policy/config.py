@@ -59,6 +59,10 @@ class PolicyConfig:
     # frame a thing is
 
     def __post_init__(self):
+        if not (_number(self.dropout) and 0.0 <= self.dropout < 1.0):
+            raise UrbanDriveError(f"dropout {self.dropout!r}: a share in [0, 1) of the branch layers' units")
+        if not (_whole(self.image_size) and 16 <= self.image_size <= 512):
+            raise UrbanDriveError(f"image_size {self.image_size!r}: a whole number of pixels in 16..512 (the data's)")
         if self.backbone not in BACKBONES:
             raise UrbanDriveError(f"unknown backbone {self.backbone!r}; choose from {', '.join(BACKBONES)}")
         if self.pool not in POOLS:

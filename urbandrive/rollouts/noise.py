@@ -86,6 +86,9 @@ class TriangularNoise:
         return out, bool(lat or lon)
 
 
+MAX_VARIANCE = 4.0  # of DART's covariance entries (controls span at most 2)
+
+
 class GaussianNoise:
     """DART: executed action ~ N(expert action, covariance), clipped to the action box."""
 
@@ -95,6 +98,9 @@ class GaussianNoise:
             cov = np.diag(cov)
         if cov.shape != (3, 3) or not np.all(np.isfinite(cov)) or not np.allclose(cov, cov.T):
             raise UrbanDriveError(f"Gaussian noise needs a symmetric 3x3 covariance (or 3 variances), got {cov.tolist()}")
+        if np.abs(cov).max() > MAX_VARIANCE:
+            raise UrbanDriveError(f"Gaussian noise covariance {cov.tolist()}: every entry at most {MAX_VARIANCE:g} (a "
+                                  "standard deviation of 2 already spans the whole action box)")
         if np.linalg.eigvalsh(cov).min() < -1e-12:
             raise UrbanDriveError("Gaussian noise covariance must be positive semi-definite")
         self.covariance = cov

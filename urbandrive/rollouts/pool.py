@@ -208,8 +208,7 @@ class LocalPool:
     shares_disk = True
 
     def __init__(self, workers: int, *, retries: int = 2, log: Log | None = None):
-        if workers < 1:
-            raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
+        check_local_workers(workers)
         self.workers = workers
         self.retries = retries
         self.log = log or (lambda msg: None)
@@ -280,6 +279,19 @@ class LocalPool:
             self._executor = None
 
 
+def max_local_workers() -> int:
+    """The most local worker processes a pool may start: 8 per core (each holds a simulation and
+    its libraries, about 1 GB; more only swap)."""
+    return 8 * (os.cpu_count() or 1)
+
+
+def check_local_workers(workers: int) -> None:
+    """Refuse a number of local worker processes below 1 or above ``max_local_workers``."""
+    if not 1 <= workers <= max_local_workers():
+        raise UrbanDriveError(f"--workers {workers}: local worker processes, at least 1 and at most "
+                              f"{max_local_workers()} (8 per core of this machine; --backend ray for more)")
+
+
 def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", address: str | None = None,
              log: Log | None = None, device: str = "auto", inline: bool = False) -> WorkerPool | None:
     """The workers that drive ``factory``'s episodes, ``workers`` simulations at once on ``backend``.
@@ -287,6 +299,8 @@ def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", ad
     gets a ``LockstepPool`` whose workers' questions become one forward pass here; any other a
     ``make_pool`` pool. ``inline``: None for one local worker, the caller then drives in its own
     process (a benchmark of one episode at a time)."""
+    if backend == "local":
+        check_local_workers(workers)  # the lockstep pool's too
     if inline and backend == "local" and not address and workers == 1:
         return None
     server = getattr(factory, "inference_server", None)
