@@ -209,8 +209,11 @@ def _running(pid: int) -> bool:
 
 @pytest.mark.slow
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads processes from /proc")
-@pytest.mark.parametrize("how", ["SIGTERM", "SIGKILL"])
-def test_a_killed_collection_leaves_no_worker_behind(how, tmp_path):
+@pytest.mark.parametrize("how, command", [
+    ("SIGTERM", "collect"), ("SIGKILL", "collect"),
+    ("SIGKILL", "evaluate"),  # a policy's lockstep workers (they also end on their pipe's EOF: a guard)
+])
+def test_a_killed_command_leaves_no_worker_behind(how, command, request, tmp_path):
     import os
     import signal
     import subprocess
@@ -218,10 +221,12 @@ def test_a_killed_collection_leaves_no_worker_behind(how, tmp_path):
     import time
 
     err = tmp_path / "err.txt"
+    argv = (["collect", "--frames", "20000", "--every", "1", "--density", "empty", "--weathers", "clear_noon",
+             "--workers", "2", "--out", str(tmp_path / "store")] if command == "collect" else
+            ["evaluate", "--driver", f"policy:{request.getfixturevalue('run')}", "--envs", "2", "--conditions", "train",
+             "--routes", "6", "--density", "empty", "--out", str(tmp_path / "ev")])
     with err.open("w") as stderr:
-        proc = subprocess.Popen([sys.executable, "-m", "urbandrive.cli", "collect", "--frames", "20000", "--every", "1",
-                                 "--density", "empty", "--weathers", "clear_noon", "--workers", "2", "--no-progress",
-                                 "--out", str(tmp_path / "store")], stderr=stderr)
+        proc = subprocess.Popen([sys.executable, "-m", "urbandrive.cli", *argv, "--no-progress"], stderr=stderr)
     family: list[int] = []
     try:
         deadline = time.monotonic() + 120
