@@ -83,6 +83,9 @@ def test_a_diverging_run_stops_naming_the_step_the_store_and_the_flag(store, tmp
                    "data check")
     assert "not finite" in line
     assert not (out / "policy.pt").exists() and not (out / "last.pt").exists()  # nothing that looks finished
+    assert (out / "diverged.json").is_file()
+    assert main(train_args(store, out)) == 0  # nothing was kept of it: the same --out trains afresh
+    assert not (out / "diverged.json").exists() and (out / "policy.pt").is_file()
 
 
 def test_init_from_a_checkpoint_with_nan_weights_is_refused(run, store, tmp_path, capsys):
@@ -381,3 +384,26 @@ def test_a_full_disk_says_where_and_that_resume_continues(tmp_path):
     with pytest.raises(UrbanDriveError, match=rf"no space left on the disk of {tmp_path} .*--resume"):
         atomic_write(target, write)
     assert target.read_text() == "before" and not temp_path(target).exists()
+
+
+def test_a_run_that_diverges_after_an_epoch_is_marked_so_its_earlier_policy_is_not_taken_for_it(store, tmp_path,
+                                                                                               capsys):
+    from urbandrive.policy.checkpoint import read_checkpoint
+
+    out = tmp_path / "r"
+    args = [str(a) for a in ["train", "--data", store, "--out", out, "--batch-size", "8", "--no-progress"]]
+    assert main([*args, "--epochs", "1"]) == 0
+    # that run killed after epoch 1 of 2 with its weights gone to NaN in it: resumed, its loss is NaN
+    settings = json.loads((out / "train.json").read_text())
+    settings["train"]["epochs"] = 2
+    (out / "train.json").write_text(json.dumps(settings))
+    last = torch.load(out / "last.pt", weights_only=True)
+    name = next(k for k, v in last["model"].items() if v.is_floating_point() and "weight" in k)
+    last["model"][name] = torch.full_like(last["model"][name], float("nan"))
+    torch.save(last, out / "last.pt")
+    refused(capsys, [*args, "--epochs", "2", "--resume"], "diverged", "at step")
+    assert (out / "diverged.json").is_file() and (out / "policy.pt").is_file()  # epoch 1's, kept
+    refused(capsys, ["evaluate", "--driver", f"policy:{out}", "--routes", "1", "--out", tmp_path / "ev"],
+            "diverged", "policy.pt")
+    refused(capsys, [*args, "--epochs", "2", "--resume"], "diverged", "new --out")
+    assert read_checkpoint(out / "policy.pt")["epoch"] == 1  # the file itself, asked for by name, still loads

@@ -19,6 +19,7 @@ from urbandrive.policy.model import CILRS, SPEED_NORM, PolicyConfig, load_torch_
 
 FORMAT = "urbandrive-policy"
 POLICY_FILE = "policy.pt"
+DIVERGED_FILE = "diverged.json"  # a run folder whose training diverged (policy.train): its policy.pt is not the run's
 CAMERA_KEYS = ("image_size", "view_ahead", "view_behind", "supersample", "trail", "walker_size", "bar_depth")  # the env
 # settings a policy depends on
 CAMERA_DEFAULTS = {"supersample": 1, "trail": 0.0, "walker_size": 0.7, "bar_depth": 0.8}  # what data and checkpoints made before a key existed were drawn with
@@ -32,6 +33,10 @@ def save_policy(path: Path, model: CILRS, *, env: dict, train: dict, extra: dict
 
 
 def read_checkpoint(path: Path) -> dict:
+    if (Path(path) / DIVERGED_FILE).is_file():
+        raise UrbanDriveError(f"the training run {path} diverged ({Path(path) / DIVERGED_FILE}); its policy.pt is from "
+                              f"before, not the run's end: train it again, or give {Path(path) / POLICY_FILE} to use "
+                              "that one anyway")
     path = checkpoint_file(path)
     data = shipped(path)  # a worker on another machine gets the checkpoint's bytes from the pool
     if data is None and not path.is_file():

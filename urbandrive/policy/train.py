@@ -36,6 +36,7 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, read_json, writable_folder
 from urbandrive.policy.augment import Augment
 from urbandrive.policy.checkpoint import (
+    DIVERGED_FILE,
     POLICY_FILE,
     agreed_camera,
     checkpoint_file,
@@ -237,10 +238,12 @@ def _diverged(what: str, step: int, out: Path, table: pd.DataFrame, config: Trai
     stores = ", ".join(sorted(map(str, table["root"].unique()))) if "root" in table else "the training table"
     weights = {k: getattr(config, k) for k in ("braking_weight", "turning_weight", "start_weight",
                                                "unseen_foe_weight") if getattr(config, k) != 1.0}
-    return UrbanDriveError(
-        f"training diverged: {what} at step {step} of {out} (data {stores}); no policy was saved from it. Lower --lr "
-        f"(now {config.lr:g}){' or the frame weights ' + str(weights) if weights else ''}, check the data with "
-        f"`urbandrive data check {stores.split(', ')[0]}`, and train again in a new --out")
+    line = (f"training diverged: {what} at step {step} of {out} (data {stores}); no policy was saved from it. Lower "
+            f"--lr (now {config.lr:g}){' or the frame weights ' + str(weights) if weights else ''}, check the data with "
+            f"`urbandrive data check {stores.split(', ')[0]}`, and train again in a new --out")
+    # the mark that keeps an earlier epoch's policy.pt from passing for the run's (read_checkpoint)
+    atomic_write(out / DIVERGED_FILE, lambda p: p.write_text(json.dumps({"step": step, "what": what, "error": line})))
+    return UrbanDriveError(line)
 
 
 def _write_csv(path: Path, rows: list[dict]) -> None:
@@ -261,6 +264,11 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
         raise UrbanDriveError(f"the data has {env['image_size']} px images but the policy expects {policy.image_size}")
     if (out / LAST_FILE).exists() and not resume:
         raise UrbanDriveError(f"{out} holds a training run; pass --resume to continue it or choose another --out")
+    if (out / DIVERGED_FILE).exists():
+        if (out / LAST_FILE).exists():
+            raise UrbanDriveError(f"{out} holds a run that diverged ({out / DIVERGED_FILE}); a resume would diverge "
+                                  "again: train in a new --out with a lower --lr")
+        (out / DIVERGED_FILE).unlink()  # it diverged in its first epoch: nothing of it is kept, start afresh
     writable_folder(out, "--out")
     if config.checkpoint_every > 0:
         (out / CHECKPOINTS).mkdir(exist_ok=True)
