@@ -407,3 +407,26 @@ def test_a_run_that_diverges_after_an_epoch_is_marked_so_its_earlier_policy_is_n
             "diverged", "policy.pt")
     refused(capsys, [*args, "--epochs", "2", "--resume"], "diverged", "new --out")
     assert read_checkpoint(out / "policy.pt")["epoch"] == 1  # the file itself, asked for by name, still loads
+
+
+@pytest.mark.slow
+def test_a_collection_that_fills_its_disk_says_so_and_resumes_once_there_is_space(tmp_path, capsys):
+    """A real full disk: a 32 KiB tmpfs (root only), grown once the collection has stopped."""
+    import os
+    import subprocess
+
+    disk = tmp_path / "disk"
+    disk.mkdir()
+    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "size=32k", "tmpfs", str(disk)],
+                                           capture_output=True).returncode:
+        pytest.skip("needs root to mount a small tmpfs")
+    try:
+        argv = ["collect", "--frames", "150", "--every", "1", "--density", "empty", "--weathers", "clear_noon",
+                "--min-route", "100", "--max-route", "180", "--workers", "1", "--no-progress", "--out", disk / "s"]
+        line = refused(capsys, argv, "no space left on the disk of", str(disk / "s"), "--resume")
+        assert "Traceback" not in line
+        subprocess.run(["mount", "-o", "remount,size=64m", str(disk)], check=True)
+        assert main([str(a) for a in [*argv, "--resume"]]) == 0, capsys.readouterr().err
+        assert main(["data", "check", str(disk / "s")]) == 0
+    finally:
+        subprocess.run(["umount", str(disk)], capture_output=True)

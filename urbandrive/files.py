@@ -38,16 +38,12 @@ def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
     tmp = temp_path(path)
     try:
         write(tmp)
-    except OSError as exc:
-        if exc.errno not in NO_SPACE:
-            raise
+    except (OSError, RuntimeError) as exc:  # torch.save and pyarrow report a full disk in their own types
+        full = getattr(exc, "errno", None) in NO_SPACE or _full(tmp.parent)  # asked before tmp frees its space
         tmp.unlink(missing_ok=True)
-        raise no_space(path) from None
-    except RuntimeError as exc:  # torch.save reports a full disk as a RuntimeError of its zip writer
-        if not tmp.exists() or "write" not in str(exc) or not _full(tmp.parent):
-            raise
-        tmp.unlink(missing_ok=True)
-        raise no_space(path) from None
+        if full:
+            raise no_space(path) from None
+        raise
     os.replace(tmp, path)
     return path
 
