@@ -430,3 +430,13 @@ def test_a_collection_that_fills_its_disk_says_so_and_resumes_once_there_is_spac
         assert main(["data", "check", str(disk / "s")]) == 0
     finally:
         subprocess.run(["umount", str(disk)], capture_output=True)
+
+
+def test_ray_address_auto_without_a_cluster_exits_2(tmp_path, capsys):
+    pytest.importorskip("ray")
+    import os
+
+    if os.environ.get("RAY_ADDRESS") or Path("/tmp/ray/ray_current_cluster").exists():
+        pytest.skip("a Ray cluster was started on this machine")
+    refused(capsys, ["collect", "--frames", "5", "--backend", "ray", "--ray-address", "auto", "--out", tmp_path / "s"],
+            "--ray-address auto", "no Ray cluster", "ray start --head")

@@ -76,6 +76,8 @@ def _answers(address: str, timeout: float = CONNECT_TIMEOUT) -> None:
             from ray._private.services import canonicalize_bootstrap_address
 
             where = canonicalize_bootstrap_address(address)
+        except ConnectionError:
+            where = None
         except Exception:  # noqa: BLE001  a private helper of Ray's: without it, ray.init decides
             return
         if not where:
