@@ -440,3 +440,28 @@ def test_ray_address_auto_without_a_cluster_exits_2(tmp_path, capsys):
         pytest.skip("a Ray cluster was started on this machine")
     refused(capsys, ["collect", "--frames", "5", "--backend", "ray", "--ray-address", "auto", "--out", tmp_path / "s"],
             "--ray-address auto", "no Ray cluster", "ray start --head")
+
+
+def test_damaged_store_files_are_named_and_a_damaged_drop_note_repaired(store, tmp_path, capsys):
+    utf = copy_store(store, tmp_path / "utf")
+    (utf / "store.json").write_bytes(b"\xff\xfe\x00")
+    refused(capsys, ["data", "info", utf], "store.json", "corrupt")
+    noted = copy_store(store, tmp_path / "noted")
+    kept = EpisodeStore.open(noted).episodes()
+    (noted / "index" / "000099.dropped.json").write_text("{garbage")
+    refused(capsys, ["data", "info", noted], "000099.dropped.json", "data check", "--repair")
+    assert main(["data", "check", str(noted)]) == 1
+    assert "drop note is damaged" in capsys.readouterr().out
+    assert main(["data", "check", str(noted), "--repair"]) == 0
+    assert EpisodeStore.open(noted).episodes() == kept and main(["data", "info", str(noted)]) == 0
+
+
+@pytest.mark.parametrize("text, words", [
+    ("[data]\nweathers = 5\n", ["weathers = 5"]),
+    ("conditions = 5\n", ["conditions = 5", "list"]),
+    ("variants = 7\n", ["variants = 7"]),
+])
+def test_preset_values_of_the_wrong_shape_are_named(text, words, tmp_path, capsys):
+    preset = tmp_path / "p.toml"
+    preset.write_text(text)
+    refused(capsys, ["study", "--preset", preset, "--estimate"], *words)

@@ -167,6 +167,10 @@ def study_config(data: dict, overrides: list[str] = (), where: str = "study conf
         table.update(assignments([f"{sub}={value}"], f"--set [{section}]", SECTIONS[section]))
     for key in ("variants", "conditions"):
         if key in data:
+            if isinstance(data[key], str):  # "a, b" as from --set
+                data[key] = [v.strip() for v in data[key].split(",") if v.strip()]
+            if not isinstance(data[key], (list, tuple)):
+                raise UrbanDriveError(f"{where}: {key} = {data[key]!r} must be a list of names")
             data[key] = tuple(data[key])
     for section, cls in SECTIONS.items():
         table = data.get(section, {})
@@ -178,6 +182,9 @@ def study_config(data: dict, overrides: list[str] = (), where: str = "study conf
                                   f"{'; '.join(SET_BY_STUDY[section][k] for k in taken)}), not by a preset")
         if "weathers" in table:  # "train", "new", "all" or names (each checked)
             names = table["weathers"]
+            if not isinstance(names, (str, list, tuple)):
+                raise UrbanDriveError(f"{where} [{section}]: weathers = {names!r} must be train, new, all or a list "
+                                      "of weather names")
             table["weathers"] = resolve_weathers(names if isinstance(names, str) else ",".join(map(str, names)))
         if isinstance(table.get("blocks"), (list, tuple)):  # "--set policy.blocks=1,1,1,1" gives strings
             table["blocks"] = tuple(int(b) if isinstance(b, str) and b.isdigit() else b for b in table["blocks"])

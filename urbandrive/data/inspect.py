@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -143,10 +144,22 @@ def check(root: Path, *, repair: bool = False) -> dict:
             frames += len(rows)
     for ep in store.orphans():
         bad[ep] = "shard has no index file (a deleted index, or a write cut short)"
+    notes_only: set[str] = set()
+    for ep in store.dropped_episodes():
+        try:
+            note = json.loads(store.dropped_path(ep).read_text(encoding="utf-8"))
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            note = None
+        if not isinstance(note, dict) and ep not in bad:
+            bad[ep] = "drop note is damaged (a resumed collection drives the episode again)"
+            notes_only.add(ep)  # --repair removes the note, not the episode's index or shard
     if repair:
         try:
             for ep in bad:
-                store.remove_episode(ep)
+                if ep in notes_only:
+                    store.dropped_path(ep).unlink()
+                else:
+                    store.remove_episode(ep)
         except OSError as exc:
             raise UrbanDriveError(f"--repair cannot remove files of {store.root} ({exc.strerror}); make the store "
                                   "writable and run it again") from None

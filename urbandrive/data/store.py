@@ -184,8 +184,8 @@ class EpisodeStore:
             raise UrbanDriveError(f"{root} is not an episode store (no store.json); collect one with "
                                   "`urbandrive collect --out DIR`")
         try:
-            meta = json.loads(meta_file.read_text())
-        except json.JSONDecodeError as exc:
+            meta = json.loads(meta_file.read_text(encoding="utf-8"))
+        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
             raise UrbanDriveError(f"{meta_file} is corrupt ({exc})") from exc
         if not isinstance(meta, dict):
             raise UrbanDriveError(f"{meta_file} is corrupt (a JSON object is needed, not {type(meta).__name__})")
@@ -275,9 +275,25 @@ class EpisodeStore:
         return sorted(p.name[:-len(".parquet")] for p in (self.root / "index").glob("*.parquet")
                       if ".tmp" not in p.name)
 
+    def dropped_episodes(self) -> list[str]:
+        """Episodes driven but not kept (their drop notes), sorted."""
+        return [p.name[:-len(".dropped.json")] for p in sorted((self.root / "index").glob("*.dropped.json"))
+                if ".tmp" not in p.name]
+
     def dropped(self) -> dict[str, dict]:
-        return {p.name[:-len(".dropped.json")]: json.loads(p.read_text())
-                for p in sorted((self.root / "index").glob("*.dropped.json")) if ".tmp" not in p.name}
+        """The drop note (outcome) of every dropped episode; a damaged one is an UrbanDriveError naming
+        `data check --repair`, which removes it (the episode is then driven again on --resume)."""
+        notes = {}
+        for ep in self.dropped_episodes():
+            try:
+                notes[ep] = json.loads(self.dropped_path(ep).read_text(encoding="utf-8"))
+            except (json.JSONDecodeError, UnicodeDecodeError):
+                raise UrbanDriveError(f"drop note {self.dropped_path(ep)} is damaged; run `urbandrive data check "
+                                      f"{self.root} --repair` to remove it") from None
+            if not isinstance(notes[ep], dict):
+                raise UrbanDriveError(f"drop note {self.dropped_path(ep)} is damaged (not a JSON object); run "
+                                      f"`urbandrive data check {self.root} --repair` to remove it")
+        return notes
 
     def index(self) -> pd.DataFrame:
         """The frame index of every kept episode (one row per frame, FRAME_COLUMNS), cached."""
