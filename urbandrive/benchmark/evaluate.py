@@ -196,9 +196,10 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
         for line in partial_log.read_text().splitlines():
             try:
                 row = json.loads(line)
-            except json.JSONDecodeError:
-                continue  # a line cut short by a crash: that episode is driven again
-            done[(row["condition"], row["route"], row["repetition"])] = row  # the fields of _key
+                key = (row["condition"], row["route"], row["repetition"])  # the fields of _key
+            except (json.JSONDecodeError, KeyError, TypeError):
+                continue  # a line cut short by a crash (or damaged): that episode is driven again
+            done[key] = row
     else:
         atomic_write(out / SETTINGS, lambda p: p.write_text(json.dumps(settings, indent=1)))
     rows = [done[_key(s)] for s in specs if _key(s) in done]
