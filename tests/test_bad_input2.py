@@ -77,6 +77,7 @@ def test_training_settings_that_mean_nothing_are_refused(flag, value, store, tmp
     assert not (tmp_path / "r").exists()
 
 
+@pytest.mark.slow
 def test_a_diverging_run_stops_naming_the_step_the_store_and_the_flag(store, tmp_path, capsys):
     out = tmp_path / "r"
     line = refused(capsys, train_args(store, out, "--lr", "1e30"), "diverged", "at step", str(store), "--lr",
@@ -386,6 +387,7 @@ def test_a_full_disk_says_where_and_that_resume_continues(tmp_path):
     assert target.read_text() == "before" and not temp_path(target).exists()
 
 
+@pytest.mark.slow
 def test_a_run_that_diverges_after_an_epoch_is_marked_so_its_earlier_policy_is_not_taken_for_it(store, tmp_path,
                                                                                                capsys):
     from urbandrive.policy.checkpoint import read_checkpoint
