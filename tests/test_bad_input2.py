@@ -215,7 +215,8 @@ def _running(pid: int) -> bool:
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads processes from /proc")
 @pytest.mark.parametrize("how, command", [
     ("SIGTERM", "collect"), ("SIGKILL", "collect"),
-    ("SIGKILL", "evaluate"),  # a policy's lockstep workers (they also end on their pipe's EOF: a guard)
+    # a policy's lockstep workers (they also end on their pipe's EOF: a guard)
+    ("SIGTERM", "evaluate"), ("SIGKILL", "evaluate"),
 ])
 def test_a_killed_command_leaves_no_worker_behind(how, command, request, tmp_path):
     import os

@@ -238,9 +238,10 @@ def _diverged(what: str, step: int, out: Path, table: pd.DataFrame, config: Trai
     stores = ", ".join(sorted(map(str, table["root"].unique()))) if "root" in table else "the training table"
     weights = {k: getattr(config, k) for k in ("braking_weight", "turning_weight", "start_weight",
                                                "unseen_foe_weight") if getattr(config, k) != 1.0}
+    lower = f" or the frame weights {weights}" if weights else ""
     line = (f"training diverged: {what} at step {step} of {out} (data {stores}); no policy was saved from it. Lower "
-            f"--lr (now {config.lr:g}){' or the frame weights ' + str(weights) if weights else ''}, check the data with "
-            f"`urbandrive data check {stores.split(', ')[0]}`, and train again in a new --out")
+            f"--lr (now {config.lr:g}){lower}, check the data with `urbandrive data check {stores.split(', ')[0]}`, "
+            "and train again in a new --out")
     # the mark that keeps an earlier epoch's policy.pt from passing for the run's (read_checkpoint)
     atomic_write(out / DIVERGED_FILE, lambda p: p.write_text(json.dumps({"step": step, "what": what, "error": line})))
     return UrbanDriveError(line)
