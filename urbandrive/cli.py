@@ -126,7 +126,7 @@ def _evaluate(args) -> dict:
     conditions = list(NOCRASH_CONDITIONS) if args.conditions is None else list(_listed(args.conditions))
     routes = {"routes": args.routes} if args.routes is not None else {}
     weathers = parse_condition_weathers(args.weathers) if args.weathers else None
-    specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=args.seed, town=args.town,
+    specs = episodes(conditions, **routes, repetitions=args.repetitions, seed=_seed(args.seed), town=args.town,
                      new_town=args.new_town, weathers=weathers, per_route=args.weathers_per_route,
                      route_set=args.route_set)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
@@ -196,6 +196,7 @@ def _drive(args) -> dict:
 
     if args.every < 1:
         raise UrbanDriveError(f"--every {args.every}: keep every N-th frame, N >= 1")
+    _seed(args.seed)
     out = Path(args.out)
     writable_folder(out.parent, "--out")  # before the episode is driven, not after
     # the flags left out take EnvConfig's defaults (written there only); a policy sees its own camera
@@ -228,6 +229,16 @@ def _drive_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true")
 
 
+MAX_HOURS = 10_000.0  # [h] of driving one collection may ask for (--hours)
+
+
+def _seed(seed: int, flag: str = "--seed") -> int:
+    """``seed`` if it is a seed numpy and SUMO take (0..2**31-1), else an UrbanDriveError naming ``flag``."""
+    if not 0 <= seed < 2**31:
+        raise UrbanDriveError(f"{flag} {seed}: a whole number in 0..{2**31 - 1}")
+    return seed
+
+
 def _collect_config(args):
     """The CollectConfig of the collect flags."""
     from urbandrive.data.collect import CollectConfig, resolve_weathers
@@ -244,7 +255,9 @@ def _collect_config(args):
     if args.weathers is not None:
         given["weathers"] = resolve_weathers(args.weathers)
     every = given.get("every", CollectConfig.every)
-    frames = args.frames if args.frames is not None else round(args.hours * 3600 * FPS / max(every, 1))
+    if args.hours is not None and not 0 < args.hours <= MAX_HOURS:
+        raise UrbanDriveError(f"--hours {args.hours}: hours of driving, > 0 and at most {MAX_HOURS:g}")
+    frames = args.frames if args.frames is not None else max(1, round(args.hours * 3600 * FPS / max(every, 1)))
     return CollectConfig(frames=frames, keep_failed=args.keep_failed, **given)
 
 
@@ -313,6 +326,10 @@ def _data_info(args) -> dict:
     if not args.json:
         print(f"{result['store']}: {result['frames']} frames ({result['hours']:.2f} h) in {result['episodes']} "
               f"episodes ({result['dropped_episodes']} dropped), driver {result['driver']}")
+        skipped = result["skipped"]["empty_index_files"]
+        if skipped or result["bad_label_frames"]:
+            print(f"  skipped: {skipped} index file(s) without rows; {result['bad_label_frames']} frames with labels "
+                  f"out of range - run `urbandrive data check {result['store']}`")
         for key in ("by_town", "by_weather", "by_command", "outcomes"):
             print(f"  {key.removeprefix('by_')}: {result[key]}")
     return result
@@ -330,9 +347,11 @@ def _data_check(args) -> dict:
     if not args.json:
         print(f"{result['store']}: {'ok' if result['ok'] else 'BAD'} ({result['episodes']} episodes)")
         for ep, why in result["problems"].items():
-            print(f"  bad shard of episode {ep}: {why}" + ("  -> removed" if args.repair else ""))
+            print(f"  bad episode {ep}: {why}" + ("  -> removed" if args.repair else ""))
         if result["problems"] and not args.repair:
             print("  run again with --repair to drop only these episodes")
+        if args.repair:
+            print(f"  removed {result['removed']} episode(s); {result['episodes']} good ones remain")
     args.exit_code = 0 if result["ok"] or args.repair else 1
     return result
 
@@ -552,9 +571,26 @@ def _iterate_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--variant", required=True, help="e.g. da-rb+, dagger, da-rb+/unc")
 
 
+def _readable_study(run: Path) -> None:
+    """The files ``report`` reads from a study folder are readable, else one line naming the damaged one."""
+    from urbandrive.files import read_json, read_parquet
+
+    fix = f"rerun `urbandrive study --resume --out {run}` (with its preset), which writes them again"
+    if (run / "study.json").is_file():
+        config = read_json(run / "study.json", "the study's settings", fix)
+        if "name" not in config or not isinstance(config.get("conditions"), list):
+            raise UrbanDriveError(f"{run / 'study.json'} lacks its name or conditions; {fix}")
+    for name in ("results.parquet", "iterations.parquet"):
+        if (run / name).is_file():
+            table = read_parquet(run / name, "the study's table", fix)
+            if name == "results.parquet" and not {"variant", "condition", "success"} <= set(table):
+                raise UrbanDriveError(f"{run / name} is not a study's results table; {fix}")
+
+
 def _report(args) -> dict:
     from urbandrive.reports.report import write_report
 
+    _readable_study(Path(args.study_dir))
     path = write_report(Path(args.study_dir), Path(args.out) if args.out else None)
     print(f"report: {path}")
     return {"report": str(path)}
@@ -789,20 +825,58 @@ def _starts_local_workers(args) -> bool:
     return not (getattr(args, "list", False) or getattr(args, "estimate", False))
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (``kill PID``, a scheduler's stop): unwound like Ctrl-C, so every ``finally`` runs."""
+
+
+def _terminate(signum, frame) -> None:
+    """On SIGTERM: end this process's local workers at once (Ctrl-C reaches them through the terminal,
+    SIGTERM only this process; a pool's close would otherwise wait for their episodes), then unwind."""
+    import multiprocessing
+
+    for child in multiprocessing.active_children():
+        child.terminate()
+    raise Terminated
+
+
+def _on_sigterm(handler):
+    """Install ``handler`` for SIGTERM where this thread may (the main thread); the one it replaces."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    return signal.signal(signal.SIGTERM, handler)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     if _starts_local_workers(args):
         from urbandrive.rollouts.forkserver import launch_fork_server
 
         launch_fork_server()  # it imports the workers' libraries on another core while this one imports its own
+    before = _on_sigterm(_terminate)
     try:
         result = args.run(args)
     except UrbanDriveError as exc:
         print(f"urbandrive: error: {exc}", file=sys.stderr)
         return 2
+    except Terminated:
+        print("urbandrive: terminated (SIGTERM); finished work is on disk (rerun with --resume)", file=sys.stderr)
+        return 143
     except KeyboardInterrupt:
         print("urbandrive: interrupted; finished work is on disk (rerun with --resume)", file=sys.stderr)
         return 130
+    except OSError as exc:
+        from urbandrive.files import NO_SPACE, no_space
+
+        if exc.errno not in NO_SPACE:
+            raise
+        print(f"urbandrive: error: {no_space(exc.filename)}", file=sys.stderr)
+        return 1
+    finally:
+        if before is not None:
+            _on_sigterm(before)
     if getattr(args, "json", False) or args.command in ("towns", "routes"):
         print(json.dumps(result))
     return getattr(args, "exit_code", 0)

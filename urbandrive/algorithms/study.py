@@ -39,7 +39,7 @@ from urbandrive.benchmark.protocol import episodes
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import frame_table
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write, writable_folder
+from urbandrive.files import atomic_write, read_json, read_parquet, writable_folder
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.train import camera_config, train
 from urbandrive.rollouts.drivers import ExpertFactory
@@ -74,7 +74,8 @@ def iteration_steps(config: StudyConfig, rows: int) -> int:
 
 def _done(folder: Path) -> dict | None:
     f = folder / DONE
-    return json.loads(f.read_text()) if f.is_file() else None
+    return read_json(f, "a finished stage's record", f"delete it; --resume then redoes the stage {folder}") \
+        if f.is_file() else None
 
 
 def _finish(folder: Path, result: dict) -> dict:
@@ -97,7 +98,8 @@ class Study:
         # CARLA 0.8.4's became the default) is not resumed on this one
         wanted = {**dataclasses.asdict(config), WEATHER_LISTS: config.weather_lists()}
         if saved.is_file():
-            have = _with_defaults(json.loads(saved.read_text()), saved)
+            have = _with_defaults(read_json(saved, "the study's settings", f"move {self.root} away and run the "
+                                            "study in a new --out"), saved)
             if not resume:
                 raise UrbanDriveError(f"{self.root} holds a study; pass --resume to continue it or choose another --out")
             if WEATHER_LISTS not in have:
@@ -272,7 +274,8 @@ class Study:
             elif saved["stopped"]:
                 records.append({"variant": v.name, "seed": seed, "iteration": i, "policy": None, **saved})
                 break
-            table = pd.read_parquet(folder / "table.parquet")
+            table = read_parquet(folder / "table.parquet", "an iteration's training set",
+                                 f"delete {folder / 'selection'} and rerun with --resume, which chooses it again")
             alpha = saved["alpha"] if alpha is None else alpha
             prev = self._train(folder / "policy", table, self.seed("train", v.name, seed, i), prev,
                                f"{v.name} s{seed} iteration {i}")
@@ -316,5 +319,7 @@ class Study:
 
     @staticmethod
     def _rows(folder: Path, variant: str, seed: int, iteration: int) -> pd.DataFrame:
-        return with_infractions(pd.read_parquet(folder / "episodes.parquet")).assign(
+        table = read_parquet(folder / "episodes.parquet", "an evaluation's episodes",
+                             f"delete {folder} and rerun with --resume, which drives it again")
+        return with_infractions(table).assign(
             variant=variant, seed=seed, iteration=iteration, policy=folder.name)

@@ -26,13 +26,15 @@ from urbandrive.benchmark.protocol import EpisodeSpec, town_routes
 from urbandrive.benchmark.trace import Trace, trace_path
 from urbandrive.env.driving_env import FAILURES, INFRACTIONS, NO_CONTACT, EnvConfig
 from urbandrive.errors import UrbanDriveError
-from urbandrive.files import atomic_write, writable_folder
+from urbandrive.files import atomic_write, read_json, writable_folder
 from urbandrive.policy.checkpoint import CAMERA_DEFAULTS
 from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.rollouts.pool import (
     WorkerPool,
+    check_local_workers,
+    max_local_workers,
     pool_for,
     reset_worker,
     worker_driver,
@@ -128,7 +130,7 @@ def _check_settings(out: Path, settings: dict) -> None:
     if not path.is_file():
         raise UrbanDriveError(f"{out} holds an evaluation without its {SETTINGS} (made by an older urbandrive); "
                               "choose another --out")
-    have = json.loads(path.read_text())
+    have = read_json(path, "the evaluation's settings", f"move {out} away and evaluate again in a new --out")
     want = json.loads(json.dumps(settings))
     if isinstance(have.get("camera"), dict):  # one begun before a camera key existed was drawn with its default
         have["camera"] = {**{k: v for k, v in CAMERA_DEFAULTS.items() if k in want["camera"]}, **have["camera"]}
@@ -183,6 +185,10 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
     if workers < 1:
         raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
+    if backend == "local":  # before they are capped at the number of episodes
+        check_local_workers(workers)
+        if envs > max_local_workers():
+            raise UrbanDriveError(f"--envs {envs}: at most {max_local_workers()} here (each is a worker process)")
     if envs < 1:
         raise UrbanDriveError(f"--envs must be at least 1 (envs driven at once by a policy), got {envs}")
     if not timeout_cap >= 0.0:
@@ -195,7 +201,8 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     if isinstance(factory, PolicyFactory):  # the spec names a gain only when it is not the default
         settings["brake_gain"] = factory.brake_gain
     if _same_finished(out, settings, resume):
-        return json.loads((out / SUMMARY).read_text())
+        return read_json(out / SUMMARY, "the evaluation's summary", f"delete it and rerun with --resume (its "
+                         f"episodes are in {out / 'episodes.parquet'})")
     writable_folder(out, "--out")
     partial_log = out / PARTIAL
     done: dict[tuple, dict] = {}
@@ -207,9 +214,10 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
         for line in partial_log.read_text().splitlines():
             try:
                 row = json.loads(line)
-            except json.JSONDecodeError:
-                continue  # a line cut short by a crash: that episode is driven again
-            done[_row_key(row)] = row
+                key = _row_key(row)
+            except (json.JSONDecodeError, KeyError, TypeError):
+                continue  # a line cut short by a crash (or damaged): that episode is driven again
+            done[key] = row
     else:
         atomic_write(out / SETTINGS, lambda p: p.write_text(json.dumps(settings, indent=1)))
     rows = [done[_key(s)] for s in specs if _key(s) in done]

@@ -29,8 +29,14 @@ between jobs, so a worker pays for SUMO start-up and model loading once.
 
 from __future__ import annotations
 
+import ctypes
+import multiprocessing
 import os
+import select
+import signal
 import sys
+import threading
+import time
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -116,9 +122,56 @@ def job_files(job: Any) -> tuple:
     return tuple(files()) if files else ()
 
 
+PR_SET_PDEATHSIG = 1  # prctl(2): the signal this process gets when its parent ends (Linux)
+
+
+def die_with_caller() -> None:
+    """End this local worker when the process that started it ends, however it ends (``kill -9``
+    too; issue 59). Its parent is the fork server, which lives as long as any worker holds its pipe,
+    so two things: the kernel kills the worker when the fork server ends (``PR_SET_PDEATHSIG``), and a
+    thread waits on the caller (``multiprocessing.parent_process()``, the process that asked for the
+    worker) and exits when it is gone; the fork server then ends by itself, its last client gone. A
+    process that multiprocessing did not start (a Ray actor: Ray ends its own) is left alone."""
+    parent = multiprocessing.parent_process()
+    if parent is None:
+        return
+    if sys.platform.startswith("linux"):
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+        except (OSError, AttributeError):  # no libc prctl: the thread below still ends the worker
+            pass
+    try:
+        handle = os.pidfd_open(parent.pid)  # readable once the caller has ended (Linux >= 5.3)
+    except ProcessLookupError:  # the caller ended before this worker started
+        os._exit(1)
+    except (AttributeError, OSError):
+        handle = None
+
+    def watch() -> None:
+        if handle is not None:
+            select.select([handle], [], [])
+        else:  # poll where there are no pidfds
+            while os.getppid() != 1 and _alive(parent.pid):
+                time.sleep(1.0)
+        os._exit(1)  # no cleanup to wait for: every file a worker writes is written atomically
+
+    threading.Thread(target=watch, name="die-with-caller", daemon=True).start()
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
 def init_worker() -> None:
     """Set up a worker process (multiprocessing has already moved a forked one into the caller's
-    working directory and ``sys.path``)."""
+    working directory and ``sys.path``); it ends with its caller (``die_with_caller``)."""
+    die_with_caller()
     # each worker is one of `workers` processes sharing the machine's cores: one thread each. A forked
     # worker's torch read OMP_NUM_THREADS when the server imported it, so it is told directly; a worker
     # without torch yet (a Ray actor) imports it, if ever, after this.
@@ -155,8 +208,7 @@ class LocalPool:
     shares_disk = True
 
     def __init__(self, workers: int, *, retries: int = 2, log: Log | None = None):
-        if workers < 1:
-            raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
+        check_local_workers(workers)
         self.workers = workers
         self.retries = retries
         self.log = log or (lambda msg: None)
@@ -227,6 +279,19 @@ class LocalPool:
             self._executor = None
 
 
+def max_local_workers() -> int:
+    """The most local worker processes a pool may start: 8 per core (each holds a simulation and
+    its libraries, about 1 GB; more only swap)."""
+    return 8 * (os.cpu_count() or 1)
+
+
+def check_local_workers(workers: int) -> None:
+    """Refuse a number of local worker processes below 1 or above ``max_local_workers``."""
+    if not 1 <= workers <= max_local_workers():
+        raise UrbanDriveError(f"--workers {workers}: local worker processes, at least 1 and at most "
+                              f"{max_local_workers()} (8 per core of this machine; --backend ray for more)")
+
+
 def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", address: str | None = None,
              log: Log | None = None, device: str = "auto", inline: bool = False, groups: int = 1) -> WorkerPool | None:
     """The workers that drive ``factory``'s episodes, ``workers`` simulations at once on ``backend``.
@@ -235,6 +300,8 @@ def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", ad
     ``make_pool`` pool. ``inline``: None for one local worker, the caller then drives in its own
     process (a benchmark of one episode at a time). ``groups``: the lockstep workers take turns in
     that many groups (``urbandrive.rollouts.lockstep``)."""
+    if backend == "local":
+        check_local_workers(workers)  # the lockstep pool's too
     if inline and backend == "local" and not address and workers == 1:
         return None
     server = getattr(factory, "inference_server", None)
