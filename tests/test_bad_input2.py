@@ -301,6 +301,10 @@ def test_study_values_that_mean_nothing_are_refused(argv, words, capsys):
     (["evaluate", "--workers", "100000"], ["--workers 100000"]),
     (["evaluate", "--envs", "100000"], ["--envs 100000"]),
     (["evaluate", "--seed", "-1"], ["--seed -1"]),
+    (["evaluate", "--blocked", "nan"], ["blocked limit nan"]),
+    (["evaluate", "--blocked", "-5"], ["blocked limit -5"]),
+    (["evaluate", "--groups", "0"], ["--groups 0", "1..--envs"]),
+    (["evaluate", "--envs", "4", "--groups", "5"], ["--groups 5"]),
     (["drive", "--seed", "-1"], ["--seed -1"]),
 ])
 def test_run_values_that_mean_nothing_are_refused_before_any_work(argv, words, tmp_path, capsys):

@@ -137,6 +137,18 @@ def _small_policy():
     return CILRS(PolicyConfig(image_size=32)).eval()
 
 
+@pytest.mark.parametrize("argv, words", [
+    (["bench", "eval", "--groups", "one"], "--groups one: a comma list"),
+    (["bench", "eval", "--policy", "runs/x"], "--policy runs/x: give policy:RUN"),
+    (["bench", "drive", "--steps", "0"], "--steps 0: at least 4"),
+])
+def test_bench_values_that_mean_nothing_are_refused(argv, words, capsys):
+    from urbandrive.cli import main
+
+    assert main(argv) == 2
+    assert words in capsys.readouterr().err
+
+
 def test_controls_are_forwards_controls_without_the_speed_branch():
     torch.manual_seed(0)
     model = _small_policy()

@@ -18,6 +18,7 @@ from pathlib import Path
 import torch
 
 from urbandrive.env.driving_env import EnvConfig
+from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.batched import InferenceServer
 from urbandrive.policy.checkpoint import save_policy
 from urbandrive.policy.driver import PolicyFactory
@@ -69,6 +70,8 @@ def _rate(run: Path, envs: int, steps: int, config: EnvConfig) -> float:
 
 def bench_drive(steps: int = 1600, town: str = "town01", density: str = "dense", image_size: int = 64,
                 backbone: str = "resnet") -> dict:
+    if steps < 4:
+        raise UrbanDriveError(f"--steps {steps}: at least 4 (a quarter of them drive the one-env figure)")
     torch.manual_seed(0)
     model = CILRS(PolicyConfig(backbone=backbone, image_size=image_size))
     config = EnvConfig(town=town, density=density, image_size=image_size)

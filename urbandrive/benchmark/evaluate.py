@@ -194,6 +194,9 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     if not timeout_cap >= 0.0:
         raise UrbanDriveError(f"--timeout-cap {timeout_cap}: seconds >= 0 (0: NoCrash's own timeout)")
     BlockedWatch(blocked)  # refuses a bad limit here, not in a worker
+    if not 1 <= groups <= envs:
+        raise UrbanDriveError(f"--groups {groups}: a whole number in 1..--envs ({envs}); the envs a policy drives "
+                              "take turns in that many groups")
     settings = {"driver": name, "density": density, "timeout_cap": timeout_cap, "camera": camera,
                 "episodes": [dataclasses.asdict(s) for s in specs]}
     if blocked:  # written only when on, so evaluations begun before the rule existed still resume

@@ -16,7 +16,7 @@ from urbandrive.files import atomic_write
 from urbandrive.sim.town import load_town
 
 COLOURS = {"collision_vehicle": "tab:red", "collision_pedestrian": "tab:orange", "collision_other": "tab:purple",
-           "timeout": "tab:gray"}
+           "timeout": "tab:gray", "blocked": "tab:brown"}
 
 
 def _save(fig, path: Path) -> Path:
