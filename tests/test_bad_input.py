@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from cli_checks import copy_store, refused
 from urbandrive.cli import main, parser
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.store import EpisodeStore
@@ -26,21 +27,6 @@ def store(tmp_path_factory) -> Path:
             driver_spec="expert")
     assert len(EpisodeStore.open(out).episodes()) >= 2
     return out
-
-
-def refused(capsys, argv: list[str], *words: str) -> str:
-    """Run the CLI in-process: exit 2 and one line of error naming ``words``; returns the line."""
-    assert main([str(a) for a in argv]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith("urbandrive: error: "), err
-    for w in words:
-        assert w in err[0], (w, err[0])
-    return err[0]
-
-
-def copy_store(store: Path, to: Path) -> Path:
-    shutil.copytree(store, to)
-    return to
 
 
 def evaluate_args(out: Path, *extra) -> list:

@@ -13,6 +13,7 @@ import pandas as pd
 import pytest
 import torch
 
+from cli_checks import copy_store, refused
 from urbandrive.cli import main
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.store import EpisodeStore
@@ -40,21 +41,6 @@ def run(store, tmp_path_factory) -> Path:
 def train_args(store: Path, out: Path, *extra) -> list[str]:
     return [str(a) for a in ["train", "--data", store, "--out", out, "--steps", "2", "--batch-size", "8",
                              "--no-progress", *extra]]
-
-
-def refused(capsys, argv: list, *words: str, code: int = 2) -> str:
-    """Run the CLI in-process: exit ``code`` and one line of error naming ``words``; returns the line."""
-    assert main([str(a) for a in argv]) == code
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith("urbandrive: error: "), err
-    for w in words:
-        assert w in err[0], (w, err[0])
-    return err[0]
-
-
-def copy_store(store: Path, to: Path) -> Path:
-    shutil.copytree(store, to)
-    return to
 
 
 def rewrite_index(store: Path, episode: str, columns: dict) -> None:
