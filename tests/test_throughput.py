@@ -141,6 +141,8 @@ def _small_policy():
     (["bench", "eval", "--groups", "one"], "--groups one: a comma list"),
     (["bench", "eval", "--policy", "runs/x"], "--policy runs/x: give policy:RUN"),
     (["bench", "drive", "--steps", "0"], "--steps 0: at least 4"),
+    (["bench", "train", "--steps", "0"], "--steps 0: training steps to time"),
+    (["bench", "eval", "--envs", "0"], "--envs 0: at least 1"),
 ])
 def test_bench_values_that_mean_nothing_are_refused(argv, words, capsys):
     from urbandrive.cli import main

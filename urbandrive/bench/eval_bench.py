@@ -145,6 +145,9 @@ def bench_eval(routes: int = 16, policy: str | None = None, condition: str = "tr
     """The JSON figures of ``urbandrive bench eval`` (see the module docstring)."""
     if policy is not None and not policy.startswith("policy:"):
         raise UrbanDriveError(f"--policy {policy}: give policy:RUN (a trained run folder or checkpoint)")
+    for flag, value in (("--workers", workers), ("--envs", envs)):
+        if value < 1:
+            raise UrbanDriveError(f"{flag} {value}: at least 1 (the expert's processes, the policy's lockstep envs)")
     start_fork_server()  # no arm pays for the server's one start
     specs = episodes([condition], routes=routes)
     with tempfile.TemporaryDirectory(prefix="urbandrive-bench-") as tmp:

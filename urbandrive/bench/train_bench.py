@@ -108,6 +108,8 @@ def bench_train(steps: int = 30, frames: int = 3000, backbone: str = "resnet", i
                 candidates: tuple = CANDIDATES) -> dict:
     """``size``: PolicyConfig's width / blocks of ``backbone`` "resnet"; ``candidates``: the backbones of
     the "backbones" block (specs of ``parse_candidate``; none: an empty block), with ``backbone`` among them."""
+    if steps < 1:
+        raise UrbanDriveError(f"--steps {steps}: training steps to time, >= 1 (they run in turns of {ROUND})")
     dev = pick_device(device)
     cfg = TrainConfig(batch_size=batch_size)
     policy = PolicyConfig(backbone=backbone, image_size=image_size, **(size or {}))
