@@ -77,3 +77,10 @@ def test_noise_specs_are_checked():
     for bad in ("expert+gaussian", "expert+gaussian:1,2", "expert+gaussian:-1,0,0", "expert:3", "learner"):
         with pytest.raises(UrbanDriveError):
             ExpertFactory.parse(bad)
+
+
+@pytest.mark.parametrize("field, value", [("enable_p", 1.5), ("cap", -0.1), ("lateral_rate", float("nan")),
+                                          ("longitudinal_base", float("inf")), ("extra_low", 3.0)])
+def test_triangular_settings_that_mean_nothing_are_refused(field, value):
+    with pytest.raises(UrbanDriveError, match="triangular noise"):
+        TriangularConfig(**{field: value})

@@ -321,6 +321,10 @@ def test_curves_train_to_checkpoints_drive_them_and_probe_the_views(store, tmp_p
         CurvesConfig(brake_gain=-1)
     with pytest.raises(UrbanDriveError, match="unknown route set 'test'"):
         CurvesConfig(route_set="test")
+    with pytest.raises(UrbanDriveError, match="timeout_cap nan"):
+        CurvesConfig(timeout_cap=float("nan"))
+    with pytest.raises(UrbanDriveError, match="envs 0"):
+        CurvesConfig(envs=0)
 
 
 def test_balanced_epochs_give_each_command_its_share():

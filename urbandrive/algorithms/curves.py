@@ -27,6 +27,7 @@ from urbandrive.benchmark.evaluate import PARTIAL, evaluate
 from urbandrive.benchmark.protocol import ROUTES_PER_TOWN, check_route_set, episodes
 from urbandrive.data.frames import FrameDataset, batch_loader
 from urbandrive.data.store import recovery_views
+from urbandrive.env.driving_env import MAX_SECONDS
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.checkpoint import load_policy
@@ -58,6 +59,10 @@ class CurvesConfig:
             raise UrbanDriveError(f"densities {list(self.densities)}: choose from {', '.join(DENSITIES)}")
         if not 1 <= self.routes <= ROUTES_PER_TOWN:
             raise UrbanDriveError(f"routes {self.routes}: 1..{ROUTES_PER_TOWN}")
+        if not 0 <= self.timeout_cap <= MAX_SECONDS:
+            raise UrbanDriveError(f"timeout_cap {self.timeout_cap}: seconds in 0..{MAX_SECONDS:g} (0: NoCrash's timeout)")
+        if self.envs < 1 or self.seed < 0:
+            raise UrbanDriveError(f"envs {self.envs} / seed {self.seed}: at least 1 env, a seed >= 0")
 
 
 @torch.no_grad()

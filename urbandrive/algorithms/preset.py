@@ -19,6 +19,7 @@ from urbandrive.benchmark.protocol import (
 )
 from urbandrive.config import assignments, from_dict
 from urbandrive.data.collect import CollectConfig, resolve_weathers
+from urbandrive.env.driving_env import MAX_SECONDS  # [s] of the episode caps
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
 from urbandrive.policy.config import BRAKE_GAIN, Gate, PolicyConfig, TrainConfig, check_brake_gain
@@ -26,7 +27,6 @@ from urbandrive.sim.town import resolve_town
 from urbandrive.sim.traffic import DENSITIES
 
 PRESETS = SCENARIOS / "presets"
-MAX_SECONDS = 86_400.0  # [s] of the episode caps
 #: the whole-number keys of a study and the most each may be (more asks for more than any machine holds)
 MOST = {"iterations": 100, "seeds": 100, "onpolicy_frames": 100_000_000, "workers": 4096, "repetitions": 100,
         "eval_envs": 1024, "unc_passes": 10_000, "safety_steps": 10_000_000}

@@ -32,6 +32,15 @@ class TriangularConfig:
     extra_high: float = 2.0  # [s]
     cap: float = 0.55  # peak |noise| of an event (control units)
 
+    def __post_init__(self):
+        if not (0 <= self.enable_p <= 1 and 0 <= self.cap <= 1):
+            raise UrbanDriveError(f"triangular noise: enable_p {self.enable_p} and cap {self.cap} must lie in 0..1")
+        times = (self.lateral_rate, self.longitudinal_rate, self.lateral_base, self.longitudinal_base,
+                 self.extra_low, self.extra_high)
+        if not all(0 <= t < float("inf") for t in times) or self.extra_low > self.extra_high:
+            raise UrbanDriveError(f"triangular noise: rates and durations {times} must be finite and >= 0, "
+                                  "with extra_low <= extra_high")
+
 
 class _Channel:
     """One noise channel: idle, or inside an event of known length and sign."""
