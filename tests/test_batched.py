@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import sys
 from pathlib import Path
@@ -59,6 +60,20 @@ def test_lockstep_driving_is_reproducible_and_agrees_with_driving_in_process(run
     pd.testing.assert_frame_equal(a, b)
     assert a["failure"].tolist() == one["failure"].tolist()
     np.testing.assert_allclose(a["route_completion"], one["route_completion"], atol=1e-3)  # batched sums: ~1e-8
+
+
+@pytest.mark.slow
+def test_in_worker_inference_drives_as_one_driver_in_process_does_and_is_recorded(runs, tmp_path):
+    specs = episodes(["train"], routes=2, repetitions=1, seed=0)
+    factory = PolicyFactory(((str(runs[0]),),))
+    common = {"density": "empty", "timeout_cap": 20.0, "progress": False}
+    evaluate(factory, specs, out=tmp_path / "own", workers=2, inference="worker", **common)
+    evaluate(factory, specs, out=tmp_path / "one", envs=1, **common)  # one driver in this process, frame by frame
+    own, one = (pd.read_parquet(tmp_path / d / "episodes.parquet") for d in ("own", "one"))
+    pd.testing.assert_frame_equal(own, one)  # both run the network one frame at a time on one thread
+    assert json.loads((tmp_path / "own" / "evaluation.json").read_text())["inference"] == "worker"
+    with pytest.raises(UrbanDriveError, match="--inference 'gpu'"):
+        evaluate(factory, specs, out=tmp_path / "bad", inference="gpu", **common)
 
 
 def _ask_then_die_once(marker: str) -> int:

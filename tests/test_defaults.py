@@ -49,11 +49,13 @@ def test_collect_leaves_every_setting_to_collect_config():
 
 def test_evaluate_and_drive_leave_their_settings_to_the_library():
     flags = defaults("evaluate")
-    for name in ("workers", "envs", "groups", "timeout_cap", "blocked", "routes", "conditions", "density"):
+    for name in ("workers", "envs", "groups", "inference", "timeout_cap", "blocked", "routes", "conditions",
+                 "density"):
         assert flags[name] is None, name  # the handler passes only what was given
     signature = inspect.signature(evaluate).parameters
     assert (signature["workers"].default, signature["envs"].default, signature["timeout_cap"].default) == (1, 8, 0.0)
-    assert (signature["groups"].default, signature["blocked"].default) == (1, 0.0)
+    assert (signature["groups"].default, signature["blocked"].default, signature["inference"].default) == (
+        1, 0.0, "batched")
     assert inspect.signature(episodes).parameters["routes"].default == ROUTES_PER_TOWN
     drive = defaults("drive")
     assert (drive["town"], drive["weather"], drive["density"]) == (None, None, None)

@@ -130,7 +130,7 @@ def _evaluate(args) -> dict:
                      new_town=args.new_town, weathers=weathers, per_route=args.weathers_per_route,
                      route_set=args.route_set)
     out = Path(args.out or f"runs/evaluate/{args.driver.replace(':', '_').replace('/', '_')}-{density}")
-    given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap", "blocked", "groups")
+    given = {k: getattr(args, k) for k in ("workers", "envs", "timeout_cap", "blocked", "groups", "inference")
              if getattr(args, k) is not None}
     driver = args.driver if args.brake_gain is None else _gained(args.driver, args.brake_gain)
     summary = evaluate(driver, specs, density=density, out=out, resume=args.resume, backend=args.backend,
@@ -153,6 +153,9 @@ def _evaluate_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--groups", type=int, default=None,
                    help="... taking turns in this many groups, so the network's work overlaps the simulations' "
                         "(default 1: all at once)")
+    p.add_argument("--inference", default=None,
+                   help="batched (default: --envs lockstep envs, one forward pass here) or worker (--workers "
+                        "processes, each running the policy itself, one frame at a time)")
     p.add_argument("--conditions", default=None,
                    help="comma list of train, nw, nt, ntw, hw, htw (default the first four, NoCrash's; hw / htw: "
                         "town01 / the new town in the hard weathers, night, snow, fog)")
@@ -662,7 +665,7 @@ def _bench_eval(args) -> dict:
     except ValueError:
         raise UrbanDriveError(f"--groups {args.groups}: a comma list of whole numbers (e.g. 1,2)") from None
     return bench_eval(args.routes, args.policy, args.condition, args.density, args.workers, args.envs,
-                      args.timeout_cap, groups)
+                      args.timeout_cap, groups, args.in_worker)
 
 
 def _bench_eval_flags(p: argparse.ArgumentParser) -> None:
@@ -678,6 +681,8 @@ def _bench_eval_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--groups", default="1",
                    help="the policy's envs take turns in this many groups (a comma list drives one learner arm "
                         "each, side by side; the first is 'learner')")
+    p.add_argument("--in-worker", action="store_true",
+                   help="one more arm: the policy run in each of --workers processes itself (evaluate --inference worker)")
 
 
 def _bench_env(args) -> dict:

@@ -22,6 +22,7 @@ from urbandrive.data.collect import CollectConfig, resolve_weathers
 from urbandrive.env.driving_env import MAX_SECONDS  # [s] of the episode caps
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
+from urbandrive.rollouts.pool import INFERENCE
 from urbandrive.policy.config import BRAKE_GAIN, Gate, PolicyConfig, TrainConfig, check_brake_gain
 from urbandrive.sim.town import resolve_town
 from urbandrive.sim.traffic import DENSITIES
@@ -91,6 +92,8 @@ class StudyConfig:
     workers: int = 2  # rollout / expert-benchmark processes
     eval_envs: int = 8  # envs a learned policy drives at once (one batched forward pass) in the benchmark
     eval_groups: int = 1  # ... taking turns in this many groups (urbandrive.rollouts.lockstep; 1: all at once)
+    eval_inference: str = "batched"  # batched (eval_envs lockstep envs) or worker (each of `workers` processes
+    # runs the policy itself, one frame at a time: urbandrive.rollouts.pool.pool_for)
 
     def __post_init__(self):
         for v in self.variants:
@@ -141,6 +144,9 @@ class StudyConfig:
         if self.policy.image_size != self.data.image_size:
             raise UrbanDriveError(f"preset {self.name}: policy.image_size {self.policy.image_size} is set by "
                                   f"data.image_size ({self.data.image_size}); set that one")
+        if self.eval_inference not in INFERENCE:
+            raise UrbanDriveError(f"preset {self.name}: eval_inference {self.eval_inference!r}: choose from "
+                                  f"{', '.join(INFERENCE)}")
         if not 1 <= self.eval_groups <= self.eval_envs:
             raise UrbanDriveError(f"preset {self.name}: eval_groups {self.eval_groups}: a whole number in "
                                   f"1..eval_envs ({self.eval_envs})")

@@ -234,7 +234,8 @@ class Study:
                             image_size=c.data.image_size, workers=c.workers, envs=c.eval_envs, timeout_cap=c.timeout_cap,
                             backend=self.backend, address=self.address,
                             pool=None if learned else self.pool(factory),
-                            progress=self.progress, blocked=c.blocked, groups=c.eval_groups)
+                            progress=self.progress, blocked=c.blocked, groups=c.eval_groups,
+                            inference=c.eval_inference)
         self.stage(folder, f"benchmark {key}", run)
         return folder
 

@@ -3,7 +3,8 @@ side by side, with where a step's CPU time goes.
 
 Both arms drive the same dense episodes (``routes`` routes of a condition, each in its weather) the
 way ``urbandrive.benchmark.evaluate`` drives them: the expert in ``workers`` processes, the policy in
-``envs`` lockstep processes answered by one batched forward pass in this process (``pool_for``).
+``envs`` lockstep processes answered by one batched forward pass in this process (``pool_for``), and
+with ``in_worker`` in ``workers`` processes that each run the network themselves, one frame at a time.
 The policy is ``policy`` (a run folder) or, by default, an untrained CILRS with the default preset's
 camera riding along the expert: the expert drives (a mixture with the expert's share 1) while the
 network answers every step, so both arms drive the very same trajectories and their step rates
@@ -92,10 +93,10 @@ def _timed_episode(job: BenchmarkJob) -> dict:
     return row
 
 
-def _arm(factory, jobs: list[BenchmarkJob], at_once: int, groups: int = 1) -> dict:
+def _arm(factory, jobs: list[BenchmarkJob], at_once: int, groups: int = 1, inference: str = "batched") -> dict:
     """Drive ``jobs`` with ``factory`` as the benchmark does (``pool_for``); its rates and CPU parts."""
     answer_cpu = [0.0]
-    pool = pool_for(factory, at_once, groups=groups)
+    pool = pool_for(factory, at_once, groups=groups, inference=inference)
     if hasattr(pool, "answer"):  # a lockstep pool: time the batched answers here
         answer = pool.answer
 
@@ -141,7 +142,8 @@ def _shadow_policy(folder: Path) -> PolicyFactory:
 
 
 def bench_eval(routes: int = 16, policy: str | None = None, condition: str = "train", density: str = "dense",
-               workers: int = 2, envs: int = 8, timeout_cap: float = 0.0, groups: tuple[int, ...] = (1,)) -> dict:
+               workers: int = 2, envs: int = 8, timeout_cap: float = 0.0, groups: tuple[int, ...] = (1,),
+               in_worker: bool = False) -> dict:
     """The JSON figures of ``urbandrive bench eval`` (see the module docstring)."""
     if policy is not None and not policy.startswith("policy:"):
         raise UrbanDriveError(f"--policy {policy}: give policy:RUN (a trained run folder or checkpoint)")
@@ -157,6 +159,7 @@ def bench_eval(routes: int = 16, policy: str | None = None, condition: str = "tr
                 for s in specs]
         expert = _arm(ExpertFactory(), jobs, workers)
         learners = {g: _arm(learner, jobs, envs, g) for g in groups}
+        own = _arm(learner, jobs, workers, inference="worker") if in_worker else None
     out = {"condition": condition, "density": density, "routes": routes, "workers": workers, "envs": envs,
            "policy": policy or "untrained CILRS, the expert at the wheel (the same trajectories)",
            "device": str(torch.device("cuda" if torch.cuda.is_available() else "cpu")), "expert": expert}
@@ -165,4 +168,7 @@ def bench_eval(routes: int = 16, policy: str | None = None, condition: str = "tr
         out[tag] = {"groups": g, **arm}
         out[f"{tag}_vs_expert_steps_per_s"] = round(arm["steps_per_s"] / expert["steps_per_s"], 3)
         out[f"{tag}_vs_expert_episodes_per_min"] = round(arm["episodes_per_min"] / expert["episodes_per_min"], 3)
+    if own is not None:
+        out["learner_in_worker"] = own
+        out["learner_in_worker_vs_expert_steps_per_s"] = round(own["steps_per_s"] / expert["steps_per_s"], 3)
     return out

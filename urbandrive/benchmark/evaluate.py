@@ -32,6 +32,7 @@ from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.rollouts.pool import (
+    INFERENCE,
     WorkerPool,
     check_local_workers,
     max_local_workers,
@@ -162,7 +163,7 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
              resume: bool = False, image_size: int | None = None, workers: int = 1, envs: int = 8,
              timeout_cap: float = 0.0, backend: str = "local", address: str | None = None,
              pool: WorkerPool | None = None, progress: bool = True, trace: bool = False,
-             blocked: float = 0.0, groups: int = 1) -> dict:
+             blocked: float = 0.0, groups: int = 1, inference: str = "batched") -> dict:
     """Drive every episode of ``specs``; returns the summary (also written to ``out``). Episodes are
     jobs of ``pool`` if given, else of ``pool_for``'s: a learned driver drives ``envs`` simulations at
     once with one batched policy here, other drivers run in ``workers`` processes, on ``backend``
@@ -171,7 +172,9 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     trained with (``image_size``, if given, must match it); other drivers ``image_size`` px (default 64).
     ``blocked`` [s] > 0 ends an episode that stands that long where the expert would drive
     (``urbandrive.benchmark.blocked``); every row records such stretches (``stalls``) either way.
-    ``groups``: a learned driver's envs take turns in that many groups (``rollouts.lockstep``)."""
+    ``groups``: a learned driver's envs take turns in that many groups (``rollouts.lockstep``).
+    ``inference``: ``batched`` (the ``envs`` above) or ``worker`` (``workers`` processes, each with its
+    own copy of the networks, one frame at a time: ``rollouts.pool.pool_for``)."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
     if isinstance(factory, PolicyFactory):
         camera = factory.camera()
@@ -201,8 +204,12 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
                 "episodes": [dataclasses.asdict(s) for s in specs]}
     if blocked:  # written only when on, so evaluations begun before the rule existed still resume
         settings["blocked"] = blocked
+    if inference not in INFERENCE:
+        raise UrbanDriveError(f"--inference {inference!r}: choose from {', '.join(INFERENCE)}")
     if isinstance(factory, PolicyFactory):  # the spec names a gain only when it is not the default
         settings["brake_gain"] = factory.brake_gain
+        if inference != "batched":  # written only then, so evaluations begun before the choice still resume
+            settings["inference"] = inference
     if _same_finished(out, settings, resume):
         return read_json(out / SUMMARY, "the evaluation's summary", f"delete it and rerun with --resume (its "
                          f"episodes are in {out / 'episodes.parquet'})")
@@ -229,9 +236,9 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
             for s in specs if _key(s) not in done]
     own_pool = pool is None
     if own_pool:
-        at_once = envs if isinstance(factory, PolicyFactory) else workers
+        at_once = envs if isinstance(factory, PolicyFactory) and inference == "batched" else workers
         pool = pool_for(factory, min(at_once, max(len(jobs), 1)), backend=backend, address=address, log=tqdm.write,
-                        inline=True, groups=groups)
+                        inline=True, groups=groups, inference=inference)
     if pool is not None:
         results = pool.map_unordered(drive_benchmark_episode, jobs)
     else:

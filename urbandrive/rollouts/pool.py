@@ -51,6 +51,7 @@ Log = Callable[[str], None]
 
 
 BACKENDS = ("local", "ray")
+INFERENCE = ("batched", "worker")  # where a learned driver's networks run: batched in the caller, or in each worker
 MAX_DRIVERS = 4  # drivers (loaded policies) a worker keeps; older ones are dropped
 
 
@@ -293,19 +294,24 @@ def check_local_workers(workers: int) -> None:
 
 
 def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", address: str | None = None,
-             log: Log | None = None, device: str = "auto", inline: bool = False, groups: int = 1) -> WorkerPool | None:
+             log: Log | None = None, device: str = "auto", inline: bool = False, groups: int = 1,
+             inference: str = "batched") -> WorkerPool | None:
     """The workers that drive ``factory``'s episodes, ``workers`` simulations at once on ``backend``.
     A factory that serves its networks batched (``factory.inference_server(device, threads)``, learned drivers)
     gets a ``LockstepPool`` whose workers' questions become one forward pass here; any other a
     ``make_pool`` pool. ``inline``: None for one local worker, the caller then drives in its own
     process (a benchmark of one episode at a time). ``groups``: the lockstep workers take turns in
-    that many groups (``urbandrive.rollouts.lockstep``)."""
+    that many groups (``urbandrive.rollouts.lockstep``). ``inference``: ``batched`` (the lockstep pool
+    above) or ``worker``: every worker runs its own copy of the networks on its CPU, one frame at a
+    time, in a ``make_pool`` pool (on a few CPU cores cheaper than the lockstep's waiting)."""
     if backend == "local":
         check_local_workers(workers)  # the lockstep pool's too
     if inline and backend == "local" and not address and workers == 1:
         return None
+    if inference not in INFERENCE:
+        raise UrbanDriveError(f"inference {inference!r}: choose from {', '.join(INFERENCE)}")
     server = getattr(factory, "inference_server", None)
-    if server is not None:
+    if server is not None and inference == "batched":
         from urbandrive.rollouts.lockstep import LockstepPool  # it builds on this module
 
         # local workers take every core of this machine while it answers: one thread answers them
