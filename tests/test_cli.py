@@ -40,7 +40,7 @@ def test_evaluate_writes_rows_and_a_summary_and_resumes(tmp_path):
     assert rows["weather"].iloc[1] in weather_names("new")
     # an interrupted run: one finished episode in the log, the other not yet driven; the logged row is
     # from before sidewalk incursions were counted (no such column): it counts 0
-    old_row = {k: v for k, v in rows.iloc[0].to_dict().items() if k != "sidewalk"}
+    old_row = {k: v for k, v in rows.iloc[0].to_dict().items() if k not in ("sidewalk", "stalls")}
     (out / "episodes.partial.jsonl").write_text(json.dumps(old_row) + "\n{\"cut")
     again = last_json(urbandrive(*args, "--resume", "--trace"))
     assert again["episodes"] == 2 and again["success_rate"] == summary["success_rate"]

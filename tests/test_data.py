@@ -87,7 +87,7 @@ def test_every_nth_step_stores_the_same_episodes_thinned(store, tmp_path):
     images = open_shard(EpisodeStore.open(out).shard_path(ep)).read_all()
     assert np.array_equal(images, open_shard(EpisodeStore.open(store).shard_path(ep)).read_all()[::3])
     assert info(out)["hours"] == pytest.approx(len(thin) * 3 / 36000) and info(out)["every"] == 3
-    with pytest.raises(UrbanDriveError, match="--every must be at least 1"):
+    with pytest.raises(UrbanDriveError, match="--every 0: a whole number in 1"):
         collect(CollectConfig(every=0), ExpertFactory(), tmp_path / "bad", progress=False)
 
 

@@ -53,7 +53,7 @@ def test_blocked_effect_counts_the_successes_a_limit_would_end():
     table = pd.DataFrame({
         "success": [True, True, False, False],
         "duration": [100.0, 80.0, 200.0, 50.0],
-        "stalls": [[[10.0, 25.0]], [], [[20.0, 150.0], [180.0, 15.0]], None],
+        "stalls": [[[10.0, 25.0]], [], [[20.0, 150.0], [180.0, 15.0]], float("nan")],  # NaN: logged before stalls
     })
     effect = blocked_effect(table, [20.0, 30.0, 120.0]).set_index("limit_s")
     assert effect.loc[20.0, "outcomes_changed"] == 1 and effect.loc[20.0, "failures_ended_earlier"] == 1

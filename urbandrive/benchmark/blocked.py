@@ -70,6 +70,11 @@ class BlockedWatch:
         return BLOCKED if self.step(info["t"] - view.dt, view.ego_speed, goes, view.dt) else ""
 
 
+def _stretches(stalls) -> list:
+    """A row's ``stalls``; none in a row logged before they were recorded (None or NaN there)."""
+    return [] if stalls is None or isinstance(stalls, float) else list(stalls)
+
+
 def blocked_effect(table: pd.DataFrame, limits: list[float]) -> pd.DataFrame:
     """What a limit would have changed in an evaluation driven without it (its ``episodes.parquet``,
     with the ``stalls`` column): per limit [s], the successes it would have ended (``outcomes_changed``),
@@ -77,8 +82,8 @@ def blocked_effect(table: pd.DataFrame, limits: list[float]) -> pd.DataFrame:
     saved (each such episode ends ``limit`` seconds into its first stretch that long)."""
     rows = []
     for limit in limits:
-        ends = [next((start + limit for start, length in (s if s is not None else []) if length >= limit - 1e-9),
-                     None) for s in table["stalls"]]
+        ends = [next((start + limit for start, length in _stretches(s) if length >= limit - 1e-9), None)
+                for s in table["stalls"]]
         hit = np.array([e is not None for e in ends], dtype=bool)
         saved = sum(d - e for d, e in zip(table["duration"], ends, strict=True) if e is not None)
         rows.append({"limit_s": limit, "episodes": len(table), "outcomes_changed": int((hit & table["success"]).sum()),
