@@ -22,7 +22,7 @@ from urbandrive.data.collect import CollectConfig, resolve_weathers
 from urbandrive.env.driving_env import MAX_SECONDS  # [s] of the episode caps
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
-from urbandrive.rollouts.pool import INFERENCE
+from urbandrive.rollouts.pool import check_inference
 from urbandrive.policy.config import BRAKE_GAIN, Gate, PolicyConfig, TrainConfig, check_brake_gain
 from urbandrive.sim.town import resolve_town
 from urbandrive.sim.traffic import DENSITIES
@@ -144,9 +144,7 @@ class StudyConfig:
         if self.policy.image_size != self.data.image_size:
             raise UrbanDriveError(f"preset {self.name}: policy.image_size {self.policy.image_size} is set by "
                                   f"data.image_size ({self.data.image_size}); set that one")
-        if self.eval_inference not in INFERENCE:
-            raise UrbanDriveError(f"preset {self.name}: eval_inference {self.eval_inference!r}: choose from "
-                                  f"{', '.join(INFERENCE)}")
+        check_inference(self.eval_inference, f"preset {self.name}: eval_inference")
         if not 1 <= self.eval_groups <= self.eval_envs:
             raise UrbanDriveError(f"preset {self.name}: eval_groups {self.eval_groups}: a whole number in "
                                   f"1..eval_envs ({self.eval_envs})")

@@ -35,7 +35,7 @@ from urbandrive.benchmark.evaluate import BenchmarkJob, drive_benchmark_episode
 from urbandrive.benchmark.protocol import episodes
 from urbandrive.env.driving_env import EnvConfig
 from urbandrive.errors import UrbanDriveError
-from urbandrive.policy.checkpoint import save_policy
+from urbandrive.policy.checkpoint import CAMERA_KEYS, save_policy
 from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.policy.model import CILRS, PolicyConfig
 from urbandrive.rollouts import pool as pool_module
@@ -132,12 +132,10 @@ def _arm(factory, jobs: list[BenchmarkJob], at_once: int, groups: int = 1, infer
 def _shadow_policy(folder: Path) -> PolicyFactory:
     """An untrained CILRS with the default preset's camera, riding along the expert (see the module
     docstring)."""
-    data = load_preset("quick").data
-    camera = {"image_size": data.image_size, "view_ahead": data.view_ahead, "view_behind": data.view_behind,
-              "supersample": EnvConfig.supersample, "trail": data.trail, "walker_size": data.walker_size,
-              "bar_depth": data.bar_depth}
+    env = load_preset("quick").data.env()
+    camera = {k: getattr(env, k) for k in CAMERA_KEYS}
     torch.manual_seed(0)
-    run = save_policy(folder / "policy.pt", CILRS(PolicyConfig(image_size=data.image_size)), env=camera, train={})
+    run = save_policy(folder / "policy.pt", CILRS(PolicyConfig(image_size=env.image_size)), env=camera, train={})
     return PolicyFactory(((str(run),),), weights=(0.0,), expert_weight=1.0)
 
 

@@ -32,8 +32,8 @@ from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.rollouts.pool import (
-    INFERENCE,
     WorkerPool,
+    check_inference,
     check_local_workers,
     max_local_workers,
     pool_for,
@@ -204,8 +204,7 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
                 "episodes": [dataclasses.asdict(s) for s in specs]}
     if blocked:  # written only when on, so evaluations begun before the rule existed still resume
         settings["blocked"] = blocked
-    if inference not in INFERENCE:
-        raise UrbanDriveError(f"--inference {inference!r}: choose from {', '.join(INFERENCE)}")
+    check_inference(inference)
     if isinstance(factory, PolicyFactory):  # the spec names a gain only when it is not the default
         settings["brake_gain"] = factory.brake_gain
         if inference != "batched":  # written only then, so evaluations begun before the choice still resume

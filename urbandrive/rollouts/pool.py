@@ -293,6 +293,13 @@ def check_local_workers(workers: int) -> None:
                               f"{max_local_workers()} (8 per core of this machine; --backend ray for more)")
 
 
+def check_inference(inference: str, what: str = "--inference") -> str:
+    """``inference`` if it is one of INFERENCE, else an error naming ``what`` (the flag or preset key)."""
+    if inference not in INFERENCE:
+        raise UrbanDriveError(f"{what} {inference!r}: choose from {', '.join(INFERENCE)}")
+    return inference
+
+
 def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", address: str | None = None,
              log: Log | None = None, device: str = "auto", inline: bool = False, groups: int = 1,
              inference: str = "batched") -> WorkerPool | None:
@@ -308,8 +315,7 @@ def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", ad
         check_local_workers(workers)  # the lockstep pool's too
     if inline and backend == "local" and not address and workers == 1:
         return None
-    if inference not in INFERENCE:
-        raise UrbanDriveError(f"inference {inference!r}: choose from {', '.join(INFERENCE)}")
+    check_inference(inference)
     server = getattr(factory, "inference_server", None)
     if server is not None and inference == "batched":
         from urbandrive.rollouts.lockstep import LockstepPool  # it builds on this module
