@@ -288,6 +288,14 @@ def test_friction_scales_braking_distance():
     assert snow > 1.8 * dry
 
 
+@pytest.mark.parametrize("speed", [0.8226208708599726, 0.8045280623989782, 0.8013761324180212])
+def test_a_car_braked_to_a_stop_stands_at_zero_speed_not_below(speed):
+    # speeds where v + (-v / dt) dt rounds below zero (found by search); a stored speed < 0 fails `data check`
+    car = EgoCar(np.zeros(2), 0.0, speed=speed)
+    car.apply(0.0, 0.0, 1.0, 0.1)
+    assert car.speed == 0.0
+
+
 def test_world_view_matches_the_simulation(make_env):
     import libsumo
 

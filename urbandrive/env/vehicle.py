@@ -68,6 +68,7 @@ class EgoCar:
         a = max(a, -self.speed / dt)  # brakes stop the car; they do not reverse it
         self._model.act({"steering": -steer * MAX_STEER, "acceleration": a})
         self._model.step(dt)
+        self._model.speed = max(float(self._model.speed), 0.0)  # v + (-v / dt) dt can round to -1e-17
         h = self._model.heading
         self._model.heading = float(np.arctan2(math.sin(h), math.cos(h)))
 
