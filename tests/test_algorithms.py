@@ -127,7 +127,7 @@ def test_smile_mixture_weights_and_final_renormalisation():
 
 def test_variant_names_and_presets_are_validated(tmp_path):
     v = parse_variant("DA-RB+(E)")
-    assert (v.name, v.kind, v.plus, v.buffer, v.ensemble, v.trained) == ("da-rb+(e)", "critical", True, True, True, "da-rb+")
+    assert (v.name, v.kind, v.plus, v.ensemble, v.trained) == ("da-rb+(e)", "critical", True, True, "da-rb+")
     assert parse_variant("da-cs/unc").criterion == "unc" and not parse_variant("dagger").plus
     for bad in ("dagger/unc", "cilrs(e)", "da-rb+/vibes", "bc"):
         with pytest.raises(UrbanDriveError):
@@ -209,7 +209,7 @@ def test_presets_are_nested_tables_of_the_library_configs(tmp_path):
     assert tuned.train.epochs == 15 and dataclasses.replace(tuned, name="x").data.every == 4  # the rest stays
     with pytest.raises(UrbanDriveError, match=r"\[train\] 'lrr=1': unknown key\(s\) lrr; give key=value with a key from epochs"):
         load_preset("quick", ["train.lrr=1"])
-    with pytest.raises(UrbanDriveError, match="no table 'optim'; the tables are data, policy, train, gate"):
+    with pytest.raises(UrbanDriveError, match="no table 'optim'; the tables are data, policy, train, gate, dagger"):
         load_preset("quick", ["optim.lr=1"])
     with pytest.raises(UrbanDriveError, match=r"\[data\] seed: set by the study \(from seed\)"):
         load_preset("quick", ["data.seed=3"])
@@ -273,16 +273,18 @@ def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
 
 
 def test_every_variant_kind_has_a_strategy_and_an_ensemble_benchmarks_one_driver():
-    from urbandrive.algorithms.strategies import KINDS, strategy
-    from urbandrive.algorithms.variants import BASES
+    from urbandrive.algorithms.strategies import strategy
+    from urbandrive.algorithms.strategies.registry import bases, kinds
 
     smoke = load_preset("smoke")
-    assert {kind for kind, _ in BASES.values()} == set(KINDS)  # a base without a strategy cannot run
+    assert {cls.kind for cls in bases().values()} == set(kinds())  # every registered kind runs a base
+    assert strategy(parse_variant("da-rb+"), smoke).buffer  # DA-RB's replay buffer; DA-CS aggregates
+    assert not strategy(parse_variant("da-cs+"), smoke).buffer
     assert not strategy(parse_variant("cilrs+"), smoke).iterative
     records = [{"seed": 0, "iteration": i, "policy": f"runs/p{i}"} for i in range(3)] + [
         {"seed": 0, "iteration": 3, "policy": None}]  # a critical variant that stopped before iteration 3
     each = strategy(parse_variant("da-rb+"), smoke).policies(records)
-    assert [(it, key) for it, key, _ in each] == [(0, "p0"), (1, "da-rb+-s0-i1"), (2, "da-rb+-s0-i2")]
+    assert [(it, key) for it, key, _ in each] == [(0, "cilrs+-s0"), (1, "da-rb+-s0-i1"), (2, "da-rb+-s0-i2")]
     (it, key, factory), = strategy(parse_variant("da-rb+(e)"), smoke).policies(records)
     assert (it, key, factory.members) == (2, "da-rb+(e)-s0", (("runs/p0", "runs/p1", "runs/p2"),))
     mixture = strategy(parse_variant("smile+"), smoke).policies(records)[-1][2]  # the learners, expert removed
@@ -297,43 +299,37 @@ def _on_policy(n: int, rng: np.random.Generator) -> pd.DataFrame:
                          "by_expert": rng.uniform(size=n) < 0.3, "failure": "timeout", "source": "x"})
 
 
-class _Seeds:
-    """What a strategy's update asks of its study: a seed per purpose."""
-
-    @staticmethod
-    def seed(*parts) -> int:
-        return len(parts)
-
-
-def test_the_strategies_hooks_keep_the_frames_their_rule_names():
+def test_the_strategies_hooks_keep_the_frames_their_rule_names(tmp_path):
     from urbandrive.algorithms.strategies import Iteration, strategy
+    from urbandrive.algorithms.study import Study
 
     rng = np.random.default_rng(0)
     smoke = load_preset("smoke")
+    ctx = Study(smoke, tmp_path / "study", progress=False).context  # what the hooks get of a study
     d0 = _on_policy(200, rng).assign(source=buffer.EXPERT_SOURCE)
     frames = _on_policy(100, rng)
-    it = Iteration(1, 0, Path("p"), "p", d0, d0, [Path("p")], None)
+    it = Iteration(1, 0, Path("p"), d0, d0, [Path("p")], None)
     # HG-DAgger and SafeDAgger: exactly the frames the expert drove
     for name in ("hg-dagger+", "safe-dagger+"):
         sel = {}
-        kept = strategy(parse_variant(name), smoke).keep(_Seeds, it, frames, sel)
+        kept = strategy(parse_variant(name), smoke).keep(ctx, it, frames, sel)
         assert kept["frame"].tolist() == frames.loc[frames["by_expert"], "frame"].tolist()
         assert sel["kept_share"] == pytest.approx(frames["by_expert"].mean())
     # DA-CS: exactly the frames with H > alpha max H; alpha fixed in iteration 1, then held
     dacs = strategy(parse_variant("da-cs+"), smoke)
     sel = {"stopped": False}
-    kept = dacs.keep(_Seeds, it, frames, sel)
+    kept = dacs.keep(ctx, it, frames, sel)
     executed = drive_rules(frames[["learner_steer", "learner_throttle", "learner_brake"]].to_numpy(), smoke.brake_gain)
     h = np.abs(executed[:, 2] - frames["expert_brake"].to_numpy())  # the brake the car executed
     assert kept["frame"].tolist() == frames.loc[h > sel["alpha"] * h.max(), "frame"].tolist()
-    later = Iteration(2, 0, Path("p"), "p", d0, d0, [Path("p")], alpha=0.999)
+    later = Iteration(2, 0, Path("p"), d0, d0, [Path("p")], alpha=0.999)
     sel = {"stopped": False}
-    assert len(dacs.keep(_Seeds, later, frames, sel)) <= 1 and sel["stopped"]  # below the floor share
+    assert len(dacs.keep(ctx, later, frames, sel)) <= 1 and sel["stopped"]  # below the floor share
     # DA-RB: the buffer stays at |D0| and evicts only D0 frames; DA-CS aggregates all
     new = frames.iloc[:40]
-    table = strategy(parse_variant("da-rb+"), smoke).update(_Seeds, it, new, "iter1")
+    table = strategy(parse_variant("da-rb+"), smoke).update(ctx, it, new, "iter1")
     assert len(table) == len(d0) and (table["source"] == "iter1").sum() == 40
-    assert len(dacs.update(_Seeds, it, new, "iter1")) == len(d0) + 40
+    assert len(dacs.update(ctx, it, new, "iter1")) == len(d0) + 40
 
 
 def test_a_study_begun_on_the_old_weather_split_is_not_resumed_on_the_new_one(tmp_path):

@@ -495,17 +495,17 @@ def _curves_flags(p: argparse.ArgumentParser) -> None:
 def _study_list() -> dict:
     from urbandrive.algorithms.criteria import CRITERIA
     from urbandrive.algorithms.preset import load_preset, preset_names
-    from urbandrive.algorithms.variants import BASES
+    from urbandrive.algorithms.strategies.registry import bases
 
     presets = {n: load_preset(n) for n in preset_names()}
     print("presets:")
     for name, p in presets.items():
         print(f"  {name:11} {', '.join(p.variants)} | {p.iterations} iterations, {p.seeds} seed(s) - {p.description}")
     print("variants (add + for triangular-perturbed expert data, (e) for the ensemble of all iterations):")
-    for base, (kind, text) in BASES.items():
-        print(f"  {base:11} {text}")
+    for base, cls in bases().items():
+        print(f"  {base:11} {cls.bases[base]}")
     print(f"criteria of da-cs / da-rb (as da-rb+/NAME): {', '.join(CRITERIA)} (default ae_b)")
-    return {"presets": list(presets), "variants": list(BASES), "criteria": list(CRITERIA)}
+    return {"presets": list(presets), "variants": list(bases()), "criteria": list(CRITERIA)}
 
 
 def _study_estimate(config, args) -> dict:

@@ -19,6 +19,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 from urbandrive.algorithms.preset import StudyConfig
+from urbandrive.algorithms.strategies.registry import strategy_class
 from urbandrive.algorithms.variants import parse_variant
 from urbandrive.data.store import FPS
 from urbandrive.errors import UrbanDriveError
@@ -60,21 +61,22 @@ def work(config: StudyConfig) -> dict:
     d0s = {v.plus for v in trained}
     iterative = [v for v in trained if v.iterative]
     later = max(c.iterations - 1, 0)
-    shared = ("dagger", "critical")  # kinds whose iteration 1 drives the iteration-0 policy as it is (shared)
-    first = len({v.plus for v in iterative if v.kind in shared}) + sum(v.kind not in shared for v in iterative)
+    terms = {v.name: strategy_class(v.kind).cost for v in trained}  # each kind's own (Strategy.cost)
+    shared = [terms[v.name].shares_first for v in iterative]  # iteration 1 read from one collection per D0
+    first = len({v.plus for v, s in zip(iterative, shared) if s}) + shared.count(False)
 
     def steps(episode_s: float) -> float:  # [steps] of one benchmark episode
         return (min(episode_s, c.timeout_cap) if c.timeout_cap > 0 else episode_s) * FPS
 
     d0_rows = c.data.frames * (1 + VIEWS_KEPT * c.data.recovery_views)
     finals = c.seeds * len(variants)  # each variant's last iteration (cilrs+'s is DAgger's iteration 0)
-    no_bc = d0s - {v.plus for v in variants if v.kind == "bc"}  # iteration 0 of these D0s is intermediate
+    no_bc = d0s - {v.plus for v in variants if not v.iterative}  # iteration 0 of these D0s is intermediate
     intermediate = c.seeds * (len(no_bc) + sum(c.iterations - 1 for v in trained if v.iterative))
     # later iterations train iter_epochs over their set: D0 plus i iterations' frames (all kept: an upper bound)
     later_rows = sum(d0_rows + i * c.onpolicy_frames for i in range(1, c.iterations + 1))
     return {
         "expert_frames": c.data.frames * c.data.every * len(d0s)  # steps driven (D0 stores every N-th)
-        + c.seeds * sum(c.iterations for v in iterative if v.kind == "dart") * c.onpolicy_frames,
+        + c.seeds * sum(c.iterations for v in iterative if terms[v.name].expert_drives) * c.onpolicy_frames,
         "policy_frames": c.seeds * (first + later * len(iterative)) * c.onpolicy_frames,
         "train_samples": c.seeds * (len(d0s) * c.train.epochs * d0_rows + len(iterative) * c.iter_epochs * later_rows),
         "benchmark_steps": (c.final_routes * steps(EPISODE_S)  # the expert

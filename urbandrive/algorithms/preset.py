@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from urbandrive.algorithms.criteria import CRITERIA
+from urbandrive.algorithms.strategies.registry import settings_tables, strategy_class
 from urbandrive.algorithms.variants import parse_variant
 from urbandrive.benchmark.protocol import (
     CONDITIONS,
@@ -30,7 +31,12 @@ from urbandrive.sim.traffic import DENSITIES
 PRESETS = SCENARIOS / "presets"
 #: the whole-number keys of a study and the most each may be (more asks for more than any machine holds)
 MOST = {"iterations": 100, "seeds": 100, "onpolicy_frames": 100_000_000, "workers": 4096, "repetitions": 100,
-        "eval_envs": 1024, "unc_passes": 10_000, "safety_steps": 10_000_000}
+        "eval_envs": 1024}
+#: flat keys of a study that are keys of a variant kind's table ``[KIND]`` now, and where: a preset (or --set)
+#: may still give them flat, and a study.json written with them resumes
+MOVED = {"target_share": ("critical", "target_share"), "floor_share": ("critical", "floor_share"),
+         "unc_passes": ("critical", "unc_passes"), "beta": ("dagger", "beta"), "safety_steps": ("safe", "steps"),
+         "smile_rate": ("smile", "rate"), "dart_trace": ("dart", "trace")}
 
 
 #: the nested tables of a preset and the config each is; ``[data]`` is D0's collection
@@ -63,15 +69,9 @@ class StudyConfig:
     train: TrainConfig = field(default_factory=lambda: TrainConfig(keep="last"))
     iter_epochs: float = 2.0  # later iterations: epochs of their training set (rows, recovery views
     # included), from the previous policy, so the budget grows with the aggregated data (at least 1 step)
-    # sampling
-    target_share: float = 0.13  # kept share of on-policy frames in iteration 1 (2 h of 15 h)
-    floor_share: float = 0.03  # stop when the kept share falls below this (0.5 h of 15 h)
-    unc_passes: int = 100  # dropout passes of the unc criterion
-    beta: float = 0.0  # DAgger's expert share of control (0: the learner drives, as the paper's code)
+    # each variant kind's own keys: kind -> its Settings, the preset's table [KIND] (strategies/<kind module>)
+    kinds: dict = field(default_factory=lambda: {kind: cls() for kind, cls in settings_tables().items()})
     gate: Gate = field(default_factory=Gate)  # HG-DAgger's takeovers and SafeDAgger's head's target
-    safety_steps: int = 400  # SafeDAgger: Adam steps of the safety head on the policy's frozen features
-    smile_rate: float = 0.3  # SMILe's mixing rate a (our choice; the paper does not give it)
-    dart_trace: float = 0.0  # > 0: rescale DART's covariance to this trace (its prior); 0: as fitted
     brake_gain: float = BRAKE_GAIN  # every learner's drive-time brake gain, on-policy and in the benchmark
     # (1: CILRS's agent's rules; policy/config.py)
     # benchmark
@@ -127,15 +127,13 @@ class StudyConfig:
         if not 0 <= self.blocked <= MAX_SECONDS:
             raise UrbanDriveError(f"preset {self.name}: blocked {self.blocked}: seconds >= 0 and at most "
                                   f"{MAX_SECONDS:g} (0: off)")
-        if not 0 < self.floor_share < self.target_share < 1:
-            raise UrbanDriveError(f"preset {self.name}: need 0 < floor_share < target_share < 1")
-        ranges = {"iter_epochs": (0.0, 1000.0, "epochs"), "beta": (0.0, 1.0, "a share"),
-                  "smile_rate": (0.0, 1.0, "a share"), "dart_trace": (0.0, 1e6, "a trace (0: as fitted)")}
-        for key, (low, high, what) in ranges.items():
-            value = getattr(self, key)
-            if not (low <= value <= high) or (key in ("iter_epochs", "smile_rate") and value == low):
-                raise UrbanDriveError(f"preset {self.name}: {key} {value}: {what} in "
-                                      f"{'(' if key in ('iter_epochs', 'smile_rate') else '['}{low:g}, {high:g}]")
+        if not self.iter_epochs <= 1000:
+            raise UrbanDriveError(f"preset {self.name}: iter_epochs {self.iter_epochs}: epochs in (0, 1000]")
+        tables = settings_tables()
+        wrong = sorted(k for k, v in self.kinds.items() if k not in tables or not isinstance(v, tables[k]))
+        if wrong:
+            raise UrbanDriveError(f"preset {self.name}: kinds holds each kind's table ({', '.join(tables)}), each its "
+                                  f"strategy's Settings, not {sorted(self.kinds)} (wrong: {wrong})")
         if self.eval_density not in DENSITIES:
             raise UrbanDriveError(f"preset {self.name}: eval_density {self.eval_density!r}: choose one of "
                                   f"{', '.join(DENSITIES)}")
@@ -161,6 +159,10 @@ class StudyConfig:
     def episodes_per_route(self) -> int:
         """Benchmark episodes one route index gives per evaluation run, over every condition."""
         return sum(weathers_driven(len(w), self.weathers_per_route) for w in self.weather_lists().values())
+
+    def table(self, kind: str):
+        """The Settings of variant kind ``kind`` (its preset table ``[KIND]``)."""
+        return self.kinds[kind] if kind in self.kinds else strategy_class(kind).Settings()
 
     def criteria(self) -> list[str]:
         return sorted({parse_variant(v).criterion for v in self.variants} - {""}, key=CRITERIA.index)
@@ -191,7 +193,19 @@ def load_preset(name_or_path: str, overrides: list[str] = ()) -> StudyConfig:
 
 def study_config(data: dict, overrides: list[str] = (), where: str = "study config") -> StudyConfig:
     """A StudyConfig from a preset's dict (nested tables as dicts) with ``--set`` overrides."""
-    data = {k: dict(v) if k in SECTIONS and isinstance(v, dict) else v for k, v in data.items()}
+    kinds = settings_tables()
+    tables = {**SECTIONS, **kinds}
+    data = {k: dict(v) if k in tables and isinstance(v, dict) else v for k, v in data.items()}
+    overrides = [_moved(o) for o in overrides]
+    for key in [k for k in data if k in MOVED]:
+        table, sub = MOVED[key]
+        into = data.setdefault(table, {})
+        if not isinstance(into, dict) or sub in into:
+            raise UrbanDriveError(f"{where}: {key} is [{table}] {sub}; give it once, in that table")
+        into[sub] = data.pop(key)
+    if "kinds" in data:
+        raise UrbanDriveError(f"{where}: kinds is not a key; each kind's keys are its own table "
+                              f"({', '.join(f'[{k}]' for k in kinds)})")
     top = [o for o in overrides if "." not in o.partition("=")[0]]
     own = {"weathers": parse_condition_weathers, "weathers_per_route": weathers_per_route}  # not key=value scalars
     data.update(assignments([o for o in top if o.partition("=")[0].strip() not in own], "--set", StudyConfig))
@@ -208,12 +222,12 @@ def study_config(data: dict, overrides: list[str] = (), where: str = "study conf
         section, dot, sub = key.strip().partition(".")
         if not dot:
             continue
-        if section not in SECTIONS:
-            raise UrbanDriveError(f"--set {item!r}: no table {section!r}; the tables are {', '.join(SECTIONS)}")
+        if section not in tables:
+            raise UrbanDriveError(f"--set {item!r}: no table {section!r}; the tables are {', '.join(tables)}")
         table = data.setdefault(section, {})
         if not isinstance(table, dict):
             raise UrbanDriveError(f"{where}: {section} must be a table of keys")
-        table.update(assignments([f"{sub}={value}"], f"--set [{section}]", SECTIONS[section]))
+        table.update(assignments([f"{sub}={value}"], f"--set [{section}]", tables[section]))
     for key in ("variants", "conditions"):
         if key in data:
             if isinstance(data[key], str):  # "a, b" as from --set
@@ -237,13 +251,31 @@ def study_config(data: dict, overrides: list[str] = (), where: str = "study conf
             table["weathers"] = resolve_weathers(names if isinstance(names, str) else ",".join(map(str, names)))
         if isinstance(table.get("blocks"), (list, tuple)):  # "--set policy.blocks=1,1,1,1" gives strings
             table["blocks"] = tuple(int(b) if isinstance(b, str) and b.isdigit() else b for b in table["blocks"])
-        base = StudyConfig.__dataclass_fields__[section].default_factory()
         if section == "policy":  # after "data" (SECTIONS' order), which is a CollectConfig by now
             table["image_size"] = data["data"].image_size
-        try:
-            data[section] = from_dict(cls, {**dataclasses.asdict(base), **table}, f"{where} [{section}]")
-        except UrbanDriveError as exc:
-            if f"[{section}]" in str(exc):
-                raise
-            raise UrbanDriveError(f"{where} [{section}]: {exc}") from None
+        study_default = StudyConfig.__dataclass_fields__[section].default_factory()  # train: keep "last"
+        data[section] = _table(cls, table, f"{where} [{section}]", study_default)
+    data["kinds"] = {kind: _table(cls, data.pop(kind, {}), f"{where} [{kind}]") for kind, cls in kinds.items()}
     return from_dict(StudyConfig, data, where)
+
+
+def _moved(override: str) -> str:
+    """``--set KEY=VALUE`` with a flat key of MOVED as its table's ``TABLE.KEY=VALUE``."""
+    key, eq, value = override.partition("=")
+    if key.strip() not in MOVED:
+        return override
+    table, sub = MOVED[key.strip()]
+    return f"{table}.{sub}{eq}{value}"
+
+
+def _table(cls: type, table, where: str, base=None):
+    """The dataclass ``cls`` of a preset's table: ``base``'s values (default: ``cls``'s defaults) with the
+    table's keys; an error of ``cls``'s own checks names ``where``."""
+    if not isinstance(table, dict):
+        raise UrbanDriveError(f"{where} must be a table of keys of {cls.__name__}")
+    try:
+        return from_dict(cls, {**dataclasses.asdict(cls() if base is None else base), **table}, where)
+    except UrbanDriveError as exc:
+        if where in str(exc):
+            raise
+        raise UrbanDriveError(f"{where}: {exc}") from None

@@ -31,8 +31,9 @@ import pandas as pd
 from tqdm import tqdm
 
 from urbandrive.algorithms import buffer
-from urbandrive.algorithms.preset import SECTIONS, StudyConfig
-from urbandrive.algorithms.strategies import Iteration, strategy
+from urbandrive.algorithms.layout import iter0_folder, iteration_folder
+from urbandrive.algorithms.preset import MOVED, SECTIONS, StudyConfig
+from urbandrive.algorithms.strategies import Iteration, StudyContext, strategy
 from urbandrive.algorithms.variants import Variant, parse_variant
 from urbandrive.benchmark.evaluate import evaluate, with_infractions
 from urbandrive.benchmark.protocol import episodes
@@ -54,16 +55,16 @@ def _with_defaults(saved: dict, path: Path) -> dict:
     if "data" not in saved:
         raise UrbanDriveError(f"{path} was written by a version whose presets had no [data] table; finish that "
                               "study with that version, or start anew with another --out")
-    def default(f: dataclasses.Field):
-        if f.default is not dataclasses.MISSING:
-            return f.default
-        made = f.default_factory()
-        return dataclasses.asdict(made) if dataclasses.is_dataclass(made) else made
-
-    defaults = json.loads(json.dumps({f.name: default(f) for f in dataclasses.fields(StudyConfig) if f.name != "name"}))
-    have = {**defaults, **saved}
+    defaults = json.loads(json.dumps(dataclasses.asdict(StudyConfig(name="defaults"))))
+    defaults.pop("name")
+    have = {**defaults, **{k: v for k, v in saved.items() if k not in MOVED}}
     for key in SECTIONS:
         have[key] = {**defaults[key], **saved.get(key, {})}
+    kinds = saved.get("kinds", {})
+    for key, (kind, sub) in MOVED.items():  # written before each kind had its table
+        if key in saved:
+            kinds = {**kinds, kind: {**kinds.get(kind, {}), sub: saved[key]}}
+    have["kinds"] = {kind: {**table, **kinds.get(kind, {})} for kind, table in defaults["kinds"].items()}
     return have
 
 
@@ -117,6 +118,7 @@ class Study:
         atomic_write(saved, lambda p: p.write_text(json.dumps(wanted, indent=2)))
         self.t0 = time.time()
         self.stages_done = 0
+        self.context = StudyContext(self.root, self.rollouts, self.stage, self.seed)
 
     # ------------------------------------------------------------------------------------ helpers
     def log(self, msg: str) -> None:
@@ -201,11 +203,11 @@ class Study:
     def d0_table(self, plus: bool) -> pd.DataFrame:
         return frame_table([self.expert_data(plus)]).assign(source=buffer.EXPERT_SOURCE)
 
-    def iter0(self, plus: bool, seed: int) -> Path:
-        name = f"cilrs{'+' if plus else ''}-s{seed}"
-        table = self.d0_table(plus)
-        return self._train(self.root / "policies" / name, table, self.seed("train", name), None,
-                           f"iteration 0 policy {name}")
+    def iter0(self, v: Variant, seed: int) -> Path:
+        """The iteration-0 policy of ``v``'s D0 (BC on it) for training seed ``seed``."""
+        folder = iter0_folder(self.root, v, seed)
+        return self._train(folder, self.d0_table(v.plus), self.seed("train", folder.name), None,
+                           f"iteration 0 policy {folder.name}")
 
     def rollouts(self, key: str, factory, frames: int, keep_failed: bool) -> pd.DataFrame:
         folder = self.root / "rollouts" / key
@@ -244,7 +246,7 @@ class Study:
         """Train every iteration of ``v`` for training seed ``seed`` through its strategy; the records."""
         c = self.config
         plan = strategy(v, c)
-        prev = self.iter0(v.plus, seed)
+        prev = self.iter0(v, seed)
         d0 = self.d0_table(v.plus)
         records = [{"variant": v.name, "seed": seed, "iteration": 0, "policy": str(prev), "frames": None,
                     "kept_share": None, "alpha": None, "stopped": False, "train_frames": len(d0)}]
@@ -252,21 +254,20 @@ class Study:
             return records
         table, alpha, learners = d0, None, [prev]
         for i in range(1, c.iterations + 1):
-            folder = self.root / "variants" / v.name / f"s{seed}" / f"iter{i}"
+            folder = iteration_folder(self.root, v, seed, i)
             tag = f"iter{i}"
-            prev_key = Path(prev).name if i == 1 else f"{v.name}-s{seed}-i{i - 1}"
             saved = _done(folder / "selection")
             if saved is None:
-                it = Iteration(i, seed, prev, prev_key, table, d0, list(learners), alpha)
-                candidates, recorded = plan.collect(self, it)
+                it = Iteration(i, seed, prev, table, d0, list(learners), alpha)
+                candidates, recorded = plan.collect(self.context, it)
                 sel = {"frames": len(candidates), "kept_share": 1.0, "alpha": None, "stopped": False, **recorded}
-                new = plan.keep(self, it, candidates, sel)
+                new = plan.keep(self.context, it, candidates, sel)
                 if sel["stopped"]:
                     _finish(folder / "selection", sel)
                     records.append({"variant": v.name, "seed": seed, "iteration": i, "policy": None, **sel})
                     self.log(f"{v.name} s{seed}: kept share {sel['kept_share']:.1%} < floor; stops before iteration {i}")
                     break
-                table = plan.update(self, it, new, tag)
+                table = plan.update(self.context, it, new, tag)
                 folder.mkdir(parents=True, exist_ok=True)
                 atomic_write(folder / "table.parquet", lambda p, t=table: t.to_parquet(p, index=False))
                 sel["train_frames"] = len(table)

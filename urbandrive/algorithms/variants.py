@@ -10,36 +10,23 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from urbandrive.algorithms.criteria import CRITERIA
+from urbandrive.algorithms.strategies.registry import bases
 from urbandrive.errors import UrbanDriveError
-
-#: base -> (kind, description)
-BASES = {
-    "cilrs": ("bc", "behaviour cloning on the expert data (CILRS)"),
-    "dart": ("dart", "expert data with Gaussian noise fitted to the learner's error, aggregated (DART)"),
-    "dagger": ("dagger", "every on-policy frame, expert-labelled, aggregated (DAgger)"),
-    "hg-dagger": ("hg", "the expert takes over where the learner departs from it; its frames aggregated (HG-DAgger)"),
-    "safe-dagger": ("safe", "the expert drives where a safety head says the learner would depart; its frames "
-                            "aggregated (SafeDAgger)"),
-    "smile": ("smile", "stochastic mixture of the expert and every learner (SMILe)"),
-    "da-cs": ("critical", "critical on-policy states, aggregated (DA-CS)"),
-    "da-rb": ("critical", "critical on-policy states into the fixed-size replay buffer (DA-RB)"),
-}
 
 
 @dataclass(frozen=True)
 class Variant:
     name: str
     base: str
-    kind: str  # bc / dart / dagger / hg / safe / smile / critical
+    kind: str  # its strategy's (urbandrive.algorithms.strategies.registry)
     plus: bool  # D0 collected with triangular perturbations
-    criterion: str = ""  # critical kinds only
-    buffer: bool = False  # DA-RB: fixed-size buffer with expert-only eviction
+    criterion: str = ""  # of the kinds that take one (Strategy.criteria) only
     ensemble: bool = False  # evaluated as the ensemble of iterations 0..N of ``trained``
 
     @property
     def iterative(self) -> bool:
-        return self.kind != "bc"
+        """Whether it has iterations after 0 (its strategy's ``iterative``)."""
+        return bases()[self.base].iterative
 
     @property
     def trained(self) -> str:
@@ -54,17 +41,22 @@ def parse_variant(name: str) -> Variant:
     core, _, criterion = core.partition("/")
     plus = core.endswith("+")
     base = core.rstrip("+")
-    if base not in BASES:
-        raise UrbanDriveError(f"unknown variant {name!r}; variants are {', '.join(b + '[+]' for b in BASES)} "
-                              f"(critical ones take /CRITERION from {', '.join(CRITERIA)}; add (e) for the ensemble)")
-    kind = BASES[base][0]
-    if criterion and kind != "critical":
-        raise UrbanDriveError(f"variant {name!r}: only da-cs and da-rb take a /criterion")
-    if criterion and criterion not in CRITERIA:
-        raise UrbanDriveError(f"variant {name!r}: unknown criterion {criterion!r}; choose from {', '.join(CRITERIA)}")
-    if ensemble and kind == "bc":
+    known = bases()
+    takes = [b for b, cls in known.items() if cls.criteria]
+    if base not in known:
+        every = dict.fromkeys(c for b in takes for c in known[b].criteria)
+        raise UrbanDriveError(f"unknown variant {name!r}; variants are {', '.join(b + '[+]' for b in known)} "
+                              f"({' and '.join(takes)} take /CRITERION from {', '.join(every)}; add (e) for the "
+                              "ensemble)")
+    cls = known[base]
+    if criterion and not cls.criteria:
+        raise UrbanDriveError(f"variant {name!r}: only {' and '.join(takes)} take a /criterion")
+    if criterion and criterion not in cls.criteria:
+        raise UrbanDriveError(f"variant {name!r}: unknown criterion {criterion!r}; choose from {', '.join(cls.criteria)}")
+    if ensemble and not cls.iterative:
         raise UrbanDriveError(f"variant {name!r}: (e) needs an iterative variant")
-    criterion = criterion or ("ae_b" if kind == "critical" else "")
-    canonical = f"{base}{'+' if plus else ''}{'/' + criterion if criterion and criterion != 'ae_b' else ''}" \
+    default = cls.criteria[0] if cls.criteria else ""
+    criterion = criterion or default
+    canonical = f"{base}{'+' if plus else ''}{'/' + criterion if criterion != default else ''}" \
                 f"{'(e)' if ensemble else ''}"
-    return Variant(canonical, base, kind, plus, criterion, buffer=base == "da-rb", ensemble=ensemble)
+    return Variant(canonical, base, cls.kind, plus, criterion, ensemble=ensemble)

@@ -283,7 +283,7 @@ def write_report(run: Path, out: Path | None = None) -> Path:
                     ["success"].mean().groupby(["variant", "iteration", "condition"]).agg(["mean", "std"]).reset_index())
         t4 = per_seed
         files["table4_seed_variance.csv"] = t4
-    critical = [v for v in config["variants"] if parse_variant(v).kind == "critical" and not parse_variant(v).ensemble]
+    critical = [v for v in config["variants"] if parse_variant(v).criterion and not parse_variant(v).ensemble]
     criteria_run = {parse_variant(v).criterion for v in critical}
     t5 = cells(final[final["variant"].isin(critical)], ["variant"]) if len(criteria_run) > 1 else None
     if t5 is not None:
