@@ -10,6 +10,8 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:
     from urbandrive.algorithms.variants import Variant
 
+EXPERT = "expert"  # the expert's benchmark (evals/expert) and its rows' variant in results.parquet
+
 
 def policy_key(variant: Variant, seed: int, i: int) -> str:
     """Policy ``i`` of ``variant`` for training seed ``seed``, as named in ``policies/``, ``rollouts/``

@@ -6,12 +6,15 @@ benchmark episode) and ``iterations.parquet``, and the PNG figures.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 from pathlib import Path
 
 import pandas as pd
 
+from urbandrive.algorithms.layout import EXPERT
+from urbandrive.algorithms.strategies.dagger import DAgger
 from urbandrive.algorithms.variants import parse_variant
 from urbandrive.benchmark.protocol import CONDITIONS, NOCRASH_CONDITIONS
 from urbandrive.env.driving_env import INFRACTIONS, EnvConfig
@@ -35,6 +38,9 @@ from urbandrive.reports.tables import (
     success_test,
 )
 
+#: the variants the paper's questions are about, by their names in Table 1 (parsed: a base the registry
+#: no longer holds fails here)
+BASELINE, DAGGER, DA_RB, DA_RB_E = (parse_variant(n).name for n in ("cilrs+", "dagger+", "da-rb+", "da-rb+(e)"))
 #: success % on dense, Prakash et al. 2020: Table 3 (Train / NW / NT / NTW) and Table 2.
 PAPER_TABLE3 = {"expert": (71, 72, 41, 43), "cilrs+": (45, 39, 23, 26), "dart": (50, 37, 26, 21),
                 "da-rb+": (62, 60, 34, 25), "da-rb+(e)": (66, 56, 36, 35)}
@@ -178,10 +184,10 @@ def _comparisons(final: pd.DataFrame, conditions: list[str]) -> dict[tuple, tupl
     CILRS+ and the expert, and DA-RB+ against DAgger+, in each condition and over all conditions pooled."""
     variants = list(final["variant"].unique())
     conditions = [*conditions, POOLED] if len([c for c in conditions if c in NOCRASH_CONDITIONS]) > 1 else conditions
-    pairs = [(v, other, cond) for other in ("cilrs+", "expert") if other in variants
-             for v in variants if v not in ("expert", other) for cond in conditions]
-    if "da-rb+" in variants and "dagger+" in variants:
-        pairs += [("da-rb+", "dagger+", cond) for cond in conditions]
+    pairs = [(v, other, cond) for other in (BASELINE, EXPERT) if other in variants
+             for v in variants if v not in (EXPERT, other) for cond in conditions]
+    if DA_RB in variants and DAGGER in variants:
+        pairs += [(DA_RB, DAGGER, cond) for cond in conditions]
     sides = {(a, b, c): (_episodes(final, a, c), _episodes(final, b, c)) for a, b, c in pairs}
     sides = {k: ab for k, ab in sides.items() if len(ab[0]) and len(ab[1])}  # both sides have episodes
     tested = [success_test(*ab) for ab in sides.values()]
@@ -228,14 +234,16 @@ def decline(results: pd.DataFrame, dagger: str) -> str:
 def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str], tests: dict) -> list[str]:
     out = []
     variants = set(results["variant"])
-    out += [decline(results, dagger) for dagger in ("dagger", "dagger+") if dagger in variants]
-    if "da-rb+" in variants:
-        for other in ("dagger+", "cilrs+"):
+    daggers = [v for v in results["variant"].unique() if v != EXPERT and parse_variant(v).kind == DAgger.kind
+               and not parse_variant(v).ensemble]
+    out += [decline(results, dagger) for dagger in sorted(daggers, key=lambda v: parse_variant(v).plus)]
+    if DA_RB in variants:
+        for other in (DAGGER, BASELINE):
             if other in variants:
                 for cond in ("nw", "nt", POOLED):
-                    if ("da-rb+", other, cond) in tests:
-                        (s1, n1), (s2, n2) = _rate(final, "da-rb+", cond), _rate(final, other, cond)
-                        _, corrected, test = tests[("da-rb+", other, cond)]
+                    if (DA_RB, other, cond) in tests:
+                        (s1, n1), (s2, n2) = _rate(final, DA_RB, cond), _rate(final, other, cond)
+                        _, corrected, test = tests[(DA_RB, other, cond)]
                         beats = s1 / n1 > s2 / n2
                         verdict = ("cannot tell" if corrected >= 0.05 else
                                    "supported" if beats else "contradicted")
@@ -243,123 +251,188 @@ def _questions(results: pd.DataFrame, final: pd.DataFrame, conditions: list[str]
                         out.append(f"- Does DA-RB+ beat {other} on {where} (paper: yes)? Ours: {s1}/{n1} vs "
                                    f"{s2}/{n2} -> {verdict} ({test}; Holm-corrected p = {corrected:.3f}).")
     ratio = percent_of_expert(final, NOCRASH_CONDITIONS)
-    if "da-rb+(e)" in ratio.index:
+    if DA_RB_E in ratio.index:
         pooled = [c for c in conditions if c in NOCRASH_CONDITIONS]
         out.append(f"- What share of the expert does DA-RB+(E) reach (paper: ~87 %)? Ours: "
-                   f"{100 * ratio.loc['da-rb+(e)', 'overall']:.1f} % over {', '.join(c.upper() for c in pooled)}.")
+                   f"{100 * ratio.loc[DA_RB_E, 'overall']:.1f} % over {', '.join(c.upper() for c in pooled)}.")
     return out
 
 
-def write_report(run: Path, out: Path | None = None) -> Path:
-    run = Path(run)
+@dataclasses.dataclass
+class Tables:
+    """The report's first stage: a study's results and every table computed from them."""
+
+    config: dict  # study.json
+    results: pd.DataFrame  # one row per benchmark episode
+    iterations: pd.DataFrame  # one row per variant iteration
+    conditions: list[str]  # the study's conditions that have results, in its order
+    final: pd.DataFrame  # the episodes of each variant's final iteration (and the expert's)
+    t2: pd.DataFrame  # success per variant and iteration (Table 2)
+    t3: pd.DataFrame  # ... of the final policies (Table 3)
+    ratio: pd.DataFrame  # % of the expert
+    completion: pd.DataFrame  # route completion per variant, iteration and condition
+    infractions: pd.DataFrame
+    weather: pd.DataFrame
+    board: pd.DataFrame  # the CARLA Leaderboard's figures
+    seeds: pd.DataFrame | None  # seed variance (Table 4), with more than one training seed
+    criteria: pd.DataFrame | None  # the critical-state variants (Table 5), with more than one criterion run
+
+    def files(self) -> dict[str, pd.DataFrame]:
+        """CSV name -> table."""
+        out = {"table2_success_by_iteration.csv": self.t2, "table3_final.csv": self.t3,
+               "route_completion_by_iteration.csv": self.completion.reset_index(),
+               "table3_percent_of_expert.csv": self.ratio.reset_index(), "infractions_final.csv": self.infractions,
+               "weather_final.csv": self.weather, "leaderboard_final.csv": self.board}
+        if self.seeds is not None:
+            out["table4_seed_variance.csv"] = self.seeds
+        if self.criteria is not None:
+            out["table5_criteria.csv"] = self.criteria
+        return out
+
+
+def report_tables(run: Path) -> Tables:
+    """The tables of the study in ``run``."""
     if not (run / "results.parquet").is_file():
         raise UrbanDriveError(f"{run} has no results.parquet: run `urbandrive study --out {run}` (or --resume it) first")
     config = json.loads((run / "study.json").read_text())
-    out = Path(out) if out else Path("reports") / config["name"]
-    writable_folder(out, "--out")
     results = pd.read_parquet(run / "results.parquet")
-    iterations = pd.read_parquet(run / "iterations.parquet")
     conditions = [c for c in config["conditions"] if c in set(results["condition"])]
     final = final_iterations(results)
-
-    t2 = cells(results[results["variant"] != "expert"], ["variant", "iteration"])
-    t3 = cells(final, ["variant"])
-    ratio = percent_of_expert(final, NOCRASH_CONDITIONS)
+    learners = results[results["variant"] != EXPERT]
     completion = (results.groupby(["variant", "iteration", "condition"], sort=False)["route_completion"].mean()
                   .unstack().reindex(columns=conditions) * 100).round(1)
-    files = {"table2_success_by_iteration.csv": t2, "table3_final.csv": t3,
-             "route_completion_by_iteration.csv": completion.reset_index(),
-             "table3_percent_of_expert.csv": ratio.reset_index()}
-    t_inf = infractions(final, ["variant", "condition"])
-    files["infractions_final.csv"] = t_inf
-    t_weather = by_weather(final)
-    files["weather_final.csv"] = t_weather
-    t_board = leaderboard(final, ["variant", "condition"])
-    files["leaderboard_final.csv"] = t_board
-    seeds = results.loc[results["variant"] != "expert", "seed"].nunique()
-    t4 = None
-    if seeds > 1:
-        per_seed = (results[results["variant"] != "expert"].groupby(["variant", "iteration", "condition", "seed"])
-                    ["success"].mean().groupby(["variant", "iteration", "condition"]).agg(["mean", "std"]).reset_index())
-        t4 = per_seed
-        files["table4_seed_variance.csv"] = t4
+    seeds = None
+    if learners["seed"].nunique() > 1:
+        seeds = (learners.groupby(["variant", "iteration", "condition", "seed"])["success"].mean()
+                 .groupby(["variant", "iteration", "condition"]).agg(["mean", "std"]).reset_index())
     critical = [v for v in config["variants"] if parse_variant(v).criterion and not parse_variant(v).ensemble]
-    criteria_run = {parse_variant(v).criterion for v in critical}
-    t5 = cells(final[final["variant"].isin(critical)], ["variant"]) if len(criteria_run) > 1 else None
-    if t5 is not None:
-        files["table5_criteria.csv"] = t5
-    for name, table in files.items():
-        atomic_write(out / name, lambda p, t=table: t.to_csv(p, index=False))
+    many = len({parse_variant(v).criterion for v in critical}) > 1
+    return Tables(config, results, pd.read_parquet(run / "iterations.parquet"), conditions, final,
+                  cells(learners, ["variant", "iteration"]), cells(final, ["variant"]),
+                  percent_of_expert(final, NOCRASH_CONDITIONS), completion, infractions(final, ["variant", "condition"]),
+                  by_weather(final), leaderboard(final, ["variant", "condition"]), seeds,
+                  cells(final[final["variant"].isin(critical)], ["variant"]) if many else None)
+
+
+def write_files(t: Tables, run: Path, out: Path) -> list[Path]:
+    """The second stage: every table as CSV, the study's tables copied, the figures; the figures' paths."""
+    for name, table in t.files().items():
+        atomic_write(out / name, lambda p, table=table: table.to_csv(p, index=False))
     for name in ("results.parquet", "iterations.parquet"):
         shutil.copy(run / name, out / name)
-
+    results, final, conditions = t.results, t.final, t.conditions
     figs = [plots.success_vs_iteration(results, conditions, out / "fig2_success_vs_iteration.png"),
             plots.success_vs_iteration(results, conditions, out / "route_completion_vs_iteration.png",
                                        metric="route_completion"),
             plots.failure_causes(final, "ntw" if "ntw" in conditions else conditions[-1], out / "fig3_failures.png"),
-            plots.kept_share(iterations, out / "kept_share.png")]
-    figs += [plots.infraction_map(final, town, out / f"map_{town}.png") for town in sorted(set(results["town"]))]
+            plots.kept_share(t.iterations, out / "kept_share.png")]
+    return figs + [plots.infraction_map(final, town, out / f"map_{town}.png") for town in sorted(set(results["town"]))]
 
-    n_per_cell = int(t3["n"].median()) if len(t3) else 0
-    paper = pd.DataFrame({k: v for k, v in PAPER_TABLE3.items()}, index=list(PAPER_CONDITIONS)).T
-    ours = t3.pivot_table(index="variant", columns="condition", values="mean", sort=False) * 100
-    built = paper_built(final, conditions)
-    like = [c for c in conditions if not built[c]]
-    side = pd.DataFrame({f"{c} ours / paper": [
-        f"{ours.loc[v, c]:.0f} / {paper.loc[v, c] if v in paper.index else '-'}" if c in ours.columns and v in ours.index
-        else "" for v in ours.index] for c in like}, index=ours.index)
-    unlike = "; ".join(f"{c.upper()}: {why}" for c, why in built.items() if why)
-    side_text = (["Side by side with the paper (CARLA 0.8.4, Table 3; '-' where the paper has no such row), only for "
-                  "the conditions built as the paper's:", "", _md(side)] if like else
-                 ["No condition of this run is built as the paper's, so none is set beside the paper's numbers."])
-    if unlike:
-        side_text += ["", f"Not beside the paper (built otherwise): {unlike}."]
-    board = t_board.assign(cell=[f"{rc:.1f} · {ip:.1f} · {ds:.1f}" for rc, ip, ds in
-                                 zip(t_board["route_completion"], t_board["infraction_penalty"], t_board["driving_score"])])
-    board = board.pivot_table(index="variant", columns="condition", values="cell", aggfunc="first", sort=False)
-    board = board.reindex(columns=[c for c in conditions if c in board.columns])
-    lines = [
+
+def write_report(run: Path, out: Path | None = None) -> Path:
+    """``report.md`` and its files of the study in ``run``: tables -> files -> markdown."""
+    run = Path(run)
+    t = report_tables(run)
+    out = Path(out) if out else Path("reports") / t.config["name"]
+    writable_folder(out, "--out")
+    figs = write_files(t, run, out)
+    discussion = run / "discussion.md"
+    text = markdown(t, figs, discussion.read_text() if discussion.is_file() else None)
+    report = out / "report.md"
+    atomic_write(report, lambda p: p.write_text(text))
+    return report
+
+
+def markdown(t: Tables, figs: list[Path], discussion: str | None) -> str:
+    """The third stage: the report's text, its sections in order."""
+    tests = _comparisons(t.final, t.conditions)
+    lines = [*_header(t), *_results_md(t), *_leaderboard_md(t), *_per_policy_md(t), *_extra_tables_md(t),
+             "## The paper's questions, answered by this run", "",
+             *_questions(t.results, t.final, t.conditions, tests), "", *_differences_md(t, tests),
+             "", "## Figures", "", *(f"![{f.stem}]({f.name})" for f in figs), ""]
+    if discussion is not None:
+        lines += ["## Discussion", "", discussion.strip(), ""]
+    return "\n".join(lines)
+
+
+def _header(t: Tables) -> list[str]:
+    """Title, what the study ran, its weathers and drive rules, and how to read a cell."""
+    config, conditions = t.config, t.conditions
+    n_per_cell = int(t.t3["n"].median()) if len(t.t3) else 0
+    return [
         f"# Study report: {config['name']}",
         "",
         f"{config.get('description', '')}",
         "",
         (f"Variants: {', '.join(config['variants'])}; {config['iterations']} iterations; {config['seeds']} training "
-        f"seed(s); D0 = {config['data']['frames']} frames ({_d0_hours(config['data'])}), "
-        f"{config['onpolicy_frames']} on-policy frames per iteration; {config['data']['image_size']} px images "
-        f"{_camera(config['data'])}, "
-        f"{_backbone(config['policy'])}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
-        f"with {config.get('final_routes', config['routes'])} routes per condition for final policies and the "
-        f"expert, {config['routes']} for intermediate iterations, x {config['repetitions']} repetition(s) "
-        f"(evaluation runs); towns: {_towns(results, conditions)}."),
+         f"seed(s); D0 = {config['data']['frames']} frames ({_d0_hours(config['data'])}), "
+         f"{config['onpolicy_frames']} on-policy frames per iteration; {config['data']['image_size']} px images "
+         f"{_camera(config['data'])}, "
+         f"{_backbone(config['policy'])}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
+         f"with {config.get('final_routes', config['routes'])} routes per condition for final policies and the "
+         f"expert, {config['routes']} for intermediate iterations, x {config['repetitions']} repetition(s) "
+         f"(evaluation runs); towns: {_towns(t.results, conditions)}."),
         "",
         _weathers(config, conditions),
         "",
         _drive_rules(config),
         "",
         ("Cells are success % as mean ± std over evaluation repetitions (and seeds) with the 95 % Wilson interval "
-        f"in brackets. With about {n_per_cell} episodes per cell an interval is roughly "
-        f"±{100 * 1.96 * (0.25 / max(n_per_cell, 1)) ** 0.5:.0f} points wide: only large differences are real."),
+         f"in brackets. With about {n_per_cell} episodes per cell an interval is roughly "
+         f"±{100 * 1.96 * (0.25 / max(n_per_cell, 1)) ** 0.5:.0f} points wide: only large differences are real."),
         "",
+    ]
+
+
+def _side_by_side(t: Tables) -> list[str]:
+    """Table 3 beside the paper's, for the conditions built as the paper's."""
+    paper = pd.DataFrame({k: v for k, v in PAPER_TABLE3.items()}, index=list(PAPER_CONDITIONS)).T
+    ours = t.t3.pivot_table(index="variant", columns="condition", values="mean", sort=False) * 100
+    built = paper_built(t.final, t.conditions)
+    like = [c for c in t.conditions if not built[c]]
+    side = pd.DataFrame({f"{c} ours / paper": [
+        f"{ours.loc[v, c]:.0f} / {paper.loc[v, c] if v in paper.index else '-'}" if c in ours.columns and v in ours.index
+        else "" for v in ours.index] for c in like}, index=ours.index)
+    unlike = "; ".join(f"{c.upper()}: {why}" for c, why in built.items() if why)
+    lines = (["Side by side with the paper (CARLA 0.8.4, Table 3; '-' where the paper has no such row), only for "
+              "the conditions built as the paper's:", "", _md(side)] if like else
+             ["No condition of this run is built as the paper's, so none is set beside the paper's numbers."])
+    return lines + (["", f"Not beside the paper (built otherwise): {unlike}."] if unlike else [])
+
+
+def _results_md(t: Tables) -> list[str]:
+    """Tables 2 and 3, route completion, % of the expert and the paper's numbers beside ours."""
+    return [
         "## Success per iteration (Table 2)",
         "",
-        _md(pivot(t2, ["variant", "iteration"], conditions)),
+        _md(pivot(t.t2, ["variant", "iteration"], t.conditions)),
         "",
         "Route completion (mean % of the route driven before the episode ended; not a table of the paper, but it",
         "shows progress where success rates are all near zero):",
         "",
-        _md(completion),
+        _md(t.completion),
         "",
         "## Final comparison with the expert (Table 3)",
         "",
-        _md(pivot(t3, ["variant"], conditions)),
+        _md(pivot(t.t3, ["variant"], t.conditions)),
         "",
         "Share of the expert's success (mean success of the method / the expert's, %; overall: the NoCrash "
         "conditions pooled, the hard weathers apart):",
         "",
-        _md((ratio * 100).round(1)) if len(ratio) else "(no expert results)",
+        _md((t.ratio * 100).round(1)) if len(t.ratio) else "(no expert results)",
         "",
-        *side_text,
+        *_side_by_side(t),
         "",
+    ]
+
+
+def _leaderboard_md(t: Tables) -> list[str]:
+    board = t.board.assign(cell=[f"{rc:.1f} · {ip:.1f} · {ds:.1f}" for rc, ip, ds in
+                                 zip(t.board["route_completion"], t.board["infraction_penalty"],
+                                     t.board["driving_score"])])
+    board = board.pivot_table(index="variant", columns="condition", values="cell", aggfunc="first", sort=False)
+    board = board.reindex(columns=[c for c in t.conditions if c in board.columns])
+    return [
         "## CARLA Leaderboard figures of the final policies",
         "",
         ("Per condition: route completion · infraction penalty · driving score, each the mean over episodes in %. "
@@ -371,6 +444,12 @@ def write_report(run: Path, out: Path | None = None) -> Path:
         "",
         _md(board),
         "",
+    ]
+
+
+def _per_policy_md(t: Tables) -> list[str]:
+    """The final policies' infractions and their results weather by weather."""
+    return [
         "## Infractions of the final policies",
         "",
         ("Each counter summed over the episodes, with its rate per km driven in brackets. Collisions end an "
@@ -378,7 +457,7 @@ def write_report(run: Path, out: Path | None = None) -> Path:
          "sidewalk); red lights run and sidewalk incursions (a footprint corner mounting the sidewalk, once "
          "per incursion) are counted and the episode goes on."),
         "",
-        _md(_infraction_cells(t_inf)),
+        _md(_infraction_cells(t.infractions)),
         "",
         "## The final policies weather by weather",
         "",
@@ -386,17 +465,24 @@ def write_report(run: Path, out: Path | None = None) -> Path:
          "static-world collisions · sidewalk incursions, over every condition driven in that weather "
          "(`weather_final.csv` has route completion and km too)."),
         "",
-        _md(_weather_cells(t_weather)),
+        _md(_weather_cells(t.weather)),
         "",
     ]
-    if t4 is not None:
+
+
+def _extra_tables_md(t: Tables) -> list[str]:
+    """Tables 4 and 5 when run, and the iterations' collections and training sets."""
+    lines = []
+    if t.seeds is not None:
+        t4 = t.seeds
         t4f = t4.assign(cell=(100 * t4["mean"]).round(0).astype(int).astype(str) + " ± " +
                         (100 * t4["std"]).round(1).astype(str))
         lines += ["## Seed variance (Table 4)", "", _md(t4f.pivot_table(index=["variant", "iteration"], columns="condition",
                                                                       values="cell", aggfunc="first")), ""]
-    if t5 is not None:
-        lines += ["## Critical-state variants and criteria (Table 5)", "", _md(pivot(t5, ["variant"], conditions)), ""]
-    its = iterations[iterations["iteration"] > 0]
+    if t.criteria is not None:
+        lines += ["## Critical-state variants and criteria (Table 5)", "", _md(pivot(t.criteria, ["variant"], t.conditions)),
+                  ""]
+    its = t.iterations[t.iterations["iteration"] > 0]
     if len(its):
         cols = [c for c in ("variant", "seed", "iteration", "frames", "collection_episodes", "collection_crashes",
                             "expert_share", "kept_share", "alpha", "train_frames", "stopped") if c in its]
@@ -406,9 +492,12 @@ def write_report(run: Path, out: Path | None = None) -> Path:
                    "(HG-DAgger's takeovers), the share of frames kept and the threshold that kept them, and "
                    "the training set's size."), "",
                   _md(its[cols].round(4).set_index("variant")), ""]
-    tests = _comparisons(final, conditions)
-    lines += ["## The paper's questions, answered by this run", "",
-              *_questions(results, final, conditions, tests), ""]
+    return lines
+
+
+def _differences_md(t: Tables, tests: dict) -> list[str]:
+    """Which differences the data supports: the tests, Holm-corrected, and the smallest one they can tell."""
+    final, conditions = t.final, t.conditions
     per_cell = int(final.groupby(["variant", "condition"]).size().min()) if len(final) else 0
     pooled = int(final.groupby("variant").size().min()) if len(final) else 0
 
@@ -418,24 +507,18 @@ def write_report(run: Path, out: Path | None = None) -> Path:
     smallest = smallest_at(per_cell)
     if len(conditions) > 1:
         smallest += f" per condition and {smallest_at(pooled)} over the {pooled} episodes of all conditions pooled"
-    lines += ["## Which differences the data supports", "",
-              (f"The final policies against CILRS+ (the paper's baseline) and the expert, and DA-RB+ against "
-               f"DAgger+, with Holm's correction over all {len(tests)} comparisons of this report (a difference is "
-               f"real when its corrected p < 0.05). Two learners of one training seed drove the same episodes, so "
-               f"they are compared pair by pair: McNemar's exact test on the episodes only one of the two finished "
-               f"(won: only the first; lost: only the second). Against the expert, whose episodes carry no "
-               f"training seed, Fisher's exact test compares the two rates. With {per_cell} episodes per policy "
-               f"and condition, the smallest difference Fisher's test finds with 80 % power at alpha 0.05 is "
-               f"{smallest} (near 50 % success, before the correction); the paired test finds smaller ones where "
-               f"the two policies agree on most episodes."),
-              ""]
-    for other in ("cilrs+", "expert", "dagger+"):
-        for v in [v for v in final["variant"].unique() if v not in ("expert", other)]:
+    lines = ["## Which differences the data supports", "",
+             (f"The final policies against CILRS+ (the paper's baseline) and the expert, and DA-RB+ against "
+              f"DAgger+, with Holm's correction over all {len(tests)} comparisons of this report (a difference is "
+              f"real when its corrected p < 0.05). Two learners of one training seed drove the same episodes, so "
+              f"they are compared pair by pair: McNemar's exact test on the episodes only one of the two finished "
+              f"(won: only the first; lost: only the second). Against the expert, whose episodes carry no "
+              f"training seed, Fisher's exact test compares the two rates. With {per_cell} episodes per policy "
+              f"and condition, the smallest difference Fisher's test finds with 80 % power at alpha 0.05 is "
+              f"{smallest} (near 50 % success, before the correction); the paired test finds smaller ones where "
+              f"the two policies agree on most episodes."),
+             ""]
+    for other in (BASELINE, EXPERT, DAGGER):
+        for v in [v for v in final["variant"].unique() if v not in (EXPERT, other)]:
             lines += _supported(final, v, other, conditions, tests)
-    lines += ["", "## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figs] + [""]
-    discussion = run / "discussion.md"
-    if discussion.is_file():
-        lines += ["## Discussion", "", discussion.read_text().strip(), ""]
-    report = out / "report.md"
-    atomic_write(report, lambda p: p.write_text("\n".join(lines)))
-    return report
+    return lines
