@@ -31,7 +31,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from urbandrive.algorithms import buffer
-from urbandrive.algorithms.layout import iter0_folder, iteration_folder
+from urbandrive.algorithms.layout import EXPERT, iter0_folder, iteration_folder
 from urbandrive.algorithms.preset import MOVED, SECTIONS, StudyConfig
 from urbandrive.algorithms.strategies import Iteration, StudyContext, strategy
 from urbandrive.algorithms.variants import Variant, parse_variant
@@ -43,6 +43,7 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, read_json, read_parquet, writable_folder
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.train import camera_config, train
+from urbandrive.resume import refuse_other_settings, refuse_without_resume
 from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.pool import pool_for
 
@@ -101,17 +102,13 @@ class Study:
         if saved.is_file():
             have = _with_defaults(read_json(saved, "the study's settings", f"move {self.root} away and run the "
                                             "study in a new --out"), saved)
-            if not resume:
-                raise UrbanDriveError(f"{self.root} holds a study; pass --resume to continue it or choose another --out")
+            refuse_without_resume(self.root, "a study", resume)
             if WEATHER_LISTS not in have:
                 raise UrbanDriveError(f"{self.root} was begun on the weather split before CARLA 0.8.4's (its study.json "
                                       "names no condition weathers); finish it with that version, or start anew with "
                                       "another --out (`urbandrive report` still reads it)")
-            wanted_json = json.loads(json.dumps(wanted))
-            diff = sorted(k for k in set(have) | set(wanted_json) if have.get(k) != wanted_json.get(k))
-            if diff:
-                raise UrbanDriveError(f"{self.root} was run with other settings ({', '.join(diff)} differ); "
-                                      "resume with the same preset and overrides or choose another --out")
+            refuse_other_settings(self.root, have, wanted, "a study", "resume with the same preset and overrides or "
+                                  "choose another --out")
         elif self.root.is_dir() and any(self.root.iterdir()):
             raise UrbanDriveError(f"{self.root} holds other files; choose an empty or new --out")
         writable_folder(self.root, "--out")
@@ -294,8 +291,8 @@ class Study:
             if v.ensemble and v.trained not in {x.name for x in chosen}:
                 chosen.insert(0, parse_variant(v.trained))
         iterations, results = [], []
-        expert = self.evaluation("expert", ExpertFactory())
-        results.append(self._rows(expert, "expert", -1, -1))
+        expert = self.evaluation(EXPERT, ExpertFactory())
+        results.append(self._rows(expert, EXPERT, -1, -1))
         for seed in range(c.seeds):
             done_records: dict[str, list[dict]] = {}
             for v in chosen:

@@ -29,6 +29,7 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, read_json, writable_folder
 from urbandrive.policy.checkpoint import CAMERA_DEFAULTS
 from urbandrive.policy.driver import PolicyFactory, driver_factory
+from urbandrive.resume import refuse_other_settings, refuse_without_resume
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.rollouts.pool import (
@@ -126,7 +127,8 @@ def drive_benchmark_episode(job: BenchmarkJob) -> dict:
 
 
 def _check_settings(out: Path, settings: dict) -> None:
-    """An evaluation in ``out`` continues only with the settings it began with (``evaluation.json``)."""
+    """An evaluation in ``out`` continues only with the settings it began with (``evaluation.json``,
+    read with the defaults of keys added since it was written)."""
     path = out / SETTINGS
     if not path.is_file():
         raise UrbanDriveError(f"{out} holds an evaluation without its {SETTINGS} (made by an older urbandrive); "
@@ -140,10 +142,7 @@ def _check_settings(out: Path, settings: dict) -> None:
     if "brake_gain" in want and "brake_gain" not in have:
         raise UrbanDriveError(f"{out} holds a policy's evaluation made before urbandrive recorded the drive-time "
                               "brake gain, so with which gain it was driven is unknown; choose another --out")
-    diff = sorted(k for k in set(have) | set(want) if have.get(k) != want.get(k))
-    if diff:
-        raise UrbanDriveError(f"{out} holds an evaluation with other settings ({', '.join(diff)} differ); "
-                              "resume it with the same ones or choose another --out")
+    refuse_other_settings(out, have, want, "an evaluation", "resume it with the same ones or choose another --out")
 
 
 def _same_finished(out: Path, settings: dict, resume: bool) -> bool:
@@ -157,6 +156,72 @@ def _same_finished(out: Path, settings: dict, resume: bool) -> bool:
     if (out / SETTINGS).is_file():  # one finished before settings were written is returned as it is
         _check_settings(out, settings)
     return True
+
+
+def _driven(out: Path, settings: dict, resume: bool) -> dict[tuple, dict]:
+    """The resume point of an unfinished evaluation in ``out``: its logged rows by ``_key`` (none for
+    one that begins now, whose settings are written here)."""
+    partial_log = out / PARTIAL
+    if not partial_log.exists():
+        atomic_write(out / SETTINGS, lambda p: p.write_text(json.dumps(settings, indent=1)))
+        return {}
+    refuse_without_resume(out, "an unfinished evaluation", resume)
+    _check_settings(out, settings)
+    done = {}
+    for line in partial_log.read_text().splitlines():
+        try:
+            row = json.loads(line)
+            key = _row_key(row)
+        except (json.JSONDecodeError, KeyError, TypeError):
+            continue  # a line cut short by a crash (or damaged): that episode is driven again
+        done[key] = row
+    return done
+
+
+def _checked_camera(factory: DriverFactory, image_size: int | None) -> dict:
+    """The camera ``factory`` drives with: a learned driver's own (``image_size``, if given, must be its
+    size), other drivers' ``image_size`` px (default the env's)."""
+    if not isinstance(factory, PolicyFactory):
+        return {"image_size": image_size or EnvConfig.image_size}
+    camera = factory.camera()
+    if image_size is not None and image_size != camera["image_size"]:
+        raise UrbanDriveError(f"the policy was trained on {camera['image_size']} px images, not {image_size}; "
+                              "evaluate it at its own size")
+    return camera
+
+
+def _check_runners(workers: int, envs: int, backend: str, timeout_cap: float, blocked: float, groups: int,
+                   inference: str) -> None:
+    """Refuse settings of who drives (before they are capped at the number of episodes) and of the rules."""
+    if workers < 1:
+        raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
+    if backend == "local":
+        check_local_workers(workers)
+        if envs > max_local_workers():
+            raise UrbanDriveError(f"--envs {envs}: at most {max_local_workers()} here (each is a worker process)")
+    if envs < 1:
+        raise UrbanDriveError(f"--envs must be at least 1 (envs driven at once by a policy), got {envs}")
+    if not timeout_cap >= 0.0:
+        raise UrbanDriveError(f"--timeout-cap {timeout_cap}: seconds >= 0 (0: NoCrash's own timeout)")
+    BlockedWatch(blocked)  # refuses a bad limit here, not in a worker
+    if not 1 <= groups <= envs:
+        raise UrbanDriveError(f"--groups {groups}: a whole number in 1..--envs ({envs}); the envs a policy drives "
+                              "take turns in that many groups")
+    check_inference(inference)
+
+
+def _settings(name: str, factory: DriverFactory, specs: list[EpisodeSpec], density: str, timeout_cap: float,
+              camera: dict, blocked: float, inference: str) -> dict:
+    """What an evaluation is (``evaluation.json``): a resume must have the same."""
+    settings = {"driver": name, "density": density, "timeout_cap": timeout_cap, "camera": camera,
+                "episodes": [dataclasses.asdict(s) for s in specs]}
+    if blocked:  # written only when on, so evaluations begun before the rule existed still resume
+        settings["blocked"] = blocked
+    if isinstance(factory, PolicyFactory):  # the spec names a gain only when it is not the default
+        settings["brake_gain"] = factory.brake_gain
+        if inference != "batched":  # written only then, so evaluations begun before the choice still resume
+            settings["inference"] = inference
+    return settings
 
 
 def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: str, out: Path,
@@ -174,61 +239,20 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
     (``urbandrive.benchmark.blocked``); every row records such stretches (``stalls``) either way.
     ``groups``: a learned driver's envs take turns in that many groups (``rollouts.lockstep``).
     ``inference``: ``batched`` (the ``envs`` above) or ``worker`` (``workers`` processes, each with its
-    own copy of the networks, one frame at a time: ``rollouts.pool.pool_for``)."""
+    own copy of the networks, one frame at a time: ``rollouts.pool.pool_for``). Resumes as every job
+    does (``urbandrive.resume``)."""
     factory = driver_factory(driver) if isinstance(driver, str) else driver
-    if isinstance(factory, PolicyFactory):
-        camera = factory.camera()
-        if image_size is not None and image_size != camera["image_size"]:
-            raise UrbanDriveError(f"the policy was trained on {camera['image_size']} px images, not {image_size}; "
-                                  "evaluate it at its own size")
-        if trace:
-            factory = dataclasses.replace(factory, label=True)  # labelling does not change what it drives
-    else:
-        camera = {"image_size": image_size or EnvConfig.image_size}
+    camera = _checked_camera(factory, image_size)
+    if trace and isinstance(factory, PolicyFactory):
+        factory = dataclasses.replace(factory, label=True)  # labelling does not change what it drives
     name = driver if isinstance(driver, str) else getattr(factory, "spec", repr(factory))
-    if workers < 1:
-        raise UrbanDriveError(f"--workers must be at least 1, got {workers}")
-    if backend == "local":  # before they are capped at the number of episodes
-        check_local_workers(workers)
-        if envs > max_local_workers():
-            raise UrbanDriveError(f"--envs {envs}: at most {max_local_workers()} here (each is a worker process)")
-    if envs < 1:
-        raise UrbanDriveError(f"--envs must be at least 1 (envs driven at once by a policy), got {envs}")
-    if not timeout_cap >= 0.0:
-        raise UrbanDriveError(f"--timeout-cap {timeout_cap}: seconds >= 0 (0: NoCrash's own timeout)")
-    BlockedWatch(blocked)  # refuses a bad limit here, not in a worker
-    if not 1 <= groups <= envs:
-        raise UrbanDriveError(f"--groups {groups}: a whole number in 1..--envs ({envs}); the envs a policy drives "
-                              "take turns in that many groups")
-    settings = {"driver": name, "density": density, "timeout_cap": timeout_cap, "camera": camera,
-                "episodes": [dataclasses.asdict(s) for s in specs]}
-    if blocked:  # written only when on, so evaluations begun before the rule existed still resume
-        settings["blocked"] = blocked
-    check_inference(inference)
-    if isinstance(factory, PolicyFactory):  # the spec names a gain only when it is not the default
-        settings["brake_gain"] = factory.brake_gain
-        if inference != "batched":  # written only then, so evaluations begun before the choice still resume
-            settings["inference"] = inference
+    _check_runners(workers, envs, backend, timeout_cap, blocked, groups, inference)
+    settings = _settings(name, factory, specs, density, timeout_cap, camera, blocked, inference)
     if _same_finished(out, settings, resume):
         return read_json(out / SUMMARY, "the evaluation's summary", f"delete it and rerun with --resume (its "
                          f"episodes are in {out / 'episodes.parquet'})")
     writable_folder(out, "--out")
-    partial_log = out / PARTIAL
-    done: dict[tuple, dict] = {}
-    if partial_log.exists():
-        if not resume:
-            raise UrbanDriveError(f"{out} holds an unfinished evaluation; pass --resume to continue it, "
-                                  "or choose another --out")
-        _check_settings(out, settings)
-        for line in partial_log.read_text().splitlines():
-            try:
-                row = json.loads(line)
-                key = _row_key(row)
-            except (json.JSONDecodeError, KeyError, TypeError):
-                continue  # a line cut short by a crash (or damaged): that episode is driven again
-            done[key] = row
-    else:
-        atomic_write(out / SETTINGS, lambda p: p.write_text(json.dumps(settings, indent=1)))
+    done = _driven(out, settings, resume)
     rows = [done[_key(s)] for s in specs if _key(s) in done]
     jobs = [BenchmarkJob(s, EnvConfig(town=s.town, density=density, timeout_cap=timeout_cap, **camera),
                          factory, trace, blocked)
@@ -238,13 +262,33 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
         at_once = envs if isinstance(factory, PolicyFactory) and inference == "batched" else workers
         pool = pool_for(factory, min(at_once, max(len(jobs), 1)), backend=backend, address=address, log=tqdm.write,
                         inline=True, groups=groups, inference=inference)
+    try:
+        _drive(pool, jobs, rows, out, tqdm(total=len(specs), initial=len(rows), desc=f"evaluate {name}", unit="ep",
+                                           disable=not progress))
+    finally:
+        if pool is None:
+            reset_worker()
+        elif own_pool:
+            pool.close()
+    order = {_key(s): i for i, s in enumerate(specs)}
+    table = with_infractions(pd.DataFrame(sorted(rows, key=lambda r: order[_row_key(r)])))
+    summary = {"driver": name, "density": density, "timeout_cap": timeout_cap, "blocked": blocked,
+               **summarize(table)}
+    atomic_write(out / "episodes.parquet", lambda p: table.to_parquet(p, index=False))
+    atomic_write(out / SUMMARY, lambda p: p.write_text(json.dumps(summary, indent=2)))
+    (out / PARTIAL).unlink()
+    return summary
+
+
+def _drive(pool: WorkerPool | None, jobs: list[BenchmarkJob], rows: list[dict], out: Path, bar: tqdm) -> None:
+    """Drive ``jobs`` (in ``pool``, or here), each row appended to ``rows`` and to the log of ``out`` as it
+    comes (its trace written first); ``bar`` counts them and is closed."""
     if pool is not None:
         results = pool.map_unordered(drive_benchmark_episode, jobs)
     else:
         results = ((job, drive_benchmark_episode(job)) for job in jobs)
-    bar = tqdm(total=len(specs), initial=len(rows), desc=f"evaluate {name}", unit="ep", disable=not progress)
     try:
-        with partial_log.open("a") as log:
+        with (out / PARTIAL).open("a") as log:
             for job, row in results:
                 if TRACE_KEY in row:
                     steps = pd.DataFrame(row.pop(TRACE_KEY))
@@ -259,15 +303,3 @@ def evaluate(driver: str | DriverFactory, specs: list[EpisodeSpec], *, density: 
                 bar.set_postfix(success=f"{sum(r['success'] for r in rows) / len(rows):.0%}")
     finally:
         bar.close()
-        if pool is None:
-            reset_worker()
-        elif own_pool:
-            pool.close()
-    order = {_key(s): i for i, s in enumerate(specs)}
-    table = with_infractions(pd.DataFrame(sorted(rows, key=lambda r: order[_row_key(r)])))
-    summary = {"driver": name, "density": density, "timeout_cap": timeout_cap, "blocked": blocked,
-               **summarize(table)}
-    atomic_write(out / "episodes.parquet", lambda p: table.to_parquet(p, index=False))
-    atomic_write(out / SUMMARY, lambda p: p.write_text(json.dumps(summary, indent=2)))
-    partial_log.unlink()
-    return summary

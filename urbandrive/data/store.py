@@ -34,6 +34,7 @@ import pandas as pd
 
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, temp_path
+from urbandrive.resume import refuse_other_settings, refuse_without_resume
 
 KIND = "urbandrive-episodes"
 VERSION = 2
@@ -211,15 +212,11 @@ class EpisodeStore:
         meta = {"kind": KIND, "version": VERSION, "name": root.name, **meta}
         if (root / "store.json").exists():
             store = cls.open(root)
-            if not resume:
-                raise UrbanDriveError(f"{root} already holds a store; pass --resume to continue its "
-                                      "collection, or choose another --out")
+            refuse_without_resume(root, "a store", resume)
             # the name is the folder's at creation: a renamed or copied store resumes under its old name
             meta = {**meta, "name": store.meta.get("name", meta["name"])}
-            if store.meta != meta:
-                diff = sorted(k for k in set(meta) | set(store.meta) if meta.get(k) != store.meta.get(k))
-                raise UrbanDriveError(f"{root} was collected with other settings ({', '.join(diff)} differ); "
-                                      "resume with the same settings or choose another --out")
+            refuse_other_settings(root, store.meta, meta, "a store", "resume with the same settings or choose "
+                                  "another --out")
             store.remove_debris()
             return store
         if not _bare(root):
