@@ -22,6 +22,7 @@ import time
 import warnings
 import zlib
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -45,6 +46,11 @@ from urbandrive.policy.checkpoint import (
 )
 from urbandrive.policy.config import TrainConfig
 from urbandrive.policy.model import CILRS, COMMANDS, SPEED_NORM, PolicyConfig, load_torch_file
+from urbandrive.resume import refuse_without_resume
+
+if TYPE_CHECKING:
+    from torch.utils.data import DataLoader
+    from torch.utils.tensorboard import SummaryWriter
 
 LAST_FILE = "last.pt"
 RAW_FILE = "raw.pt"  # with TrainConfig.ema: the weights as trained, beside the averaged policy.pt
@@ -254,25 +260,21 @@ def _write_csv(path: Path, rows: list[dict]) -> None:
         w.writerows(rows)
 
 
-def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig(),
-          policy: PolicyConfig | None = None, env: dict, init: Path | None = None, resume: bool = False,
-          progress: bool = True) -> dict:
-    """Train on ``table`` (a frame table); writes the run folder ``out``; returns the final metrics."""
-    out = Path(out)
-    device = pick_device(config.device)
-    policy = policy or PolicyConfig(image_size=int(env["image_size"]))
-    if policy.image_size != int(env["image_size"]):
-        raise UrbanDriveError(f"the data has {env['image_size']} px images but the policy expects {policy.image_size}")
-    if (out / LAST_FILE).exists() and not resume:
-        raise UrbanDriveError(f"{out} holds a training run; pass --resume to continue it or choose another --out")
-    if (out / DIVERGED_FILE).exists():
-        if (out / LAST_FILE).exists():
-            raise UrbanDriveError(f"{out} holds a run that diverged ({out / DIVERGED_FILE}); a resume would diverge "
-                                  "again: train in a new --out with a lower --lr")
-        (out / DIVERGED_FILE).unlink()  # it diverged in its first epoch: nothing of it is kept, start afresh
-    writable_folder(out, "--out")
-    if config.checkpoint_every > 0:
-        (out / CHECKPOINTS).mkdir(exist_ok=True)
+@dataclasses.dataclass
+class TrainingData:
+    """What a run trains and validates on (``training_data``)."""
+
+    table: pd.DataFrame  # the frame table, without what the config leaves out
+    dataset: FrameDataset  # with each frame's loss weight
+    train_idx: np.ndarray  # dataset rows trained on
+    val_idx: np.ndarray  # ... validated on: whole held-out episodes, the frames driven from only
+    val_loader: DataLoader
+    workers: int  # loader processes
+
+
+def training_data(table: pd.DataFrame, config: TrainConfig, device: torch.device) -> TrainingData:
+    """The data stage: the stores checked, recovery views and unseen-foe waits in or out as configured,
+    the frame weights, and the split into training and validation frames."""
     verify(table)  # a swapped, damaged or orphaned shard stops here, not mid-epoch
     if not config.recovery:
         table = table[~recovery_views(table)].reset_index(drop=True)
@@ -280,7 +282,7 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     if config.unseen_foe_weight != 1.0 and not unseen.any():
         warnings.warn(f"unseen_foe_weight {config.unseen_foe_weight} changes nothing here: no frame of the data is "
                       "marked unseen_foe. On empty roads none is; a store collected before the column existed "
-                      "reads as all unmarked - collect it again to leave its waits for unseen foes out", stacklevel=2)
+                      "reads as all unmarked - collect it again to leave its waits for unseen foes out", stacklevel=3)
     if config.unseen_foe_weight == 0.0:
         table, unseen = table[~unseen].reset_index(drop=True), unseen[~unseen]
     dataset = FrameDataset(table)
@@ -290,157 +292,244 @@ def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig()
     # validation on the frames driven from only, so its loss compares with and without recovery views
     train_idx, val_idx = np.flatnonzero(~val_mask), np.flatnonzero(val_mask & ~recovery_views(table))
     workers = config.loader_workers if config.loader_workers >= 0 else (4 if device.type == "cuda" else 0)
-    val_loader = batch_loader(dataset, val_idx, 256, workers, drop_last=False)
+    return TrainingData(table, dataset, train_idx, val_idx, batch_loader(dataset, val_idx, 256, workers), workers)
 
+
+@dataclasses.dataclass
+class Learner:
+    """The model stage: the network, its weight average, optimiser, scheduler and loss scaler."""
+
+    model: CILRS
+    averaged: AveragedModel | None  # with TrainConfig.ema
+    optimiser: torch.optim.Adam
+    scheduler: torch.optim.lr_scheduler.LRScheduler | torch.optim.lr_scheduler.ReduceLROnPlateau
+    scaler: torch.amp.GradScaler
+
+    @property
+    def kept(self) -> torch.nn.Module:
+        """The weights validated and saved as the policy (the average, with ``ema``)."""
+        return self.averaged.module if self.averaged is not None else self.model
+
+
+def _shape(c: PolicyConfig) -> str:
+    size = f" of width {c.width}, blocks {tuple(c.blocks)}" if c.backbone == "resnet" else ""
+    return f"a {c.backbone}{size} for {c.image_size} px with {c.pool} pooling"
+
+
+def learner(policy: PolicyConfig, init: Path | None, config: TrainConfig, device: torch.device,
+            total_steps: int) -> Learner:
+    """A new network (seeded by ``config.seed``, or ``init``'s weights) and what trains it for ``total_steps``."""
     torch.manual_seed(config.seed)
     model = CILRS(policy)
     if init is not None:
         prev, _ = load_policy(init)
-        def shape(c: PolicyConfig) -> str:
-            size = f" of width {c.width}, blocks {tuple(c.blocks)}" if c.backbone == "resnet" else ""
-            return f"a {c.backbone}{size} for {c.image_size} px with {c.pool} pooling"
-
-        if shape(prev.config) != shape(policy):
-            raise UrbanDriveError(f"--init {init} is {shape(prev.config)}; this run trains {shape(policy)}")
+        if _shape(prev.config) != _shape(policy):
+            raise UrbanDriveError(f"--init {init} is {_shape(prev.config)}; this run trains {_shape(policy)}")
         model.load_state_dict(prev.state_dict())
     model.to(device)
     averaged = weight_average(model, config.ema) if config.ema > 0 else None
-    kept = averaged.module if averaged is not None else model  # the weights validated and saved as the policy
     optimiser = optimiser_for(model, config.lr, device)
-    per_epoch = len(epoch_frames(train_idx, dataset.speed, config.standstill_keep, 0))  # same size every epoch
-    batches = per_epoch // config.batch_size if _drop_last(per_epoch, config.batch_size) else 1
-    total_steps = config.steps if config.steps > 0 else config.epochs * batches
     if config.schedule == "cosine":  # stepped after every optimiser step
         scheduler = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, T_max=total_steps)
     else:  # stepped after every epoch
         scheduler = torch.optim.lr_scheduler.ReduceLROnPlateau(optimiser, factor=config.plateau_factor,
                                                                patience=config.plateau_patience,
                                                                min_lr=config.lr * config.plateau_floor)
-    amp = device.type == "cuda"
-    scaler = torch.amp.GradScaler("cuda", enabled=amp)
+    return Learner(model, averaged, optimiser, scheduler, torch.amp.GradScaler("cuda", enabled=device.type == "cuda"))
+
+
+def total_steps(data: TrainingData, config: TrainConfig) -> int:
+    """Optimiser steps of the run: ``steps``, or ``epochs`` of full batches (an epoch's frames are as many
+    every epoch)."""
+    per_epoch = len(epoch_frames(data.train_idx, data.dataset.speed, config.standstill_keep, 0))
+    batches = per_epoch // config.batch_size if _drop_last(per_epoch, config.batch_size) else 1
+    return config.steps if config.steps > 0 else config.epochs * batches
+
+
+def _check_out(out: Path, resume: bool) -> None:
+    """``out`` may hold this run's resume point (with ``resume``), or a run that diverged in its first epoch."""
+    if (out / LAST_FILE).exists():
+        refuse_without_resume(out, "a training run", resume)
+    if (out / DIVERGED_FILE).exists():
+        if (out / LAST_FILE).exists():
+            raise UrbanDriveError(f"{out} holds a run that diverged ({out / DIVERGED_FILE}); a resume would diverge "
+                                  "again: train in a new --out with a lower --lr")
+        (out / DIVERGED_FILE).unlink()  # it diverged in its first epoch: nothing of it is kept, start afresh
+
+
+def resumed(out: Path, meta: dict, parts: Learner) -> dict:
+    """The resume stage: the counters of the run in ``out`` (``parts`` loaded from its resume point,
+    after its settings are checked against ``meta``), or a new run's when it has none."""
     state = {"epoch": 0, "step": 0, "best": float("inf"), "bad_epochs": 0, "done": False, "history": []}
-    meta = {"env": env, "train": {**dataclasses.asdict(config), "frames": len(table), "train_frames": len(train_idx),
-                                  "val_frames": len(val_idx), "init": str(init) if init else None,
-                                  "init_sha256": file_digest(init), "data": data_digest(table)},
-            "policy": dataclasses.asdict(policy)}
-    if resume and (out / LAST_FILE).exists():
-        last = load_torch_file(out / LAST_FILE, f"{out / LAST_FILE} (the run's resume point)")
-        if not isinstance(last, dict) or not {"model", "optimiser", "scheduler", "state"} <= set(last):
-            raise UrbanDriveError(f"{out / LAST_FILE} is not a training run's resume point; move it away to "
-                                  "start this run afresh")
-        check_resume(out, meta)  # before the weights: another --width would not even load
-        model.load_state_dict(last["model"])
-        optimiser.load_state_dict(last["optimiser"])
-        scheduler.load_state_dict(last["scheduler"])
-        state = last["state"]
-        if averaged is not None:
-            if "averaged" not in last:
-                raise UrbanDriveError(f"{out / LAST_FILE} was trained without --ema; resume it without, or start "
-                                      "afresh in another --out")
-            averaged.load_state_dict(last["averaged"])
-    atomic_write(out / "train.json", lambda p: p.write_text(json.dumps(meta, indent=2)))
-    from torch.utils.tensorboard import SummaryWriter
+    if not (out / LAST_FILE).exists():
+        return state
+    last = load_torch_file(out / LAST_FILE, f"{out / LAST_FILE} (the run's resume point)")
+    if not isinstance(last, dict) or not {"model", "optimiser", "scheduler", "state"} <= set(last):
+        raise UrbanDriveError(f"{out / LAST_FILE} is not a training run's resume point; move it away to "
+                              "start this run afresh")
+    check_resume(out, meta)  # before the weights: another --width would not even load
+    parts.model.load_state_dict(last["model"])
+    parts.optimiser.load_state_dict(last["optimiser"])
+    parts.scheduler.load_state_dict(last["scheduler"])
+    if parts.averaged is not None:
+        if "averaged" not in last:
+            raise UrbanDriveError(f"{out / LAST_FILE} was trained without --ema; resume it without, or start "
+                                  "afresh in another --out")
+        parts.averaged.load_state_dict(last["averaged"])
+    return last["state"]
 
-    writer = SummaryWriter(str(out / "tb"))
-    metrics_file = out / "metrics.csv"
-    max_epochs = config.epochs if config.steps <= 0 else 10**9
 
-    def save(path: Path, raw: bool = False, **extra) -> None:
+@dataclasses.dataclass
+class Run:
+    """A training run in ``out``: what each epoch reads and writes."""
+
+    out: Path
+    config: TrainConfig
+    env: dict  # the camera the data was drawn with
+    meta: dict  # train.json
+    data: TrainingData
+    parts: Learner
+    device: torch.device
+    writer: SummaryWriter
+    bar: tqdm
+
+    def save(self, path: Path, raw: bool = False, **extra) -> None:
         """The policy's weights (averaged, with ``ema``) to ``path``; ``raw``: with ``ema``, the weights
         as trained to RAW_FILE too."""
-        save_policy(path, kept, env=env, train=meta["train"], extra=extra)
-        if raw and averaged is not None:
-            save_policy(out / RAW_FILE, model, env=env, train=meta["train"], extra=extra)
+        save_policy(path, self.parts.kept, env=self.env, train=self.meta["train"], extra=extra)
+        if raw and self.parts.averaged is not None:
+            save_policy(self.out / RAW_FILE, self.parts.model, env=self.env, train=self.meta["train"], extra=extra)
 
-    bar = tqdm(total=total_steps, initial=state["step"], unit="step", desc=f"train {out.name}",
-               disable=not progress)
+
+def train(table: pd.DataFrame, out: Path, *, config: TrainConfig = TrainConfig(),
+          policy: PolicyConfig | None = None, env: dict, init: Path | None = None, resume: bool = False,
+          progress: bool = True) -> dict:
+    """Train on ``table`` (a frame table); writes the run folder ``out``; returns the final metrics.
+    Its stages: the data, the model, the resume point, the epochs."""
+    out = Path(out)
+    device = pick_device(config.device)
+    policy = policy or PolicyConfig(image_size=int(env["image_size"]))
+    if policy.image_size != int(env["image_size"]):
+        raise UrbanDriveError(f"the data has {env['image_size']} px images but the policy expects {policy.image_size}")
+    _check_out(out, resume)
+    writable_folder(out, "--out")
+    if config.checkpoint_every > 0:
+        (out / CHECKPOINTS).mkdir(exist_ok=True)
+    data = training_data(table, config, device)
+    steps = total_steps(data, config)
+    parts = learner(policy, init, config, device, steps)
+    meta = {"env": env, "train": {**dataclasses.asdict(config), "frames": len(data.table),
+                                  "train_frames": len(data.train_idx), "val_frames": len(data.val_idx),
+                                  "init": str(init) if init else None, "init_sha256": file_digest(init),
+                                  "data": data_digest(data.table)},
+            "policy": dataclasses.asdict(policy)}
+    state = resumed(out, meta, parts)  # without --resume, _check_out found no resume point
+    atomic_write(out / "train.json", lambda p: p.write_text(json.dumps(meta, indent=2)))
+    from torch.utils.tensorboard import SummaryWriter  # tensorboard's import is slow: only when training
+
+    run = Run(out, config, env, meta, data, parts, device, SummaryWriter(str(out / "tb")),
+              tqdm(total=steps, initial=state["step"], unit="step", desc=f"train {out.name}", disable=not progress))
+    max_epochs = config.epochs if config.steps <= 0 else 10**9
     while not state["done"] and state["epoch"] < max_epochs:
-        epoch = state["epoch"]
-        torch.manual_seed(config.seed * 100003 + epoch)  # dropout and shuffling of this epoch
-        picked = epoch_frames(train_idx, dataset.speed, config.standstill_keep, config.seed * 100003 + epoch)
-        if config.command_balance > 0:  # drawn in order already
-            order = balanced_order(picked, dataset.command, config.command_balance, config.seed * 100003 + epoch + 2)
-        else:  # RandomSampler's order
-            order = picked[torch.randperm(len(picked), generator=torch.Generator().manual_seed(config.seed + epoch))]
-        loader = batch_loader(dataset, order, config.batch_size, workers, pin_memory=amp,
-                              drop_last=_drop_last(len(order), config.batch_size))
-        model.train()
-        augment = torch.Generator().manual_seed(config.seed * 100003 + epoch + 1) if config.augment else None
-        t0, seen, running = time.perf_counter(), 0, 0.0
-        first_bad = torch.full((), -1, dtype=torch.long, device=device)  # the first step of a non-finite loss
-        step_now = torch.full((), state["step"], dtype=torch.long, device=device)
-
-        def check_loss() -> None:  # one sync, where the epoch's results are read anyway
-            bad = int(first_bad)
-            if bad >= 0:
-                raise _diverged("the loss is not finite", bad, out, table, config)
-
-        for batch in loader:
-            batch = _to(batch, device)
-            if augment is not None:  # this epoch's draws
-                batch["image"] = AUGMENT(batch["image"], augment)
-            with torch.autocast(device.type, dtype=torch.float16, enabled=amp):
-                result = model(batch["image"], batch["speed"], batch["command"])
-                loss, _ = loss_fn(result, batch, config, device)
-            step_now += 1  # on the device, like the check: no sync per step
-            first_bad = torch.where((first_bad < 0) & ~torch.isfinite(loss.detach()), step_now, first_bad)
-            optimiser.zero_grad(set_to_none=True)
-            scaler.scale(loss).backward()
-            scaler.step(optimiser)
-            scaler.update()
-            if averaged is not None:
-                averaged.update_parameters(model)
-            state["step"] += 1
-            if config.schedule == "cosine":
-                scheduler.step()
-            seen += len(batch["command"])
-            running += loss.detach() * len(batch["command"])  # summed on the device: no sync per step
-            bar.update(1)
-            if config.checkpoint_every > 0 and state["step"] % config.checkpoint_every == 0:
-                check_loss()
-                save(out / CHECKPOINTS / f"step_{state['step']:07d}.pt", epoch=epoch, step=state["step"])
-            if 0 < config.steps <= state["step"]:
-                state["done"] = True
-                break
-        running = float(running)
-        check_loss()
-        rate = seen / (time.perf_counter() - t0)
-        val_loss, val_l1 = (_evaluate(kept, val_loader, config, device) if len(val_idx)
-                            else (running / max(seen, 1), float("nan")))
-        broken = nonfinite(kept)
-        if broken or not np.isfinite(val_loss):
-            raise _diverged(f"{len(broken)} weight tensors hold NaN or inf ({', '.join(broken[:2])}, ...)" if broken
-                            else f"the validation loss is {val_loss}", state["step"], out, table, config)
-        if config.schedule == "plateau":
-            scheduler.step(running / max(seen, 1) if config.keep == "last" else val_loss)
-        state["epoch"] = epoch + 1
-        row = {"epoch": epoch + 1, "step": state["step"], "lr": optimiser.param_groups[0]["lr"],
-               "train_loss": running / max(seen, 1), "val_loss": val_loss, "val_control_l1": val_l1,
-               "samples_per_s": rate}
-        if config.keep == "last":
-            state["best"] = val_loss
-            save(out / POLICY_FILE, raw=True, epoch=epoch + 1)
-        elif val_loss < state["best"]:
-            state["best"], state["bad_epochs"] = val_loss, 0
-            save(out / POLICY_FILE, raw=True, epoch=epoch + 1)
-        else:
-            state["bad_epochs"] += 1
-            if state["bad_epochs"] >= config.early_stop:
-                state["done"] = True
-        for k in METRICS[2:]:
-            writer.add_scalar(k, row[k], state["step"])
-        state["history"].append(row)
-        atomic_write(metrics_file, lambda p: _write_csv(p, state["history"]))
-        resume_point = {"model": model.state_dict(), "optimiser": optimiser.state_dict(),
-                        "scheduler": scheduler.state_dict(), "state": state}
-        if averaged is not None:
-            resume_point["averaged"] = averaged.state_dict()
-        atomic_write(out / LAST_FILE, lambda p: torch.save(resume_point, p))
-        bar.set_postfix(loss=f"{row['train_loss']:.3f}", val=f"{val_loss:.3f}")
-    bar.close()
-    writer.close()
+        _end_epoch(run, state, *_epoch(run, state))
+    run.bar.close()
+    run.writer.close()
     if not (out / POLICY_FILE).is_file():
         raise UrbanDriveError(f"{out} finished training without saving {POLICY_FILE}; train again in a new --out")
-    return {"out": str(out), **{k: v for k, v in state.items() if k != "history"}, "frames": len(table),
+    return {"out": str(out), **{k: v for k, v in state.items() if k != "history"}, "frames": len(data.table),
             "last": state["history"][-1] if state["history"] else None}
 
+
+def _epoch(run: Run, state: dict) -> tuple[int, float, float]:
+    """One epoch's optimiser steps (until ``steps``, when that ends the run first): the frames seen,
+    their summed loss and the samples per second."""
+    config, data, parts, device = run.config, run.data, run.parts, run.device
+    epoch = state["epoch"]
+    torch.manual_seed(config.seed * 100003 + epoch)  # dropout and shuffling of this epoch
+    picked = epoch_frames(data.train_idx, data.dataset.speed, config.standstill_keep, config.seed * 100003 + epoch)
+    if config.command_balance > 0:  # drawn in order already
+        order = balanced_order(picked, data.dataset.command, config.command_balance, config.seed * 100003 + epoch + 2)
+    else:  # RandomSampler's order
+        order = picked[torch.randperm(len(picked), generator=torch.Generator().manual_seed(config.seed + epoch))]
+    amp = device.type == "cuda"
+    loader = batch_loader(data.dataset, order, config.batch_size, data.workers, pin_memory=amp,
+                          drop_last=_drop_last(len(order), config.batch_size))
+    parts.model.train()
+    augment = torch.Generator().manual_seed(config.seed * 100003 + epoch + 1) if config.augment else None
+    t0, seen, running = time.perf_counter(), 0, 0.0
+    first_bad = torch.full((), -1, dtype=torch.long, device=device)  # the first step of a non-finite loss
+    step_now = torch.full((), state["step"], dtype=torch.long, device=device)
+
+    def check_loss() -> None:  # one sync, where the epoch's results are read anyway
+        bad = int(first_bad)
+        if bad >= 0:
+            raise _diverged("the loss is not finite", bad, run.out, data.table, config)
+
+    for batch in loader:
+        batch = _to(batch, device)
+        if augment is not None:  # this epoch's draws
+            batch["image"] = AUGMENT(batch["image"], augment)
+        with torch.autocast(device.type, dtype=torch.float16, enabled=amp):
+            result = parts.model(batch["image"], batch["speed"], batch["command"])
+            loss, _ = loss_fn(result, batch, config, device)
+        step_now += 1  # on the device, like the check: no sync per step
+        first_bad = torch.where((first_bad < 0) & ~torch.isfinite(loss.detach()), step_now, first_bad)
+        parts.optimiser.zero_grad(set_to_none=True)
+        parts.scaler.scale(loss).backward()
+        parts.scaler.step(parts.optimiser)
+        parts.scaler.update()
+        if parts.averaged is not None:
+            parts.averaged.update_parameters(parts.model)
+        state["step"] += 1
+        if config.schedule == "cosine":
+            parts.scheduler.step()
+        seen += len(batch["command"])
+        running += loss.detach() * len(batch["command"])  # summed on the device: no sync per step
+        run.bar.update(1)
+        if config.checkpoint_every > 0 and state["step"] % config.checkpoint_every == 0:
+            check_loss()
+            run.save(run.out / CHECKPOINTS / f"step_{state['step']:07d}.pt", epoch=epoch, step=state["step"])
+        if 0 < config.steps <= state["step"]:
+            state["done"] = True
+            break
+    running = float(running)
+    check_loss()
+    return seen, running, seen / (time.perf_counter() - t0)
+
+
+def _end_epoch(run: Run, state: dict, seen: int, running: float, rate: float) -> None:
+    """Validation, the plateau schedule, the policy kept (the last epoch's or the best), early stopping,
+    the metrics and the resume point of the epoch ``state["epoch"]`` that just ended."""
+    config, parts, epoch = run.config, run.parts, state["epoch"]
+    val_loss, val_l1 = (_evaluate(parts.kept, run.data.val_loader, config, run.device) if len(run.data.val_idx)
+                        else (running / max(seen, 1), float("nan")))
+    broken = nonfinite(parts.kept)
+    if broken or not np.isfinite(val_loss):
+        raise _diverged(f"{len(broken)} weight tensors hold NaN or inf ({', '.join(broken[:2])}, ...)" if broken
+                        else f"the validation loss is {val_loss}", state["step"], run.out, run.data.table, config)
+    if config.schedule == "plateau":
+        parts.scheduler.step(running / max(seen, 1) if config.keep == "last" else val_loss)
+    state["epoch"] = epoch + 1
+    row = {"epoch": epoch + 1, "step": state["step"], "lr": parts.optimiser.param_groups[0]["lr"],
+           "train_loss": running / max(seen, 1), "val_loss": val_loss, "val_control_l1": val_l1,
+           "samples_per_s": rate}
+    if config.keep == "last":
+        state["best"] = val_loss
+        run.save(run.out / POLICY_FILE, raw=True, epoch=epoch + 1)
+    elif val_loss < state["best"]:
+        state["best"], state["bad_epochs"] = val_loss, 0
+        run.save(run.out / POLICY_FILE, raw=True, epoch=epoch + 1)
+    else:
+        state["bad_epochs"] += 1
+        if state["bad_epochs"] >= config.early_stop:
+            state["done"] = True
+    for k in METRICS[2:]:
+        run.writer.add_scalar(k, row[k], state["step"])
+    state["history"].append(row)
+    atomic_write(run.out / "metrics.csv", lambda p: _write_csv(p, state["history"]))
+    resume_point = {"model": parts.model.state_dict(), "optimiser": parts.optimiser.state_dict(),
+                    "scheduler": parts.scheduler.state_dict(), "state": state}
+    if parts.averaged is not None:
+        resume_point["averaged"] = parts.averaged.state_dict()
+    atomic_write(run.out / LAST_FILE, lambda p: torch.save(resume_point, p))
+    run.bar.set_postfix(loss=f"{row['train_loss']:.3f}", val=f"{val_loss:.3f}")
