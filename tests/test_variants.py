@@ -87,6 +87,8 @@ def test_flat_keys_of_a_kind_read_into_its_table_and_unknown_ones_are_refused(tm
         load_preset(str(tmp_path / "typo.toml"))
     with pytest.raises(UrbanDriveError, match=r"\[critical\]: need 0 < floor_share < target_share < 1"):
         load_preset("smoke", ["critical.target_share=0.01"])
+    with pytest.raises(UrbanDriveError, match=r"kinds is not a key; each kind's keys are its own table \(\[dagger\]"):
+        load_preset("smoke", ["kinds=x"])
 
 
 def test_dagger_beta_follows_its_schedule():

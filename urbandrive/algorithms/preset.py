@@ -203,7 +203,7 @@ def study_config(data: dict, overrides: list[str] = (), where: str = "study conf
         if not isinstance(into, dict) or sub in into:
             raise UrbanDriveError(f"{where}: {key} is [{table}] {sub}; give it once, in that table")
         into[sub] = data.pop(key)
-    if "kinds" in data:
+    if "kinds" in data or any(o.partition("=")[0].strip() == "kinds" for o in overrides):
         raise UrbanDriveError(f"{where}: kinds is not a key; each kind's keys are its own table "
                               f"({', '.join(f'[{k}]' for k in kinds)})")
     top = [o for o in overrides if "." not in o.partition("=")[0]]
