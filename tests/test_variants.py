@@ -3,6 +3,7 @@ registers and runs through a smoke-scale study, and DAgger's beta follows its sc
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -69,6 +70,8 @@ def test_a_registered_variant_is_parsed_configured_and_costed(every_nth):
     assert work(config)["policy_frames"] == (1 + 2 * (config.iterations - 1)) * config.onpolicy_frames
     with pytest.raises(UrbanDriveError, match="must be new"):
         register(type("Again", (DAgger,), {"kind": "again", "bases": {"nth-dagger": "taken"}}))
+    plain = register(type("Plain", (DAgger,), {"kind": "plain", "bases": {"plain-dagger": "DAgger's keep"}}))
+    assert dataclasses.fields(plain.Settings) == () and "plain" not in load_preset("smoke").kinds  # not [dagger]'s
     with pytest.raises(UrbanDriveError, match="Settings must be a dataclass"):
         register(type("Loose", (DAgger,), {"kind": "loose", "bases": {"loose": "x"}, "Settings": dict}))
 

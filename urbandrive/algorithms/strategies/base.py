@@ -87,7 +87,7 @@ class Strategy:
     iterative: ClassVar[bool] = True  # False: iteration 0 (BC on D0) is the whole variant
     criteria: ClassVar[tuple[str, ...]] = ()  # the /CRITERION names it takes, the first the default
     cost: ClassVar[Cost] = Cost()
-    Settings: ClassVar[type] = NoSettings  # its preset table [KIND]
+    Settings: ClassVar[type] = NoSettings  # its preset table [KIND]; its own (register: a parent's is not inherited)
 
     def __init__(self, variant: Variant, config: StudyConfig):
         self.variant, self.config = variant, config

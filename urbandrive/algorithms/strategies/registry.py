@@ -9,12 +9,9 @@ registry, so a strategy module imports torch-heavy modules inside its hooks, not
 from __future__ import annotations
 
 import dataclasses
-from typing import TYPE_CHECKING
 
+from urbandrive.algorithms.strategies.base import NoSettings, Strategy
 from urbandrive.errors import UrbanDriveError
-
-if TYPE_CHECKING:
-    from urbandrive.algorithms.strategies.base import Strategy
 
 #: kind -> its strategy class, in the order they registered
 REGISTRY: dict[str, type[Strategy]] = {}
@@ -29,6 +26,8 @@ def register(cls: type[Strategy]) -> type[Strategy]:
                               f"and at least one (registered kinds {', '.join(REGISTRY)}; bases taken {clash})")
     if not dataclasses.is_dataclass(cls.Settings):
         raise UrbanDriveError(f"strategy {cls.__name__}: its Settings must be a dataclass (its preset table)")
+    if "Settings" not in vars(cls):  # a kind's table is its own: none where it declares none (not its parent's)
+        cls.Settings = NoSettings
     REGISTRY[cls.kind] = cls
     return cls
 
