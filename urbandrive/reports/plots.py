@@ -11,6 +11,8 @@ import matplotlib.pyplot as plt
 import pandas as pd
 from matplotlib.ticker import MaxNLocator
 
+from urbandrive.algorithms.layout import EXPERT
+from urbandrive.algorithms.variants import parse_variant
 from urbandrive.env.driving_env import FAILURES
 from urbandrive.files import atomic_write
 from urbandrive.sim.town import load_town
@@ -28,9 +30,9 @@ def _save(fig, path: Path) -> Path:
 def success_vs_iteration(results: pd.DataFrame, conditions: list[str], path: Path, metric: str = "success") -> Path:
     """Fig. 2 of the paper: success rate (or another per-episode ``metric`` in [0, 1]) per iteration, one
     panel per condition, one line per variant."""
-    iterative = results[(results["variant"] != "expert") & ~results["variant"].str.endswith("(e)")]
+    iterative = results[results["variant"].map(lambda v: v != EXPERT and not parse_variant(v).ensemble)]
     fig, axes = plt.subplots(1, len(conditions), figsize=(3.2 * len(conditions), 3.0), sharey=True, squeeze=False)
-    expert = results[results["variant"] == "expert"].groupby("condition")[metric].mean()
+    expert = results[results["variant"] == EXPERT].groupby("condition")[metric].mean()
     for ax, cond in zip(axes[0], conditions):
         data = iterative[iterative["condition"] == cond]
         for variant, g in data.groupby("variant", sort=False):

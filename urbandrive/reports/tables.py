@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 from scipy.stats import binomtest, fisher_exact, norm
 
+from urbandrive.algorithms.layout import EXPERT
 from urbandrive.benchmark.evaluate import with_infractions
 from urbandrive.env.driving_env import INFRACTIONS
 from urbandrive.env.weather import SPLITS, weather_names
@@ -172,12 +173,12 @@ def percent_of_expert(final: pd.DataFrame, pooled: tuple[str, ...] | None = None
     """Mean success of each variant divided by the expert's, per condition and overall (over the
     conditions of ``pooled``, default all)."""
     rates = final.groupby(["variant", "condition"], sort=False)["success"].mean().unstack()
-    if "expert" not in rates.index:
+    if EXPERT not in rates.index:
         return pd.DataFrame()
-    ratio = rates / rates.loc["expert"].replace(0, np.nan)
+    ratio = rates / rates.loc[EXPERT].replace(0, np.nan)
     inside = final if pooled is None else final[final["condition"].isin(pooled)]
     overall = inside.groupby("variant", sort=False)["success"].mean().reindex(ratio.index)
-    ratio["overall"] = overall / overall["expert"] if overall["expert"] > 0 else np.nan
+    ratio["overall"] = overall / overall[EXPERT] if overall[EXPERT] > 0 else np.nan
     return ratio
 
 
