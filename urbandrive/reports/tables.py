@@ -19,6 +19,7 @@ from scipy.stats import binomtest, fisher_exact, norm
 from urbandrive.benchmark.evaluate import with_infractions
 from urbandrive.env.driving_env import INFRACTIONS
 from urbandrive.env.weather import SPLITS, weather_names
+from urbandrive.reports.seeds import EPISODE, pool, seed_pairs
 
 Z95 = 1.959964
 
@@ -48,11 +49,6 @@ def mcnemar_p(wins: int, losses: int) -> float:
     return float(binomtest(wins, n, 0.5).pvalue) if n else 1.0
 
 
-#: the columns that name one benchmark episode: the same values in two evaluations are the same episode
-#: (a study's results carry the training seed in ``seed``, so there only policies of one seed pair)
-EPISODE = ("condition", "town", "weather", "route", "repetition", "seed")
-
-
 def paired(first: pd.DataFrame, other: pd.DataFrame) -> tuple[int, int, int] | None:
     """(episodes in both, goals only ``other`` reached, goals only ``first`` reached), episodes matched
     on the EPISODE columns both tables have; None where one table repeats an episode (no one-to-one pairs)."""
@@ -67,9 +63,14 @@ def paired(first: pd.DataFrame, other: pd.DataFrame) -> tuple[int, int, int] | N
 
 
 def success_test(first: pd.DataFrame, other: pd.DataFrame) -> tuple[float, str]:
-    """Two-sided p-value of ``first``'s success rate against ``other``'s, and the test's name: McNemar's
-    exact test where the two drove exactly the same episodes (the design every study benchmark has, and
-    the more powerful test for it), Fisher's exact test otherwise."""
+    """Two-sided p-value of ``first``'s success rate against ``other``'s, and the test's name: where the
+    two drove exactly the same episodes (the design every study benchmark has, and the more powerful test
+    for it), McNemar's exact test for one training seed and a random-effects pooling of each seed's
+    paired difference for several (``seeds.pool``); Fisher's exact test otherwise."""
+    seeds = seed_pairs(first, other)
+    if seeds is not None and len(seeds) > 1:
+        pooled = pool(seeds)
+        return pooled.p, pooled.describe()
     pairs = paired(other, first)
     if pairs is not None and pairs[0] and pairs[0] == len(first) == len(other):
         n, wins, losses = pairs
