@@ -266,6 +266,14 @@ def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
     assert two["train_samples"] == 2 * w["train_samples"] and two["expert_frames"] == w["expert_frames"]
     slow, fast = estimate(quick), estimate(quick, Rates(train_samples_per_s=3000.0))
     assert fast["network_hours"] < slow["network_hours"] and fast["sim_core_hours"] == slow["sim_core_hours"]
+    assert w["learner_benchmark_steps"] == learner * 10 * len(quick.conditions)
+    # the benchmarks' networks in the workers: their steps move from network hours to the cores' hours
+    batched, in_worker = (estimate(load_preset("quick", [*five, f"eval_inference={m}"])) for m in ("batched", "worker"))
+    rates = Rates()
+    assert batched["network_hours"] - in_worker["network_hours"] == pytest.approx(
+        w["learner_benchmark_steps"] / rates.inference_steps_per_s / 3600, abs=0.11)  # both rounded to 0.1 h
+    assert in_worker["sim_core_hours"] - batched["sim_core_hours"] == pytest.approx(
+        w["learner_benchmark_steps"] / rates.worker_inference_steps_per_s_per_core / 3600, abs=0.11)  # both rounded to 0.1 h
     assert main(["study", "--preset", "paper", "--estimate", "--cores", "64", "--json"]) == 0
     assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["cores"] == 64
     assert main(["study", "--estimate", "--rate", "gpu=9"]) == 2

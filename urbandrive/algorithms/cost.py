@@ -40,6 +40,9 @@ class Rates:
     train_samples_per_s: float = 1530.0  # training from the store, backbone resnet width 16 blocks 1,1,1,1, 64 px,
     # CPU: the quick study's iteration 0 alone on the machine (5,148 steps of 120 samples in 6.7 min)
     resnet18_samples_per_s: float = 171.0  # ... ResNet18 (`bench train`; ResNet34 counts half of it)
+    worker_inference_steps_per_s_per_core: float = 370.0  # policy forward per env step run in each worker
+    # (eval_inference = "worker"): `bench eval --in-worker` drove 370 steps/s on 2 cores where the expert
+    # drove 741 on the same episodes, so the network adds 1 / 370 s to each step's 2 / 741 core-seconds
 
     def __post_init__(self):
         for key, value in asdict(self).items():
@@ -80,6 +83,8 @@ def work(config: StudyConfig) -> dict:
         "benchmark_steps": (c.final_routes * steps(EPISODE_S)  # the expert
                             + (finals * c.final_routes + intermediate * c.routes) * steps(LEARNER_EPISODE_S))
         * c.episodes_per_route() * c.repetitions,
+        "learner_benchmark_steps": (finals * c.final_routes + intermediate * c.routes) * steps(LEARNER_EPISODE_S)
+        * c.episodes_per_route() * c.repetitions,
         "policies_benchmarked": finals + intermediate,
     }
 
@@ -91,8 +96,11 @@ def estimate(config: StudyConfig, rates: Rates = Rates(), cores: int = 2) -> dic
     w = work(config)
     sim_steps = w["expert_frames"] + w["policy_frames"] + w["benchmark_steps"]
     sim_core_h = sim_steps / rates.sim_steps_per_s_per_core / 3600
-    net_h = ((w["policy_frames"] + w["benchmark_steps"]) / rates.inference_steps_per_s
-             + w["train_samples"] / rates.training(config.policy.backbone)) / 3600
+    batched = w["policy_frames"] + w["learner_benchmark_steps"]  # steps whose policy runs in the caller's batch
+    if config.eval_inference == "worker":  # the benchmarks' networks run on the simulation's cores
+        batched -= w["learner_benchmark_steps"]
+        sim_core_h += w["learner_benchmark_steps"] / rates.worker_inference_steps_per_s_per_core / 3600
+    net_h = (batched / rates.inference_steps_per_s + w["train_samples"] / rates.training(config.policy.backbone)) / 3600
     return {"preset": config.name, **{k: int(v) for k, v in w.items()}, "rates": asdict(rates),
             "sim_core_hours": round(sim_core_h, 1), "network_hours": round(net_h, 1),
             "wall_hours_on_cores": round(sim_core_h / cores + net_h, 1), "cores": cores}
