@@ -24,8 +24,8 @@ from urbandrive.data.store import FPS
 from urbandrive.errors import UrbanDriveError
 
 EPISODE_S = 185.0  # [s] mean dense benchmark episode of the expert (its 100 in the quick study, docs/study.md)
-LEARNER_EPISODE_S = 105.0  # [s] ... of a learner: the quick study's three final policies (100 dense
-# episodes each) averaged 95-115 s in one run and 64-175 s (mean 107) in the next, the standing ones slowest
+LEARNER_EPISODE_S = 125.0  # [s] ... of a learner: the default study's final policies on its 100 episodes (CARLA
+# 0.8.4's weather split) averaged 123-129 s; on the split before, 95-115 s in one run and 64-175 s in the next
 VIEWS_KEPT = 0.73  # recovery views kept per one tried, moved up to 6 m along the heading as the presets' (the
 # rest off the road or on someone; 0.80 without the move: docs/policy.md, run Y)
 
