@@ -25,8 +25,8 @@ from urbandrive.data.store import FPS
 from urbandrive.errors import UrbanDriveError
 
 EPISODE_S = 185.0  # [s] mean dense benchmark episode of the expert (its 100 in the quick study, docs/study.md)
-LEARNER_EPISODE_S = 105.0  # [s] ... of a learner: the quick study's three final policies (100 dense
-# episodes each) averaged 95-115 s in one run and 64-175 s (mean 107) in the next, the standing ones slowest
+LEARNER_EPISODE_S = 125.0  # [s] ... of a learner: the default study's final policies on its 100 episodes (CARLA
+# 0.8.4's weather split) averaged 123-129 s; on the split before, 95-115 s in one run and 64-175 s in the next
 VIEWS_KEPT = 0.73  # recovery views kept per one tried, moved up to 6 m along the heading as the presets' (the
 # rest off the road or on someone; 0.80 without the move: docs/policy.md, run Y)
 
@@ -41,6 +41,9 @@ class Rates:
     train_samples_per_s: float = 1530.0  # training from the store, backbone resnet width 16 blocks 1,1,1,1, 64 px,
     # CPU: the quick study's iteration 0 alone on the machine (5,148 steps of 120 samples in 6.7 min)
     resnet18_samples_per_s: float = 171.0  # ... ResNet18 (`bench train`; ResNet34 counts half of it)
+    worker_inference_steps_per_s_per_core: float = 370.0  # policy forward per env step run in each worker
+    # (eval_inference = "worker"): `bench eval --in-worker` drove 370 steps/s on 2 cores where the expert
+    # drove 741 on the same episodes, so the network adds 1 / 370 s to each step's 2 / 741 core-seconds
 
     def __post_init__(self):
         for key, value in asdict(self).items():
@@ -82,6 +85,8 @@ def work(config: StudyConfig) -> dict:
         "benchmark_steps": (c.final_routes * steps(EPISODE_S)  # the expert
                             + (finals * c.final_routes + intermediate * c.routes) * steps(LEARNER_EPISODE_S))
         * c.episodes_per_route() * c.repetitions,
+        "learner_benchmark_steps": (finals * c.final_routes + intermediate * c.routes) * steps(LEARNER_EPISODE_S)
+        * c.episodes_per_route() * c.repetitions,
         "policies_benchmarked": finals + intermediate,
     }
 
@@ -93,8 +98,11 @@ def estimate(config: StudyConfig, rates: Rates = Rates(), cores: int = 2) -> dic
     w = work(config)
     sim_steps = w["expert_frames"] + w["policy_frames"] + w["benchmark_steps"]
     sim_core_h = sim_steps / rates.sim_steps_per_s_per_core / 3600
-    net_h = ((w["policy_frames"] + w["benchmark_steps"]) / rates.inference_steps_per_s
-             + w["train_samples"] / rates.training(config.policy.backbone)) / 3600
+    batched = w["policy_frames"] + w["learner_benchmark_steps"]  # steps whose policy runs in the caller's batch
+    if config.eval_inference == "worker":  # the benchmarks' networks run on the simulation's cores
+        batched -= w["learner_benchmark_steps"]
+        sim_core_h += w["learner_benchmark_steps"] / rates.worker_inference_steps_per_s_per_core / 3600
+    net_h = (batched / rates.inference_steps_per_s + w["train_samples"] / rates.training(config.policy.backbone)) / 3600
     return {"preset": config.name, **{k: int(v) for k, v in w.items()}, "rates": asdict(rates),
             "sim_core_hours": round(sim_core_h, 1), "network_hours": round(net_h, 1),
             "wall_hours_on_cores": round(sim_core_h / cores + net_h, 1), "cores": cores}
