@@ -8,8 +8,8 @@ off, or waits for a foe the image does not show), optional command-balanced epoc
 optional moving average of the weights (``ema``); Adam (lr 2e-4, its fused kernel) with the learning
 rate x0.1 when validation stalls; validation frames are whole episodes; early stopping.
 Every epoch writes ``last.pt`` (model, optimiser, scheduler, counters), so an interrupted run resumes
-at the epoch it was in and, each epoch's draws being seeded by (seed, stream, epoch) (``stream_seed``),
-ends where the uninterrupted run would.
+at the epoch it was in and, epochs being seeded by (seed, epoch), ends where the uninterrupted run
+would.
 """
 
 from __future__ import annotations
@@ -61,10 +61,6 @@ HARD_BRAKING = 0.5  # brake label above which a frame counts as braking hard (th
 TURNING = 0.3  # |steer label| above this while moving: a frame of a turn (turning_weight)
 STARTING = 0.3  # throttle label above this below MOVING: a frame in which the expert sets off (start_weight)
 AUGMENT = Augment()
-#: the random draws of a training run, each from a stream of its own (``stream_seed``): the network's
-#: initial weights, an epoch's dropout (torch's global generator), its draw of standing frames, its order
-#: (shuffle or command-balanced draw) and its photometric augmentation
-STREAMS = ("init", "dropout", "standing", "order", "augment")
 METRICS = ("epoch", "step", "lr", "train_loss", "val_loss", "val_control_l1", "samples_per_s")
 
 
@@ -84,17 +80,6 @@ def pick_device(name: str) -> torch.device:
     if name not in ("cpu",) and not name.startswith("cuda"):
         raise UrbanDriveError(f"unknown device {name!r}; use auto, cpu or cuda")
     return torch.device(name)
-
-
-def stream_seed(seed: int, stream: str, epoch: int = 0) -> int:
-    """The seed of ``stream`` (one of STREAMS) in ``epoch`` of a run with training seed ``seed``: numpy's
-    SeedSequence of ``seed`` spawned at (stream, epoch), so no two (seed, stream, epoch) share draws
-    (as seed + epoch did: seed s's epoch e + 1 shuffled as seed s + 1's epoch e), and a resumed run's
-    epoch draws what it would have uninterrupted. 63 bits, for torch and numpy alike."""
-    if stream not in STREAMS:
-        raise UrbanDriveError(f"unknown random stream {stream!r} of training; the streams are {', '.join(STREAMS)}")
-    sequence = np.random.SeedSequence(seed, spawn_key=(STREAMS.index(stream), epoch))
-    return int(sequence.generate_state(1, np.uint64)[0] >> np.uint64(1))
 
 
 def split_episodes(table: pd.DataFrame, share: float, seed: int) -> np.ndarray:
@@ -334,7 +319,7 @@ def _shape(c: PolicyConfig) -> str:
 def learner(policy: PolicyConfig, init: Path | None, config: TrainConfig, device: torch.device,
             total_steps: int) -> Learner:
     """A new network (seeded by ``config.seed``, or ``init``'s weights) and what trains it for ``total_steps``."""
-    torch.manual_seed(stream_seed(config.seed, "init"))
+    torch.manual_seed(config.seed)
     model = CILRS(policy)
     if init is not None:
         prev, _ = load_policy(init)
@@ -460,20 +445,17 @@ def _epoch(run: Run, state: dict) -> tuple[int, float, float]:
     their summed loss and the samples per second."""
     config, data, parts, device = run.config, run.data, run.parts, run.device
     epoch = state["epoch"]
-    torch.manual_seed(stream_seed(config.seed, "dropout", epoch))
-    picked = epoch_frames(data.train_idx, data.dataset.speed, config.standstill_keep,
-                          stream_seed(config.seed, "standing", epoch))
+    torch.manual_seed(config.seed * 100003 + epoch)  # dropout and shuffling of this epoch
+    picked = epoch_frames(data.train_idx, data.dataset.speed, config.standstill_keep, config.seed * 100003 + epoch)
     if config.command_balance > 0:  # drawn in order already
-        order = balanced_order(picked, data.dataset.command, config.command_balance,
-                               stream_seed(config.seed, "order", epoch))
+        order = balanced_order(picked, data.dataset.command, config.command_balance, config.seed * 100003 + epoch + 2)
     else:  # RandomSampler's order
-        shuffle = torch.Generator().manual_seed(stream_seed(config.seed, "order", epoch))
-        order = picked[torch.randperm(len(picked), generator=shuffle)]
+        order = picked[torch.randperm(len(picked), generator=torch.Generator().manual_seed(config.seed + epoch))]
     amp = device.type == "cuda"
     loader = batch_loader(data.dataset, order, config.batch_size, data.workers, pin_memory=amp,
                           drop_last=_drop_last(len(order), config.batch_size))
     parts.model.train()
-    augment = torch.Generator().manual_seed(stream_seed(config.seed, "augment", epoch)) if config.augment else None
+    augment = torch.Generator().manual_seed(config.seed * 100003 + epoch + 1) if config.augment else None
     t0, seen, running = time.perf_counter(), 0, 0.0
     first_bad = torch.full((), -1, dtype=torch.long, device=device)  # the first step of a non-finite loss
     step_now = torch.full((), state["step"], dtype=torch.long, device=device)
