@@ -85,3 +85,13 @@ def test_seed_spread_gives_the_chi_square_interval_of_the_seeds_standard_deviati
     assert t["mean"] == pytest.approx(0.6) and t["std"] == pytest.approx(0.2)
     assert t["std_low"] == pytest.approx(0.2 * (2 / 7.3778) ** 0.5, abs=1e-4)
     assert t["std_high"] == pytest.approx(0.2 * (2 / 0.050636) ** 0.5, abs=1e-3)
+
+
+def test_the_report_states_the_pooled_detectable_difference_of_its_main_comparison():
+    from urbandrive.reports.report import pooled_detectable
+
+    won, lost = [1] * 8 + [0] * 2, [1] * 4 + [0] * 6
+    final = pd.concat([drives("da-rb+", {0: won, 1: won}), drives("cilrs+", {0: lost, 1: lost})])
+    expected = detectable(pool(seed_pairs(*(final[final["variant"] == v] for v in ("da-rb+", "cilrs+")))), 30)
+    assert pooled_detectable(final, "da-rb+", "cilrs+", 30) == pytest.approx(expected)
+    assert pooled_detectable(final, "da-rb+", "dagger+", 30) is None  # no such variant: no pairs

@@ -22,6 +22,7 @@ from urbandrive.env.weather import weather_names
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write, writable_folder
 from urbandrive.reports import plots
+from urbandrive.reports.seeds import detectable, pool, seed_pairs, seed_spread
 from urbandrive.reports.tables import (
     EPISODE,
     PENALTIES,
@@ -301,10 +302,7 @@ def report_tables(run: Path) -> Tables:
     learners = results[results["variant"] != EXPERT]
     completion = (results.groupby(["variant", "iteration", "condition"], sort=False)["route_completion"].mean()
                   .unstack().reindex(columns=conditions) * 100).round(1)
-    seeds = None
-    if learners["seed"].nunique() > 1:
-        seeds = (learners.groupby(["variant", "iteration", "condition", "seed"])["success"].mean()
-                 .groupby(["variant", "iteration", "condition"]).agg(["mean", "std"]).reset_index())
+    seeds = seed_spread(learners, ["variant", "iteration"]) if learners["seed"].nunique() > 1 else None
     critical = [v for v in config["variants"] if parse_variant(v).criterion and not parse_variant(v).ensemble]
     many = len({parse_variant(v).criterion for v in critical}) > 1
     return Tables(config, results, pd.read_parquet(run / "iterations.parquet"), conditions, final,
@@ -475,10 +473,13 @@ def _extra_tables_md(t: Tables) -> list[str]:
     lines = []
     if t.seeds is not None:
         t4 = t.seeds
-        t4f = t4.assign(cell=(100 * t4["mean"]).round(0).astype(int).astype(str) + " ± " +
-                        (100 * t4["std"]).round(1).astype(str))
-        lines += ["## Seed variance (Table 4)", "", _md(t4f.pivot_table(index=["variant", "iteration"], columns="condition",
-                                                                      values="cell", aggfunc="first")), ""]
+        t4f = t4.assign(cell=[f"{100 * r.mean:.0f} ± {100 * r.std:.1f} [{100 * r.std_low:.1f}, {100 * r.std_high:.1f}]"
+                              for r in t4.itertuples()])
+        lines += ["## Seed variance (Table 4)", "",
+                  ("Success % as the mean ± standard deviation over training seeds, the standard deviation's 95 % "
+                   "chi-square interval in brackets (each seed's rate is in `table4_seed_variance.csv`)."), "",
+                  _md(t4f.pivot_table(index=["variant", "iteration"], columns="condition", values="cell",
+                                      aggfunc="first")), ""]
     if t.criteria is not None:
         lines += ["## Critical-state variants and criteria (Table 5)", "", _md(pivot(t.criteria, ["variant"], t.conditions)),
                   ""]
@@ -493,6 +494,14 @@ def _extra_tables_md(t: Tables) -> list[str]:
                    "the training set's size."), "",
                   _md(its[cols].round(4).set_index("variant")), ""]
     return lines
+
+
+def pooled_detectable(final: pd.DataFrame, a: str, b: str, tests: int) -> float | None:
+    """The smallest difference of ``a`` against ``b`` (all conditions pooled, paired, seeds pooled) found
+    with 80 % power at Holm's strictest step over ``tests`` comparisons; None where they do not pair."""
+    sides = _episodes(final, a, POOLED), _episodes(final, b, POOLED)
+    pairs = seed_pairs(*sides) if all(len(s) for s in sides) else None
+    return detectable(pool(pairs), tests) if pairs else None
 
 
 def _differences_md(t: Tables, tests: dict) -> list[str]:
@@ -516,8 +525,15 @@ def _differences_md(t: Tables, tests: dict) -> list[str]:
               f"training seed, Fisher's exact test compares the two rates. With {per_cell} episodes per policy "
               f"and condition, the smallest difference Fisher's test finds with 80 % power at alpha 0.05 is "
               f"{smallest} (near 50 % success, before the correction); the paired test finds smaller ones where "
-              f"the two policies agree on most episodes."),
+              f"the two policies agree on most episodes. With several training seeds, each seed pair's paired "
+              f"difference is one estimate and the seeds are pooled by random effects (DerSimonian and Laird), "
+              f"so the spread between seeds widens the interval."),
              ""]
+    minimum = pooled_detectable(final, DA_RB, BASELINE, len(tests))
+    if minimum is not None:
+        lines += [f"The smallest true difference of {DA_RB} against {BASELINE} over all conditions pooled that this "
+                  f"design finds with 80 % power after Holm's correction over the {len(tests)} comparisons (paired, "
+                  f"seeds pooled, at the discordance this run measured): {100 * minimum:.0f} points.", ""]
     for other in (BASELINE, EXPERT, DAGGER):
         for v in [v for v in final["variant"].unique() if v not in (EXPERT, other)]:
             lines += _supported(final, v, other, conditions, tests)
