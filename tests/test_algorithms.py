@@ -264,6 +264,15 @@ def test_the_cost_estimate_counts_the_work_a_preset_asks_for(capsys):
     assert alone["policies_benchmarked"] == 1 + 3
     two = work(load_preset("quick", [*five, "seeds=2"]))
     assert two["train_samples"] == 2 * w["train_samples"] and two["expert_frames"] == w["expert_frames"]
+    # three seeds for da-rb+: seeds 1 and 2 are each what a study of da-rb+ alone does (its iteration 0 too)
+    more = work(load_preset("quick", [*five, "variant_seeds=da-rb+:3"]))
+    for key in ("policies_benchmarked", "train_samples", "policy_frames", "learner_benchmark_steps"):
+        assert more[key] == w[key] + 2 * alone[key]
+    assert more["expert_frames"] == w["expert_frames"]  # one D0
+    with pytest.raises(UrbanDriveError, match="variant_seeds names 'dart', which is not among its variants"):
+        load_preset("quick", [*five, "variant_seeds=dart:2"])
+    with pytest.raises(UrbanDriveError, match="variant_seeds da-rb\\+ = 0: a whole number"):
+        load_preset("quick", [*five, "variant_seeds=da-rb+:0"])
     slow, fast = estimate(quick), estimate(quick, Rates(train_samples_per_s=3000.0))
     assert fast["network_hours"] < slow["network_hours"] and fast["sim_core_hours"] == slow["sim_core_hours"]
     assert w["learner_benchmark_steps"] == learner * 10 * len(quick.conditions)

@@ -136,6 +136,20 @@ def test_every_other_variant_kind_runs_an_iteration(tmp_path):
 
 
 @pytest.mark.slow
+def test_a_variant_with_more_training_seeds_trains_and_benchmarks_each(tmp_path):
+    out = tmp_path / "seeds"
+    assert main(["study", "--preset", "smoke", "--set", "variants=cilrs+,dagger+", "--set", "iterations=1",
+                 "--set", "conditions=train", "--set", "variant_seeds=dagger+:2", "--out", str(out),
+                 "--report-dir", str(tmp_path / "r"), "--no-progress"]) == 0
+    results = pd.read_parquet(out / "results.parquet")
+    seeds = results.groupby("variant")["seed"].unique().map(sorted)
+    assert seeds["dagger+"] == [0, 1] and seeds["cilrs+"] == [0]  # cilrs+ keeps the preset's one seed
+    assert (out / "policies" / "cilrs+-s1").is_dir()  # dagger+'s seed 1 starts from its own iteration 0
+    assert (out / "variants" / "dagger+" / "s1" / "iter1" / "policy").is_dir()
+    assert "Seed variance (Table 4)" in (tmp_path / "r" / "report.md").read_text()
+
+
+@pytest.mark.slow
 def test_the_smoke_study_on_a_local_ray_cluster_gives_the_local_numbers(smoke, tmp_path):
     pytest.importorskip("ray", reason="the cluster extra is not installed")
     out = tmp_path / "ray"

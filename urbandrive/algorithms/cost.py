@@ -56,10 +56,15 @@ class Rates:
             backbone, self.train_samples_per_s)
 
 
-def work(config: StudyConfig) -> dict:
-    """Frames driven by the expert and by policies, training samples and policies benchmarked."""
-    c = config
-    variants = [parse_variant(v) for v in c.variants]
+def _steps(c: StudyConfig, episode_s: float) -> float:
+    """[steps] of one benchmark episode of ``episode_s`` [s]."""
+    return (min(episode_s, c.timeout_cap) if c.timeout_cap > 0 else episode_s) * FPS
+
+
+def _seed_work(c: StudyConfig, names: list[str]) -> dict:
+    """The work of one training seed whose variants are ``names``: its on-policy frames (the expert's
+    and the policies'), training samples, and final and intermediate policies."""
+    variants = [parse_variant(v) for v in names]
     trained = {v.trained: parse_variant(v.trained) for v in variants}.values()
     d0s = {v.plus for v in trained}
     iterative = [v for v in trained if v.iterative]
@@ -67,27 +72,34 @@ def work(config: StudyConfig) -> dict:
     terms = {v.name: strategy_class(v.kind).cost for v in trained}  # each kind's own (Strategy.cost)
     shared = [terms[v.name].shares_first for v in iterative]  # iteration 1 read from one collection per D0
     first = len({v.plus for v, s in zip(iterative, shared) if s}) + shared.count(False)
-
-    def steps(episode_s: float) -> float:  # [steps] of one benchmark episode
-        return (min(episode_s, c.timeout_cap) if c.timeout_cap > 0 else episode_s) * FPS
-
     d0_rows = c.data.frames * (1 + VIEWS_KEPT * c.data.recovery_views)
-    finals = c.seeds * len(variants)  # each variant's last iteration (cilrs+'s is DAgger's iteration 0)
     no_bc = d0s - {v.plus for v in variants if not v.iterative}  # iteration 0 of these D0s is intermediate
-    intermediate = c.seeds * (len(no_bc) + sum(c.iterations - 1 for v in trained if v.iterative))
     # later iterations train iter_epochs over their set: D0 plus i iterations' frames (all kept: an upper bound)
     later_rows = sum(d0_rows + i * c.onpolicy_frames for i in range(1, c.iterations + 1))
+    return {"expert_frames": sum(c.iterations for v in iterative if terms[v.name].expert_drives) * c.onpolicy_frames,
+            "policy_frames": (first + later * len(iterative)) * c.onpolicy_frames,
+            "train_samples": len(d0s) * c.train.epochs * d0_rows + len(iterative) * c.iter_epochs * later_rows,
+            "finals": len(variants),  # each variant's last iteration (cilrs+'s is DAgger's iteration 0)
+            "intermediate": len(no_bc) + sum(c.iterations - 1 for v in trained if v.iterative)}
+
+
+def work(config: StudyConfig) -> dict:
+    """Frames driven by the expert and by policies, training samples and policies benchmarked, summed
+    over the training seeds (each seed drives the variants that have it: ``seeds_of``)."""
+    c = config
+    per_seed = [_seed_work(c, [v for v in c.variants if s < c.seeds_of(v)]) for s in range(c.max_seeds())]
+    total = {k: sum(w[k] for w in per_seed) for k in per_seed[0]}
+    d0s = {parse_variant(parse_variant(v).trained).plus for v in c.variants}
+    per_route = c.episodes_per_route() * c.repetitions
+    learner = (total["finals"] * c.final_routes + total["intermediate"] * c.routes) * _steps(c, LEARNER_EPISODE_S)
     return {
         "expert_frames": c.data.frames * c.data.every * len(d0s)  # steps driven (D0 stores every N-th)
-        + c.seeds * sum(c.iterations for v in iterative if terms[v.name].expert_drives) * c.onpolicy_frames,
-        "policy_frames": c.seeds * (first + later * len(iterative)) * c.onpolicy_frames,
-        "train_samples": c.seeds * (len(d0s) * c.train.epochs * d0_rows + len(iterative) * c.iter_epochs * later_rows),
-        "benchmark_steps": (c.final_routes * steps(EPISODE_S)  # the expert
-                            + (finals * c.final_routes + intermediate * c.routes) * steps(LEARNER_EPISODE_S))
-        * c.episodes_per_route() * c.repetitions,
-        "learner_benchmark_steps": (finals * c.final_routes + intermediate * c.routes) * steps(LEARNER_EPISODE_S)
-        * c.episodes_per_route() * c.repetitions,
-        "policies_benchmarked": finals + intermediate,
+        + total["expert_frames"],
+        "policy_frames": total["policy_frames"],
+        "train_samples": total["train_samples"],
+        "benchmark_steps": (c.final_routes * _steps(c, EPISODE_S) + learner) * per_route,  # the expert's too
+        "learner_benchmark_steps": learner * per_route,
+        "policies_benchmarked": total["finals"] + total["intermediate"],
     }
 
 

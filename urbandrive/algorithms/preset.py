@@ -56,6 +56,9 @@ class StudyConfig:
     variants: tuple = ("cilrs+", "dagger+", "da-rb+", "da-rb+(e)")
     iterations: int = 3
     seeds: int = 1  # training seeds (each its own chain of iterations; D0 is shared)
+    # variant -> its own number of training seeds, for the variants that need more than ``seeds`` (the
+    # paper's Table 4: variant_seeds = { "cilrs+" = 3, "dagger+" = 3, "da-rb+" = 3 })
+    variant_seeds: dict[str, int] = field(default_factory=dict)
     seed: int = 0  # master seed of data collection and evaluation
     # D0: its frames are |D0| and the buffer's size; on-policy collections drive its town, weathers,
     # density, routes and camera, store every step, try no recovery views and keep failed episodes
@@ -149,8 +152,32 @@ class StudyConfig:
         for key, most in MOST.items():
             if not 1 <= getattr(self, key) <= most:
                 raise UrbanDriveError(f"preset {self.name}: {key} {getattr(self, key)}: at least 1, at most {most:,}")
+        self._check_variant_seeds()
         if self.data.frames < 1 or self.data.every < 1:
             raise UrbanDriveError(f"preset {self.name}: data.frames and data.every must be at least 1")
+
+    def _check_variant_seeds(self) -> None:
+        if not isinstance(self.variant_seeds, dict):
+            raise UrbanDriveError(f"preset {self.name}: variant_seeds = {self.variant_seeds!r}: give a table of "
+                                  'variant = seeds, e.g. { "da-rb+" = 3 }')
+        names = {parse_variant(v).name for v in self.variants}
+        for name, n in self.variant_seeds.items():
+            if parse_variant(name).name not in names:
+                raise UrbanDriveError(f"preset {self.name}: variant_seeds names {name!r}, which is not among its "
+                                      f"variants ({', '.join(self.variants)})")
+            if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MOST["seeds"]:
+                raise UrbanDriveError(f"preset {self.name}: variant_seeds {name} = {n!r}: a whole number of training "
+                                      f"seeds, at least 1, at most {MOST['seeds']}")
+
+    def seeds_of(self, variant: str) -> int:
+        """Training seeds of ``variant``: its ``variant_seeds`` entry, else ``seeds``."""
+        name = parse_variant(variant).name
+        own = {parse_variant(k).name: n for k, n in self.variant_seeds.items()}
+        return own.get(name, self.seeds)
+
+    def max_seeds(self) -> int:
+        """The most training seeds any variant of the study has."""
+        return max([self.seeds, *(self.seeds_of(v) for v in self.variants)])
 
     def weather_lists(self) -> dict[str, tuple[str, ...]]:
         """Each condition's weathers (its split's, or the preset's ``weathers`` list)."""
@@ -191,6 +218,18 @@ def load_preset(name_or_path: str, overrides: list[str] = ()) -> StudyConfig:
     return study_config(data, overrides, str(path))
 
 
+def parse_variant_seeds(text: str) -> dict[str, int]:
+    """``--set variant_seeds=cilrs+:3,da-rb+:3``: each variant's training seeds."""
+    out = {}
+    for item in (i.strip() for i in text.split(",") if i.strip()):
+        name, colon, n = item.rpartition(":")
+        if not colon or not n.strip().isdigit():
+            raise UrbanDriveError(f"--set variant_seeds={text}: give VARIANT:SEEDS pairs, comma-separated "
+                                  "(e.g. cilrs+:3,da-rb+:3)")
+        out[name.strip()] = int(n)
+    return out
+
+
 def study_config(data: dict, overrides: list[str] = (), where: str = "study config") -> StudyConfig:
     """A StudyConfig from a preset's dict (nested tables as dicts) with ``--set`` overrides."""
     kinds = settings_tables()
@@ -207,7 +246,8 @@ def study_config(data: dict, overrides: list[str] = (), where: str = "study conf
         raise UrbanDriveError(f"{where}: kinds is not a key; each kind's keys are its own table "
                               f"({', '.join(f'[{k}]' for k in kinds)})")
     top = [o for o in overrides if "." not in o.partition("=")[0]]
-    own = {"weathers": parse_condition_weathers, "weathers_per_route": weathers_per_route}  # not key=value scalars
+    own = {"weathers": parse_condition_weathers, "weathers_per_route": weathers_per_route,  # not key=value scalars
+           "variant_seeds": parse_variant_seeds}
     data.update(assignments([o for o in top if o.partition("=")[0].strip() not in own], "--set", StudyConfig))
     for item in top:
         key, _, value = item.partition("=")

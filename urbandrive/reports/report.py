@@ -353,6 +353,12 @@ def markdown(t: Tables, figs: list[Path], discussion: str | None) -> str:
     return "\n".join(lines)
 
 
+def _more_seeds(config: dict) -> str:
+    """' (cilrs+ 3, da-rb+ 3)': the variants with their own number of training seeds."""
+    own = config.get("variant_seeds") or {}
+    return f" ({', '.join(f'{v} {n}' for v, n in own.items())})" if own else ""
+
+
 def _header(t: Tables) -> list[str]:
     """Title, what the study ran, its weathers and drive rules, and how to read a cell."""
     config, conditions = t.config, t.conditions
@@ -363,7 +369,7 @@ def _header(t: Tables) -> list[str]:
         f"{config.get('description', '')}",
         "",
         (f"Variants: {', '.join(config['variants'])}; {config['iterations']} iterations; {config['seeds']} training "
-         f"seed(s); D0 = {config['data']['frames']} frames ({_d0_hours(config['data'])}), "
+         f"seed(s){_more_seeds(config)}; D0 = {config['data']['frames']} frames ({_d0_hours(config['data'])}), "
          f"{config['onpolicy_frames']} on-policy frames per iteration; {config['data']['image_size']} px images "
          f"{_camera(config['data'])}, "
          f"{_backbone(config['policy'])}; benchmark {', '.join(c.upper() for c in conditions)} on {config['eval_density']} "
