@@ -18,7 +18,7 @@ import json
 import numpy as np
 
 from urbandrive.benchmark.protocol import episodes, town_routes
-from urbandrive.env import UrbanDriveEnv
+from urbandrive.env.driving_env import UrbanDriveEnv
 from urbandrive.env.route import FOLLOW, LEFT, RIGHT, STRAIGHT
 from urbandrive.policy.checkpoint import policy_camera
 from urbandrive.policy.driver import drive_rules, load_ensemble

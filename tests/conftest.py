@@ -12,7 +12,7 @@ os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 @pytest.fixture
 def make_env():
     """Factory for UrbanDriveEnv instances that are closed after the test."""
-    from urbandrive.env import UrbanDriveEnv
+    from urbandrive.env.driving_env import UrbanDriveEnv
 
     made = []
 

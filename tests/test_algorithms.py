@@ -14,7 +14,7 @@ from urbandrive.algorithms.preset import load_preset
 from urbandrive.algorithms.variants import parse_variant
 from urbandrive.cli import main
 from urbandrive.errors import UrbanDriveError
-from urbandrive.policy.driver import drive_rules
+from urbandrive.policy.rules import drive_rules
 
 
 def _frames(n=200, seed=0) -> pd.DataFrame:

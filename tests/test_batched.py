@@ -17,10 +17,11 @@ from urbandrive.benchmark.protocol import episodes
 from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.batched import InferenceServer
 from urbandrive.policy.checkpoint import save_policy
-from urbandrive.policy.driver import Ensemble, PolicyFactory
+from urbandrive.policy.driver import PolicyFactory
+from urbandrive.policy.ensemble import Ensemble
 from urbandrive.policy.model import CILRS, PolicyConfig
 from urbandrive.rollouts.lockstep import LockstepPool
-from urbandrive.rollouts.pool import ask_caller
+from urbandrive.rollouts.worker import ask_caller
 
 ENV = {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}
 

@@ -384,7 +384,7 @@ def test_npcs_whose_way_the_ego_blocks_brake_and_one_held_too_long_is_replaced(m
     ({"image_sise": 64}, "unknown key.*image_sise.*image_size"),
 ])
 def test_bad_config_is_named(kwargs, match):
-    from urbandrive.env import UrbanDriveEnv
+    from urbandrive.env.driving_env import UrbanDriveEnv
 
     with pytest.raises(UrbanDriveError, match=match):
         UrbanDriveEnv(**kwargs)
@@ -420,7 +420,7 @@ def test_an_out_of_range_action_drives_as_its_clipped_value(make_env):
 
 
 def test_one_simulation_per_process(make_env):
-    from urbandrive.env import UrbanDriveEnv
+    from urbandrive.env.driving_env import UrbanDriveEnv
 
     env = make_env(density="empty")
     env.reset(seed=0)

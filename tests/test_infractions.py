@@ -10,7 +10,7 @@ import pytest
 
 from urbandrive.benchmark.protocol import town_routes
 from urbandrive.sim.town import load_town
-from urbandrive.sim.traffic import Density
+from urbandrive.sim.density import Density
 
 ROUTE = town_routes(load_town("town01"))[0]  # its first edge is a straight 78 m lane
 

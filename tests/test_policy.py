@@ -25,8 +25,10 @@ from urbandrive.policy.checkpoint import (
     save_policy,
 )
 from urbandrive.policy.config import BRAKE_GAIN, Gate
-from urbandrive.policy.driver import Ensemble, PolicyFactory, drive_rules
+from urbandrive.policy.driver import PolicyFactory
+from urbandrive.policy.ensemble import Ensemble
 from urbandrive.policy.model import CILRS, PolicyConfig
+from urbandrive.policy.rules import drive_rules
 from urbandrive.policy.train import (
     STANDSTILL,
     TrainConfig,
@@ -269,7 +271,7 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
     with pytest.raises(UrbanDriveError, match="brake_gain 0.0: a factor > 0"):
         PolicyFactory(((str(run),),), brake_gain=0.0)
     # another image size
-    from urbandrive.env import UrbanDriveEnv
+    from urbandrive.env.driving_env import UrbanDriveEnv
     from urbandrive.rollouts.episode import run_episode
 
     env = UrbanDriveEnv(density="empty", image_size=48)
@@ -325,7 +327,7 @@ def test_the_takeover_gate_departs_beyond_its_thresholds_and_hands_back_below_ha
 
 
 def test_with_a_gate_the_expert_drives_where_the_learner_departs_and_only_there(store, tmp_path):
-    from urbandrive.env import UrbanDriveEnv
+    from urbandrive.env.driving_env import UrbanDriveEnv
     from urbandrive.rollouts.record import record_episode
 
     run = tmp_path / "run"
@@ -354,7 +356,7 @@ def test_with_a_gate_the_expert_drives_where_the_learner_departs_and_only_there(
 
 def test_a_safety_head_learns_where_its_policy_departs_and_the_expert_drives_exactly_there(store, tmp_path):
     from urbandrive.algorithms.scoring import predict
-    from urbandrive.env import UrbanDriveEnv
+    from urbandrive.env.driving_env import UrbanDriveEnv
     from urbandrive.policy.safety import SafetyNet, departures, train_safety
     from urbandrive.rollouts.record import record_episode
 

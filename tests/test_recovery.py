@@ -24,9 +24,10 @@ from urbandrive.policy.checkpoint import load_policy
 from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.config import PolicyConfig, TrainConfig
 from urbandrive.policy.train import balanced_order, camera_config, command_shares, train
+from urbandrive.rollouts.config import RecoveryConfig
 from urbandrive.rollouts.drivers import ExpertDriver, ExpertFactory
 from urbandrive.rollouts.episode import run_episode
-from urbandrive.rollouts.record import MOVING, RecoveryConfig, record_episode, unseen_foe
+from urbandrive.rollouts.record import MOVING, record_episode, unseen_foe
 from urbandrive.sim.town import load_town
 
 

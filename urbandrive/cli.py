@@ -244,7 +244,7 @@ def _seed(seed: int, flag: str = "--seed") -> int:
 
 def _collect_config(args):
     """The CollectConfig of the collect flags."""
-    from urbandrive.data.collect import CollectConfig, resolve_weathers
+    from urbandrive.data.config import CollectConfig, resolve_weathers
     from urbandrive.data.store import FPS
 
     if (args.frames is None) == (args.hours is None):
@@ -281,7 +281,7 @@ def _collect(args) -> dict:
 
 def _collect_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--driver", default="expert", help="expert, expert+triangular, expert+gaussian:s,t,b|FILE.json")
-    # defaults left out (None) are CollectConfig's own (urbandrive/data/collect.py)
+    # defaults left out (None) are CollectConfig's own (urbandrive/data/config.py)
     p.add_argument("--town", default=None, help="town name or .net.xml (default town01)")
     p.add_argument("--weathers", default=None,
                    help="train, new, hard, all or a comma list of weather names (default: train, the 4 training weathers)")
@@ -522,14 +522,15 @@ def _study_estimate(config, args) -> dict:
 
 def _study(args, variants=None) -> dict:
     from urbandrive.algorithms.preset import load_preset
-    from urbandrive.algorithms.study import Study
-    from urbandrive.reports.report import write_report
 
     if getattr(args, "list", False):
         return _study_list()
     config = load_preset(args.preset, args.set)
     if getattr(args, "estimate", False):
         return _study_estimate(config, args)
+    from urbandrive.algorithms.study import Study  # the simulator and torch: only to run the study
+    from urbandrive.reports.report import write_report
+
     root = Path(args.out or f"runs/study/{config.name}")
     study = Study(config, root, resume=args.resume, progress=not args.no_progress, backend=args.backend,
                   address=args.ray_address)

@@ -7,7 +7,7 @@ target share of the frames is kept, then held fixed.
 - ``ae_b``: |learner brake - expert brake| on on-policy frames (the paper's best);
 - ``ae_all``: mean |learner - expert| over steer, throttle, brake;
   both score the control the car executes: the learner's recorded prediction (the network's output
-  clipped to the action box) through the drive-time rules (``urbandrive.policy.driver.drive_rules``:
+  clipped to the action box) through the drive-time rules (``urbandrive.policy.rules.drive_rules``:
   the brake times ``brake_gain``, then CILRS's brake rules), as the paper's learner braked with
   CILRS's rules applied - not the raw network brake, which a gain of 3 makes a third of what the car does;
 - ``unc``: test-time dropout variance of the prediction (max over the controls), scored with the
@@ -24,7 +24,7 @@ import pandas as pd
 
 from urbandrive.env.route import FOLLOW
 from urbandrive.errors import UrbanDriveError
-from urbandrive.policy.driver import drive_rules
+from urbandrive.policy.rules import drive_rules
 
 CRITERIA = ("ae_b", "ae_all", "unc", "rank", "it")
 CONTROL_WEIGHTS = np.array([0.5, 0.45, 0.05])  # CILRS per-control loss weights (Codevilla et al. 2019)

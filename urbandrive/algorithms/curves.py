@@ -27,7 +27,7 @@ from urbandrive.benchmark.evaluate import PARTIAL, evaluate
 from urbandrive.benchmark.protocol import ROUTES_PER_TOWN, check_route_set, episodes
 from urbandrive.data.frames import FrameDataset, batch_loader
 from urbandrive.data.store import recovery_views
-from urbandrive.env.driving_env import MAX_SECONDS
+from urbandrive.env.config import MAX_SECONDS
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.checkpoint import load_policy
@@ -35,7 +35,7 @@ from urbandrive.policy.driver import PolicyFactory
 from urbandrive.policy.config import BRAKE_GAIN, check_brake_gain
 from urbandrive.policy.model import PolicyConfig
 from urbandrive.policy.train import CHECKPOINTS, TrainConfig, split_episodes, train
-from urbandrive.sim.traffic import DENSITIES
+from urbandrive.sim.density import DENSITIES
 
 CURVES_FILE = "curves.csv"
 

@@ -18,14 +18,14 @@ from urbandrive.benchmark.protocol import (
     weathers_per_route,
 )
 from urbandrive.config import assignments, from_dict
-from urbandrive.data.collect import CollectConfig, resolve_weathers
-from urbandrive.env.driving_env import MAX_SECONDS  # [s] of the episode caps
+from urbandrive.data.config import CollectConfig, resolve_weathers
+from urbandrive.env.config import MAX_SECONDS  # [s] of the episode caps
 from urbandrive.errors import UrbanDriveError
 from urbandrive.paths import SCENARIOS
-from urbandrive.rollouts.pool import check_inference
 from urbandrive.policy.config import BRAKE_GAIN, Gate, PolicyConfig, TrainConfig, check_brake_gain
+from urbandrive.rollouts.config import check_inference
 from urbandrive.sim.town import resolve_town
-from urbandrive.sim.traffic import DENSITIES
+from urbandrive.sim.density import DENSITIES
 
 PRESETS = SCENARIOS / "presets"
 #: the whole-number keys of a study and the most each may be (more asks for more than any machine holds)

@@ -26,7 +26,7 @@ from urbandrive.policy.model import CILRS, PolicyConfig
 from urbandrive.policy.train import pick_device
 from urbandrive.rollouts.episode import run_episode
 from urbandrive.rollouts.lockstep import LockstepPool
-from urbandrive.rollouts.pool import worker_driver, worker_env
+from urbandrive.rollouts.worker import worker_driver, worker_env
 
 
 class _Enough(Exception):

@@ -20,8 +20,9 @@ from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
 from urbandrive.errors import UrbanDriveError
 from urbandrive.rollouts.drivers import ExpertDriver
 from urbandrive.sim import sumo
+from urbandrive.sim.density import density_for
 from urbandrive.sim.town import load_town
-from urbandrive.sim.traffic import Traffic, density_for
+from urbandrive.sim.traffic import Traffic
 
 SLICE = 200  # env steps between turns (~0.6 s here: shorter than the machine's spells; each turn starts
 # with caches the other process emptied, a cost that is smaller the longer the slice)

@@ -38,10 +38,11 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.checkpoint import CAMERA_KEYS, save_policy
 from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.policy.model import CILRS, PolicyConfig
-from urbandrive.rollouts import pool as pool_module
+from urbandrive.rollouts import worker
 from urbandrive.rollouts.drivers import ExpertFactory
 from urbandrive.rollouts.forkserver import start_fork_server
-from urbandrive.rollouts.pool import pool_for, worker_driver, worker_env
+from urbandrive.rollouts.pool import pool_for
+from urbandrive.rollouts.worker import worker_driver, worker_env
 from urbandrive.sim.sumo import STEP_LENGTH
 
 PARTS = ("sumo", "render", "world_view", "driver", "messages", "reset", "env_other")  # a worker's step
@@ -73,13 +74,13 @@ def _timed_episode(job: BenchmarkJob) -> dict:
     """``drive_benchmark_episode`` with its step's parts timed (in the worker); the row carries the
     times under ``_cpu``."""
     env, driver = worker_env(job.env), worker_driver(job.driver)
-    clock, caller = _Clock(), pool_module._caller
+    clock, caller = _Clock(), worker._caller
     for name, part in (("step", "env_other"), ("reset", "reset"), ("world_view", "world_view"),
                        ("_observe", "render"), ("_simulate", "sumo")):
         setattr(env, name, clock.wrap(part, getattr(env, name)))
     driver.act = clock.wrap("driver", driver.act)
     if caller is not None:  # a lockstep worker: its questions to this process
-        pool_module.set_caller(clock.wrap("messages", caller))
+        worker.set_caller(clock.wrap("messages", caller))
     t0 = time.thread_time()
     try:
         row = drive_benchmark_episode(job)
@@ -88,7 +89,7 @@ def _timed_episode(job: BenchmarkJob) -> dict:
             del env.__dict__[name]
         del driver.__dict__["act"]
         if caller is not None:
-            pool_module.set_caller(caller)
+            worker.set_caller(caller)
     row["_cpu"] = {**clock.spent, "worker_total": time.thread_time() - t0}
     return row
 

@@ -31,16 +31,9 @@ from urbandrive.policy.checkpoint import CAMERA_DEFAULTS
 from urbandrive.policy.driver import PolicyFactory, driver_factory
 from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.episode import run_episode
-from urbandrive.rollouts.pool import (
-    WorkerPool,
-    check_inference,
-    check_local_workers,
-    max_local_workers,
-    pool_for,
-    reset_worker,
-    worker_driver,
-    worker_env,
-)
+from urbandrive.rollouts.config import check_inference, check_local_workers, max_local_workers
+from urbandrive.rollouts.pool import WorkerPool, pool_for
+from urbandrive.rollouts.worker import reset_worker, worker_driver, worker_env
 from urbandrive.sim.town import load_town
 
 PARTIAL = "episodes.partial.jsonl"

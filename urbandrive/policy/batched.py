@@ -15,9 +15,9 @@ from collections import OrderedDict
 import numpy as np
 import torch
 
-from urbandrive.policy.driver import Ensemble, load_ensemble
+from urbandrive.policy.ensemble import Ensemble, load_ensemble
 from urbandrive.policy.train import pick_device
-from urbandrive.rollouts.pool import MAX_DRIVERS
+from urbandrive.rollouts.worker import MAX_DRIVERS
 
 
 class InferenceServer:

@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from urbandrive.env.driving_env import EnvConfig
+from urbandrive.env.config import EnvConfig
 from urbandrive.errors import UrbanDriveError
 
 BACKBONES = ("resnet18", "resnet34", "resnet")  # "resnet": sized by PolicyConfig.width / blocks

@@ -9,8 +9,7 @@ network's output clipped to the action box, before the drive-time rules. ``drive
 the driver's gain is what the car executes (or would have, where the expert drove): DA-CS's and
 DA-RB's error criteria score that (``urbandrive.algorithms.criteria``).
 
-Drive-time rules: the network's brake times ``BRAKE_GAIN``, then CILRS's agent's rules: brake < 0.05 -> 0;
-if throttle > brake, brake = 0.
+The drive-time rules are ``urbandrive.policy.rules``; an ensemble's averaging ``urbandrive.policy.ensemble``.
 
 With a ``Gate`` (HG-DAgger, Kelly et al. 2019) the learner drives and the expert takes the wheel when
 the learner departs from it - steers away from its label, goes where it brakes or stands where it
@@ -29,53 +28,16 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import torch
 
 from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.checkpoint import checkpoint_file, load_policy, policy_camera
 from urbandrive.policy.config import BRAKE_GAIN, Gate, check_brake_gain
-from urbandrive.policy.model import CILRS
+from urbandrive.policy.ensemble import Ensemble, load_ensemble
+from urbandrive.policy.rules import drive_rules
 from urbandrive.rollouts.drivers import Decision, ExpertDriver, ExpertFactory
-from urbandrive.rollouts.pool import ask_caller, in_lockstep_worker
+from urbandrive.rollouts.worker import ask_caller, in_lockstep_worker
 
 PER = ("episode", "step")
-
-
-def drive_rules(controls: np.ndarray, brake_gain: float = BRAKE_GAIN) -> np.ndarray:
-    """Clip to the action box, multiply the brake by ``brake_gain`` (at most 1) and apply CILRS's brake
-    rules (rows of [steer, throttle, brake])."""
-    c = np.clip(np.asarray(controls, dtype=np.float64), [-1.0, 0.0, 0.0], [1.0, 1.0, 1.0])
-    brake = c[..., 2]
-    np.minimum(brake * brake_gain, 1.0, out=brake)
-    brake[brake < 0.05] = 0.0
-    brake[c[..., 1] > brake] = 0.0
-    return c
-
-
-class Ensemble:
-    """Averages the controls of several policies (one policy = that policy)."""
-
-    def __init__(self, models: list[CILRS], device: torch.device):
-        if not models:
-            raise UrbanDriveError("an ensemble needs at least one policy")
-        sizes = {m.config.image_size for m in models}
-        if len(sizes) > 1:
-            raise UrbanDriveError(f"ensemble members expect different image sizes {sorted(sizes)}")
-        self.models, self.device = models, device
-        self.image_size = sizes.pop()
-
-    @torch.no_grad()
-    def predict(self, images: np.ndarray, speeds: np.ndarray, commands: np.ndarray) -> np.ndarray:
-        """Raw (unclipped) mean controls (B, 3) for uint8 images (B, H, W, 3), speeds [m/s], commands."""
-        img = torch.from_numpy(np.ascontiguousarray(images)).to(self.device)
-        spd = torch.as_tensor(speeds, dtype=torch.float32, device=self.device)
-        cmd = torch.as_tensor(commands, dtype=torch.long, device=self.device)
-        outs = [m.controls(img, spd, cmd) for m in self.models]
-        return torch.stack(outs).mean(0).float().cpu().numpy()
-
-
-def load_ensemble(runs: tuple[str, ...], device: str | torch.device = "cpu") -> Ensemble:
-    return Ensemble([load_policy(Path(r), device)[0] for r in runs], torch.device(device))
 
 
 class RemoteEnsemble:
@@ -184,7 +146,7 @@ class PolicyFactory:
         """What answers this driver's workers in a lockstep pool (``rollouts.pool.pool_for``): every
         step's questions of all workers as one batched forward pass here, on ``device`` (with
         ``threads`` CPU threads; None: torch's own)."""
-        from urbandrive.policy.batched import InferenceServer  # it builds on this module
+        from urbandrive.policy.batched import InferenceServer  # only the caller's process needs it
 
         return InferenceServer(device, threads)
 

@@ -25,8 +25,8 @@ from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.policy.checkpoint import checkpoint_file, load_policy
 from urbandrive.policy.config import BRAKE_GAIN, Gate
-from urbandrive.policy.driver import drive_rules
 from urbandrive.policy.model import CILRS, COMMANDS, load_torch_file
+from urbandrive.policy.rules import drive_rules
 
 FORMAT = "urbandrive-safety"
 SAFETY_FILE = "safety.pt"

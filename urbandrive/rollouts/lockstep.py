@@ -24,9 +24,11 @@ from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 from urbandrive.errors import UrbanDriveError
-from urbandrive.rollouts import pool as pool_module
+from urbandrive.rollouts import worker
+from urbandrive.rollouts.config import BACKENDS
 from urbandrive.rollouts.forkserver import worker_context
-from urbandrive.rollouts.pool import BACKENDS, Log, check_retry, guarded, init_worker
+from urbandrive.rollouts.ray_pool import connect
+from urbandrive.rollouts.worker import Log, check_retry, guarded, init_worker
 
 Answer = Callable[[list], list]
 
@@ -50,7 +52,7 @@ def _serve(conn) -> None:
         conn.send(("ask", question))
         return conn.recv()
 
-    pool_module.set_caller(ask)
+    worker.set_caller(ask)
     try:
         while True:
             msg = conn.recv()
@@ -60,7 +62,7 @@ def _serve(conn) -> None:
     except (EOFError, OSError):
         pass  # the caller went away
     finally:
-        pool_module.reset_worker()
+        worker.reset_worker()
 
 
 class _LocalWorker:
@@ -111,7 +113,7 @@ class _RayServer:
             self.out.put(("ask", question))
             return self.answers.get()
 
-        pool_module.set_caller(ask)
+        worker.set_caller(ask)
 
     def begin(self, fn, job) -> tuple:
         threading.Thread(target=lambda: self.out.put(_outcome(fn, job)), daemon=True).start()
@@ -167,7 +169,6 @@ class LockstepPool:
                 raise UrbanDriveError("--ray-address needs --backend ray")
             self._new = _LocalWorker
         else:
-            from urbandrive.rollouts.ray_pool import connect
             ray = connect(address, workers)
             remote = ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)(_RayServer)
             self._new = lambda: _RayWorker(remote, ray)

@@ -23,36 +23,24 @@ it. A job's driver factory may name the files its worker reads (``job.driver.fil
 checkpoints); a pool whose workers do not share the disk ships their bytes (see
 ``urbandrive.files.ship``).
 
-Inside a worker, ``worker_env`` and ``worker_driver`` keep one env and one driver per factory alive
-between jobs, so a worker pays for SUMO start-up and model loading once.
+What runs inside the workers, and the rules every pool shares, is ``urbandrive.rollouts.worker``;
+the choices (backends, where inference runs, how many local workers) are ``urbandrive.rollouts.config``.
 """
 
 from __future__ import annotations
 
-import ctypes
-import multiprocessing
-import os
-import select
-import signal
-import sys
-import threading
-import time
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any, Protocol
 
-from urbandrive.env.driving_env import EnvConfig, UrbanDriveEnv
 from urbandrive.errors import UrbanDriveError
-from urbandrive.rollouts.drivers import Driver, DriverFactory
+from urbandrive.rollouts.config import BACKENDS, check_inference, check_local_workers
+from urbandrive.rollouts.drivers import DriverFactory
 from urbandrive.rollouts.forkserver import worker_context
-
-Log = Callable[[str], None]
-
-
-BACKENDS = ("local", "ray")
-INFERENCE = ("batched", "worker")  # where a learned driver's networks run: batched in the caller, or in each worker
-MAX_DRIVERS = 4  # drivers (loaded policies) a worker keeps; older ones are dropped
+from urbandrive.rollouts.lockstep import LockstepPool
+from urbandrive.rollouts.ray_pool import RayPool
+from urbandrive.rollouts.worker import Log, check_retry, guarded, init_worker
 
 
 class WorkerPool(Protocol):
@@ -66,142 +54,6 @@ class WorkerPool(Protocol):
         """Stop the workers."""
 
 
-# ------------------------------------------------------------------------------ inside a worker
-_env: UrbanDriveEnv | None = None
-_drivers: dict[DriverFactory, Driver] = {}
-
-
-def worker_env(config: EnvConfig) -> UrbanDriveEnv:
-    """This process's env for ``config`` (made on first use, replaced when the config changes)."""
-    global _env
-    if _env is None or _env.config != config:
-        reset_worker()
-        _env = UrbanDriveEnv(config)
-    return _env
-
-
-def worker_driver(factory: DriverFactory) -> Driver:
-    """This process's driver made by ``factory`` (made once per factory)."""
-    if factory not in _drivers:
-        while len(_drivers) >= MAX_DRIVERS:  # a long-lived worker sees a new policy every iteration
-            del _drivers[next(iter(_drivers))]
-        _drivers[factory] = factory()
-    return _drivers[factory]
-
-
-_caller: Callable[[Any], Any] | None = None
-
-
-def set_caller(ask: Callable[[Any], Any]) -> None:
-    """Inside a lockstep worker (``urbandrive.rollouts.lockstep``): how to ask the caller's process."""
-    global _caller
-    _caller = ask
-
-
-def ask_caller(question: Any) -> Any:
-    """The caller's answer to ``question`` (only inside a lockstep worker)."""
-    if _caller is None:
-        raise UrbanDriveError("ask_caller outside a lockstep worker")
-    return _caller(question)
-
-
-def in_lockstep_worker() -> bool:
-    return _caller is not None
-
-
-def reset_worker() -> None:
-    """Drop the env (its simulation is closed) so that the next job starts a fresh one."""
-    global _env
-    if _env is not None:
-        _env.close()
-        _env = None
-
-
-def job_files(job: Any) -> tuple:
-    """The files ``job``'s worker reads: those its driver factory names (``job.driver.files()``)."""
-    files = getattr(getattr(job, "driver", None), "files", None)
-    return tuple(files()) if files else ()
-
-
-PR_SET_PDEATHSIG = 1  # prctl(2): the signal this process gets when its parent ends (Linux)
-
-
-def die_with_caller() -> None:
-    """End this local worker when the process that started it ends, however it ends (``kill -9``
-    too; issue 59). Its parent is the fork server, which lives as long as any worker holds its pipe,
-    so two things: the kernel kills the worker when the fork server ends (``PR_SET_PDEATHSIG``), and a
-    thread waits on the caller (``multiprocessing.parent_process()``, the process that asked for the
-    worker) and exits when it is gone; the fork server then ends by itself, its last client gone. A
-    process that multiprocessing did not start (a Ray actor: Ray ends its own) is left alone."""
-    parent = multiprocessing.parent_process()
-    if parent is None:
-        return
-    if sys.platform.startswith("linux"):
-        try:
-            ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
-        except (OSError, AttributeError):  # no libc prctl: the thread below still ends the worker
-            pass
-    try:
-        handle = os.pidfd_open(parent.pid)  # readable once the caller has ended (Linux >= 5.3)
-    except ProcessLookupError:  # the caller ended before this worker started
-        os._exit(1)
-    except (AttributeError, OSError):
-        handle = None
-
-    def watch() -> None:
-        if handle is not None:
-            select.select([handle], [], [])
-        else:  # poll where there are no pidfds
-            while os.getppid() != 1 and _alive(parent.pid):
-                time.sleep(1.0)
-        os._exit(1)  # no cleanup to wait for: every file a worker writes is written atomically
-
-    threading.Thread(target=watch, name="die-with-caller", daemon=True).start()
-
-
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
-
-
-def init_worker() -> None:
-    """Set up a worker process (multiprocessing has already moved a forked one into the caller's
-    working directory and ``sys.path``); it ends with its caller (``die_with_caller``)."""
-    die_with_caller()
-    # each worker is one of `workers` processes sharing the machine's cores: one thread each. A forked
-    # worker's torch read OMP_NUM_THREADS when the server imported it, so it is told directly; a worker
-    # without torch yet (a Ray actor) imports it, if ever, after this.
-    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-        os.environ[var] = "1"
-    torch = sys.modules.get("torch")
-    if torch is not None:
-        torch.set_num_threads(1)
-
-
-def check_retry(job: Any, attempt: int, retries: int, why: str, log: Log) -> None:
-    """Before retrying ``job`` after its attempt ``attempt`` (0-based) failed for ``why``: raise once
-    its ``retries`` are spent, else log the retry. Every pool backend retries through this."""
-    if attempt >= retries:
-        raise UrbanDriveError(f"job {job} failed {attempt + 1} times; last error: {why}")
-    log(f"job {job} failed ({why}); retrying (attempt {attempt + 2})")
-
-
-def guarded(fn: Callable[[Any], Any], job: Any) -> Any:
-    try:
-        return fn(job)
-    except UrbanDriveError:
-        raise
-    except BaseException:
-        reset_worker()  # the simulation may be broken: the retry starts a new one
-        raise
-
-
-# ------------------------------------------------------------------------------------ the pool
 class LocalPool:
     """``workers`` processes on this machine, one job in flight each (the next job is drawn from the
     iterator only when a worker is free, so the caller can decide late whether more are needed)."""
@@ -280,26 +132,6 @@ class LocalPool:
             self._executor = None
 
 
-def max_local_workers() -> int:
-    """The most local worker processes a pool may start: 8 per core (each holds a simulation and
-    its libraries, about 1 GB; more only swap)."""
-    return 8 * (os.cpu_count() or 1)
-
-
-def check_local_workers(workers: int) -> None:
-    """Refuse a number of local worker processes below 1 or above ``max_local_workers``."""
-    if not 1 <= workers <= max_local_workers():
-        raise UrbanDriveError(f"--workers {workers}: local worker processes, at least 1 and at most "
-                              f"{max_local_workers()} (8 per core of this machine; --backend ray for more)")
-
-
-def check_inference(inference: str, what: str = "--inference") -> str:
-    """``inference`` if it is one of INFERENCE, else an error naming ``what`` (the flag or preset key)."""
-    if inference not in INFERENCE:
-        raise UrbanDriveError(f"{what} {inference!r}: choose from {', '.join(INFERENCE)}")
-    return inference
-
-
 def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", address: str | None = None,
              log: Log | None = None, device: str = "auto", inline: bool = False, groups: int = 1,
              inference: str = "batched") -> WorkerPool | None:
@@ -318,8 +150,6 @@ def pool_for(factory: DriverFactory, workers: int, *, backend: str = "local", ad
     check_inference(inference)
     server = getattr(factory, "inference_server", None)
     if server is not None and inference == "batched":
-        from urbandrive.rollouts.lockstep import LockstepPool  # it builds on this module
-
         # local workers take every core of this machine while it answers: one thread answers them
         return LockstepPool(workers, server(device, 1 if backend == "local" else None), backend=backend,
                             address=address, log=log, groups=min(groups, workers))
@@ -334,6 +164,5 @@ def make_pool(backend: str, workers: int, *, address: str | None = None, log: Lo
             raise UrbanDriveError("--ray-address needs --backend ray")
         return LocalPool(workers, log=log)
     if backend == "ray":
-        from urbandrive.rollouts.ray_pool import RayPool  # Ray is an optional extra
         return RayPool(workers, address=address, log=log)
     raise UrbanDriveError(f"unknown backend {backend!r}; choose from {', '.join(BACKENDS)}")

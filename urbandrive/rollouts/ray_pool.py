@@ -22,7 +22,7 @@ from typing import Any
 
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import ship
-from urbandrive.rollouts.pool import Log, check_retry, guarded, init_worker, job_files
+from urbandrive.rollouts.worker import Log, check_retry, guarded, init_worker, job_files
 
 INSTALL = "pip install -e '.[cluster]'"
 

@@ -40,7 +40,7 @@ import pandas as pd
 from experts import RuleBasedExpert
 from urbandrive.env.driving_env import INFRACTIONS, UrbanDriveEnv
 from urbandrive.env.world import WorldView
-from urbandrive.errors import UrbanDriveError
+from urbandrive.rollouts.config import RecoveryConfig
 from urbandrive.rollouts.drivers import Decision, Driver
 from urbandrive.rollouts.episode import run_episode
 
@@ -64,24 +64,6 @@ def unseen_foe(env: UrbanDriveEnv, view: WorldView, label: np.ndarray | None, ex
 def moving_vehicle_in_frame(env: UrbanDriveEnv, view: WorldView) -> bool:
     """Does the camera's frame from ``view`` hold the centre of a vehicle moving faster than MOVING?"""
     return bool(env.in_frame(view.vehicles[view.vehicles[:, 3] > MOVING, :2], view).any())
-
-
-@dataclass(frozen=True)
-class RecoveryConfig:
-    """Recovery views per recorded step and the ranges their displacements are drawn from (uniform)."""
-
-    views: int = 0  # displaced views tried per recorded step (0: none); a pose off the road or touching
-    # someone is skipped, so fewer may be kept
-    lateral: float = 1.0  # [m] displacement sideways drawn from [-lateral, lateral] (LBC: about 1 m)
-    yaw: float = 0.25  # [rad] (~14 degrees) turn drawn from [-yaw, yaw]
-    ahead: float = 0.0  # [m] > 0: each view also moved forward (negative: back) by a shift drawn from [-ahead, ahead]
-    speed: float = 0.0  # [m/s] > 0: each view labelled at a speed drawn from [0, speed] instead of the ego's
-
-    def __post_init__(self):
-        values = (self.views, self.lateral, self.yaw, self.ahead, self.speed)
-        if not all(isinstance(v, (int, float)) and 0 <= v < float("inf") for v in values):  # NaN fails too
-            raise UrbanDriveError(f"recovery views {self.views}, lateral {self.lateral} m, yaw {self.yaw} rad, "
-                                  f"ahead {self.ahead} m, speed {self.speed} m/s: each must be finite and >= 0")
 
 
 @dataclass

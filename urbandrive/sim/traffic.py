@@ -6,19 +6,16 @@ All randomness comes from the injected ``np.random.Generator``; SUMO's own rando
 from __future__ import annotations
 
 import math
-import tomllib
-from dataclasses import dataclass
 
 import libsumo
 import numpy as np
 
 from urbandrive.errors import UrbanDriveError
-from urbandrive.paths import SCENARIOS
+from urbandrive.sim.density import Density
 from urbandrive.sim.jaywalkers import Jaywalkers
 from urbandrive.sim.sumo import STEP_LENGTH as STEP
 from urbandrive.sim.town import Town
 
-DENSITIES = ("empty", "regular", "dense")
 NPC_TYPE = "npc_car"
 VEH_PREFIX, PED_PREFIX = "veh", "ped"  # ids of NPC vehicles and walkers
 MIN_TRIP = 150.0  # [m] shortest NPC trip
@@ -40,31 +37,6 @@ def _extent(points: list, axis: tuple[float, float]) -> tuple[float, float]:
 def _apart(a: tuple[float, float], b: tuple[float, float]) -> bool:
     """Whether the intervals ``a`` and ``b`` are disjoint (touching counts as apart)."""
     return a[1] <= b[0] or a[0] >= b[1]
-
-
-@dataclass(frozen=True)
-class Density:
-    """How many NPCs a town holds at every moment of an episode."""
-
-    vehicles: int
-    pedestrians: int  # walkers on sidewalks and crossings plus jaywalkers
-
-
-def density_for(town: Town, name: str) -> Density:
-    """The preset ``name`` for ``town`` (``scenarios/traffic.toml``; other towns scale town01's)."""
-    if name not in DENSITIES:
-        raise UrbanDriveError(f"unknown density {name!r}; choose one of {', '.join(DENSITIES)}")
-    table = tomllib.loads((SCENARIOS / "traffic.toml").read_text())
-    if town.name in table:
-        vehicles, walkers = table[town.name][name]
-        return Density(vehicles, walkers)
-    from urbandrive.sim.town import (
-        load_town,  # a scaled copy of the training town's preset
-    )
-
-    scale = town.road_length / load_town("town01").road_length
-    vehicles, walkers = table["town01"][name]
-    return Density(round(vehicles * scale), round(walkers * scale))
 
 
 class Traffic:
