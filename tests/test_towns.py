@@ -11,6 +11,7 @@ import pytest
 import sumolib
 
 from urbandrive.errors import UrbanDriveError
+from urbandrive.paths import TOWNS
 from urbandrive.sim.town import Town, build_town, load_town, resolve_town, shipped_towns
 
 
@@ -73,6 +74,10 @@ def test_rebuild_reproduces_the_committed_network(tmp_path, name):
     shipped = load_town(name).net
     assert sorted(e.getID() for e in fresh.getEdges()) == sorted(e.getID() for e in shipped.getEdges(withInternal=False))
     assert len(fresh.getTrafficLights()) == len(shipped.getTrafficLights())
+    written = sorted(p.name for p in tmp_path.glob("*.xml") if p != built)  # town03's sources are code's
+    assert written == (["town03.edg.xml", "town03.nod.xml"] if name == "town03" else [])
+    for source in written:  # the shipped sources are what the code writes, to the byte
+        assert (tmp_path / source).read_bytes() == (TOWNS / name / source).read_bytes()
 
 
 def _netconvert(tmp_path, *extra) -> str:

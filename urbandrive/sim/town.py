@@ -19,9 +19,12 @@ import sumolib
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import atomic_write
 from urbandrive.paths import TOWNS
+from urbandrive.sim import ring_town
 
 CAR = "passenger"
 WALKER = "pedestrian"
+#: towns whose sources code writes (``build.toml``'s ``sources``): the writer, given the build's folder
+SOURCES = {"ring": ring_town.write_sources}
 
 
 def shipped_towns() -> list[str]:
@@ -55,14 +58,22 @@ def resolve_town(town: str) -> Path:
 
 def build_town(name: str, dest: Path | None = None) -> Path:
     """Rebuild a shipped town's ``.net.xml`` from its sources with SUMO's netconvert / netgenerate,
-    into its own folder or into ``dest``."""
+    into its own folder or into ``dest``. A town whose sources code writes (``SOURCES``) has them
+    written first, beside the network."""
     if name not in shipped_towns():
         raise UrbanDriveError(f"unknown town {name!r}; shipped towns are {', '.join(shipped_towns())}")
     folder = TOWNS / name
     spec = tomllib.loads((folder / "build.toml").read_text())
     if spec["tool"] not in ("netgenerate", "netconvert"):
         raise UrbanDriveError(f"{folder / 'build.toml'}: tool must be netgenerate or netconvert")
-    return run_net_tool(spec["tool"], spec["args"], Path(dest or folder) / spec["output"], name, cwd=folder)
+    out = Path(dest or folder)
+    sources = folder
+    if "sources" in spec:
+        if spec["sources"] not in SOURCES:
+            raise UrbanDriveError(f"{folder / 'build.toml'}: sources must be one of {', '.join(SOURCES)}")
+        SOURCES[spec["sources"]](out)
+        sources = out
+    return run_net_tool(spec["tool"], spec["args"], out / spec["output"], name, cwd=sources)
 
 
 def run_net_tool(tool: str, args: list[str], path: Path, name: str, cwd: Path | None = None) -> Path:

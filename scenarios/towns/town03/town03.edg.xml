@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- town03 roads, one lane per direction, 40 km/h: written by scripts/town03_sources.py -->
+<!-- town03 roads, one lane per direction, 40 km/h: written by urbandrive/sim/ring_town.py (urbandrive towns build town03) -->
 <edges>
     <edge id="o0too2" from="o0" to="o2" numLanes="1" speed="11.11" shape="480.00,250.00 417.39,401.15 416.28,403.53 414.98,405.79 413.47,407.94 411.79,409.94 409.94,411.79 407.94,413.47 405.79,414.98 403.53,416.28 401.15,417.39 250.00,480.00"/>
     <edge id="o2too0" from="o2" to="o0" numLanes="1" speed="11.11" shape="250.00,480.00 401.15,417.39 403.53,416.28 405.79,414.98 407.94,413.47 409.94,411.79 411.79,409.94 413.47,407.94 414.98,405.79 416.28,403.53 417.39,401.15 480.00,250.00"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- town03 junctions [m]: written by scripts/town03_sources.py -->
+<!-- town03 junctions [m]: written by urbandrive/sim/ring_town.py (urbandrive towns build town03) -->
 <nodes>
     <node id="c" x="250.00" y="250.00"/>
     <node id="o0" x="480.00" y="250.00"/>

@@ -1,11 +1,12 @@
-"""Write the plain-XML sources of town03, the ring town (scenarios/towns/town03/town03.{nod,edg}.xml).
+"""town03, the ring town: its plain-XML sources, written by ``urbandrive towns build town03`` before
+netconvert builds the network from them (``build.toml``'s ``sources = "ring"``; after changing the
+geometry, also ``urbandrive routes make town03``).
 
-Rerun after changing the geometry, then ``urbandrive towns build town03`` and ``urbandrive routes make
-town03``. Layout, centre (250, 250) m: an outer ring of straight roads (an octagon of radius 230 m: its
-roads meet at 135 degrees, its corners without a junction are rounded, the radial roads meet it at
-67.5 / 112.5 degrees), an inner ring road (a circle of radius 100 m), six radial roads between them
-(none at 45 and 225 degrees: T-junctions on both rings) and four spokes from the inner ring to an
-X-junction at the centre. One lane per direction, 40 km/h.
+Layout, centre (250, 250) m: an outer ring of straight roads (an octagon of radius 230 m: its roads
+meet at 135 degrees, its corners without a junction are rounded, the radial roads meet it at 67.5 /
+112.5 degrees), an inner ring road (a circle of radius 100 m), six radial roads between them (none at
+45 and 225 degrees: T-junctions on both rings) and four spokes from the inner ring to an X-junction at
+the centre. One lane per direction, 40 km/h.
 """
 
 from __future__ import annotations
@@ -13,12 +14,14 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from urbandrive.files import atomic_write
+
+WRITTEN_BY = "written by urbandrive/sim/ring_town.py (urbandrive towns build town03)"
 CX = CY = 250.0  # [m] centre
 R_OUT, R_IN = 230.0, 100.0  # [m] ring radii
 RADIALS = (0, 2, 3, 4, 6, 7)  # octants (x 45 degrees) with a radial road
 SPOKES = (0, 2, 4, 6)  # octants with a spoke to the centre
 BEND_RADIUS = 30.0  # [m] the outer ring's corners without a junction are arcs of this radius
-OUT = Path(__file__).resolve().parents[1] / "scenarios" / "towns" / "town03"
 
 
 def point(r: float, deg: float) -> tuple[float, float]:
@@ -46,7 +49,8 @@ def fmt(points) -> str:
     return " ".join(f"{x:.2f},{y:.2f}" for x, y in points)
 
 
-def main() -> None:
+def write_sources(folder: Path) -> tuple[Path, Path]:
+    """Write town03's ``town03.nod.xml`` and ``town03.edg.xml`` into ``folder``; their paths."""
     nodes = {"c": (CX, CY)}
     nodes |= {f"o{k}": point(R_OUT, 45 * k) for k in RADIALS}
     nodes |= {f"i{k}": point(R_IN, 45 * k) for k in sorted(set(RADIALS) | set(SPOKES))}
@@ -63,19 +67,17 @@ def main() -> None:
         roads.append((f"i{a}", f"i{b}", arc))
     roads += [(f"i{k}", f"o{k}", None) for k in RADIALS]
     roads += [("c", f"i{k}", None) for k in SPOKES]
-    OUT.mkdir(parents=True, exist_ok=True)
-    nod = ['<?xml version="1.0" encoding="UTF-8"?>',
-           "<!-- town03 junctions [m]: written by scripts/town03_sources.py -->", "<nodes>"]
+    nod = ['<?xml version="1.0" encoding="UTF-8"?>', f"<!-- town03 junctions [m]: {WRITTEN_BY} -->", "<nodes>"]
     nod += [f'    <node id="{n}" x="{x:.2f}" y="{y:.2f}"/>' for n, (x, y) in nodes.items()]
-    (OUT / "town03.nod.xml").write_text("\n".join(nod + ["</nodes>", ""]))
     edg = ['<?xml version="1.0" encoding="UTF-8"?>',
-           "<!-- town03 roads, one lane per direction, 40 km/h: written by scripts/town03_sources.py -->", "<edges>"]
+           f"<!-- town03 roads, one lane per direction, 40 km/h: {WRITTEN_BY} -->", "<edges>"]
     for u, v, shape in roads:
         for a, b, pts in ((u, v, shape), (v, u, shape[::-1] if shape else None)):
             extra = f' shape="{fmt(pts)}"' if pts else ""
             edg.append(f'    <edge id="{a}to{b}" from="{a}" to="{b}" numLanes="1" speed="11.11"{extra}/>')
-    (OUT / "town03.edg.xml").write_text("\n".join(edg + ["</edges>", ""]))
-
-
-if __name__ == "__main__":
-    main()
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, lines in (("town03.nod.xml", nod + ["</nodes>", ""]), ("town03.edg.xml", edg + ["</edges>", ""])):
+        text = "\n".join(lines)
+        written.append(atomic_write(folder / name, lambda tmp, text=text: tmp.write_text(text)))
+    return written[0], written[1]
