@@ -9,10 +9,14 @@ the share of frames in which it brakes hard (> 0.5), the learner's mean throttle
 prediction, before the drive-time rules), and how long before the end the expert's hard braking began
 (its last unbroken run of hard-brake labels). Recovery views, if any, are left out.
 
-    python scripts/before_collisions.py STORE [--window 2.0]
-    python scripts/before_collisions.py EVALUATION --traces [--window 2.0]
+    python -m scripts.before_collisions STORE [--window 2.0]
+    python -m scripts.before_collisions EVALUATION --traces [--window 2.0]
 
-Prints one JSON object (docs/policy.md quotes it).
+Prints one JSON object.
+
+Makes docs/policy.md, "A brake gain at drive time" (the expert's hard braking before a learner's collisions)
+and "Before each collision the expert would brake hard; the learner does not"; docs/study.md, the `quick`
+study's collisions.
 """
 
 from __future__ import annotations

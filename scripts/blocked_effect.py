@@ -4,9 +4,12 @@ the successes it would have ended (outcomes changed), the failures it would have
 (stretches of at least 5 s standing where the expert would drive: ``urbandrive.benchmark.blocked``),
 which every evaluation records; docs/performance.md's table of the rule comes from it.
 
-    python scripts/blocked_effect.py EVAL [EVAL ...] [--limits 20,30,60,120,180]
+    python -m scripts.blocked_effect EVAL [EVAL ...] [--limits 20,30,60,120,180]
 
 Prints a markdown table per evaluation and one over all of them.
+
+Makes docs/performance.md, "The agent-blocked rule" (its table), docs/world.md, "Standing where the expert
+would drive" and docs/study.md, the `blocked` key.
 """
 
 from __future__ import annotations

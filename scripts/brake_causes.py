@@ -7,9 +7,12 @@ followers (``experts.rule_based.followers``), the other
 vehicles, the pedestrians; for the last two also whether the ones the camera shows suffice (taking out
 only those in its frame ends the braking). A label BC can learn has a cause in view.
 
-    python scripts/brake_causes.py --episodes 8 [--town town01 --density dense]
+    python -m scripts.brake_causes --episodes 8 [--town town01 --density dense]
 
-Prints one JSON object (docs/policy.md quotes it).
+Prints one JSON object.
+
+Makes docs/policy.md, "The expert braked for cars behind it" and docs/world.md, "The expert" (the causes of
+its hard braking).
 """
 
 from __future__ import annotations

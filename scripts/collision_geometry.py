@@ -14,9 +14,11 @@ A walker is ``crossing`` when it walks 45-135 deg off the ego's heading, ``along
 route, with the median speeds (the ego's at the end, the other's) and the ego's median distance [m] to
 the other's centre, ahead and to the left.
 
-    python scripts/collision_geometry.py EVAL [EVAL ...]
+    python -m scripts.collision_geometry EVAL [EVAL ...]
 
-Prints one JSON object (docs/policy.md quotes it).
+Prints one JSON object.
+
+Makes docs/policy.md, "What the car hits" and docs/world.md's table of collisions by kind.
 """
 
 from __future__ import annotations

@@ -12,9 +12,9 @@ episode, under the evaluation's timeout cap) and one JSON line is printed for it
   world view, lets the expert go), the three junctions it stood before longest, and the times [s] at
   which it stopped waiting for SUMO's foe at an unsignalised minor link (``impatience``).
 
-    python scripts/expert_failures.py EVALUATION_FOLDER [--routes 4,8]
+    python -m scripts.expert_failures EVALUATION_FOLDER [--routes 4,8]
 
-docs/world.md quotes it.
+Makes docs/world.md, "The expert" and the survey of generated towns (each failure's causes, replayed).
 """
 
 from __future__ import annotations
@@ -27,10 +27,10 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from brake_causes import causes
 
 from experts import RuleBasedExpert
 from experts.rule_based import junction_ahead
+from scripts.brake_causes import causes
 from urbandrive.benchmark.protocol import town_routes
 from urbandrive.env.driving_env import STANDING, EnvConfig, UrbanDriveEnv  # STANDING [m/s]
 from urbandrive.env.infractions import boxes_overlap

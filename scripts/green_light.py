@@ -5,9 +5,11 @@ until the car has stood at a red light and the light has turned green with the c
 then asks the policy on that frame under each of the four commands, and on views of that moment moved
 along the heading (``UrbanDriveEnv.displaced``). Controls are after CILRS's drive-time rules.
 
-    python scripts/green_light.py POLICY [--route 0]
+    python -m scripts.green_light POLICY [--route 0]
 
-Prints one JSON object (docs/policy.md, runs SP, BAR and MIX, quotes it).
+Prints one JSON object.
+
+Makes docs/policy.md, runs SP, BAR and MIX and "Run EMPTY" (a policy at a light turned green).
 """
 
 from __future__ import annotations

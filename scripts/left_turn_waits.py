@@ -6,9 +6,11 @@ every step in which the car stands (below 0.1 m/s) within 6 m of a green light's
 (a foe at the ego's permissive link) is set, and whether a vehicle moving faster than 1 m/s lies
 inside the camera's frame (``rollouts.record.moving_vehicle_in_frame``) at that step.
 
-    python scripts/left_turn_waits.py [--routes 6] [--density dense] [--cap 150]
+    python -m scripts.left_turn_waits [--routes 6] [--density dense] [--cap 150]
 
-Prints one JSON object (docs/policy.md quotes it).
+Prints one JSON object.
+
+Makes docs/policy.md, run D3T and "Run UF" (the expert's waits before left turns at green lights).
 """
 
 from __future__ import annotations

@@ -7,9 +7,12 @@ policy's controls after the drive-time rules are averaged, with the shares of fr
 (brake > 0.05, the threshold that makes a label a braking one), brakes hard (> 0.5) and goes (throttle
 > 0.3).
 
-    python scripts/pedal_decisions.py STORE POLICY
+    python -m scripts.pedal_decisions STORE POLICY
 
-Prints one JSON object (docs/policy.md quotes it).
+Prints one JSON object.
+
+Makes docs/policy.md, "It brakes as gently as the expert, and never hard", "A brake gain at drive time" and
+"The expert braked for cars behind it"; docs/study.md, "The brake's error squared".
 """
 
 from __future__ import annotations

@@ -9,9 +9,12 @@ SUMO's lane sweeps, where SUMO's cars do not expect it; past the junction, on a 
 the oncoming lane.
 One JSON line per turn the car drove through, sorted by the turn's radius (``turn_radii``: averaged over
 three points, the measure ``urbandrive.env.route.tight_right_turns`` refuses by, and at its sharpest).
-The random routes' bound ``TIGHTEST_RIGHT_TURN`` was read off this table (docs/world.md).
+The random routes' bound ``TIGHTEST_RIGHT_TURN`` was read off this table.
 
-    python scripts/right_turns.py TOWN [--turns 60] [--tighter-than 6]
+    python -m scripts.right_turns TOWN [--turns 60] [--tighter-than 6]
+
+Makes docs/world.md, the random routes' bound on right turns (`TIGHTEST_RIGHT_TURN`) and the expert's wide
+right turns.
 """
 
 from __future__ import annotations
@@ -19,9 +22,8 @@ from __future__ import annotations
 import argparse
 import json
 
-from expert_failures import turn_radii
-
 from experts import RuleBasedExpert
+from scripts.expert_failures import turn_radii
 from urbandrive.env.driving_env import UrbanDriveEnv
 from urbandrive.env.route import RIGHT, build_route
 from urbandrive.errors import UrbanDriveError

@@ -6,9 +6,11 @@ the drive-time rules) are averaged per light state (r / y / g), standing (< 0.5 
 (< 8 m) or far, with the shares of frames in which it brakes (> 0.3) and goes (throttle > 0.3). A
 policy that reads the lights goes on green and brakes on red at both distances.
 
-    python scripts/signal_decisions.py POLICY [POLICY ...] --episodes 6
+    python -m scripts.signal_decisions POLICY [POLICY ...] --episodes 6
 
-Prints one JSON object (docs/policy.md quotes it).
+Prints one JSON object.
+
+Makes docs/policy.md, runs N, O and S (a policy's pedals near lights, by the light's state).
 """
 
 from __future__ import annotations

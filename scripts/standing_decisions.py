@@ -6,9 +6,11 @@ moved more than 2 m back / forward, and those within 2 m. Per group: the expert'
 brake, the policy's after CILRS's drive-time rules, and the share of frames in which the policy goes
 (throttle > 0.3).
 
-    python scripts/standing_decisions.py STORE POLICY
+    python -m scripts.standing_decisions STORE POLICY
 
-Prints one JSON object (docs/policy.md, runs SP, BAR and MIX, quotes it).
+Prints one JSON object.
+
+Makes docs/policy.md, runs SP, BAR and MIX (a policy's decisions on standing frames).
 """
 
 from __future__ import annotations

@@ -2,10 +2,13 @@
 the slope of the predicted steer on the expert's label, their correlation and the mean |error|.
 docs/policy.md's run EMA compares a run's averaged ``policy.pt`` with its ``raw.pt`` so.
 
-    python scripts/steer_slope.py --data STORE[,STORE] POLICY [POLICY ...]
+    python -m scripts.steer_slope --data STORE[,STORE] POLICY [POLICY ...]
 
 The held-out episodes are those of the default split (TrainConfig's val_share and split_seed), as the
 study and ``urbandrive train`` hold them out. Prints one JSON line per policy.
+
+Makes docs/policy.md, the targets' row "open-loop steer slope on held-out views", "Run EMA" and "Run
+UF-EMA".
 """
 
 from __future__ import annotations

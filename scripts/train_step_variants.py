@@ -2,7 +2,7 @@
 training runs it, against the forms it had before, side by side in turns on one fixed batch.
 docs/policy.md ("A faster training step") reports it.
 
-    python scripts/train_step_variants.py [--rounds 8] [--steps 10] [--batch 120]
+    python -m scripts.train_step_variants [--rounds 8] [--steps 10] [--batch 120]
 
 Variants, each a CILRS of the default PolicyConfig with the same initial weights:
 - ``before``: all four command branches run on every frame and the commanded one is picked, Adam
@@ -10,6 +10,8 @@ Variants, each a CILRS of the default PolicyConfig with the same initial weights
 - ``fused_adam``, ``foreach_average``, ``commanded_branch``: ``before`` with one of the three changes;
 - ``now``: the step as ``urbandrive.policy.train`` runs it (all three).
 Prints one JSON line: samples/s per variant (the median step), and each against ``before``.
+
+Makes docs/policy.md, "A faster training step".
 """
 
 from __future__ import annotations

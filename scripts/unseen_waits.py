@@ -7,9 +7,11 @@ oncoming vehicle in it (heading more than 120 deg off the car's, standing or not
 signal ahead been green, and how far ahead is the nearest oncoming one. With ``--view-ahead`` the
 camera sees that far (the frame stays square).
 
-    python scripts/unseen_waits.py [--routes 10] [--density dense] [--cap 150] [--view-ahead 28]
+    python -m scripts.unseen_waits [--routes 10] [--density dense] [--cap 150] [--view-ahead 28]
 
-Prints one JSON object (docs/policy.md quotes it).
+Prints one JSON object.
+
+Makes docs/policy.md, "What the car hits" (what the frame holds at the waits marked ``unseen_foe``).
 """
 
 from __future__ import annotations

@@ -1,8 +1,12 @@
-"""The probe scripts behind docs/policy.md's figures (scripts/): their attribution on crafted views."""
+"""The probes behind the docs' figures (the ``scripts`` package, ``python -m scripts.NAME``): their
+attribution on crafted views."""
 
 from __future__ import annotations
 
-import importlib.util
+import importlib
+import re
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -14,18 +18,33 @@ import torch
 
 from experts import RuleBasedExpert
 from urbandrive.benchmark.protocol import episodes, town_routes
-from urbandrive.env.driving_env import EnvConfig
+from urbandrive.env.config import EnvConfig
 from urbandrive.env.world import Signal
 from urbandrive.sim.town import load_town
 
-SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
+ROOT = Path(__file__).resolve().parents[1]
+PROBES = sorted(p.stem for p in (ROOT / "scripts").glob("*.py") if p.stem != "__init__")
 
 
 def script(name: str):
-    spec = importlib.util.spec_from_file_location(name, SCRIPTS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    """The probe ``scripts.NAME``, imported as the package's module (as ``python -m`` runs it)."""
+    return importlib.import_module(f"scripts.{name}")
+
+
+@pytest.mark.parametrize("name", PROBES)
+def test_each_probe_says_how_it_runs_and_which_doc_figure_it_makes(name):
+    probe = script(name)
+    assert f"python -m scripts.{name}" in probe.__doc__ and callable(probe.main)
+    makes = probe.__doc__[probe.__doc__.index("\nMakes "):]
+    docs = re.findall(r"docs/\w+\.md", makes)
+    assert docs and all((ROOT / d).is_file() for d in docs), makes
+
+
+def test_a_probe_runs_from_the_repo_root_as_a_module_importing_another():
+    """right_turns imports expert_failures, which imports brake_causes: as ``scripts.*`` modules."""
+    done = subprocess.run([sys.executable, "-m", "scripts.right_turns", "--help"], cwd=ROOT, capture_output=True,
+                          text=True, timeout=120, check=False)
+    assert done.returncode == 0 and "usage: right_turns.py" in done.stdout, done.stderr
 
 
 @pytest.mark.parametrize("view, cause", [
@@ -64,41 +83,6 @@ def test_green_light_stops_where_the_car_stands_at_a_light_turned_green(make_env
     view = env.world_view()
     assert view.ego_speed < 0.05 and view.signal.state == "g" and view.signal.distance < 6.0
     assert expert.act(view)[1] > 0.3  # and the expert sets off there
-
-
-def test_compare_evaluations_counts_failures_and_collisions_per_km_against_the_first(tmp_path):
-    def evaluation(name: str, success: list[bool], failure: list[str], distance: list[float]) -> Path:
-        folder = tmp_path / name
-        folder.mkdir()
-        n = len(success)
-        pd.DataFrame({"success": success, "failure": failure, "distance": distance,
-                      "route_completion": [1.0 if s else 0.5 for s in success],
-                      "collision_vehicle": [int(f == "collision_vehicle") for f in failure],
-                      "collision_pedestrian": [int(f == "collision_pedestrian") for f in failure],
-                      "collision_other": [0] * n, "red_light": [1] * n,
-                      "route": list(range(n)), "weather": ["clear_noon"] * n, "seed": [7] * n,
-                      }).to_parquet(folder / "episodes.parquet")
-        return folder
-
-    a = evaluation("a", [True] * 10 + [False] * 10, [""] * 10 + ["collision_vehicle"] * 10, [100.0] * 20)
-    b = evaluation("b", [True] * 2 + [False] * 18, [""] * 2 + ["collision_pedestrian"] * 8 + ["timeout"] * 10,
-                   [200.0] * 20)
-    table = script("compare_evaluations").compare([a, b]).set_index("evaluation")
-    assert table.loc[str(a), "success"] == 0.5 and table.loc[str(b), "goals"] == 2
-    assert table.loc[str(a), "collisions_per_km"] == pytest.approx(10 / 2.0)
-    assert table.loc[str(b), "collisions_per_km"] == pytest.approx(8 / 4.0)
-    assert table.loc[str(b), ["collision_pedestrian", "timeout", "red_light"]].tolist() == [8, 10, 20]
-    assert table.loc[str(a), "fisher_p"] == 1.0 and table.loc[str(b), "fisher_p"] < 0.05
-    # paired by route: b reaches 2 of a's 10 goals and none of the others
-    assert table.loc[str(b), ["paired", "wins", "losses"]].tolist() == [20, 0, 8]
-    assert table.loc[str(b), "mcnemar_p"] == pytest.approx(2 * 0.5**8)
-    assert table.loc[str(a), ["wins", "losses", "mcnemar_p"]].tolist() == [0, 0, 1.0]
-
-    # arms of two members each, paired member by member: (a, b) against (b, a) swaps 8 losses for 8 wins
-    pooled = script("compare_evaluations").compare([f"{a},{b}", f"{b},{a}", str(a)]).set_index("evaluation")
-    assert pooled.loc[f"{a},{b}", ["episodes", "goals"]].tolist() == [40, 12]
-    assert pooled.loc[f"{b},{a}", ["paired", "wins", "losses"]].tolist() == [40, 8, 8]
-    assert pooled.loc[str(a), "paired"] == 0  # one member against two: not paired, Fisher's test only
 
 
 def test_before_collisions_reads_the_last_seconds_of_each_collision_episode_only():
@@ -145,10 +129,9 @@ def test_pedal_decisions_groups_frames_by_motion_and_the_expert_pedal():
     assert list(masks.values()) == [[0], [1], [2], [3], [4]]  # frame 5 (creeping, no pedal) is in none
 
 
-def test_expert_failures_reads_a_turn_and_places_a_car_in_the_frame_of_the_road_turned_into(monkeypatch):
+def test_expert_failures_reads_a_turn_and_places_a_car_in_the_frame_of_the_road_turned_into():
     from urbandrive.env.route import RIGHT, STRAIGHT, Junction, Route
 
-    monkeypatch.syspath_prepend(str(SCRIPTS))  # it reuses brake_causes.causes
     failures = script("expert_failures")
     # along +x to x = 50 m, a right turn on a 5 m quarter circle, then down -y; a straight crossing at 150-160 m
     arc = np.linspace(0.0, np.pi / 2, 40)
@@ -169,13 +152,12 @@ def test_expert_failures_reads_a_turn_and_places_a_car_in_the_frame_of_the_road_
     assert [failures.junction_near(route, x) for x in (48.0, 60.0, 100.0, 148.0)] == [0, 0, 0, 1]
 
 
-def test_expert_failures_drives_a_failed_expert_episode_again_as_it_was(tmp_path, monkeypatch):
+def test_expert_failures_drives_a_failed_expert_episode_again_as_it_was(tmp_path):
     """A real evaluation on disk (town01, one route, capped at 6 s so the expert times out) is driven
     again under the same cap: one row, the same failure at the same time; a learner's evaluation is
     refused."""
     from urbandrive.benchmark.evaluate import evaluate
 
-    monkeypatch.syspath_prepend(str(SCRIPTS))
     failures = script("expert_failures")
     out = tmp_path / "eval"
     evaluate("expert", episodes(["train"], routes=1), density="regular", out=out, timeout_cap=6.0, progress=False)
@@ -190,11 +172,10 @@ def test_expert_failures_drives_a_failed_expert_episode_again_as_it_was(tmp_path
         list(failures.describe(out))
 
 
-def test_right_turns_finds_the_car_wider_out_of_its_lane_in_tighter_turns(monkeypatch):
+def test_right_turns_finds_the_car_wider_out_of_its_lane_in_tighter_turns():
     """town03's right turns bend at 3.5 m, town01's at 5 m: the expert's car leaves SUMO's band farther in
     town03's, and in both stays within the 0.7 m a car centred in the next lane leaves free (the bound
     TIGHTEST_RIGHT_TURN was read off this measure)."""
-    monkeypatch.syspath_prepend(str(SCRIPTS))  # it reuses expert_failures.turn_radii
     turns = script("right_turns")
     ring, lattice = turns.intrusions("town03", turns=2), turns.intrusions("town01", turns=2)
     assert len(ring) == len(lattice) == 2

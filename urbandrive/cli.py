@@ -606,6 +606,19 @@ def _report_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true")
 
 
+def _compare(args) -> dict:
+    from urbandrive.reports.compare import compare, markdown
+
+    print(markdown(compare(args.arms)))
+    return {"arms": args.arms}
+
+
+def _compare_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("arms", nargs="+", metavar="EVAL[,EVAL...]",
+                   help="an evaluation folder (evaluate --out), or folders joined by commas: one arm, its members "
+                        "paired member by member with another arm of as many")
+
+
 def _bench_collect(args) -> dict:
     from urbandrive.bench.collect_bench import bench_collect
 
@@ -790,6 +803,9 @@ COMMANDS = (
      _iterate_flags, _iterate, {"local_workers": True}),
     ('report', "write the report of a study folder",
      _report_flags, _report, {}),
+    ('compare', "benchmark evaluations side by side: success, failures, collisions per km, red lights, and "
+                "against the first: Fisher's p and the paired episodes' wins, losses and McNemar's p",
+     _compare_flags, _compare, {}),
     (('bench', 'env'), "env steps/s against bare SUMO and highway-env",
      _bench_env_flags, _bench_env, {"json": True}),
     (('bench', 'collect'), "collection frames/s with 1 and 2 workers; Dataset read rate and memory; "

@@ -38,7 +38,7 @@ CHANGE_START, CHANGE_LENGTH, CHANGE_CLEAR, CHANGE_MIN = 8.0, 25.0, 8.0, 6.0  # [
 # [m] random routes take no right turn whose lane bends tighter than this into a road's leftmost lane
 # (``tight_right_turns``). The ego's centre turns on 4.9 m at full lock (urbandrive.env.vehicle), and
 # through a tight lane the expert swings up to 2 m wide (experts/rule_based.py); still, the tighter the
-# lane, the farther its left side leaves the band SUMO's lane sweeps (``python scripts/right_turns.py
+# lane, the farther its left side leaves the band SUMO's lane sweeps (``python -m scripts.right_turns
 # TOWN``, on netgenerate's one-lane random town: median 1.2 m at 2.5-3 m radii, 0.7 m at 3-3.5 m, 0.44
 # m at 3.5-4 m). From 3.5 m it stays within 0.7 m, the room a car centred in the lane beside has ((3.2
 # m lane - 1.8 m car) / 2); on a one-lane road that lane is the oncoming one, where in dense traffic cars

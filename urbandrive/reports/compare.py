@@ -1,27 +1,25 @@
-"""Benchmark evaluations side by side: success, failures by kind, collisions per km, red lights run,
-Fisher's exact p of each success rate against the first folder's, and the episodes paired with the first
-folder's (the same condition, town, weather, route, repetition and seed): how many of them only this
-evaluation reaches the goal in (wins), only the first (losses), and McNemar's exact p of those.
+"""Benchmark evaluations side by side (``urbandrive compare``): success, failures by kind, collisions
+per km, red lights run, Fisher's exact p of each success rate against the first arm's, and the
+episodes paired with the first arm's (the same condition, town, weather, route, repetition and seed):
+how many of them only this arm reaches the goal in (wins), only the first (losses), and McNemar's
+exact p of those.
 
-Each folder is an `urbandrive evaluate --out` folder (its episodes.parquet). Folders joined by commas
-(`A1,A2,A3`: say, one recipe at three training seeds) count as one arm, and two such arms of as many
+An arm is an ``urbandrive evaluate --out`` folder (its episodes.parquet), or folders joined by commas
+(``A1,A2,A3``: say, one recipe at three training seeds), which count as one; two arms of as many
 members are paired member by member (A1 with B1, A2 with B2, ...), so a recipe's seeds are weighed
 against another's on the same episodes. docs/policy.md's tables of 100 dense Train episodes per policy
-(`--routes 25 --repetitions 4`) come from it.
-
-    python scripts/compare_evaluations.py EVAL[,EVAL ...] [EVAL[,EVAL ...] ...]
-
-Prints a markdown table.
+(``--routes 25 --repetitions 4``) come from it.
 """
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 import pandas as pd
 
 from urbandrive.env.driving_env import FAILURES
+from urbandrive.errors import UrbanDriveError
+from urbandrive.files import read_parquet
 from urbandrive.reports.tables import EPISODE, fisher_p, infractions, mcnemar_p, paired
 
 COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_other")
@@ -29,9 +27,9 @@ COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_other")
 
 def _episodes(folder: Path) -> pd.DataFrame:
     path = Path(folder) / "episodes.parquet"
-    if not path.exists():
-        raise SystemExit(f"{path} is missing: give folders written by `urbandrive evaluate --out`")
-    return pd.read_parquet(path)
+    if not path.is_file():
+        raise UrbanDriveError(f"{path} is missing: give folders written by `urbandrive evaluate --out`")
+    return read_parquet(path, "the evaluation's episode table", f"run the evaluation of {folder} again")
 
 
 def _paired(first: list[pd.DataFrame], other: list[pd.DataFrame]) -> tuple[int, int, int]:
@@ -41,7 +39,7 @@ def _paired(first: list[pd.DataFrame], other: list[pd.DataFrame]) -> tuple[int, 
         return 0, 0, 0
     pairs = [paired(a, b) for a, b in zip(first, other)]
     if None in pairs:
-        raise SystemExit(f"episodes repeat the same {', '.join(EPISODE)}: they cannot be paired")
+        raise UrbanDriveError(f"episodes repeat the same {', '.join(EPISODE)}: they cannot be paired")
     return tuple(int(sum(column)) for column in zip(*pairs))
 
 
@@ -68,16 +66,8 @@ def compare(arms: list[Path | str]) -> pd.DataFrame:
     return table.reset_index()
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("arms", nargs="+", help="an evaluation folder, or folders joined by commas")
-    table = compare(parser.parse_args().arms)
+def markdown(table: pd.DataFrame) -> str:
+    """``table`` as a markdown table, numbers to 3 significant digits."""
     cells = [[f"{v:.3g}" if isinstance(v, float) else str(v) for v in row] for row in table.itertuples(index=False)]
-    print("| " + " | ".join(table.columns) + " |")
-    print("|" + "---|" * len(table.columns))
-    for row in cells:
-        print("| " + " | ".join(row) + " |")
-
-
-if __name__ == "__main__":
-    main()
+    lines = ["| " + " | ".join(table.columns) + " |", "|" + "---|" * len(table.columns)]
+    return "\n".join(lines + ["| " + " | ".join(row) + " |" for row in cells])
