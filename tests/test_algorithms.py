@@ -182,22 +182,27 @@ def test_presets_are_nested_tables_of_the_library_configs(tmp_path):
     their defaults are those classes' own, a key of theirs is checked by them, ``--set table.key``
     overrides one, and what the study sets itself is refused with where it comes from."""
     import dataclasses
+    import tomllib
 
-    from urbandrive.data.collect import CollectConfig
+    from urbandrive.algorithms.preset import PRESETS, SECTIONS, preset_names
+    from urbandrive.data.config import CollectConfig
+    from urbandrive.env.config import EnvConfig
     from urbandrive.policy.config import Gate, PolicyConfig, TrainConfig
 
     quick = load_preset("quick")
     assert isinstance(quick.data, CollectConfig) and isinstance(quick.policy, PolicyConfig)
     assert isinstance(quick.train, TrainConfig) and quick.gate == Gate()
-    assert (quick.data.frames, quick.data.every, quick.data.recovery_views, quick.data.recovery_ahead) == (
-        36000, 4, 2, 6.0)
-    assert quick.data.trail == 1.0 and load_preset("standard").data.trail == 1.0
-    for preset in (quick, load_preset("standard")):  # the camera 36 m ahead, walkers 1.5 m wide (run VA36W)
-        assert (preset.data.view_ahead, preset.data.view_behind, preset.data.walker_size) == (36.0, 4.0, 1.5)
-    assert quick.data.recovery.ahead == 6.0  # what the collector is given
-    assert (quick.train.epochs, quick.train.lr, quick.train.command_balance, quick.train.start_weight) == (
-        15, 5e-4, 0.5, 5.0)
+    for name in preset_names():  # every key of a preset's tables is its config's field, as the file says
+        preset, written = load_preset(name), tomllib.loads((PRESETS / f"{name}.toml").read_text())
+        for table in SECTIONS:
+            for key, value in written.get(table, {}).items():
+                got = getattr(getattr(preset, table), key)
+                assert got == (tuple(value) if isinstance(value, list) else value), (name, table, key, got)
+    assert quick.data.recovery.ahead == quick.data.recovery_ahead > 0  # what the collector is given
+    standard = load_preset("standard")  # quick's D0 and recipe ("as quick's")
+    assert (standard.data, standard.train, standard.policy) == (quick.data, quick.train, quick.policy)
     # keys the preset leaves out are the classes' defaults, written there only
+    assert quick.data.view_behind == EnvConfig.view_behind and quick.data.view_ahead != EnvConfig.view_ahead
     assert quick.data.town == CollectConfig.town and quick.train.batch_size == TrainConfig.batch_size
     assert quick.policy == PolicyConfig() and quick.train.keep == "last"  # the study keeps the last epoch
     paper = load_preset("paper")
