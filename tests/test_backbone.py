@@ -9,6 +9,7 @@ import pytest
 import torch
 import torchvision
 
+from cameras import OLD
 from urbandrive.algorithms.preset import load_preset
 from urbandrive.bench.train_bench import parse_candidate, side_by_side
 from urbandrive.cli import _backbone_size, parser
@@ -17,7 +18,7 @@ from urbandrive.policy.checkpoint import load_policy, save_policy
 from urbandrive.policy.model import CILRS, PolicyConfig
 from urbandrive.policy.train import TrainConfig, loss_fn
 
-ENV = {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}
+ENV = OLD  # a camera without the keys added since (CAMERA_DEFAULTS fill them)
 SMALL = PolicyConfig(backbone="resnet", width=16, blocks=(1, 1, 1, 1))
 
 

@@ -10,10 +10,12 @@ from pathlib import Path
 
 import pytest
 
+from cameras import camera
 from cli_checks import copy_store, refused
 from urbandrive.cli import main, parser
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.store import EpisodeStore
+from urbandrive.policy.config import BRAKE_GAIN
 from urbandrive.rollouts.drivers import ExpertFactory
 
 UNWRITABLE = Path("/sys/urbandrive-test/out")  # not writable even for root (Linux sysfs)
@@ -59,7 +61,7 @@ def test_an_evaluation_begun_before_a_camera_key_existed_resumes_as_drawn_with_i
     from urbandrive.errors import UrbanDriveError
     from urbandrive.policy.checkpoint import CAMERA_DEFAULTS
 
-    old = {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0, "supersample": 4}
+    old = camera("image_size", "view_ahead", "view_behind", "supersample")
     settings = {"driver": "policy:run", "density": "empty", "timeout_cap": 0.0, "episodes": []}
     (tmp_path / SETTINGS).write_text(json.dumps({**settings, "camera": old}))
     now = {**old, "trail": CAMERA_DEFAULTS["trail"], "walker_size": CAMERA_DEFAULTS["walker_size"]}
@@ -77,7 +79,7 @@ def test_an_evaluation_begun_before_route_sets_existed_resumes_on_the_benchmark_
 
     specs = [dataclasses.asdict(s) for s in episodes(["train"], routes=2)]
     old = [{k: v for k, v in s.items() if k != "route_set"} for s in specs]
-    settings = {"driver": "expert", "density": "empty", "timeout_cap": 0.0, "camera": {"image_size": 64}}
+    settings = {"driver": "expert", "density": "empty", "timeout_cap": 0.0, "camera": camera("image_size")}
     (tmp_path / SETTINGS).write_text(json.dumps({**settings, "episodes": old}))
     _check_settings(tmp_path, {**settings, "episodes": specs})
     val = [dataclasses.asdict(s) for s in episodes(["train"], routes=2, route_set="validation")]
@@ -91,15 +93,15 @@ def test_a_policy_evaluation_resumes_only_with_the_brake_gain_it_was_driven_with
     from urbandrive.benchmark.evaluate import SETTINGS, _check_settings
     from urbandrive.errors import UrbanDriveError
 
-    settings = {"driver": "policy:run", "density": "empty", "timeout_cap": 0.0, "camera": {"image_size": 64},
+    settings = {"driver": "policy:run", "density": "empty", "timeout_cap": 0.0, "camera": camera("image_size"),
                 "episodes": []}
-    (tmp_path / SETTINGS).write_text(json.dumps({**settings, "brake_gain": 3.0}))
-    _check_settings(tmp_path, {**settings, "brake_gain": 3.0})
+    (tmp_path / SETTINGS).write_text(json.dumps({**settings, "brake_gain": BRAKE_GAIN}))
+    _check_settings(tmp_path, {**settings, "brake_gain": BRAKE_GAIN})
     with pytest.raises(UrbanDriveError, match="brake_gain differ"):
-        _check_settings(tmp_path, {**settings, "brake_gain": 1.0})
+        _check_settings(tmp_path, {**settings, "brake_gain": BRAKE_GAIN / 2})
     (tmp_path / SETTINGS).write_text(json.dumps(settings))
     with pytest.raises(UrbanDriveError, match="before urbandrive recorded the drive-time brake gain"):
-        _check_settings(tmp_path, {**settings, "brake_gain": 3.0})
+        _check_settings(tmp_path, {**settings, "brake_gain": BRAKE_GAIN})
 
 
 @pytest.mark.parametrize("argv, words", [
@@ -222,25 +224,28 @@ def test_a_renamed_store_resumes(store, tmp_path, capsys):
     assert EpisodeStore.open(moved).episodes() == EpisodeStore.open(store).episodes()
 
 
-@pytest.mark.parametrize("command", [
-    ["collect", "--frames", "5"],
-    ["evaluate", "--routes", "1"],
-    ["study", "--preset", "smoke"],
-    ["train", "--data", "STORE"],
-])
-def test_unwritable_or_blocked_output_folders_are_refused(command, store, tmp_path, capsys):
+WRITING_COMMANDS = [["collect", "--frames", "5"], ["evaluate", "--routes", "1"], ["study", "--preset", "smoke"],
+                    ["train", "--data", "STORE"]]
+NO_SYSFS = pytest.mark.skipif(not UNWRITABLE.parent.parent.is_dir(), reason="no /sys here (Linux sysfs)")
+
+
+@pytest.mark.parametrize("command", WRITING_COMMANDS)
+def test_output_folders_blocked_by_a_file_are_refused(command, store, tmp_path, capsys):
     command = [str(store) if a == "STORE" else a for a in command]
     (tmp_path / "afile").write_text("")
     refused(capsys, [*command, "--out", tmp_path / "afile"], "a file is in the way")
     refused(capsys, [*command, "--out", tmp_path / "afile" / "x"], "is a file, not a folder")
-    if not UNWRITABLE.parent.parent.is_dir():
-        return
+
+
+@NO_SYSFS
+@pytest.mark.parametrize("command", WRITING_COMMANDS)
+def test_unwritable_output_folders_are_refused(command, store, capsys):
+    command = [str(store) if a == "STORE" else a for a in command]
     refused(capsys, [*command, "--out", UNWRITABLE], "cannot write there")
 
 
-def test_drive_refuses_an_unwritable_video_before_driving(tmp_path, capsys):
-    if not UNWRITABLE.parent.parent.is_dir():
-        pytest.skip("no /sys here")
+@NO_SYSFS
+def test_drive_refuses_an_unwritable_video_before_driving(capsys):
     refused(capsys, ["drive", "--density", "empty", "--out", UNWRITABLE / "x.gif"], "cannot write there")
 
 

@@ -12,6 +12,7 @@ import pandas as pd
 import pytest
 import torch
 
+from cameras import OLD
 from urbandrive.benchmark.evaluate import evaluate
 from urbandrive.benchmark.protocol import episodes
 from urbandrive.errors import UrbanDriveError
@@ -23,7 +24,7 @@ from urbandrive.policy.model import CILRS, PolicyConfig
 from urbandrive.rollouts.lockstep import LockstepPool
 from urbandrive.rollouts.worker import ask_caller
 
-ENV = {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}
+ENV = OLD  # a camera without the keys added since (CAMERA_DEFAULTS fill them)
 
 
 @pytest.fixture(scope="module")

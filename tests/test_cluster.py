@@ -13,6 +13,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from cameras import camera
 from urbandrive.cli import main
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.store import EpisodeStore
@@ -137,7 +138,7 @@ def test_checkpoints_reach_the_actors_through_the_object_store(tmp_path):
     from urbandrive.policy.model import CILRS, PolicyConfig
     from urbandrive.rollouts.ray_pool import RayPool
 
-    path = save_policy(tmp_path / "policy.pt", CILRS(PolicyConfig(backbone="resnet18")), env={"image_size": 64},
+    path = save_policy(tmp_path / "policy.pt", CILRS(PolicyConfig(backbone="resnet18")), env=camera("image_size"),
                        train={})
     pool = RayPool(2)
     try:

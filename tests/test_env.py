@@ -13,6 +13,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 from urbandrive import ENV_IDS
+from urbandrive.env.config import EnvConfig
 from urbandrive.env.vehicle import EgoCar
 from urbandrive.env.weather import load_weather, weather_names
 from urbandrive.errors import UrbanDriveError
@@ -78,8 +79,8 @@ def test_observation_shows_the_ego_and_the_image_size_is_configurable(make_env):
 
 
 def test_a_longer_view_shows_a_car_the_default_view_does_not_and_senses_all_it_shows(make_env):
-    """``view_ahead``: a car standing 33 m ahead on the ego's lane is beyond the default 28 m frame and
-    inside a 36 m one, drawn there and in the world view; the world view reaches the frame's corners."""
+    """``view_ahead``: a car standing 33 m ahead on the ego's lane is beyond the default frame and inside
+    a 36 m one, drawn there and in the world view; the world view reaches the frame's corners."""
     import libsumo
 
     from urbandrive.benchmark.protocol import town_routes
@@ -87,8 +88,10 @@ def test_a_longer_view_shows_a_car_the_default_view_does_not_and_senses_all_it_s
     from urbandrive.sim.town import load_town
 
     route = town_routes(load_town("town01"))[0]  # its first edge is a straight 78 m lane
+    default = EnvConfig().view_ahead
+    assert default < 33.0 < 36.0  # the parked car's centre: outside the default frame, inside the longer one
     seen = {}
-    for ahead in (28.0, 36.0):
+    for ahead in (default, 36.0):
         env = make_env(density="empty", weather="clear_noon", supersample=1, view_ahead=ahead)
         env.reset(seed=0, options={"route": route})
         libsumo.vehicle.add("parked", "ego_route", departPos=str(route.start_s + 33.0 + 2.25), departSpeed="0")
@@ -102,7 +105,7 @@ def test_a_longer_view_shows_a_car_the_default_view_does_not_and_senses_all_it_s
         assert (drawn > 0) == seen[ahead]  # ... drawn only where the frame reaches
         corner = np.hypot(ahead, (ahead + env.config.view_behind) / 2)
         assert env.reach == max(env.config.sense_radius, corner)
-    assert seen == {28.0: False, 36.0: True}
+    assert seen == {default: False, 36.0: True}
     with pytest.raises(UrbanDriveError, match="view_behind < view_ahead"):
         make_env(view_ahead=4.0, view_behind=4.0)
 
@@ -147,13 +150,14 @@ def test_a_trail_draws_where_others_were_and_changes_nothing_else(make_env, expe
 
 
 def test_walker_size_draws_larger_walkers_and_changes_nothing_else(make_env, expert):
-    """``walker_size``: the same dense episode drawn with 0.7 m and 2.0 m walker squares; the larger
-    squares cover more pixels in the walkers' colour, and every pixel neither draws a walker on is
-    the same."""
+    """``walker_size``: the same dense episode drawn with the default walker squares and 2.0 m ones;
+    the larger squares cover more pixels in the walkers' colour, and every pixel neither draws a walker
+    on is the same."""
     from urbandrive.env.weather import PALETTE_KEYS
 
+    default = EnvConfig().walker_size
     frames = {}
-    for size in (0.7, 2.0):
+    for size in (default, 2.0):
         env = make_env(density="dense", weather="clear_noon", supersample=1, walker_size=size)
         obs, _ = env.reset(seed=3)
         frames[size] = [obs["image"]]
@@ -164,9 +168,9 @@ def test_walker_size_draws_larger_walkers_and_changes_nothing_else(make_env, exp
     counts = {}
     for size, images in frames.items():
         counts[size] = sum(int((im == walker).all(axis=2).sum()) for im in images)
-    assert counts[0.7] > 0, "no walker in view: the episode tests nothing"
-    assert counts[2.0] > 2 * counts[0.7]
-    for small, large in zip(frames[0.7], frames[2.0], strict=True):
+    assert counts[default] > 0, "no walker in view: the episode tests nothing"
+    assert counts[2.0] > 2 * counts[default]
+    for small, large in zip(frames[default], frames[2.0], strict=True):
         free = ~(small == walker).all(axis=2) & ~(large == walker).all(axis=2)
         assert np.array_equal(small[free], large[free])
     with pytest.raises(UrbanDriveError, match="walker_size"):
@@ -174,13 +178,14 @@ def test_walker_size_draws_larger_walkers_and_changes_nothing_else(make_env, exp
 
 
 def test_a_deeper_stop_bar_paints_more_of_the_signal_in_front_of_a_waiting_car(make_env, expert):
-    """``bar_depth``: the same empty-road episode drawn with the 0.8 m line and a 3 m bar; stopped at
+    """``bar_depth``: the same empty-road episode drawn with the default line and a 3 m bar; stopped at
     its first red light, the car sees the red over at least twice the pixels, all of them ahead of
     its nose, and the frames differ nowhere but in the signals' colours."""
     from urbandrive.env.weather import PALETTE_KEYS
 
+    line = EnvConfig().bar_depth
     frames = {}
-    for depth in (0.8, 3.0):
+    for depth in (line, 3.0):
         env = make_env(density="empty", weather="clear_noon", supersample=1, bar_depth=depth,
                        min_route=100.0, max_route=160.0)
         env.reset(seed=7)
@@ -191,14 +196,14 @@ def test_a_deeper_stop_bar_paints_more_of_the_signal_in_front_of_a_waiting_car(m
     colours = env.weather.colours
     red = colours[PALETTE_KEYS.index("red")]
     lit = {d: (im == red).all(axis=2) for d, im in frames.items()}
-    assert lit[3.0].sum() >= 2 * lit[0.8].sum() > 0
+    assert lit[3.0].sum() >= 2 * lit[line].sum() > 0
     rows = np.flatnonzero(lit[3.0].any(axis=1))
     assert rows.max() < env.camera.ego_px[1] - 2.25 * env.camera.ppm  # ahead of the nose (half a 4.5 m car)
-    signals = np.zeros_like(lit[0.8])
+    signals = np.zeros_like(lit[line])
     for key in ("red", "yellow", "green"):
         for im in frames.values():
             signals |= (im == colours[PALETTE_KEYS.index(key)]).all(axis=2)
-    assert np.array_equal(frames[0.8][~signals], frames[3.0][~signals])
+    assert np.array_equal(frames[line][~signals], frames[3.0][~signals])
     with pytest.raises(UrbanDriveError, match="bar_depth"):
         make_env(bar_depth=0.1)
 

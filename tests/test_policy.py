@@ -10,15 +10,18 @@ import pandas as pd
 import pytest
 import torch
 
+from cameras import OLD, camera
 from urbandrive.benchmark.evaluate import evaluate
 from urbandrive.benchmark.protocol import episodes
 from urbandrive.cli import main
 from urbandrive.data.collect import CollectConfig, collect
 from urbandrive.data.frames import FrameDataset, frame_table
 from urbandrive.data.store import EpisodeStore
+from urbandrive.env.config import EnvConfig
 from urbandrive.errors import UrbanDriveError
 from urbandrive.policy.augment import Augment
 from urbandrive.policy.checkpoint import (
+    CAMERA_DEFAULTS,
     agreed_camera,
     load_policy,
     read_checkpoint,
@@ -40,7 +43,7 @@ from urbandrive.policy.train import (
 )
 from urbandrive.rollouts.drivers import ExpertFactory
 
-ENV = {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}
+ENV = OLD  # a camera without the keys added since (CAMERA_DEFAULTS fill them)
 
 
 @pytest.fixture(scope="module")
@@ -169,7 +172,7 @@ def test_save_load_identical_and_resume_equals_an_uninterrupted_run(store, tmp_p
     a, b = (read_checkpoint(tmp_path / run)["state_dict"] for run in ("full", "cut"))  # the averaged weights too
     assert all(torch.allclose(a[k].float(), b[k].float(), atol=1e-6) for k in a)
     model, payload = load_policy(tmp_path / "full")
-    assert payload["env"] == ENV and payload["policy"]["image_size"] == 64
+    assert payload["env"] == ENV and payload["policy"]["image_size"] == ENV["image_size"]
     save_policy(tmp_path / "again.pt", model, env=ENV, train={})
     again, _ = load_policy(tmp_path / "again.pt")
     image, speed, command = _batch()
@@ -282,7 +285,7 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
         env.close()
     # ... but the benchmark builds a policy's env from the camera it was trained with
     small = save_policy(tmp_path / "small.pt", CILRS(PolicyConfig(image_size=48)),
-                        env={"image_size": 48, "view_ahead": 28.0, "view_behind": 4.0}, train={})
+                        env={**ENV, "image_size": 48}, train={})
     assert main(["evaluate", "--driver", f"policy:{small}", "--conditions", "train", "--routes", "1", "--envs", "1",
                  "--density", "empty", "--timeout-cap", "2", "--out", str(tmp_path / "e48"), "--no-progress"]) == 0
     assert len(pd.read_parquet(tmp_path / "e48" / "episodes.parquet")) == 1
@@ -292,13 +295,11 @@ def test_a_trained_policy_drives_the_benchmark_and_bad_input_is_refused(store, t
     with pytest.raises(UrbanDriveError, match="different cameras"):
         PolicyFactory(((str(run), str(small)),)).camera()
     with pytest.raises(UrbanDriveError, match=r"old lacks the camera settings \['view_behind'\]"):
-        agreed_camera({"old": {"image_size": 64, "view_ahead": 28.0}}, "stores were collected")
-    assert camera_config([store, store]) == {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0,
-                                             "supersample": 4, "trail": 0.0, "walker_size": 0.7,
-                                             "bar_depth": 0.8}
+        agreed_camera({"old": camera("image_size", "view_ahead")}, "stores were collected")
+    assert camera_config([store, store]) == camera()  # collected with the env's camera
     # data and checkpoints made before the anti-aliased camera (trails, walker sizes) read as drawn without them
-    old = agreed_camera({"old": {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0}}, "x")
-    assert (old["supersample"], old["trail"], old["walker_size"], old["bar_depth"]) == (1, 0.0, 0.7, 0.8)
+    old = agreed_camera({"old": OLD}, "x")
+    assert old == {**OLD, **CAMERA_DEFAULTS} and old["supersample"] == 1 != EnvConfig.supersample
     # a checkpoint without its config, an empty dataset, a missing run
     payload = torch.load(run / "policy.pt", weights_only=False)
     del payload["env"]

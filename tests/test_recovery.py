@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from cameras import camera
 from experts import RuleBasedExpert
 from urbandrive.algorithms.curves import CurvesConfig
 from urbandrive.benchmark.evaluate import benchmark_options
@@ -195,13 +196,16 @@ def test_a_collection_over_two_densities_drives_each_in_every_weather(tmp_path):
 
 
 def test_the_camera_frame_ends_where_its_view_ends(make_env):
-    """``in_frame`` holds for points just inside the square the camera shows (28 m ahead, 4 m behind,
-    16 m to each side) and not for points just outside it, in the car's own frame."""
+    """``in_frame`` holds for points just inside the square the camera shows (view_ahead ahead,
+    view_behind behind, half their sum to each side) and not for points just outside it, in the car's
+    own frame."""
     env = make_env(density="empty")
     env.reset(seed=4, options={"route": _route()})
     view = env.world_view()
-    ahead = np.array([27.9, 28.1, -3.9, -4.1, 10.0, 10.0, 10.0, 10.0])  # [m]
-    left = np.array([0.0, 0.0, 0.0, 0.0, 15.9, 16.1, -15.9, -16.1])  # [m]
+    front, back = env.config.view_ahead, env.config.view_behind
+    side = (front + back) / 2
+    ahead = np.array([front - 0.1, front + 0.1, 0.1 - back, -back - 0.1, 10.0, 10.0, 10.0, 10.0])  # [m]
+    left = np.array([0.0, 0.0, 0.0, 0.0, side - 0.1, side + 0.1, 0.1 - side, -side - 0.1])  # [m]
     c, s = np.cos(view.ego_heading), np.sin(view.ego_heading)
     xy = view.ego_position + np.stack([ahead * c - left * s, ahead * s + left * c], axis=1)
     assert env.in_frame(xy, view).tolist() == [True, False, True, False, True, False, True, False]
@@ -303,8 +307,7 @@ def test_curves_train_to_checkpoints_drive_them_and_probe_the_views(store, tmp_p
     ckpt = out / "run" / "checkpoints" / "step_0000004.pt"
     model, payload = load_policy(ckpt)
     assert (model.config.width, model.config.blocks) == (8, (1, 1, 1, 1))
-    assert PolicyFactory(((str(ckpt),),)).camera() == {"image_size": 64, "view_ahead": 28.0, "view_behind": 4.0,
-                                                       "supersample": 4, "trail": 0.0, "walker_size": 0.7, "bar_depth": 0.8}
+    assert PolicyFactory(((str(ckpt),),)).camera() == camera()  # its store's: the env's camera
     episodes = out / "evals" / "step_0000004-empty-validation" / "episodes.parquet"
     driven = pd.read_parquet(episodes)  # checkpoints are measured on the validation routes, not the test ones
     assert driven["duration"].max() <= 4.0 + 1e-6 and set(driven["route_set"]) == {"validation"}
