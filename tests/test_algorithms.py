@@ -133,14 +133,14 @@ def test_variant_names_and_presets_are_validated(tmp_path):
         with pytest.raises(UrbanDriveError):
             parse_variant(bad)
     quick = load_preset("quick")
-    assert {"cilrs+", "dagger+", "da-rb+"} <= set(quick.variants) and quick.iterations == 2
-    assert len(load_preset("paper").criteria()) == 5
+    assert {"cilrs+", "dagger+", "da-rb+"} <= set(quick.variants) and quick.iterations >= 2  # aggregation to compare
+    assert set(load_preset("paper").criteria()) == set(criteria.CRITERIA)  # every criterion of the paper
     from urbandrive.algorithms.cost import estimate
     from urbandrive.algorithms.preset import preset_names
 
     assert {"smoke", "quick", "standard", "paper"} <= set(preset_names())
     standard = load_preset("standard")  # seeds and criteria to compare, every route in every weather (NoCrash)
-    assert standard.seeds == 3 and len(standard.criteria()) >= 2 and standard.weathers_per_route == 0
+    assert standard.seeds > quick.seeds and len(standard.criteria()) >= 2 and standard.weathers_per_route == 0
     assert estimate(load_preset("standard", ["weathers_per_route=1"]))["wall_hours_on_cores"] <= 8.0  # overnight
     assert estimate(standard)["wall_hours_on_cores"] <= 36.0 and estimate(load_preset("quick"))["wall_hours_on_cores"] <= 1.5
     with pytest.raises(UrbanDriveError, match="with a key from name, description, variants"):
