@@ -21,7 +21,8 @@ PACKAGES = ("urbandrive", "experts", "scripts")
 # urbandrive's top-level modules (errors, config, files, paths); scripts are probes above everything
 LAYERS = ("base", "sim", "env", "experts", "rollouts", "data", "policy", "benchmark", "algorithms", "reports",
           "bench", "cli", "scripts")
-HEAVY = ("libsumo", "torch")  # what flag parsing and the configs must not load
+HEAVY = ("libsumo", "torch")  # what the configs, flag parsing and study --list must not load
+DRAWING = "cv2"  # what flag parsing needs no more than the simulator (the camera draws with it)
 
 
 def modules() -> dict[str, Path]:
@@ -140,9 +141,9 @@ def test_layers_import_only_downwards():
     assert upward == []
 
 
-def _loaded(code: str) -> tuple[list[str], str]:
-    """Run ``code`` in a fresh interpreter; the HEAVY modules it loaded and what it printed."""
-    probe = f"{code}\nimport sys\nprint('LOADED', [m for m in {HEAVY!r} if m in sys.modules])"
+def _loaded(code: str, watched: tuple = HEAVY) -> tuple[list[str], str]:
+    """Run ``code`` in a fresh interpreter; the ``watched`` modules it loaded and what it printed."""
+    probe = f"{code}\nimport sys\nprint('LOADED', [m for m in {watched!r} if m in sys.modules])"
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120, cwd=ROOT,
                           check=False)
     assert done.returncode == 0, done.stderr
@@ -152,9 +153,9 @@ def _loaded(code: str) -> tuple[list[str], str]:
 
 
 def test_the_probe_sees_a_heavy_import():
-    """The subprocess check below reports libsumo and torch when they are loaded."""
-    loaded, _ = _loaded("import urbandrive.env.driving_env, urbandrive.policy.model")
-    assert loaded == list(HEAVY)
+    """The subprocess check below reports libsumo, torch and cv2 when they are loaded."""
+    loaded, _ = _loaded("import urbandrive.env.driving_env, urbandrive.policy.model", (*HEAVY, DRAWING))
+    assert loaded == [*HEAVY, DRAWING]
 
 
 def test_configs_import_no_simulator():
@@ -168,8 +169,9 @@ def test_configs_import_no_simulator():
 @pytest.mark.parametrize("argv", [["--help"], ["train", "--help"], ["study", "--list"]])
 def test_cli_parsing_and_listing_load_no_simulator(argv):
     """``urbandrive --help`` builds every command's flags and ``study --list`` reads every preset;
-    neither loads libsumo or torch."""
+    neither loads libsumo or torch, and parsing flags not even cv2."""
+    listing = argv == ["study", "--list"]
     loaded, out = _loaded(f"from urbandrive.cli import main\ntry:\n    main({argv!r})\nexcept SystemExit as exc:\n"
-                          "    assert exc.code == 0, exc.code")
+                          "    assert exc.code == 0, exc.code", HEAVY if listing else (*HEAVY, DRAWING))
     assert loaded == []
-    assert ("quick" in out and "da-rb" in out) if argv == ["study", "--list"] else "usage: urbandrive" in out
+    assert ("quick" in out and "da-rb" in out) if listing else "usage: urbandrive" in out

@@ -1,5 +1,6 @@
-"""What runs inside every pool's workers, and the rules all pools share (``LocalPool``,
-``LockstepPool``, ``RayPool`` each build on this module, none on another).
+"""What runs inside every pool's workers, and the rules all pools share: ``LocalPool``,
+``LockstepPool`` and ``RayPool`` each build on this module and on no other pool (``pool_for`` in
+``urbandrive.rollouts.pool`` picks among them).
 
 Inside a worker, ``worker_env`` and ``worker_driver`` keep one env and one driver per factory alive
 between jobs, so a worker pays for SUMO start-up and model loading once; ``init_worker`` sets a worker
