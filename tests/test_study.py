@@ -14,9 +14,14 @@ import time
 import pandas as pd
 import pytest
 
+from urbandrive.algorithms.preset import load_preset
 from urbandrive.cli import main
 from urbandrive.data.frames import frame_table
 from urbandrive.data.store import EpisodeStore
+from urbandrive.policy.config import TrainConfig
+from urbandrive.policy.train import split_episodes
+
+MARKER_WAIT = 240  # [s] the smoke study's D0, its policy and first on-policy rollouts: 36 s on 2 idle cores
 
 
 @pytest.fixture(scope="module")
@@ -28,12 +33,14 @@ def smoke(tmp_path_factory) -> dict:
     proc = subprocess.Popen([sys.executable, "-m", "urbandrive.cli", *args], start_new_session=True,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     marker = out / "rollouts" / "cilrs+-s0-onpolicy" / "done.json"
-    deadline = time.time() + 400
-    while not marker.exists() and time.time() < deadline and proc.poll() is None:
+    deadline = time.monotonic() + MARKER_WAIT
+    while not marker.exists() and time.monotonic() < deadline and proc.poll() is None:
         time.sleep(0.5)
     os.killpg(proc.pid, signal.SIGKILL)  # the study and its workers, somewhere after its first stages
     proc.wait()
-    killed = {"marker": marker.exists(), "finished": {p: p.stat().st_mtime_ns for p in out.rglob("done.json")}}
+    if not marker.exists():
+        pytest.fail(f"the smoke study wrote no {marker} within {MARKER_WAIT} s (exit {proc.returncode})")
+    killed = {"finished": {p: p.stat().st_mtime_ns for p in out.rglob("done.json")}}
     calls = []
     for extra in ([], ["--resume", "--set", "iterations=3"], ["--resume"]):
         err = io.StringIO()
@@ -45,7 +52,6 @@ def smoke(tmp_path_factory) -> dict:
 @pytest.mark.slow
 def test_smoke_study_killed_resumed_and_reported(smoke):
     out, report = smoke["out"], smoke["report"]
-    assert smoke["marker"]
     (rc, err), (rc_changed, err_changed), (rc_resumed, err_resumed) = smoke["calls"]
     assert rc == 2 and "pass --resume" in err  # an existing study needs --resume
     assert rc_changed == 2 and "iterations differ" in err_changed
@@ -66,7 +72,9 @@ def test_smoke_study_killed_resumed_and_reported(smoke):
     text = (report / "report.md").read_text()
     assert "Table 2" in text and "Table 3" in text and "DA-RB+(E) reach" in text and "one step in 2 stored" in text
     assert "towns: TRAIN town01, NTW town02." in text
-    assert "64 px images of the road 28 m ahead of the car to 4 m behind it" in text  # the camera of EnvConfig
+    camera = load_preset("smoke").data  # the camera its D0 was drawn with
+    assert (f"{camera.image_size} px images of the road {camera.view_ahead:g} m ahead of the car to "
+            f"{camera.view_behind:g} m behind it") in text
     assert "the network's brake x 3 (at most 1" in text  # the drive-time rules in the header (issue 52)
     assert "Weathers: TRAIN clear_noon, wet_noon, hard_rain_noon, clear_sunset; NTW cloudy_noon" in text
     assert json.loads((out / "study.json").read_text())["condition_weathers"]["ntw"][-1] == "soft_rain_sunset"
@@ -111,10 +119,14 @@ def test_every_other_variant_kind_runs_an_iteration(tmp_path):
     hg = its.loc[("hg-dagger+", 1)]  # only the expert's takeover frames are aggregated
     assert 0 < hg["expert_share"] <= 1 and hg["kept_share"] == hg["expert_share"]
     assert hg["train_frames"] == its.loc[("hg-dagger+", 0), "train_frames"] + hg["kept"]
-    assert hg["collection_episodes"] >= 1 and 0 <= hg["collection_crashes"] <= hg["collection_episodes"]
+    driven = frame_table([out / "rollouts" / "cilrs+-s0-hg"]).groupby("episode")  # its collection, on disk
+    assert hg["collection_episodes"] == driven.ngroups >= 1
+    assert hg["collection_crashes"] == driven["failure"].first().fillna("").str.startswith("collision").sum()
     safe = its.loc[("safe-dagger+", 1)]  # the frames its safety head handed to the expert
     head = json.loads((out / "variants" / "safe-dagger+" / "s0" / "iter1" / "safety" / "done.json").read_text())
-    assert head["frames"] > 0 and 0 <= head["balanced_accuracy"] <= 1
+    d0 = frame_table([out / "data" / "expert+"])  # the head is fitted on D0's held-out episodes
+    assert head["frames"] == split_episodes(d0, TrainConfig.val_share, load_preset("smoke").seed).sum() > 0
+    assert 0 < head["departs_share"] < 1 and head["balanced_accuracy"] > 0.5  # both classes, above chance
     assert safe["kept_share"] == safe["expert_share"] and safe["collection_episodes"] >= 1
     assert its.loc[("da-cs+/unc", 1), "expert_share"] == 0  # the learner drove every on-policy frame
     onpolicy = frame_table([out / "rollouts" / "cilrs+-s0-onpolicy"]).groupby("episode")
