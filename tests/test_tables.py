@@ -214,8 +214,9 @@ def test_learners_that_drove_the_same_episodes_are_compared_pair_by_pair():
 
 
 def test_a_report_of_a_study_on_the_old_weather_split_says_why_nothing_is_beside_the_paper(tmp_path):
-    """``reports/quick`` was made on the weather split before CARLA 0.8.4's (night, snow, fog in NW):
-    its results still make a report, which names the drive-time rules and puts no condition beside the paper."""
+    """A study on the weather split before CARLA 0.8.4's (night, snow, fog in NW; its study.json without
+    the weather keys) still makes a report, which names the drive-time rules and puts no condition beside
+    the paper: ``reports/quick``'s results with NW's weathers replaced by the old split's."""
     import dataclasses
     import json
     import shutil
@@ -225,8 +226,13 @@ def test_a_report_of_a_study_on_the_old_weather_split_says_why_nothing_is_beside
 
     run = tmp_path / "run"
     run.mkdir()
-    for name in ("results.parquet", "iterations.parquet"):
-        shutil.copy(QUICK / name, run / name)
+    results = pd.read_parquet(QUICK / "results.parquet")
+    old = ["fog_morning", "hard_rain_noon", "night", "snow"]
+    nw = results["condition"].isin(["nw", "ntw"])
+    results.loc[nw, "weather"] = [old[r % len(old)] for r in results.loc[nw, "route"]]
+    results["weather"] = results["weather"].replace({"hard_rain_noon": "cloudy_noon"}).where(~nw, results["weather"])
+    results.to_parquet(run / "results.parquet", index=False)
+    shutil.copy(QUICK / "iterations.parquet", run / "iterations.parquet")
     config = dataclasses.asdict(load_preset("quick"))
     for key in ("weathers", "weathers_per_route"):  # keys that study had not
         config.pop(key)
@@ -235,7 +241,8 @@ def test_a_report_of_a_study_on_the_old_weather_split_says_why_nothing_is_beside
     assert "No condition of this run is built as the paper's" in text
     assert "NW: drove weathers outside CARLA 0.8.4's new split (fog_morning, hard_rain_noon, night, snow)" in text
     assert "the network's brake x 3 (at most 1" in text and "CILRS's agent's rules" in text
-    assert "| cilrs+ | 54.2 |" in text  # 13 / 25 of the expert's 24 / 25, printed as computed
+    train = results[results["condition"] == "train"].groupby("variant")["success"].mean()
+    assert f"| cilrs+ | {100 * train['cilrs+'] / train['expert']:.1f} |" in text  # of the expert's, as computed
     assert "Needs 3 iterations" in text and "## CARLA Leaderboard figures of the final policies" in text
     board = pd.read_csv(tmp_path / "report" / "leaderboard_final.csv")
     assert set(board.columns) >= {"route_completion", "infraction_penalty", "driving_score"}
