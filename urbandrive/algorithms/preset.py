@@ -177,7 +177,7 @@ class StudyConfig:
 
     def max_seeds(self) -> int:
         """The most training seeds any variant of the study has."""
-        return max([self.seeds, *(self.seeds_of(v) for v in self.variants)])
+        return max((self.seeds_of(v) for v in self.variants), default=self.seeds)
 
     def weather_lists(self) -> dict[str, tuple[str, ...]]:
         """Each condition's weathers (its split's, or the preset's ``weathers`` list)."""
