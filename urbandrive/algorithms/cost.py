@@ -89,7 +89,7 @@ def work(config: StudyConfig) -> dict:
     c = config
     per_seed = [_seed_work(c, [v for v in c.variants if s < c.seeds_of(v)]) for s in range(c.max_seeds())]
     total = {k: sum(w[k] for w in per_seed) for k in per_seed[0]}
-    d0s = {parse_variant(parse_variant(v).trained).plus for v in c.variants}
+    d0s = {parse_variant(v).plus for v in c.variants}
     per_route = c.episodes_per_route() * c.repetitions
     learner = (total["finals"] * c.final_routes + total["intermediate"] * c.routes) * _steps(c, LEARNER_EPISODE_S)
     return {
@@ -110,10 +110,10 @@ def estimate(config: StudyConfig, rates: Rates = Rates(), cores: int = 2) -> dic
     w = work(config)
     sim_steps = w["expert_frames"] + w["policy_frames"] + w["benchmark_steps"]
     sim_core_h = sim_steps / rates.sim_steps_per_s_per_core / 3600
-    batched = w["policy_frames"] + w["learner_benchmark_steps"]  # steps whose policy runs in the caller's batch
-    if config.eval_inference == "worker":  # the benchmarks' networks run on the simulation's cores
-        batched -= w["learner_benchmark_steps"]
-        sim_core_h += w["learner_benchmark_steps"] / rates.worker_inference_steps_per_s_per_core / 3600
+    # the benchmarks' networks run on the simulation's cores (eval_inference = worker) or in the caller's batch
+    in_worker = w["learner_benchmark_steps"] if config.eval_inference == "worker" else 0
+    sim_core_h += in_worker / rates.worker_inference_steps_per_s_per_core / 3600
+    batched = w["policy_frames"] + w["learner_benchmark_steps"] - in_worker
     net_h = (batched / rates.inference_steps_per_s + w["train_samples"] / rates.training(config.policy.backbone)) / 3600
     return {"preset": config.name, **{k: int(v) for k, v in w.items()}, "rates": asdict(rates),
             "sim_core_hours": round(sim_core_h, 1), "network_hours": round(net_h, 1),

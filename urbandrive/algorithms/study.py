@@ -295,13 +295,13 @@ class Study:
         results.append(self._rows(expert, EXPERT, -1, -1))
         for seed in range(c.max_seeds()):
             done_records: dict[str, list[dict]] = {}
-            for v in [v for v in chosen if seed < c.seeds_of(v.name)]:
+            seeded = [v for v in chosen if seed < c.seeds_of(v.name)]  # the variants with this training seed
+            for v in seeded:
                 records = done_records.get(v.trained) or self.run_variant(parse_variant(v.trained), seed)
                 done_records[v.trained] = records
                 if not v.ensemble:
                     iterations += records
-            benchmarked = {v: strategy(v, c).policies(done_records[v.trained]) for v in chosen
-                           if seed < c.seeds_of(v.name)}
+            benchmarked = {v: strategy(v, c).policies(done_records[v.trained]) for v in seeded}
             jobs = [(v, *job) for v, policies in benchmarked.items() for job in policies]
             finals = {key for policies in benchmarked.values() for _, key, _ in policies[-1:]}
             for v, it, key, factory in jobs:  # a policy final for any variant (cilrs+'s = DAgger's iteration

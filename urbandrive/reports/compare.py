@@ -20,7 +20,8 @@ import pandas as pd
 from urbandrive.env.driving_env import FAILURES
 from urbandrive.errors import UrbanDriveError
 from urbandrive.files import read_parquet
-from urbandrive.reports.tables import EPISODE, fisher_p, infractions, mcnemar_p, paired
+from urbandrive.reports.pairs import EPISODE, paired
+from urbandrive.reports.tables import fisher_p, infractions, mcnemar_p
 
 COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_other")
 

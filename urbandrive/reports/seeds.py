@@ -21,10 +21,7 @@ from dataclasses import dataclass
 import pandas as pd
 from scipy.stats import chi2, norm
 
-
-#: the columns that name one benchmark episode: the same values in two evaluations are the same episode
-#: (a study's results carry the training seed in ``seed``, so there only policies of one seed pair)
-EPISODE = ("condition", "town", "weather", "route", "repetition", "seed")
+from urbandrive.reports.pairs import paired
 
 
 @dataclass(frozen=True)
@@ -75,20 +72,15 @@ def seed_pairs(first: pd.DataFrame, other: pd.DataFrame) -> list[SeedPair] | Non
     """One SeedPair per training seed both tables hold, episodes matched on the EPISODE columns; None
     where the tables do not pair one to one (an episode repeated, one driven by only one of the two,
     or no ``seed`` column)."""
-    keys = [k for k in EPISODE if k in first and k in other]
-    if "seed" not in keys:
+    whole = paired(other, first)
+    if "seed" not in first or "seed" not in other or whole is None or not whole[0] == len(first) == len(other):
         return None
-    a, b = (t.set_index(keys)["success"].astype(bool) for t in (first, other))
-    if not (a.index.is_unique and b.index.is_unique) or len(a) != len(b):
-        return None
-    a, b = a.align(b, join="inner")
-    if len(a) != len(first):
-        return None
-    out = []
-    for seed, a_s in a.groupby(level="seed"):
-        b_s = b.loc[a_s.index]
-        out.append(SeedPair(int(seed), len(a_s), int((a_s & ~b_s).sum()), int((b_s & ~a_s).sum())))
-    return out
+    return by_seed(first, other)
+
+
+def by_seed(first: pd.DataFrame, other: pd.DataFrame) -> list[SeedPair]:
+    """``seed_pairs`` of two tables already known to pair one to one."""
+    return [SeedPair(int(seed), *paired(other[other["seed"] == seed], mine)) for seed, mine in first.groupby("seed")]
 
 
 def pool(pairs: list[SeedPair]) -> Pooled:

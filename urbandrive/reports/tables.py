@@ -20,7 +20,8 @@ from urbandrive.algorithms.layout import EXPERT
 from urbandrive.benchmark.evaluate import with_infractions
 from urbandrive.env.driving_env import INFRACTIONS
 from urbandrive.env.weather import SPLITS, weather_names
-from urbandrive.reports.seeds import EPISODE, pool, seed_pairs
+from urbandrive.reports.pairs import EPISODE, paired
+from urbandrive.reports.seeds import by_seed, pool
 
 Z95 = 1.959964
 
@@ -50,30 +51,17 @@ def mcnemar_p(wins: int, losses: int) -> float:
     return float(binomtest(wins, n, 0.5).pvalue) if n else 1.0
 
 
-def paired(first: pd.DataFrame, other: pd.DataFrame) -> tuple[int, int, int] | None:
-    """(episodes in both, goals only ``other`` reached, goals only ``first`` reached), episodes matched
-    on the EPISODE columns both tables have; None where one table repeats an episode (no one-to-one pairs)."""
-    keys = [k for k in EPISODE if k in first and k in other]
-    if not keys:
-        return 0, 0, 0
-    a, b = (t.set_index(keys)["success"].astype(bool) for t in (first, other))
-    if not (a.index.is_unique and b.index.is_unique):
-        return None
-    a, b = a.align(b, join="inner")
-    return len(a), int((b & ~a).sum()), int((a & ~b).sum())
-
-
 def success_test(first: pd.DataFrame, other: pd.DataFrame) -> tuple[float, str]:
     """Two-sided p-value of ``first``'s success rate against ``other``'s, and the test's name: where the
     two drove exactly the same episodes (the design every study benchmark has, and the more powerful test
     for it), McNemar's exact test for one training seed and a random-effects pooling of each seed's
     paired difference for several (``seeds.pool``); Fisher's exact test otherwise."""
-    seeds = seed_pairs(first, other)
-    if seeds is not None and len(seeds) > 1:
-        pooled = pool(seeds)
-        return pooled.p, pooled.describe()
     pairs = paired(other, first)
     if pairs is not None and pairs[0] and pairs[0] == len(first) == len(other):
+        seeds = by_seed(first, other) if "seed" in first and "seed" in other else []
+        if len(seeds) > 1:
+            pooled = pool(seeds)
+            return pooled.p, pooled.describe()
         n, wins, losses = pairs
         return mcnemar_p(wins, losses), f"McNemar's exact test on {n} paired episodes: {wins} won, {losses} lost"
     s1, s2 = int(first["success"].sum()), int(other["success"].sum())
